@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(chute VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CHUTE_BUILD_TESTS "Build the doctest suites" ON)
+set(CHUTE_SANITIZE "" CACHE STRING "Sanitizers for the whole build, e.g. address,undefined")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ChuteDefaults)
+
+# Dependencies (Debian 12 packages, installed by scripts/setup). The heavy ones (SUNDIALS, CGAL,
+# MPI) are found in, and linked PRIVATE to, the one module that uses them; see docs/ARCHITECTURE.md.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(design)
+add_subdirectory(geometry)
+add_subdirectory(dem)
+add_subdirectory(app)
+
+if(CHUTE_BUILD_TESTS)
+  enable_testing()
+  find_package(doctest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,15 @@
+add_library(chute_app
+  case_file.cpp
+  yaml_reader.cpp
+  commands/material.cpp
+  commands/output.cpp
+  report/quantity_table.cpp
+  report/material_report.cpp
+  report/svg_plot.cpp)
+target_link_libraries(chute_app PUBLIC chute_design chute_core
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
+chute_target_defaults(chute_app)
+
+add_executable(chute main.cpp)
+target_link_libraries(chute PRIVATE chute_app CLI11::CLI11 fmt::fmt)
+chute_target_defaults(chute)

@@ -1,0 +1,22 @@
+#pragma once
+// YAML case file -> typed, validated inputs (docs/case-file.md). Only this file and yaml_reader
+// know YAML; the modules receive plain structs in SI units.
+
+#include "app/yaml_reader.h"
+#include "design/material/characterisation.h"
+
+#include <string>
+
+namespace chute::app {
+
+struct CaseFile {
+  std::string name;
+  std::string description;
+  design::MaterialInput material;
+};
+
+/// Reads and validates the whole case. Throws InputError naming the key path; `source` maps key
+/// paths to lines for the message.
+CaseFile read_case_file(const std::string& file, SourceMap& source);
+
+} // namespace chute::app

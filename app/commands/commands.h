@@ -1,0 +1,19 @@
+#pragma once
+// One function per CLI subcommand. Each reads the case through app/case_file, runs its module and
+// writes the report; it returns the process exit code and lets errors propagate to main.
+
+#include "app/yaml_reader.h"
+
+#include <string>
+
+namespace chute::app {
+
+struct CommonOptions {
+  std::string case_file;
+  std::string output_dir; ///< empty: print only
+  bool json = false;      ///< machine-readable result on stdout instead of the table
+};
+
+int run_material(const CommonOptions& options, SourceMap& source);
+
+} // namespace chute::app

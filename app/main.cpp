@@ -1,0 +1,51 @@
+// The chute command line. The only place that catches: InputError -> 2, NoSolution -> 3, anything
+// else -> 1 (docs/errors.md).
+
+#include "app/commands/commands.h"
+#include "core/errors.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+
+namespace {
+
+void add_common(CLI::App& sub, chute::app::CommonOptions& o) {
+  sub.add_option("CASE", o.case_file, "YAML case file")->required();
+  sub.add_flag("--json", o.json, "print the result as JSON on stdout instead of the table");
+  sub.add_option("-o,--output", o.output_dir, "write the report files into this folder");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"chute: transfer-chute design for wet and sticky bulk materials"};
+  cli.require_subcommand(1);
+  chute::app::CommonOptions options;
+  auto* material = cli.add_subcommand(
+      "material", "characterise ores and liners from Jenike shear and wall-yield data");
+  add_common(*material, options);
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : 2;
+  }
+
+  chute::app::SourceMap source;
+  try {
+    if (material->parsed())
+      return chute::app::run_material(options, source);
+    return 2;
+  } catch (const chute::InputError& e) {
+    std::cerr << "error: " << source.locate(e.key(), e.what()) << "\n";
+    return 2;
+  } catch (const chute::NoSolution& e) {
+    std::cerr << "no solution: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,28 @@
+#pragma once
+// Characterisation results -> tables, JSON and SVG plots (yield loci with Mohr circles, flow
+// functions, wall yield loci).
+
+#include "app/report/quantity_table.h"
+#include "design/material/characterisation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace chute::app {
+
+struct Report {
+  std::vector<Table> tables;
+  std::vector<std::string> warnings;
+  std::vector<std::pair<std::string, std::string>> files; ///< (file name, content)
+
+  std::string to_text() const;
+  nlohmann::json to_json() const;
+};
+
+Report material_report(const design::MaterialInput& input,
+                       const std::vector<design::MaterialResult>& results);
+
+} // namespace chute::app

@@ -1,0 +1,53 @@
+#pragma once
+// Result tables that render both as aligned text and as JSON. A column fixes the quantity's
+// dimension, display unit and provenance; cells hold SI values (or text), so JSON always carries
+// SI numbers with their unit and provenance tag, and the text table shows engineering units.
+
+#include "core/provenance.h"
+#include "core/units.h"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace chute::app {
+
+struct Column {
+  Column(std::string key_, std::string header_, std::optional<units::Dimension> dimension_ = {},
+         std::string unit_ = "", std::optional<Provenance> provenance_ = {}, int precision_ = 4)
+      : key(std::move(key_)), header(std::move(header_)), dimension(dimension_),
+        unit(std::move(unit_)), provenance(provenance_), precision(precision_) {}
+  std::string key;                           ///< JSON field name (snake_case)
+  std::string header;                        ///< symbol shown in the text table
+  std::optional<units::Dimension> dimension; ///< empty: text or a plain number
+  std::string unit; ///< display unit (must be in the dimension's table); "" for plain numbers
+  std::optional<Provenance> provenance; ///< empty for labels
+  int precision = 4;                    ///< significant digits in the text table
+};
+
+/// A value in SI, a text label, or nothing (not applicable). A non-finite number is printed as
+/// "inf" and written to JSON as null with a note, never as NaN.
+using Cell = std::variant<std::monostate, double, std::string>;
+
+struct Table {
+  Table(std::string key_, std::string title_, std::vector<Column> columns_)
+      : key(std::move(key_)), title(std::move(title_)), columns(std::move(columns_)) {}
+  std::string key;
+  std::string title;
+  std::vector<Column> columns;
+  std::vector<std::vector<Cell>> rows;
+
+  void add_row(std::vector<Cell> row);
+  std::string to_text() const;
+  nlohmann::json to_json() const;
+};
+
+/// Convenience: an optional SI value as a cell.
+inline Cell cell(const std::optional<double>& v) {
+  return v ? Cell(*v) : Cell(std::monostate{});
+}
+
+} // namespace chute::app

@@ -1,0 +1,229 @@
+#include "app/yaml_reader.h"
+
+#include "core/errors.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace chute::app {
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] =
+          std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string child_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+int line_of(const YAML::Node& node) {
+  return node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+}
+
+} // namespace
+
+int SourceMap::line_of(const std::string& key) const {
+  if (const auto it = lines_.find(key); it != lines_.end())
+    return it->second;
+  std::string k = key;
+  while (!k.empty()) {
+    if (const auto it = lines_.find(k); it != lines_.end())
+      return it->second;
+    const auto cut = k.find_last_of(".[");
+    if (cut == std::string::npos)
+      break;
+    k.resize(cut);
+  }
+  return 0;
+}
+
+std::string SourceMap::locate(const std::string& key, const std::string& message) const {
+  const int line = line_of(key);
+  if (file_.empty())
+    return message;
+  return line > 0 ? fmt::format("{}:{}: {}", file_, line, message)
+                  : fmt::format("{}: {}", file_, message);
+}
+
+YamlNode::YamlNode(YAML::Node node, std::string path, SourceMap* source)
+    : node_(std::move(node)), path_(std::move(path)), source_(source) {
+  if (source_ && node_.IsDefined())
+    source_->record(path_, app::line_of(node_));
+}
+
+void YamlNode::fail(const std::string& message) const {
+  throw InputError(path_, message);
+}
+
+void YamlNode::allow_only(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap())
+    fail("must be a mapping of keys to values");
+  std::set<std::string> seen;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string path = child_path(path_, key);
+    if (source_)
+      source_->record(path, app::line_of(kv.first));
+    if (!seen.insert(key).second)
+      throw InputError(path, "appears twice in the same mapping");
+    if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }) !=
+        allowed.end())
+      continue;
+    std::string best;
+    std::size_t best_d = 1000;
+    std::string list;
+    for (const char* a : allowed) {
+      list += (list.empty() ? "" : ", ") + std::string(a);
+      const std::size_t d = edit_distance(key, a);
+      if (d < best_d) {
+        best_d = d;
+        best = a;
+      }
+    }
+    if (best_d <= std::max<std::size_t>(2, key.size() / 3))
+      throw InputError(path, fmt::format("is not a known key; did you mean '{}'?", best));
+    throw InputError(path, fmt::format("is not a known key (known here: {})", list));
+  }
+}
+
+bool YamlNode::has(const char* key) const {
+  return node_.IsMap() && node_[key].IsDefined();
+}
+
+YamlNode YamlNode::required(const char* key) const {
+  if (!node_.IsMap())
+    fail("must be a mapping of keys to values");
+  const YAML::Node child = node_[key];
+  if (!child.IsDefined() || child.IsNull())
+    throw InputError(child_path(path_, key), "is missing (required)");
+  return {child, child_path(path_, key), source_};
+}
+
+std::optional<YamlNode> YamlNode::optional(const char* key) const {
+  if (!node_.IsMap())
+    fail("must be a mapping of keys to values");
+  const YAML::Node child = node_[key];
+  if (!child.IsDefined() || child.IsNull())
+    return std::nullopt;
+  return YamlNode(child, child_path(path_, key), source_);
+}
+
+std::vector<YamlNode> YamlNode::items(std::size_t min_items) const {
+  if (!node_.IsSequence())
+    fail("must be a list");
+  if (node_.size() < min_items)
+    fail(fmt::format("has {} item(s); at least {} needed", node_.size(), min_items));
+  std::vector<YamlNode> out;
+  for (std::size_t i = 0; i < node_.size(); ++i)
+    out.emplace_back(node_[i], fmt::format("{}[{}]", path_, i), source_);
+  return out;
+}
+
+std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
+  if (!node_.IsMap())
+    fail("must be a mapping of keys to values");
+  std::vector<std::pair<std::string, YamlNode>> out;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    out.emplace_back(key, YamlNode(kv.second, child_path(path_, key), source_));
+  }
+  return out;
+}
+
+std::string YamlNode::text() const {
+  if (!node_.IsScalar())
+    fail(node_.IsSequence() ? "is a list; expected a single value"
+         : node_.IsMap()    ? "is a mapping; expected a single value"
+                            : "is empty; expected a value");
+  return node_.Scalar();
+}
+
+double YamlNode::number() const {
+  const std::string s = text();
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    fail(fmt::format("= '{}' is not a number", s));
+  }
+  if (s.find_first_not_of(" \t", used) != std::string::npos)
+    fail(fmt::format("= '{}' is not a plain number (this value has no unit)", s));
+  if (!std::isfinite(v))
+    fail(fmt::format("= '{}' is not finite", s));
+  return v;
+}
+
+double YamlNode::quantity(units::Dimension dimension) const {
+  return units::parse(text(), dimension, path_);
+}
+
+std::optional<double> YamlNode::optional_quantity(const char* key,
+                                                  units::Dimension dimension) const {
+  if (const auto child = optional(key))
+    return child->quantity(dimension);
+  return std::nullopt;
+}
+
+std::string YamlNode::choice(std::initializer_list<const char*> options) const {
+  const std::string s = text();
+  std::string list;
+  for (const char* o : options) {
+    if (s == o)
+      return s;
+    list += (list.empty() ? "" : ", ") + std::string(o);
+  }
+  fail(fmt::format("= '{}' is not one of: {}", s, list));
+}
+
+YamlNode load_case_file(const std::string& file, SourceMap& source) {
+  source.set_file(file);
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(file, ec))
+    throw InputError("", "case file does not exist");
+  if (fs::is_directory(file, ec))
+    throw InputError("", "is a directory; expected a YAML case file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw InputError("", "case file cannot be opened for reading");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string content = buffer.str();
+  if (content.find('\0') != std::string::npos)
+    throw InputError("", "is a binary file, not a YAML case file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(content);
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+    source.record("", line);
+    throw InputError("", fmt::format("case file is not valid YAML: {}", e.msg));
+  }
+  if (!root.IsDefined() || root.IsNull())
+    throw InputError("", "case file is empty; expected a YAML mapping with ore and liners");
+  if (!root.IsMap())
+    throw InputError(
+        "", "case file must be a YAML mapping at the top level (keys such as ore, liners); "
+            "found a " +
+                std::string(root.IsSequence() ? "list" : "plain value"));
+  return {root, "", &source};
+}
+
+} // namespace chute::app

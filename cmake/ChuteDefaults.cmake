@@ -1,0 +1,16 @@
+# chute_target_defaults(target): warnings as errors on project targets only. Third-party headers
+# come in through imported targets, which CMake marks SYSTEM, so their warnings do not block us.
+function(chute_target_defaults target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wold-style-cast
+    -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
+    -Wimplicit-fallthrough -Wduplicated-cond -Wlogical-op)
+  set_target_properties(${target} PROPERTIES COMPILE_WARNING_AS_ERROR ON)
+endfunction()
+
+if(CHUTE_SANITIZE)
+  # One flag set for the whole build so the sanitizer runtime sees every frame of ours.
+  add_compile_options(-fsanitize=${CHUTE_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${CHUTE_SANITIZE})
+endif()

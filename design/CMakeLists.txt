@@ -1,0 +1,8 @@
+add_library(chute_design
+  material/regression.cpp
+  material/yield_locus.cpp
+  material/mohr.cpp
+  material/wall_yield_locus.cpp
+  material/characterisation.cpp)
+target_link_libraries(chute_design PUBLIC chute_core PRIVATE Eigen3::Eigen)
+chute_target_defaults(chute_design)

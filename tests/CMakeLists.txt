@@ -1,0 +1,57 @@
+include(doctest)
+
+add_library(chute_test_main OBJECT main.cpp)
+target_link_libraries(chute_test_main PUBLIC doctest::doctest)
+
+# One executable per module; cases registered with ctest by doctest_discover_tests.
+function(chute_add_test_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE chute_test_main ${CHUTE_TEST_LIBS})
+  chute_target_defaults(${name})
+  doctest_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS unit)
+endfunction()
+
+set(CHUTE_TEST_LIBS chute_core)
+chute_add_test_executable(test_core core/test_units.cpp)
+
+set(CHUTE_TEST_LIBS chute_design)
+chute_add_test_executable(test_design
+  design/test_yield_locus.cpp
+  design/test_mohr.cpp
+  design/test_characterisation.cpp)
+
+set(CHUTE_TEST_LIBS chute_app)
+chute_add_test_executable(test_app app/test_case_file.cpp app/test_report.cpp)
+target_compile_definitions(test_app PRIVATE CHUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The malformed-case corpus: each file must be rejected with exit code 2 and a message naming the
+# key in its first line (# expect: ...).
+file(GLOB malformed_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/malformed/*.yaml)
+foreach(case ${malformed_cases})
+  get_filename_component(case_name ${case} NAME_WE)
+  add_test(NAME malformed:${case_name}
+           COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCASE=${case}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
+  set_tests_properties(malformed:${case_name} PROPERTIES LABELS "unit;cli")
+endforeach()
+
+# Whole-file errors that cannot live in the corpus as files: a missing file and a directory.
+add_test(NAME cli:missing_file COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+         -DCASE=${CMAKE_CURRENT_BINARY_DIR}/no_such_case.yaml -DEXPECT=does\ not\ exist
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
+add_test(NAME cli:directory COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+         -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases -DEXPECT=directory
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
+set_tests_properties(cli:missing_file cli:directory PROPERTIES LABELS "unit;cli")
+
+# Every shipped example runs and writes finite JSON.
+file(GLOB example_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/case.yaml)
+foreach(case ${example_cases})
+  get_filename_component(dir ${case} DIRECTORY)
+  get_filename_component(example ${dir} NAME)
+  add_test(NAME example:${example}
+           COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCASE=${case}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/examples/${example}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/examples/run_example.cmake)
+  set_tests_properties(example:${example} PROPERTIES LABELS example)
+endforeach()

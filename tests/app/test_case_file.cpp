@@ -1,0 +1,106 @@
+#include "app/case_file.h"
+#include "core/errors.h"
+
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+using namespace chute::app;
+
+namespace {
+
+struct TempCase {
+  std::string path;
+  explicit TempCase(const std::string& yaml, const char* name = "test_case_file.yaml")
+      : path(std::string("/tmp/chute_") + name) {
+    std::ofstream(path) << yaml;
+  }
+  ~TempCase() { std::remove(path.c_str()); }
+};
+
+const char* valid_case = R"(case:
+  name: minimal
+ore:
+  name: test ore
+  samples:
+    - moisture_content: 8 %
+      bulk_density: 2.1 t/m^3
+      shear_tests:
+        - pre_shear: [6 kPa, 4.6 kPa]
+          shear_points: [[1.5 kPa, 1.9 kPa], [3 kPa, 2.9 kPa], [4.5 kPa, 3.8 kPa]]
+      wall_tests:
+        ceramic:
+          wall_friction_angle: 24 deg
+          wall_adhesion: 300 Pa
+liners:
+  - name: ceramic
+)";
+
+std::string error_of(const std::string& yaml) {
+  TempCase file(yaml);
+  SourceMap source;
+  try {
+    read_case_file(file.path, source);
+  } catch (const chute::InputError& e) {
+    return source.locate(e.key(), e.what());
+  }
+  return "no error";
+}
+
+} // namespace
+
+TEST_SUITE("app.case_file") {
+  TEST_CASE("a valid case converts every unit to SI") {
+    TempCase file(valid_case);
+    SourceMap source;
+    const CaseFile c = read_case_file(file.path, source);
+    REQUIRE(c.material.ores.size() == 1);
+    const auto& s = c.material.ores[0].samples.at(0);
+    CHECK(s.bulk_density == doctest::Approx(2100.0));
+    CHECK(s.moisture_content == doctest::Approx(0.08));
+    CHECK(s.shear_tests.at(0).pre_shear.tau == doctest::Approx(4600.0));
+    CHECK(s.walls.at(0).given_tau_wa.value() == doctest::Approx(300.0));
+    CHECK(c.name == "minimal");
+  }
+
+  TEST_CASE("errors carry file, line and key path") {
+    std::string yaml = valid_case;
+    yaml.replace(yaml.find("2.1 t/m^3"), 9, "-1900 kg/m^3");
+    const std::string e = error_of(yaml);
+    CHECK(e.find("test_case_file.yaml:7: ore.samples[0].bulk_density = -1900 kg/m^3 is out of "
+                 "range (expected > 0 kg/m^3)") != std::string::npos);
+  }
+
+  TEST_CASE("unknown keys suggest the closest known key") {
+    std::string yaml = valid_case;
+    yaml.replace(yaml.find("bulk_density"), 12, "bulk_densty");
+    const std::string e = error_of(yaml);
+    CHECK(e.find(":7: ore.samples[0].bulk_densty is not a known key; did you mean "
+                 "'bulk_density'?") != std::string::npos);
+  }
+
+  TEST_CASE("a duplicated key is an error, not a silent overwrite") {
+    std::string yaml = valid_case;
+    yaml.replace(yaml.find("  name: test ore"), 16, "  name: test ore\n  name: other");
+    CHECK(error_of(yaml).find("ore.name appears twice") != std::string::npos);
+  }
+
+  TEST_CASE("both ore and ores is ambiguous") {
+    std::string yaml = std::string(valid_case) + "ores: []\n";
+    CHECK(error_of(yaml).find("ores is given together with ore") != std::string::npos);
+  }
+
+  TEST_CASE("the shipped examples read and validate") {
+    for (const char* ex :
+         {"01_ucid_characterisation", "02_lcid_characterisation", "03_three_ores"}) {
+      CAPTURE(ex);
+      SourceMap source;
+      const CaseFile c =
+          read_case_file(std::string(CHUTE_SOURCE_DIR) + "/examples/" + ex + "/case.yaml", source);
+      CHECK_FALSE(c.material.ores.empty());
+      CHECK(c.material.liners.size() == 3);
+    }
+  }
+}

@@ -1,0 +1,2 @@
+# expect: YAML
+{{{ not: yaml: [
