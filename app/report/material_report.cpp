@@ -77,7 +77,8 @@ void circle(const design::MohrCircle& c, std::vector<double>& x, std::vector<dou
 std::string yield_locus_plot(const std::string& ore, const SampleResult& s,
                              const design::OreSample& in) {
   SvgPlot plot(fmt::format("{} {}: yield loci and Mohr circles", ore, mc_label(s.moisture_content)),
-               "normal stress sigma [kPa]", "shear stress tau [kPa]");
+               "normal stress σ [kPa]   (points: tests; dashed: σ_c and σ_1 circles)",
+               "shear stress τ [kPa]");
   plot.equal_aspect();
   plot.y_from_zero();
   for (std::size_t k = 0; k < s.levels.size(); ++k) {
@@ -92,11 +93,13 @@ std::string yield_locus_plot(const std::string& ore, const SampleResult& s,
     }
     x.push_back(level.pre_shear.sigma / 1e3);
     y.push_back(level.pre_shear.tau / 1e3);
-    plot.markers(fmt::format("tests, sigma_P = {:.3g} kPa", level.pre_shear.sigma / 1e3), x, y, c);
+    plot.markers("", x, y, c);
     std::vector<double> lx, ly;
     const double lo = std::max(level.locus_for_mohr.sigma_tension(), -level.sigma_1());
     sample_locus(level.locus_for_mohr, lo, level.sigma_1(), lx, ly);
-    plot.line(level.warren_spring ? "Warren Spring IYL" : "linear IYL", lx, ly, c);
+    plot.line(fmt::format("σP {:.3g} kPa ({})", level.pre_shear.sigma / 1e3,
+                          level.warren_spring ? "WS" : "linear"),
+              lx, ly, c);
     std::vector<double> cx, cy, ux, uy;
     circle(level.consolidation.circle, cx, cy);
     plot.line("", cx, cy, c, true);
@@ -130,8 +133,8 @@ std::string flow_function_plot(const MaterialResult& r) {
 }
 
 std::string wall_plot(const MaterialResult& r, const design::Ore& ore) {
-  SvgPlot plot(fmt::format("{}: wall yield loci", r.ore), "wall normal stress sigma_w [kPa]",
-               "wall shear stress tau_w [kPa]");
+  SvgPlot plot(fmt::format("{}: wall yield loci", r.ore), "wall normal stress σ_w [kPa]",
+               "wall shear stress τ_w [kPa]");
   plot.x_from_zero();
   plot.y_from_zero();
   int c = 0;
