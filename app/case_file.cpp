@@ -62,8 +62,28 @@ design::GivenYieldLocus given_locus(const YamlNode& node) {
   return given;
 }
 
-design::WallData wall_data(const std::string& liner, const YamlNode& node) {
-  node.allow_only({"tests", "wall_friction_angle", "wall_adhesion", "tensile_adhesion"});
+design::ResidualMassTests residual_mass_tests(const YamlNode& node) {
+  node.allow_only({"sample_area", "impact_velocity", "tests"});
+  design::ResidualMassTests r;
+  r.sample_area = node.required("sample_area").quantity(Dimension::area);
+  r.impact_velocity = node.optional_quantity("impact_velocity", Dimension::velocity);
+  for (const auto& item : node.required("tests").items(1)) {
+    const auto pair = item.items();
+    if (pair.size() != 2)
+      throw InputError(item.path(), fmt::format("has {} value(s); a residual-mass test is "
+                                                "[liner angle, residual mass], e.g. [40 deg, 12 g]",
+                                                pair.size()));
+    r.tests.emplace_back(pair[0].quantity(Dimension::angle), pair[1].quantity(Dimension::mass));
+  }
+  return r;
+}
+
+design::WallData wall_data(const std::string& liner, const YamlNode& node,
+                           std::optional<design::ResidualMassTests>& residual) {
+  node.allow_only(
+      {"tests", "wall_friction_angle", "wall_adhesion", "tensile_adhesion", "residual_mass_tests"});
+  if (const auto r = node.optional("residual_mass_tests"))
+    residual = residual_mass_tests(*r);
   design::WallData wall;
   wall.liner = liner;
   if (const auto tests = node.optional("tests")) {
@@ -84,7 +104,8 @@ design::WallData wall_data(const std::string& liner, const YamlNode& node) {
   return wall;
 }
 
-design::OreSample sample(const YamlNode& node, std::optional<double> ore_bulk_density) {
+design::OreSample sample(const YamlNode& node, std::optional<double> ore_bulk_density,
+                         std::size_t index, std::vector<design::ResidualMassData>& residual) {
   node.allow_only({"moisture_content", "bulk_density", "shear_tests", "yield_locus",
                    "inter_particle_adhesion", "wall_tests"});
   design::OreSample s;
@@ -108,12 +129,16 @@ design::OreSample sample(const YamlNode& node, std::optional<double> ore_bulk_de
   if (const auto a = node.optional("inter_particle_adhesion"))
     s.inter_particle_adhesion = pull_off(*a);
   if (const auto walls = node.optional("wall_tests"))
-    for (const auto& [liner, data] : walls->entries())
-      s.walls.push_back(wall_data(liner, data));
+    for (const auto& [liner, data] : walls->entries()) {
+      std::optional<design::ResidualMassTests> tests;
+      s.walls.push_back(wall_data(liner, data, tests));
+      if (tests)
+        residual.push_back({index, liner, *tests});
+    }
   return s;
 }
 
-design::Ore ore(const YamlNode& node) {
+design::Ore ore(const YamlNode& node, std::vector<design::ResidualMassData>& residual) {
   node.allow_only({"name", "description", "data_source", "particle_density", "bulk_density", "d50",
                    "reference_consolidation", "samples"});
   design::Ore o;
@@ -127,26 +152,69 @@ design::Ore ore(const YamlNode& node) {
   const auto bulk_density = node.optional_quantity("bulk_density", Dimension::density);
   o.d50 = node.optional_quantity("d50", Dimension::length);
   o.reference_consolidation = node.optional_quantity("reference_consolidation", Dimension::stress);
-  for (const auto& item : node.required("samples").items(1))
-    o.samples.push_back(sample(item, bulk_density));
+  const auto samples = node.required("samples").items(1);
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    o.samples.push_back(sample(samples[i], bulk_density, i, residual));
   return o;
 }
 
-design::Liner liner(const YamlNode& node) {
-  node.allow_only({"name", "description", "roughness_ra"});
+design::Liner liner(const YamlNode& node, CaseFile& c) {
+  node.allow_only({"name", "description", "roughness_ra", "installed_angle"});
   design::Liner l;
   l.name = node.required("name").text();
+  if (const auto beta = node.optional_quantity("installed_angle", Dimension::angle))
+    c.installed_angles.emplace_back(l.name, *beta);
   if (const auto d = node.optional("description"))
     l.description = d->text();
   l.roughness_Ra = node.optional_quantity("roughness_ra", Dimension::length);
   return l;
 }
 
+design::BeltSettings conveyor(const YamlNode& node) {
+  node.allow_only({"belt_liner", "belt_speed", "pulley_diameter", "belt_thickness", "belt_width",
+                   "inclination", "wrap_end", "throughput", "carry_back_width",
+                   "burden_kinematics"});
+  design::BeltSettings b;
+  b.belt_liner = node.required("belt_liner").text();
+  b.belt_speed = node.required("belt_speed").quantity(Dimension::velocity);
+  b.pulley_diameter = node.required("pulley_diameter").quantity(Dimension::length);
+  b.belt_thickness = node.optional_quantity("belt_thickness", Dimension::length).value_or(0.0);
+  b.belt_width = node.required("belt_width").quantity(Dimension::length);
+  b.inclination = node.optional_quantity("inclination", Dimension::angle).value_or(0.0);
+  b.wrap_end = node.optional_quantity("wrap_end", Dimension::angle).value_or(std::numbers::pi);
+  b.throughput = node.optional_quantity("throughput", Dimension::mass_flow);
+  b.carry_back_width = node.optional_quantity("carry_back_width", Dimension::length);
+  if (const auto k = node.optional("burden_kinematics"))
+    b.kinematics = k->choice({"classical", "rigid_rotation"}) == "classical"
+                       ? design::BurdenKinematics::classical
+                       : design::BurdenKinematics::rigid_rotation;
+  return b;
+}
+
+design::LinerAngleSettings liner_angle(const YamlNode& node) {
+  node.allow_only({"impact_velocity", "stream_density", "stream_friction_angle", "installed_angle",
+                   "reference_thickness", "agglomerate_size", "gravity"});
+  design::LinerAngleSettings s;
+  s.impact_velocity = node.required("impact_velocity").quantity(Dimension::velocity);
+  s.stream_density = node.optional_quantity("stream_density", Dimension::density);
+  s.stream_friction_angle = node.optional_quantity("stream_friction_angle", Dimension::angle);
+  s.installed_angle = node.optional_quantity("installed_angle", Dimension::angle);
+  s.reference_thickness = node.optional_quantity("reference_thickness", Dimension::length);
+  s.agglomerate_size = node.optional_quantity("agglomerate_size", Dimension::length);
+  if (const auto g = node.optional_quantity("gravity", Dimension::acceleration)) {
+    if (!(*g > 0.0))
+      throw InputError("liner_angle.gravity",
+                       fmt::format("= {:.6g} m/s^2 is out of range (expected > 0 m/s^2)", *g));
+    s.g = *g;
+  }
+  return s;
+}
+
 } // namespace
 
 CaseFile read_case_file(const std::string& file, SourceMap& source) {
   const YamlNode root = load_case_file(file, source);
-  root.allow_only({"case", "ore", "ores", "liners"});
+  root.allow_only({"case", "ore", "ores", "liners", "liner_angle", "conveyor"});
   CaseFile c;
   if (const auto meta = root.optional("case")) {
     meta->allow_only({"name", "description"});
@@ -157,16 +225,24 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
   }
   if (root.has("ore") && root.has("ores"))
     throw InputError("ores", "is given together with ore; use ore for one ore or ores for a list");
-  if (const auto one = root.optional("ore"))
-    c.material.ores.push_back(ore(*one));
-  else if (const auto many = root.optional("ores"))
-    for (const auto& item : many->items(1))
-      c.material.ores.push_back(ore(item));
-  else
+  if (const auto one = root.optional("ore")) {
+    c.residual_mass.emplace_back();
+    c.material.ores.push_back(ore(*one, c.residual_mass.back()));
+  } else if (const auto many = root.optional("ores")) {
+    for (const auto& item : many->items(1)) {
+      c.residual_mass.emplace_back();
+      c.material.ores.push_back(ore(item, c.residual_mass.back()));
+    }
+  } else
     throw InputError("ore", "is missing (required: one ore, or a list under ores)");
   for (const auto& item : root.required("liners").items(1))
-    c.material.liners.push_back(liner(item));
+    c.material.liners.push_back(liner(item, c));
   design::validate(c.material);
+  if (const auto la = root.optional("liner_angle")) {
+    c.liner_angle = liner_angle(*la);
+    if (const auto belt = root.optional("conveyor"))
+      c.liner_angle->belt = conveyor(*belt);
+  }
   return c;
 }
 

@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
   auto* material = cli.add_subcommand(
       "material", "characterise ores and liners from Jenike shear and wall-yield data");
   add_common(*material, options);
+  auto* liner_angle = cli.add_subcommand(
+      "liner-angle", "critical liner angles, bond depth, self-cleaning verdicts and carry-back");
+  add_common(*liner_angle, options);
 
   try {
     cli.parse(argc, argv);
@@ -37,6 +40,8 @@ int main(int argc, char** argv) {
   try {
     if (material->parsed())
       return chute::app::run_material(options, source);
+    if (liner_angle->parsed())
+      return chute::app::run_liner_angle(options, source);
     return 2;
   } catch (const chute::InputError& e) {
     std::cerr << "error: " << source.locate(e.key(), e.what()) << "\n";

@@ -3,6 +3,11 @@ add_library(chute_design
   material/yield_locus.cpp
   material/mohr.cpp
   material/wall_yield_locus.cpp
-  material/characterisation.cpp)
+  material/characterisation.cpp
+  adhesion/bond_depth.cpp
+  adhesion/critical_angle.cpp
+  adhesion/carry_back.cpp
+  adhesion/calibration.cpp
+  adhesion/liner_angle_study.cpp)
 target_link_libraries(chute_design PUBLIC chute_core PRIVATE Eigen3::Eigen)
 chute_target_defaults(chute_design)

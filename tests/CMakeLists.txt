@@ -18,7 +18,9 @@ set(CHUTE_TEST_LIBS chute_design)
 chute_add_test_executable(test_design
   design/test_yield_locus.cpp
   design/test_mohr.cpp
-  design/test_characterisation.cpp)
+  design/test_characterisation.cpp
+  design/test_adhesion.cpp
+  design/test_liner_angle_study.cpp)
 
 set(CHUTE_TEST_LIBS chute_app)
 chute_add_test_executable(test_app app/test_case_file.cpp app/test_report.cpp)
@@ -34,6 +36,20 @@ foreach(case ${malformed_cases})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
   set_tests_properties(malformed:${case_name} PROPERTIES LABELS "unit;cli")
 endforeach()
+
+file(GLOB malformed_liner_angle_cases CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/cases/malformed_liner_angle/*.yaml)
+foreach(case ${malformed_liner_angle_cases})
+  get_filename_component(case_name ${case} NAME_WE)
+  add_test(NAME malformed_liner_angle:${case_name}
+           COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCASE=${case} -DCOMMAND=liner-angle
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
+  set_tests_properties(malformed_liner_angle:${case_name} PROPERTIES LABELS "unit;cli")
+endforeach()
+# The base those cases were cut from is valid.
+add_test(NAME cli:liner_angle_base COMMAND chute liner-angle
+         ${CMAKE_CURRENT_SOURCE_DIR}/cases/liner_angle_base.yaml --json)
+set_tests_properties(cli:liner_angle_base PROPERTIES LABELS "unit;cli")
 
 # Whole-file errors that cannot live in the corpus as files: a missing file and a directory.
 add_test(NAME cli:missing_file COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>

@@ -15,5 +15,6 @@ struct CommonOptions {
 };
 
 int run_material(const CommonOptions& options, SourceMap& source);
+int run_liner_angle(const CommonOptions& options, SourceMap& source);
 
 } // namespace chute::app

@@ -15,7 +15,10 @@ std::string format_number(double si, const Column& c) {
     return si > 0 ? "inf" : "-inf";
   if (std::isnan(si))
     throw InternalError(fmt::format("report column '{}' got NaN", c.key));
-  const double v = c.dimension ? units::from_si(si, c.unit, *c.dimension) : si;
+  double v = c.dimension ? units::from_si(si, c.unit, *c.dimension) : si;
+  if (v == 0.0)
+    v = 0.0; // no "-0" in tables
+
   return fmt::format("{:.{}g}", v, c.precision);
 }
 

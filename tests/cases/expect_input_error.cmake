@@ -1,10 +1,13 @@
-# Runs `chute material CASE` and checks: exit code 2, one "error:" line that names the file and the
+# Runs `chute COMMAND CASE` (COMMAND defaults to material) and checks: exit code 2, one "error:" line that names the file and the
 # expected text (from -DEXPECT, or the case file's first line "# expect: ...").
 if(NOT DEFINED EXPECT)
   file(STRINGS ${CASE} first_line LIMIT_COUNT 1)
   string(REGEX REPLACE "^# expect: *" "" EXPECT "${first_line}")
 endif()
-execute_process(COMMAND ${CHUTE} material ${CASE} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+if(NOT DEFINED COMMAND)
+  set(COMMAND material)
+endif()
+execute_process(COMMAND ${CHUTE} ${COMMAND} ${CASE} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "exit code ${rc}, expected 2\nstdout: ${out}\nstderr: ${err}")

@@ -1,4 +1,4 @@
-# expect: conveyor
+# expect: hopper
 case:
   name: malformed input
   description: small valid case with one defect
@@ -29,5 +29,5 @@ ore:
 liners:
   - name: ceramic
     description: alumina ceramic tiles
-conveyor:
+hopper:
   belt_speed: 4.5 m/s

@@ -1,0 +1,29 @@
+#include "app/case_file.h"
+#include "app/commands/commands.h"
+#include "app/commands/output.h"
+#include "app/report/liner_angle_report.h"
+#include "core/errors.h"
+
+namespace chute::app {
+
+int run_liner_angle(const CommonOptions& options, SourceMap& source) {
+  CaseFile c = read_case_file(options.case_file, source);
+  if (!c.liner_angle)
+    throw InputError("liner_angle", "is missing; chute liner-angle needs the liner_angle section "
+                                    "(at least impact_velocity)");
+  design::LinerAngleInput input;
+  input.material = &c.material;
+  input.settings = *c.liner_angle;
+  input.installed_angles = c.installed_angles;
+  input.residual_mass = c.residual_mass;
+  design::validate(input);
+  for (const auto& ore : c.material.ores)
+    input.characterised.push_back(design::characterise(ore, c.material.liners));
+  const design::LinerAngleStudy study = design::liner_angle_study(input);
+  const Report report = liner_angle_report(input, study);
+  emit(report, "liner_angle", options,
+       {{"command", "liner-angle"}, {"case_file", options.case_file}, {"case_name", c.name}});
+  return 0;
+}
+
+} // namespace chute::app

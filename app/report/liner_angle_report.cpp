@@ -1,0 +1,221 @@
+#include "app/report/liner_angle_report.h"
+
+#include "app/report/svg_plot.h"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+namespace chute::app {
+namespace {
+
+using design::LinerAngleRow;
+using units::Dimension;
+constexpr auto DER = Provenance::derived;
+constexpr auto IN = Provenance::measured;
+constexpr auto STD = Provenance::standard;
+constexpr double deg = std::numbers::pi / 180.0;
+
+Column text(std::string key, std::string header) {
+  return {std::move(key), std::move(header)};
+}
+Column angle(std::string key, std::string header, Provenance p = DER) {
+  return {std::move(key), std::move(header), Dimension::angle, "deg", p, 4};
+}
+Column stress(std::string key, std::string header, Provenance p = DER) {
+  return {std::move(key), std::move(header), Dimension::stress, "kPa", p, 4};
+}
+Column length_mm(std::string key, std::string header, Provenance p = DER) {
+  return {std::move(key), std::move(header), Dimension::length, "mm", p, 4};
+}
+Column percent(std::string key, std::string header) {
+  return {std::move(key), std::move(header), Dimension::fraction, "%", IN, 3};
+}
+Column plain(std::string key, std::string header, Provenance p = DER) {
+  return {std::move(key), std::move(header), std::nullopt, "", p, 4};
+}
+
+std::string safe_name(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.' && c != '-')
+      c = '_';
+  return s;
+}
+
+std::string bond_text(const design::BondDepthResult& b) {
+  return fmt::format("{} ({})", design::name_of(b.status), design::name_of(b.governs));
+}
+
+// t_b against liner angle for every liner of one ore sample; an accumulating layer is drawn at
+// the top of the plot so the reader sees where it starts.
+std::string bond_depth_plot(const std::vector<const LinerAngleRow*>& rows, double g) {
+  const LinerAngleRow& first = *rows.front();
+  SvgPlot plot(fmt::format("{} MC {:.3g} %: bond depth under a vertical stream at {:.3g} m/s",
+                           first.ore, 100 * first.moisture_content, first.v),
+               "liner angle β_wall [deg]   (0 = zero bond depth: self-cleaning)",
+               "bond depth t_b [mm]   (at the top: the layer accumulates)");
+  plot.x_from_zero();
+  plot.y_from_zero();
+  double t_cap = 0.0;
+  std::vector<std::vector<double>> ys;
+  std::vector<double> betas;
+  for (int i = 0; i <= 180; ++i)
+    betas.push_back(0.5 * i);
+  for (const auto* row : rows) {
+    std::vector<double> y;
+    for (const double b : betas) {
+      const auto c = design::check_liner_angle(*row, b * deg, g);
+      const double t = c.bond.status == design::BondDepthStatus::accumulates
+                           ? std::numeric_limits<double>::infinity()
+                           : 1e3 * c.bond.effective_t_b();
+      y.push_back(t);
+      if (std::isfinite(t))
+        t_cap = std::max(t_cap, t);
+    }
+    ys.push_back(std::move(y));
+  }
+  t_cap = std::min(std::max(t_cap, 1.0), 200.0);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    for (double& t : ys[k])
+      t = std::min(t, t_cap);
+    plot.line(rows[k]->liner, betas, ys[k], static_cast<int>(k));
+  }
+  return plot.render();
+}
+
+std::string
+critical_angle_plot(const std::string& ore,
+                    const std::map<std::string, std::vector<const LinerAngleRow*>>& by_liner) {
+  SvgPlot plot(fmt::format("{}: critical liner angles against moisture content", ore),
+               "moisture content [%]",
+               "liner angle [deg]   (self-cleaning between solid β*_d and dashed upper edge)");
+  int c = 0;
+  for (const auto& [liner, rows] : by_liner) {
+    constexpr double none = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> mc, bd, hi, bs;
+    for (const auto* r : rows) {
+      mc.push_back(100 * r->moisture_content);
+      bd.push_back(r->dynamic.edges ? r->dynamic.edges->beta_star_d / deg : none);
+      hi.push_back(r->dynamic.edges ? r->dynamic.edges->beta_hi / deg : none);
+      bs.push_back(r->static_angle.beta ? *r->static_angle.beta / deg : none);
+    }
+    plot.line(liner, mc, bd, c);
+    plot.markers("", mc, bd, c);
+    plot.line("", mc, hi, c, true);
+    plot.markers(liner + " β*_s (static)", mc, bs, c);
+    ++c;
+  }
+  return plot.render();
+}
+
+} // namespace
+
+Report liner_angle_report(const design::LinerAngleInput& input,
+                          const design::LinerAngleStudy& study) {
+  Report rep;
+  const double g = input.settings.g;
+  Table critical{
+      "critical_angles",
+      fmt::format("Critical liner angles (vertical stream at {:.3g} m/s)",
+                  input.settings.impact_velocity),
+      {text("ore", "ore"), text("liner", "liner"), percent("moisture_content", "MC"),
+       angle("phi_w", "phi_w", STD), stress("tau_wa", "tau_wa0", STD), plain("mu_int", "mu_int"),
+       plain("Q", "Q"), angle("beta_s", "beta*_s"), text("static_status", "static"),
+       angle("beta_lo", "window lo"), angle("beta_hi", "window hi"),
+       angle("beta_star_d", "beta*_d"), text("window_status", "window"),
+       angle("momentum_absorption_angle", "atan mu_int"), angle("critical_angle", "critical")}};
+  Table installed{"installed_angle",
+                  "Bond depth at the installed liner angle",
+                  {text("ore", "ore"), text("liner", "liner"), percent("moisture_content", "MC"),
+                   angle("installed_angle", "beta_wall", IN), stress("p_imp", "p_imp"),
+                   stress("tau_wa", "tau_wa(p_imp)"), length_mm("t_b", "t_b"),
+                   length_mm("t_min", "t_min", IN), text("bond_status", "bond depth"),
+                   text("failure", "failure"), text("verdict", "verdict")}};
+  Table thresholds{"moisture_thresholds",
+                   "Threshold moisture content per liner",
+                   {text("ore", "ore"), text("liner", "liner"), text("status", "status"),
+                    percent("moisture_content", "MC threshold"), text("criterion", "criterion")}};
+  thresholds.columns[3].provenance = DER;
+  Table belt{"carry_back",
+             "Belt carry-back and adhesion-delayed discharge",
+             {text("ore", "ore"),
+              percent("moisture_content", "MC"),
+              stress("sigma_hold", "sigma_hold"),
+              length_mm("t_bc", "t_bc"),
+              text("carry_back_status", "film"),
+              length_mm("t_bc_thin_layer", "t_bc thin"),
+              angle("theta_governing", "at theta"),
+              {"carry_back_rate", "m_cb", Dimension::mass_flow, "t/h", DER, 4},
+              text("discharge", "discharge"),
+              angle("theta_d", "theta_d"),
+              angle("theta_d_free", "theta_d no adh.", STD)}};
+  Table calibration{"calibration",
+                    "Calibration from residual-mass tests",
+                    {text("ore", "ore"), text("liner", "liner"), percent("moisture_content", "MC"),
+                     plain("tests", "N", IN), stress("tau_wa_eff", "tau_wa,eff"), plain("cv", "CV"),
+                     stress("tau_wa_jenike", "tau_wa WYL", STD),
+                     angle("beta_effective", "beta_eff"), text("effective_status", "beta_eff")}};
+
+  std::map<std::string, std::map<std::size_t, std::vector<const LinerAngleRow*>>> by_sample;
+  std::map<std::string, std::map<std::string, std::vector<const LinerAngleRow*>>> by_liner;
+  for (const auto& r : study.rows) {
+    by_sample[r.ore][r.sample].push_back(&r);
+    by_liner[r.ore][r.liner].push_back(&r);
+    const auto& e = r.dynamic.edges;
+    critical.add_row(
+        {r.ore, r.liner, r.moisture_content, r.props.phi_w, r.props.tau_wa, r.mu_int, r.dynamic.Q,
+         cell(r.static_angle.beta), std::string(design::name_of(r.static_angle.status)),
+         e ? Cell(e->beta_lo) : Cell(), e ? Cell(e->beta_hi) : Cell(),
+         e ? Cell(e->beta_star_d) : Cell(), std::string(design::name_of(r.dynamic.status)),
+         r.dynamic.momentum_absorption_angle, cell(r.critical_angle)});
+    if (r.installed) {
+      const auto& c = *r.installed;
+      installed.add_row(
+          {r.ore, r.liner, r.moisture_content, c.beta, c.traction.p_s, c.tau_wa,
+           c.bond.status == design::BondDepthStatus::accumulates ? Cell(c.bond.t_b)
+                                                                 : Cell(c.bond.effective_t_b()),
+           r.props.t_min, bond_text(c.bond), std::string(design::name_of(c.failure.location)),
+           std::string(design::name_of(c.verdict))});
+    }
+  }
+  for (const auto& t : study.thresholds)
+    thresholds.add_row({t.ore, t.liner, std::string(design::name_of(t.status)),
+                        cell(t.moisture_content),
+                        std::string(t.at_installed_angle ? "verdict at the installed angle"
+                                                         : "a self-cleaning window exists")});
+  for (const auto& b : study.belt) {
+    const auto& d = b.discharge;
+    belt.add_row({b.ore, b.moisture_content, b.sigma_hold, b.carry_back.t_bc,
+                  std::string(design::name_of(b.carry_back.status)), cell(b.thin_layer.t_bc),
+                  b.carry_back.theta_governing, b.carry_back_rate,
+                  d ? Cell(std::string(design::name_of(d->status))) : Cell(),
+                  d ? cell(d->theta_d) : Cell(), d ? cell(d->theta_d_free) : Cell()});
+  }
+  for (const auto& c : study.calibrations) {
+    const auto& e = c.effective_angle;
+    calibration.add_row({c.ore, c.liner, c.moisture_content,
+                         static_cast<double>(c.tau_wa.tests.size()), cell(c.tau_wa.mean),
+                         cell(c.tau_wa.cv), c.tau_wa_jenike, e ? Cell(e->beta) : Cell(),
+                         e ? Cell(std::string(design::name_of(e->status))) : Cell()});
+  }
+  for (const auto& [ore, samples] : by_sample)
+    for (const auto& [s, rows] : samples)
+      rep.files.emplace_back(safe_name(fmt::format("bond_depth_{}_mc{:.3g}.svg", ore,
+                                                   100 * rows.front()->moisture_content)),
+                             bond_depth_plot(rows, g));
+  for (const auto& [ore, liners] : by_liner)
+    rep.files.emplace_back(safe_name(fmt::format("critical_angle_{}.svg", ore)),
+                           critical_angle_plot(ore, liners));
+  rep.tables = {critical, installed, thresholds};
+  if (!belt.rows.empty())
+    rep.tables.push_back(belt);
+  if (!calibration.rows.empty())
+    rep.tables.push_back(calibration);
+  rep.warnings = study.warnings;
+  return rep;
+}
+
+} // namespace chute::app

@@ -1,0 +1,84 @@
+#pragma once
+// Dynamic adhesion, part 2: critical (effective) liner angles (analytical-models.md §2.6) [DER].
+// The static shedding angle of a deposit under gravity alone, and the dynamic self-cleaning
+// window of an impacting stream with the effective liner angle beta*_d. Angles in rad.
+
+#include "design/adhesion/bond_depth.h"
+
+#include <optional>
+
+namespace chute::design {
+
+// ---- (A) static shedding angle ----
+
+enum class StaticSheddingStatus {
+  sheds,                ///< beta*_s <= 90 deg: a liner at least this steep sheds the layer
+  needs_overhang,       ///< 90 deg < beta*_s <= 180 deg: sheds only on an overhang
+  never_sheds_by_shear, ///< tau_wa cos phi_w / (rho g t_ref) > 1: no orientation sheds it by shear
+};
+const char* name_of(StaticSheddingStatus s);
+
+struct StaticSheddingAngle {
+  StaticSheddingStatus status = StaticSheddingStatus::never_sheds_by_shear;
+  /// beta*_s = phi_w + asin(tau_wa cos phi_w / (rho g t_ref)) [rad]; empty for
+  /// never_sheds_by_shear.
+  std::optional<double> beta;
+  /// Upper end of the shear-shedding range, min(180 deg, 180 deg + phi_w - asin(...)): steeper
+  /// overhangs hold the layer by shear (check tension with bond_depth_planar) [rad].
+  std::optional<double> beta_upper;
+};
+
+/// Static shedding angle of a layer of thickness t_ref with no stream (§2.6A). With t_ref =
+/// t_min it is the angle above which no layer thicker than one particle survives gravity alone.
+StaticSheddingAngle static_shedding_angle(const AdhesionProperties& props, double t_ref, double g);
+
+// ---- (B) dynamic self-cleaning window ----
+
+enum class DynamicWindowStatus {
+  window,              ///< Psi(phi_imp) >= Q on [phi_lo, phi_hi]: impact self-cleans there
+  empty,               ///< max Psi < Q: the stream is too weak to strip the liner at any angle
+  never_self_cleaning, ///< mu_int <= tan phi_w': the stream's friction never beats the liner's
+};
+const char* name_of(DynamicWindowStatus s);
+
+/// How an edge of the window was found.
+enum class EdgeMethod {
+  glancing_closed_form, ///< phi_lo = asin(sqrt(Q / (mu_int - tan phi_w)))
+  stall_closed_form,    ///< from sin(2 phi + phi_w) = sin phi_w + 2 Q cos phi_w
+  numerical,            ///< bisection on Psi(phi) - Q (closed form not valid)
+};
+const char* name_of(EdgeMethod m);
+
+struct ImpingementWindow {
+  double phi_lo = 0.0, phi_hi = 0.0; ///< impingement-angle edges (between velocity and surface)
+  EdgeMethod lo_method = EdgeMethod::numerical, hi_method = EdgeMethod::numerical;
+  /// For a vertical stream onto a liner at beta (phi_imp = 90 deg - beta): self-cleaning liner
+  /// angles [beta_lo, beta_hi] = [90 deg - phi_hi, 90 deg - phi_lo].
+  double beta_lo = 0.0, beta_hi = 0.0;
+  /// Effective liner angle beta*_d = 90 deg - phi_hi = (phi_w' + asin(sin phi_w' + 2 Q cos
+  /// phi_w')) / 2; -> phi_w as tau_wa -> 0.
+  double beta_star_d = 0.0;
+};
+
+struct DynamicWindow {
+  DynamicWindowStatus status = DynamicWindowStatus::never_self_cleaning;
+  double Q = 0.0;         ///< tau_wa0 / (rho_s v^2)
+  double phi_w_eff = 0.0; ///< phi_w' = atan(tan phi_w + k_wa) (= phi_w without k_wa) [rad]
+  double psi_max = 0.0;   ///< max of Psi over [0, 90 deg] (0 when never self-cleaning)
+  std::optional<ImpingementWindow> edges; ///< present only for status window
+  /// Momentum-absorption liner angle 90 deg - atan(1/mu_int) (= atan mu_int): below it a vertical
+  /// stream on a deposit stalls (all tangential momentum absorbed). Always >= beta*_d.
+  double momentum_absorption_angle = 0.0;
+};
+
+/// Psi(phi) = sin phi [min(mu_int sin phi, cos phi) - tan(phi_w) sin phi] (§2.6B).
+double psi(double phi_imp, double mu_int, double phi_w);
+
+/// Dynamic self-cleaning window for a stream of density rho_s and speed v (§2.6B): bond depth 0
+/// where Psi(phi_imp) >= Q = tau_wa / (rho_s v^2). With k_wa (tau_wa = tau_wa0 + k_wa sigma_1c,
+/// sigma_1c = p_imp) `tau_wa` is tau_wa0 and phi_w is replaced by phi_w' = atan(tan phi_w +
+/// k_wa) throughout. Closed-form edges where valid, bisection otherwise.
+DynamicWindow dynamic_window(double rho_s, double v, double phi_w, double tau_wa, double mu_int,
+                             std::optional<double> k_wa = std::nullopt);
+
+} // namespace chute::design
