@@ -28,6 +28,7 @@ add_subdirectory(design)
 add_subdirectory(geometry)
 add_subdirectory(dem)
 add_subdirectory(app)
+add_subdirectory(bench)
 
 if(CHUTE_BUILD_TESTS)
   enable_testing()

@@ -9,5 +9,6 @@ add_library(chute_design
   adhesion/carry_back.cpp
   adhesion/calibration.cpp
   adhesion/liner_angle_study.cpp)
-target_link_libraries(chute_design PUBLIC chute_core PRIVATE Eigen3::Eigen)
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(chute_design PUBLIC chute_core PRIVATE Eigen3::Eigen Boost::headers)
 chute_target_defaults(chute_design)

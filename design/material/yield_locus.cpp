@@ -3,6 +3,7 @@
 #include "core/errors.h"
 
 #include <Eigen/Dense>
+#include <boost/math/tools/minima.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -74,29 +75,31 @@ double t95(int dof) {
 
 struct Profile {
   std::span<const StressPoint> points;
-  // For fixed (T, n) the model is linear in C: tau_i = C * g_i, so C = sum(tau g) / sum(g g).
+  mutable std::vector<double> g; // g_i of the last evaluation, reused so each point costs one pow
+  // For fixed (T, n) the model is linear in C: tau_i = C g_i, so C = sum(tau g) / sum(g g).
   double best_C(double T, double n) const {
+    g.resize(points.size());
     double tg = 0.0, gg = 0.0;
-    for (const auto& p : points) {
-      const double g = std::pow((p.sigma + T) / T, 1.0 / n);
-      tg += p.tau * g;
-      gg += g * g;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      g[i] = std::pow((points[i].sigma + T) / T, 1.0 / n);
+      tg += points[i].tau * g[i];
+      gg += g[i] * g[i];
     }
     return tg / gg;
   }
   double sse(double T, double n) const {
     const double C = best_C(T, n);
     double sum = 0.0;
-    for (const auto& p : points) {
-      const double r = p.tau - C * std::pow((p.sigma + T) / T, 1.0 / n);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double r = points[i].tau - C * g[i];
       sum += r * r;
     }
     return sum;
   }
 };
 
-// Golden-section minimum of f on [lo, hi] after a coarse scan that picks the best bracket, so a
-// shallow second minimum does not capture the search.
+// Minimum of f on [lo, hi]: a coarse scan picks the best bracket (so a shallow second minimum
+// does not capture the search), then Brent's method (Boost.Math) polishes it.
 template <class F> double minimise_1d(F f, double lo, double hi, int scan) {
   double best_x = lo, best_f = std::numeric_limits<double>::infinity();
   const double step = (hi - lo) / scan;
@@ -108,27 +111,10 @@ template <class F> double minimise_1d(F f, double lo, double hi, int scan) {
       best_x = x;
     }
   }
-  double a = std::max(lo, best_x - step), b = std::min(hi, best_x + step);
-  const double invphi = (std::sqrt(5.0) - 1.0) / 2.0;
-  double c = b - invphi * (b - a), d = a + invphi * (b - a);
-  double fc = f(c), fd = f(d);
-  for (int it = 0; it < 200 && (b - a) > 1e-12 * std::max(1.0, std::abs(a)); ++it) {
-    if (fc < fd) {
-      b = d;
-      d = c;
-      fd = fc;
-      c = b - invphi * (b - a);
-      fc = f(c);
-    } else {
-      a = c;
-      c = d;
-      fc = fd;
-      d = a + invphi * (b - a);
-      fd = f(d);
-    }
-  }
-  const double x = 0.5 * (a + b);
-  return f(x) <= best_f ? x : best_x;
+  const double a = std::max(lo, best_x - step), b = std::min(hi, best_x + step);
+  const auto [x, fx] =
+      boost::math::tools::brent_find_minima(f, a, b, std::numeric_limits<double>::digits / 2);
+  return fx <= best_f ? x : best_x;
 }
 
 } // namespace
@@ -167,16 +153,16 @@ WarrenSpringFit fit_warren_spring(std::span<const StressPoint> points, const cha
   const double T_lo = std::max(0.0, -sigma_min) + 1e-6 * tau_max;
   const double T_hi = std::max(1e3 * tau_max, 10.0 * T_lo);
   const double lnT_lo = std::log(T_lo), lnT_hi = std::log(T_hi);
-  const Profile profile{points};
+  const Profile profile{points, {}};
 
   auto best_lnT = [&](double n) {
     return minimise_1d([&](double lnT) { return profile.sse(std::exp(lnT), n); }, lnT_lo, lnT_hi,
-                       80);
+                       40);
   };
   auto sse_of_n = [&](double n) { return profile.sse(std::exp(best_lnT(n)), n); };
 
   WarrenSpringFit fit;
-  fit.n = fixed_n > 0.0 ? fixed_n : minimise_1d(sse_of_n, 1.0, 2.0, 20);
+  fit.n = fixed_n > 0.0 ? fixed_n : minimise_1d(sse_of_n, 1.0, 2.0, 10);
   fit.T = std::exp(best_lnT(fit.n));
   fit.C = profile.best_C(fit.T, fit.n);
   const double sse = profile.sse(fit.T, fit.n);

@@ -1,0 +1,4 @@
+# Benchmarks: built with the project, never run by ctest (no timing assertions in tests).
+add_executable(bench_liner_angle liner_angle_bench.cpp)
+target_link_libraries(bench_liner_angle PRIVATE chute_design fmt::fmt)
+chute_target_defaults(bench_liner_angle)
