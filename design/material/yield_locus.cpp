@@ -3,11 +3,11 @@
 #include "core/errors.h"
 
 #include <Eigen/Dense>
-#include <boost/math/tools/minima.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <array>
+#include <boost/math/tools/minima.hpp>
 #include <cmath>
 #include <limits>
 
@@ -73,22 +73,31 @@ double t95(int dof) {
   return dof <= 30 ? q[static_cast<std::size_t>(dof - 1)] : 1.96;
 }
 
+// The least-squares problem with C eliminated. For fixed (T, n) the model is linear in C:
+// tau_i = C g_i with g_i = x_i^(1/n), x_i = (sigma_i + T)/T, so C = sum(tau g) / sum(g g).
+// set_T() caches ln x_i, so each evaluation over n costs one exp per point.
 struct Profile {
   std::span<const StressPoint> points;
-  mutable std::vector<double> g; // g_i of the last evaluation, reused so each point costs one pow
-  // For fixed (T, n) the model is linear in C: tau_i = C g_i, so C = sum(tau g) / sum(g g).
-  double best_C(double T, double n) const {
+  std::vector<double> ln_x, g;
+  double T = 0.0;
+  void set_T(double T_new) {
+    T = T_new;
+    ln_x.resize(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      ln_x[i] = std::log((points[i].sigma + T) / T);
+  }
+  double best_C(double n) {
     g.resize(points.size());
     double tg = 0.0, gg = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      g[i] = std::pow((points[i].sigma + T) / T, 1.0 / n);
+      g[i] = std::exp(ln_x[i] / n);
       tg += points[i].tau * g[i];
       gg += g[i] * g[i];
     }
     return tg / gg;
   }
-  double sse(double T, double n) const {
-    const double C = best_C(T, n);
+  double sse(double n) {
+    const double C = best_C(n);
     double sum = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const double r = points[i].tau - C * g[i];
@@ -153,19 +162,25 @@ WarrenSpringFit fit_warren_spring(std::span<const StressPoint> points, const cha
   const double T_lo = std::max(0.0, -sigma_min) + 1e-6 * tau_max;
   const double T_hi = std::max(1e3 * tau_max, 10.0 * T_lo);
   const double lnT_lo = std::log(T_lo), lnT_hi = std::log(T_hi);
-  const Profile profile{points, {}};
+  Profile profile{points, {}, {}};
 
-  auto best_lnT = [&](double n) {
-    return minimise_1d([&](double lnT) { return profile.sse(std::exp(lnT), n); }, lnT_lo, lnT_hi,
-                       40);
+  // Outer search over ln T; for each T the best n in [1, 2] (or the fixed n).
+  auto best_n = [&](double lnT) {
+    profile.set_T(std::exp(lnT));
+    return fixed_n > 0.0 ? fixed_n
+                         : minimise_1d([&](double n) { return profile.sse(n); }, 1.0, 2.0, 4);
   };
-  auto sse_of_n = [&](double n) { return profile.sse(std::exp(best_lnT(n)), n); };
+  auto sse_of_lnT = [&](double lnT) {
+    const double n = best_n(lnT);
+    return profile.sse(n);
+  };
 
   WarrenSpringFit fit;
-  fit.n = fixed_n > 0.0 ? fixed_n : minimise_1d(sse_of_n, 1.0, 2.0, 10);
-  fit.T = std::exp(best_lnT(fit.n));
-  fit.C = profile.best_C(fit.T, fit.n);
-  const double sse = profile.sse(fit.T, fit.n);
+  const double lnT = minimise_1d(sse_of_lnT, lnT_lo, lnT_hi, 40);
+  fit.n = best_n(lnT);
+  fit.T = profile.T;
+  fit.C = profile.best_C(fit.n);
+  const double sse = profile.sse(fit.n);
   fit.rmse = std::sqrt(sse / static_cast<double>(points.size()));
   fit.r_squared = sst > 0.0 ? 1.0 - sse / sst : 1.0;
   constexpr double bound_tol = 1e-6;
@@ -174,7 +189,7 @@ WarrenSpringFit fit_warren_spring(std::span<const StressPoint> points, const cha
     fit.warnings.push_back(fmt::format("shear index held at the bound n = {:.0f}; the points ask "
                                        "for a value outside [1, 2]",
                                        std::round(fit.n)));
-  if (std::log(fit.T) > lnT_hi - 1e-3)
+  if (lnT > lnT_hi - 1e-3)
     fit.warnings.push_back("tensile strength T ran to the search limit: the locus is nearly "
                            "straight and T is poorly determined");
 

@@ -6,15 +6,19 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 
 using namespace chute::app;
 
 namespace {
 
+// A case file unique to this process: ctest runs the test cases in parallel processes.
 struct TempCase {
   std::string path;
-  explicit TempCase(const std::string& yaml, const char* name = "test_case_file.yaml")
-      : path(std::string("/tmp/chute_") + name) {
+  explicit TempCase(const std::string& yaml) {
+    static int counter = 0;
+    path = "/tmp/chute_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) +
+           "_test_case_file.yaml";
     std::ofstream(path) << yaml;
   }
   ~TempCase() { std::remove(path.c_str()); }
