@@ -140,6 +140,23 @@ void validate(const LinerAngleInput& input) {
         throw InputError(ore.key + ".d50",
                          "is missing; the granular floor t_min needs the ore's d50 (or set "
                          "liner_angle.reference_thickness or liner_angle.agglomerate_size)");
+  // Every chute liner needs the ore's wall data in at least one sample: a table row without
+  // phi_w and tau_wa would be a guess.
+  for (const auto& ore : input.material->ores)
+    for (const auto& liner : input.material->liners) {
+      if (s.belt && liner.name == s.belt->belt_liner)
+        continue;
+      bool named = false;
+      for (const auto& sample : ore.samples)
+        for (const auto& wall : sample.walls)
+          named = named || wall.liner == liner.name;
+      if (!named)
+        throw InputError(ore.key + ".samples",
+                         fmt::format("name no wall data for liner '{}' (listed under liners); "
+                                     "chute liner-angle needs the ore's wall yield locus on every "
+                                     "liner it reports",
+                                     liner.name));
+    }
   if (const auto& b = s.belt) {
     bool known = false;
     for (const auto& l : input.material->liners)
