@@ -55,7 +55,8 @@ int SourceMap::line_of(const std::string& key) const {
 
 std::string SourceMap::locate(const std::string& key, const std::string& message) const {
   const int line = line_of(key);
-  if (file_.empty())
+  // Command-line options ("-o") are not in the case file.
+  if (file_.empty() || (!key.empty() && key.front() == '-'))
     return message;
   return line > 0 ? fmt::format("{}:{}: {}", file_, line, message)
                   : fmt::format("{}: {}", file_, message);

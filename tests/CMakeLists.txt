@@ -58,7 +58,12 @@ add_test(NAME cli:missing_file COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:ch
 add_test(NAME cli:directory COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
          -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases -DEXPECT=directory
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
-set_tests_properties(cli:missing_file cli:directory PROPERTIES LABELS "unit;cli")
+add_test(NAME cli:output_not_a_folder COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+         -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/liner_angle_base.yaml -DEXTRA_ARGS=-o\;/etc/passwd
+         -DEXPECT=cannot\ create\ this\ output\ folder -DNO_FILE_CHECK=ON
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
+set_tests_properties(cli:missing_file cli:directory cli:output_not_a_folder
+                     PROPERTIES LABELS "unit;cli")
 
 # Every shipped example runs and writes finite JSON.
 file(GLOB example_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/case.yaml)
@@ -71,3 +76,4 @@ foreach(case ${example_cases})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/examples/run_example.cmake)
   set_tests_properties(example:${example} PROPERTIES LABELS example)
 endforeach()
+

@@ -22,6 +22,16 @@ void write_file(const std::filesystem::path& path, const std::string& content) {
 
 void emit(const Report& report, const std::string& command, const CommonOptions& options,
           nlohmann::json header) {
+  namespace fs = std::filesystem;
+  // The output folder first: a bad -o fails before anything is printed.
+  const fs::path dir(options.output_dir);
+  if (!options.output_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir))
+      throw InputError("-o", fmt::format("= '{}': cannot create this output folder ({})",
+                                         options.output_dir, ec ? ec.message() : "not a folder"));
+  }
   nlohmann::json json = std::move(header);
   json.update(report.to_json());
   const std::string text = report.to_text();
@@ -31,13 +41,6 @@ void emit(const Report& report, const std::string& command, const CommonOptions&
     std::cout << text;
   if (options.output_dir.empty())
     return;
-  namespace fs = std::filesystem;
-  const fs::path dir(options.output_dir);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw InputError("-o", fmt::format("= '{}': cannot create this output folder ({})",
-                                       options.output_dir, ec ? ec.message() : "not a folder"));
   write_file(dir / (command + ".json"), json.dump(2) + "\n");
   write_file(dir / (command + ".txt"), text);
   for (const auto& [name, content] : report.files)

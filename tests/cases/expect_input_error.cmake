@@ -1,5 +1,6 @@
 # Runs `chute COMMAND CASE` (COMMAND defaults to material) and checks: exit code 2, one "error:" line that names the file and the
-# expected text (from -DEXPECT, or the case file's first line "# expect: ...").
+# expected text (from -DEXPECT, or the case file's first line "# expect: ..."). -DEXTRA_ARGS adds
+# command-line arguments; -DNO_FILE_CHECK=ON for errors that are not in the case file.
 if(NOT DEFINED EXPECT)
   file(STRINGS ${CASE} first_line LIMIT_COUNT 1)
   string(REGEX REPLACE "^# expect: *" "" EXPECT "${first_line}")
@@ -7,7 +8,7 @@ endif()
 if(NOT DEFINED COMMAND)
   set(COMMAND material)
 endif()
-execute_process(COMMAND ${CHUTE} ${COMMAND} ${CASE} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+execute_process(COMMAND ${CHUTE} ${COMMAND} ${CASE} ${EXTRA_ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "exit code ${rc}, expected 2\nstdout: ${out}\nstderr: ${err}")
@@ -18,7 +19,7 @@ if(at EQUAL -1)
 endif()
 get_filename_component(case_file_name ${CASE} NAME)
 string(FIND "${err}" "${case_file_name}" named)
-if(named EQUAL -1)
+if(named EQUAL -1 AND NOT NO_FILE_CHECK)
   message(FATAL_ERROR "message does not name the file '${case_file_name}':\n${err}")
 endif()
 string(REGEX MATCHALL "\n" lines "${err}")
