@@ -12,3 +12,15 @@ add_library(chute_design
 find_package(Boost 1.74 REQUIRED)
 target_link_libraries(chute_design PUBLIC chute_core PRIVATE Eigen3::Eigen Boost::headers)
 chute_target_defaults(chute_design)
+
+# Stream and chute flow (issue 4). SUNDIALS is private to chute_design; only
+# ode/cvode_solver.cpp includes its headers.
+find_package(SUNDIALS REQUIRED)
+target_sources(chute_design PRIVATE
+  ode/cvode_solver.cpp
+  stream/discharge.cpp
+  stream/trajectory.cpp
+  flow/chute_flow.cpp)
+target_link_libraries(chute_design PRIVATE
+  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)

@@ -77,3 +77,5 @@ foreach(case ${example_cases})
   set_tests_properties(example:${example} PROPERTIES LABELS example)
 endforeach()
 
+set(CHUTE_TEST_LIBS chute_design)
+chute_add_test_executable(test_design_flow design/test_stream_flow.cpp)
