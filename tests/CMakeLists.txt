@@ -79,3 +79,6 @@ endforeach()
 
 set(CHUTE_TEST_LIBS chute_design)
 chute_add_test_executable(test_design_flow design/test_stream_flow.cpp)
+
+set(CHUTE_TEST_LIBS chute_design)
+chute_add_test_executable(test_design_impact design/test_impact_buildup_rockbox.cpp)
