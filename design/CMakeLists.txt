@@ -20,7 +20,8 @@ target_sources(chute_design PRIVATE
   ode/cvode_solver.cpp
   stream/discharge.cpp
   stream/trajectory.cpp
-  flow/chute_flow.cpp)
+  flow/chute_flow.cpp
+  head_chute/head_chute.cpp)
 target_link_libraries(chute_design PRIVATE
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)

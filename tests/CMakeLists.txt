@@ -78,7 +78,7 @@ foreach(case ${example_cases})
 endforeach()
 
 set(CHUTE_TEST_LIBS chute_design)
-chute_add_test_executable(test_design_flow design/test_stream_flow.cpp)
+chute_add_test_executable(test_design_flow design/test_stream_flow.cpp design/test_head_chute.cpp)
 
 set(CHUTE_TEST_LIBS chute_design)
 chute_add_test_executable(test_design_impact design/test_impact_buildup_rockbox.cpp)

@@ -78,9 +78,10 @@ template <class F> std::optional<double> first_non_positive(F&& f, double x0, do
 // The stream model along one profile.
 struct Model {
   double g, mu, c_sw, e, mdot, rho_s, b_w;
+  double side; // +1: stream on top of the surface; -1: on its underside (a hood)
   double speed(double E) const { return std::sqrt(std::max(2.0 * E, 0.0)); }
   double normal(double psi, double kappa, double E) const {
-    return g * std::cos(psi) + 2.0 * kappa * E;
+    return side * g * std::cos(psi) + 2.0 * kappa * E;
   }
   double mu_E(double v) const { return c_sw > 0.0 ? mu * (1.0 + c_sw / v) : mu; }
 };
@@ -367,7 +368,8 @@ ChuteFlowResult chute_flow(const ChuteProfile& profile, const ChuteInflow& in,
                 f.tau_wa * in.b_w / in.mdot,
                 in.mdot,
                 in.rho_s,
-                in.b_w};
+                in.b_w,
+                profile.underside ? -1.0 : 1.0};
   const double E_stall = 0.5 * o.v_stall * o.v_stall;
 
   CvodeSolver::Options so;
@@ -388,7 +390,7 @@ ChuteFlowResult chute_flow(const ChuteProfile& profile, const ChuteInflow& in,
       dq[0] = m.g * std::sin(psi) - (v > 0.0 ? m.mu_E(v) : m.mu) * N - m.e * v;
       dq[1] = std::cos(psi);
       dq[2] = -std::sin(psi);
-      dq[3] = -kappa;
+      dq[3] = -m.side * kappa;
     };
     using Event = CvodeSolver::Event;
     std::array<Event, 2> events;
@@ -430,7 +432,9 @@ ChuteFlowResult chute_flow(const ChuteProfile& profile, const ChuteInflow& in,
     if (out.status == CvodeSolver::Outcome::Status::event) {
       if (*out.event == 0) {
         r.status = FlowStatus::stall;
-        if (const auto s_cf = closed_form_stall(seg, psi_in, v_in, f, in, o.g))
+        // The closed forms are for a stream on top of the surface.
+        if (const auto s_cf =
+                profile.underside ? std::nullopt : closed_form_stall(seg, psi_in, v_in, f, in, o.g))
           r.s_stall_closed_form = s_offset + *s_cf;
       } else {
         r.status = FlowStatus::separation;

@@ -53,6 +53,11 @@ struct ChuteProfile {
   double psi_0 = 0.0;        ///< slope below horizontal at the entry [rad], |psi_0| <= 180 deg
   double x_0 = 0.0, y_0 = 0.0;
   std::vector<ChuteSegment> segments;
+  /// The stream runs on the underside of the surface (a hood): gravity pulls it off, so the normal
+  /// force per unit mass is kappa v^2 - g cos psi, and a concave segment (the surface on the
+  /// outside of the turn, kappa > 0) turns the stream downward (psi grows). On top (the default):
+  /// g cos psi + kappa v^2, and a concave segment turns it upward (psi falls).
+  bool underside = false;
 };
 
 /// A straight chute at inclination theta_c below horizontal, of length `length`.

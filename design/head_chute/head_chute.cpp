@@ -1,0 +1,378 @@
+#include "design/head_chute/head_chute.h"
+
+#include "core/errors.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace chute::design {
+namespace {
+
+constexpr double deg = std::numbers::pi / 180.0;
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+void require(bool ok, const std::string& key, const std::string& value,
+             const std::string& expected) {
+  if (!ok)
+    throw InputError(key, fmt::format("= {} is out of range (expected {})", value, expected));
+}
+
+std::string metres(double v) {
+  return fmt::format("{:.4g} m", v);
+}
+std::string degrees(double v) {
+  return fmt::format("{:.4g} deg", v / deg);
+}
+
+// A point and velocity on a flown trajectory, linearly interpolated at horizontal position x.
+struct PathPoint {
+  double x = 0, y = 0, u = 0, w = 0;
+  double speed() const { return std::hypot(u, w); }
+  double slope() const { return std::atan2(-w, u); } // below horizontal
+};
+
+std::optional<PathPoint> at_x(const Trajectory& t, double x) {
+  for (std::size_t i = 1; i < t.stations.size(); ++i) {
+    const auto& a = t.stations[i - 1];
+    const auto& b = t.stations[i];
+    if ((a.x - x) * (b.x - x) <= 0.0 && a.x != b.x) {
+      const double f = (x - a.x) / (b.x - a.x);
+      return PathPoint{x, a.y + f * (b.y - a.y), a.u + f * (b.u - a.u), a.w + f * (b.w - a.w)};
+    }
+  }
+  return std::nullopt;
+}
+
+// One candidate of the search, evaluated with closed forms.
+struct Candidate {
+  double entry_x = 0, R1 = 0, psi_b = 0, R2 = 0, beta = 0;
+  bool feasible = false;
+  double objective = inf;
+  PathPoint entry;
+  double psi_a = 0, v_hood_in = 0, v_hood_out = 0;
+  double hood_contact = -inf; ///< min over the hood of v^2/R - g cos psi [m/s^2]
+  double spoon_height = -inf; ///< room for the spoon above the lip height [m]
+  double t2 = 0, psi_c = 0, v_spoon_in = 0, v_exit = 0;
+  double x2 = 0, y2 = 0, x_lip = 0;
+  double zone = -inf; ///< margin of the lip inside the loading zone [m]
+  bool spoon_stalls = false;
+};
+
+Candidate evaluate(const HeadChuteInput& in, const PathPoint& entry, double R1, double psi_b,
+                   double R2, double beta) {
+  const double g = in.g, mu = in.liner.mu_w, phi = in.limits.impingement;
+  Candidate c;
+  c.entry_x = entry.x;
+  c.entry = entry;
+  c.R1 = R1;
+  c.psi_b = psi_b;
+  c.R2 = R2;
+  c.beta = beta;
+  // Hood: entry slope deflected by the impingement angle; glancing impact loss.
+  c.psi_a = entry.slope() + phi;
+  c.v_hood_in = entry.speed() * std::max(0.0, std::cos(phi) - mu * std::sin(phi));
+  if (!(psi_b > c.psi_a) || c.v_hood_in <= 0.0)
+    return c;
+  c.hood_contact = inf;
+  for (int k = 0; k <= 16; ++k) {
+    const double psi = c.psi_a + (psi_b - c.psi_a) * k / 16.0;
+    const double w = hood_v2(c.v_hood_in, c.psi_a, psi, mu, R1, g);
+    c.hood_contact = std::min(c.hood_contact, w / R1 - g * std::cos(psi));
+    if (w <= 0.0)
+      return c;
+  }
+  c.v_hood_out = std::sqrt(hood_v2(c.v_hood_in, c.psi_a, psi_b, mu, R1, g));
+  // Hood lip: the arc's centre is on the stream side (below-behind the surface).
+  const double cx = entry.x - R1 * std::sin(c.psi_a), cy = entry.y - R1 * std::cos(c.psi_a);
+  const double xb = cx + R1 * std::sin(psi_b), yb = cy + R1 * std::cos(psi_b);
+  const double ub = c.v_hood_out * std::cos(psi_b), wb = -c.v_hood_out * std::sin(psi_b);
+  // Free fall, then the spoon entry time t2 that puts the spoon lip at the target height.
+  const double y_lip = in.receiving.surface_y + in.receiving.clearance;
+  auto fall = [&](double t) {
+    return PathPoint{xb + ub * t, yb + wb * t - 0.5 * g * t * t, ub, wb - g * t};
+  };
+  auto lip_gap = [&](double t) {
+    const PathPoint p = fall(t);
+    const double psi_c = p.slope() - phi;
+    return p.y - R2 * (std::cos(beta) - std::cos(psi_c)) - y_lip;
+  };
+  c.spoon_height = lip_gap(0.0);
+  if (c.spoon_height < 0.0 || fall(0.0).slope() - phi <= beta)
+    return c;
+  // Time to fall to the lip height bounds the search.
+  const double t_hi = (wb + std::sqrt(wb * wb + 2.0 * g * (yb - y_lip))) / g;
+  double lo = 0.0, hi = t_hi;
+  if (lip_gap(hi) > 0.0)
+    return c;
+  for (int it = 0; it < 48; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (lip_gap(mid) > 0.0 ? lo : hi) = mid;
+  }
+  c.t2 = 0.5 * (lo + hi);
+  const PathPoint p2 = fall(c.t2);
+  c.psi_c = p2.slope() - phi;
+  c.x2 = p2.x;
+  c.y2 = p2.y;
+  c.x_lip = p2.x + R2 * (std::sin(c.psi_c) - std::sin(beta));
+  c.zone = std::min(c.x_lip - in.receiving.x_min, in.receiving.x_max - c.x_lip);
+  c.v_spoon_in = p2.speed() * std::max(0.0, std::cos(phi) - mu * std::sin(phi));
+  // Spoon: concave, stream on top; the closed form uses theta = 90 deg - psi.
+  const double th0 = 90 * deg - c.psi_c, th1 = 90 * deg - beta;
+  // Stall check on 16 stations of the arc (the CVODE verification locates any stall exactly).
+  for (int k = 1; k <= 16 && !c.spoon_stalls; ++k)
+    c.spoon_stalls = concave_v2(c.v_spoon_in, th0, th0 + (th1 - th0) * k / 16.0, mu, R2, g) <= 0.0;
+  if (c.spoon_stalls)
+    return c;
+  c.v_exit = std::sqrt(std::max(0.0, concave_v2(c.v_spoon_in, th0, th1, mu, R2, g)));
+  c.feasible = c.hood_contact >= 0.0 && c.zone >= 0.0;
+  const double V = in.receiving.speed;
+  const double along = c.v_exit * std::cos(beta), normal = c.v_exit * std::sin(beta);
+  // Match the belt speed along the belt; soften the landing normal to it.
+  c.objective = std::pow((along - V) / V, 2) + 0.1 * std::pow(normal / V, 2);
+  return c;
+}
+
+std::vector<double> grid(double lo, double hi, int n) {
+  std::vector<double> v;
+  if (n <= 1 || hi <= lo) {
+    v.push_back(lo);
+    return v;
+  }
+  for (int i = 0; i < n; ++i)
+    v.push_back(lo + (hi - lo) * i / (n - 1));
+  return v;
+}
+
+} // namespace
+
+const char* name_of(HeadChuteDesign::Status s) {
+  switch (s) {
+  case HeadChuteDesign::Status::designed:
+    return "designed: every constraint met";
+  case HeadChuteDesign::Status::constrained:
+    return "no design meets every constraint";
+  case HeadChuteDesign::Status::no_discharge:
+    return "no discharge: the burden is carried back";
+  }
+  return "?";
+}
+
+double hood_v2(double v_0, double psi_0, double psi, double mu, double R, double g) {
+  const double A = 6.0 * g * R * mu / (1.0 + 4.0 * mu * mu);
+  const double B = -2.0 * g * R * (1.0 - 2.0 * mu * mu) / (1.0 + 4.0 * mu * mu);
+  const double K =
+      (v_0 * v_0 - A * std::sin(psi_0) - B * std::cos(psi_0)) * std::exp(2.0 * mu * psi_0);
+  return A * std::sin(psi) + B * std::cos(psi) + K * std::exp(-2.0 * mu * psi);
+}
+
+std::vector<Point2> ChuteArc::points(double step) const {
+  const double sweep = std::abs(psi_end - psi_start);
+  const int n = std::max(2, static_cast<int>(std::ceil(radius * sweep / step)));
+  std::vector<Point2> out;
+  for (int i = 0; i <= n; ++i) {
+    const double psi = psi_start + (psi_end - psi_start) * i / n;
+    // Hood: centre on the stream side below; spoon: centre above the surface.
+    out.push_back(
+        underside ? Point2{centre_x + radius * std::sin(psi), centre_y + radius * std::cos(psi)}
+                  : Point2{centre_x - radius * std::sin(psi), centre_y - radius * std::cos(psi)});
+  }
+  return out;
+}
+
+void validate(const HeadChuteInput& in) {
+  const auto& r = in.receiving;
+  const auto& l = in.limits;
+  require(r.speed > 0.0, "receiving_belt.speed", fmt::format("{:.4g} m/s", r.speed), "> 0 m/s");
+  const double R_s = in.pulley.R_h + in.pulley.t_belt;
+  require(r.surface_y + r.clearance < -R_s, "receiving_belt.elevation", metres(r.surface_y),
+          fmt::format("below the head pulley by more than its radius plus the lip clearance "
+                      "(< {:.4g} m)",
+                      -R_s - r.clearance));
+  require(r.clearance >= 0.0, "receiving_belt.clearance", metres(r.clearance), ">= 0 m");
+  require(r.x_max > r.x_min, "receiving_belt.loading_zone",
+          fmt::format("[{}, {}]", metres(r.x_min), metres(r.x_max)), "x_min < x_max");
+  require(r.x_max > 0.0, "receiving_belt.loading_zone",
+          fmt::format("[{}, {}]", metres(r.x_min), metres(r.x_max)),
+          "ahead of the head pulley (x_max > 0 m)");
+  require(in.chute_width > 0.0, "chute.width", metres(in.chute_width), "> 0 m");
+  require(in.rho_s > 0.0, "chute.stream_density", fmt::format("{:.4g} kg/m^3", in.rho_s),
+          "> 0 kg/m^3");
+  require(in.liner.mu_w >= 0.0 && std::isfinite(in.liner.mu_w), "chute.liner (phi_w)",
+          fmt::format("{:.4g}", in.liner.mu_w), "tan(phi_w) >= 0");
+  require(in.liner.tau_wa >= 0.0, "chute.liner (tau_wa)", fmt::format("{:.4g} Pa", in.liner.tau_wa),
+          ">= 0 Pa");
+  require(in.liner.K_v >= 0.0, "chute.side_wall_pressure_ratio",
+          fmt::format("{:.4g}", in.liner.K_v), ">= 0");
+  require(l.impingement > 0.0 && l.impingement < 30 * deg, "chute.impingement_angle",
+          degrees(l.impingement), "0 deg < angle < 30 deg");
+  require(l.hood_entry_min >= 0.0 && l.hood_entry_max > l.hood_entry_min, "chute.hood_entry",
+          fmt::format("[{}, {}]", metres(l.hood_entry_min), metres(l.hood_entry_max)),
+          "0 <= min < max");
+  require(l.hood_radius_min > 0.0 && l.hood_radius_max >= l.hood_radius_min, "chute.hood_radius",
+          fmt::format("[{}, {}]", metres(l.hood_radius_min), metres(l.hood_radius_max)),
+          "0 < min <= max");
+  require(l.spoon_radius_min > 0.0 && l.spoon_radius_max >= l.spoon_radius_min,
+          "chute.spoon_radius",
+          fmt::format("[{}, {}]", metres(l.spoon_radius_min), metres(l.spoon_radius_max)),
+          "0 < min <= max");
+  require(l.hood_exit_min > 0.0 && l.hood_exit_max >= l.hood_exit_min && l.hood_exit_max < 90 * deg,
+          "chute.hood_exit_angle",
+          fmt::format("[{}, {}]", degrees(l.hood_exit_min), degrees(l.hood_exit_max)),
+          "0 deg < min <= max < 90 deg");
+  require(l.spoon_exit_max > 0.0 && l.spoon_exit_max < 90 * deg, "chute.spoon_exit_max",
+          degrees(l.spoon_exit_max), "0 deg < angle < 90 deg");
+  require(l.grid >= 2 && l.grid <= 15, "chute.search_grid", fmt::format("{}", l.grid), "2 ... 15");
+}
+
+HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
+  validate(in);
+  HeadChuteDesign d;
+  d.discharge = head_pulley_discharge(in.load, in.pulley, in.g);
+  if (d.discharge.status == PulleyDischargeStatus::carried_back ||
+      d.discharge.status == PulleyDischargeStatus::no_transport)
+    return d;
+  TrajectoryOptions topt;
+  topt.g = in.g;
+  topt.t_max = 3.0;
+  topt.output_interval = 0.01;
+  d.envelopes = stream_trajectories(d.discharge, in.drag, std::nullopt, topt, in.rho_s);
+  const Trajectory& upper = *d.envelopes.upper;
+
+  // The search: the hood meets the stream's upper boundary; the spoon lip sits on the receiving
+  // belt's loading zone at the lip clearance. Lip slopes start at the critical angle plus margin.
+  const auto& l = in.limits;
+  const double face = d.discharge.R_s + d.discharge.burden.h_top;
+  const double beta_lo = in.liner.critical_angle + l.spoon_exit_margin;
+  const double beta_hi = std::max(beta_lo, l.spoon_exit_max);
+  Candidate best;
+  for (const double dx : grid(l.hood_entry_min, l.hood_entry_max, l.grid)) {
+    const auto entry = at_x(upper, face + dx);
+    if (!entry)
+      continue;
+    for (const double R1 : grid(l.hood_radius_min, l.hood_radius_max, l.grid))
+      for (const double psi_b : grid(l.hood_exit_min, l.hood_exit_max, l.grid))
+        for (const double R2 : grid(l.spoon_radius_min, l.spoon_radius_max, l.grid))
+          for (const double beta : grid(beta_lo, beta_hi, l.grid)) {
+            ++d.candidates;
+            Candidate c = evaluate(in, *entry, R1, psi_b, R2, beta);
+            // Feasible candidates rank by the objective; infeasible ones by how far they miss.
+            const auto rank = [](const Candidate& k) {
+              if (k.feasible)
+                return k.objective;
+              const double miss = std::max(0.0, -k.hood_contact) / 9.81 + std::max(0.0, -k.zone) +
+                                  std::max(0.0, -k.spoon_height) + (k.spoon_stalls ? 10.0 : 0.0);
+              return 1e3 + (std::isfinite(miss) ? miss : 1e6);
+            };
+            if (rank(c) < rank(best))
+              best = c;
+          }
+  }
+
+  // The chosen geometry.
+  d.hood_entry_x = best.entry_x;
+  d.hood.radius = best.R1;
+  d.hood.underside = true;
+  d.hood.psi_start = best.psi_a;
+  d.hood.psi_end = best.psi_b;
+  d.hood.x_start = best.entry.x;
+  d.hood.y_start = best.entry.y;
+  d.hood.centre_x = best.entry.x - best.R1 * std::sin(best.psi_a);
+  d.hood.centre_y = best.entry.y - best.R1 * std::cos(best.psi_a);
+  d.hood.x_end = d.hood.centre_x + best.R1 * std::sin(best.psi_b);
+  d.hood.y_end = d.hood.centre_y + best.R1 * std::cos(best.psi_b);
+  d.spoon.radius = best.R2;
+  d.spoon.psi_start = best.psi_c;
+  d.spoon.psi_end = best.beta;
+  d.spoon.x_start = best.x2;
+  d.spoon.y_start = best.y2;
+  d.spoon.centre_x = best.x2 + best.R2 * std::sin(best.psi_c);
+  d.spoon.centre_y = best.y2 + best.R2 * std::cos(best.psi_c);
+  d.spoon.x_end = best.x_lip;
+  d.spoon.y_end = d.spoon.centre_y - best.R2 * std::cos(best.beta);
+  d.spoon_lead_in_end = {best.x2, best.y2};
+  d.spoon_lead_in_start = {best.x2 - l.spoon_lead_in * std::cos(best.psi_c),
+                           best.y2 + l.spoon_lead_in * std::sin(best.psi_c)};
+  d.exit_angle = best.beta;
+  d.hood_entry_speed = best.v_hood_in;
+  d.objective = best.objective;
+
+  // Verification with CVODE: side walls and adhesion drag, the real fall onto the spoon.
+  const ChuteFriction friction{"chute.liner", in.liner.mu_w, in.liner.K_v, 1.0, in.liner.tau_wa};
+  const double b_w = in.chute_width;
+  bool verified = best.v_hood_in > 0.0 && best.psi_b > best.psi_a;
+  if (verified) {
+    ChuteProfile hood{"chute.hood",
+                      best.psi_a,
+                      best.entry.x,
+                      best.entry.y,
+                      {ChuteSegment::concave(best.R1, best.psi_b - best.psi_a)},
+                      true};
+    d.hood_flow = chute_flow(hood, {"chute.hood", in.load.mdot, in.rho_s, b_w, best.v_hood_in},
+                             friction, {in.g, 1e-3, 40, 1e-8, 1e-10});
+    verified = d.hood_flow.status == FlowStatus::exits;
+  }
+  if (verified) {
+    d.hood_exit_speed = d.hood_flow.end.v;
+    std::vector<Point2> spoon_points{d.spoon_lead_in_start};
+    for (const Point2& p : d.spoon.points(0.01))
+      spoon_points.push_back(p);
+    d.fall = fly(d.hood_flow.launch(), {in.load.mdot, in.rho_s, b_w}, in.drag,
+                 Target{"chute.spoon", spoon_points}, topt);
+    verified = d.fall.status == TrajectoryStatus::hits;
+    if (verified) {
+      const auto& hit = *d.fall.hit;
+      const Point2 a = spoon_points[hit.segment], b = spoon_points[hit.segment + 1];
+      const double psi_hit = std::atan2(-(b.y - a.y), b.x - a.x);
+      d.spoon_entry_speed =
+          hit.at.speed *
+          std::max(0.0, std::cos(hit.impingement) - in.liner.mu_w * std::sin(hit.impingement));
+      ChuteProfile spoon{"chute.spoon", psi_hit, hit.at.x, hit.at.y, {}, false};
+      if (hit.segment == 0) // on the back plate: the rest of it, then the arc
+        spoon.segments.push_back(
+            ChuteSegment::straight(std::max(1e-6, l.spoon_lead_in - hit.along)));
+      spoon.segments.push_back(ChuteSegment::concave(
+          best.R2, std::max(1e-6, (hit.segment == 0 ? best.psi_c : psi_hit) - best.beta)));
+      if (d.spoon_entry_speed > 0.0) {
+        d.spoon_flow =
+            chute_flow(spoon, {"chute.spoon", in.load.mdot, in.rho_s, b_w, d.spoon_entry_speed},
+                       friction, {in.g, 1e-3, 40, 1e-8, 1e-10});
+        verified = d.spoon_flow.status == FlowStatus::exits;
+      } else {
+        verified = false;
+      }
+    }
+  }
+  if (verified) {
+    d.exit_speed = d.spoon_flow.end.v;
+    d.exit_thickness = d.spoon_flow.end.h;
+    for (const auto& st : d.hood_flow.stations)
+      d.max_pressure = std::max(d.max_pressure, st.p);
+    for (const auto& st : d.spoon_flow.stations)
+      d.max_pressure = std::max(d.max_pressure, st.p);
+  } else {
+    d.exit_speed = best.v_exit;
+  }
+  d.exit_speed_along_belt = d.exit_speed * std::cos(d.exit_angle);
+
+  // Constraints, each with its margin.
+  d.constraints = {
+      {"spoon lip steeper than the critical liner angle + margin", (best.beta - beta_lo) / deg,
+       "deg"},
+      {"spoon lip no steeper than the allowed maximum", (l.spoon_exit_max - beta_lo) / deg, "deg"},
+      {"stream stays on the hood (v^2/R - g cos psi >= 0)", best.hood_contact, "m/s^2"},
+      {"room for the spoon above the receiving belt", best.spoon_height, "m"},
+      {"spoon lip over the receiving belt's loading zone", best.zone, "m"},
+      {"stream does not stall on the spoon", best.spoon_stalls ? -1.0 : 1.0, "-"},
+      {"verification (CVODE with side walls and adhesion) completes", verified ? 1.0 : -1.0, "-"},
+  };
+  const bool ok = std::all_of(d.constraints.begin(), d.constraints.end(),
+                              [](const DesignConstraint& c) { return c.satisfied(); });
+  d.status = ok ? HeadChuteDesign::Status::designed : HeadChuteDesign::Status::constrained;
+  return d;
+}
+
+} // namespace chute::design

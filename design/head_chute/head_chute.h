@@ -1,0 +1,126 @@
+#pragma once
+// Head-chute (hood and spoon) design in the vertical plane of the feed belt [DER procedure on STD
+// and PUB-R models]. The stream leaves the head pulley (§3.2), flies (§3.3), meets a circular hood
+// at a small impingement angle and runs round its underside, falls freely from the hood's lip,
+// meets a circular spoon at a small impingement angle and is turned onto the receiving belt. The
+// free parameters (hood entry point and radius, hood exit slope, spoon radius, spoon exit slope)
+// are chosen by a documented search (docs/models.md §4.8) under named constraints; every candidate
+// is evaluated with closed forms, and the chosen one is verified by the CVODE chute-flow model with
+// side walls and adhesion. Frame: x forward, y up, origin at the head-pulley centre; psi is a
+// slope below horizontal.
+
+#include "design/flow/chute_flow.h"
+#include "design/stream/discharge.h"
+#include "design/stream/trajectory.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chute::design {
+
+/// The receiving belt, running forward (+x) in the same vertical plane.
+struct ReceivingBelt {
+  double speed = 0.0;     ///< V_b of the receiving belt [m/s]
+  double surface_y = 0.0; ///< height of its carrying surface below the pulley centre (< 0) [m]
+  double x_min = 0.0;     ///< the loading zone: the spoon lip must lie in [x_min, x_max] [m]
+  double x_max = 0.0;
+  double clearance = 0.1; ///< spoon lip height above the belt surface [m]
+};
+
+/// The ore on the chosen liner, as the chute sees it.
+struct ChuteLiner {
+  std::string name;
+  double mu_w = 0.0;           ///< tan(phi_w) of the ore on the liner
+  double tau_wa = 0.0;         ///< wall adhesion, acting as a base drag on the moving stream [Pa]
+  double critical_angle = 0.0; ///< the liner's critical angle for this ore (§2.12) [rad]
+  double K_v = 0.4;            ///< side-wall to base pressure ratio [PUB-R: Roberts 2003, 0.4-0.6]
+};
+
+/// Bounds of the free parameters and the fixed choices; defaults are typical practice.
+struct HeadChuteLimits {
+  double impingement = 5.0 * 3.141592653589793 / 180.0; ///< hood and spoon impingement angle [rad]
+  double hood_entry_min = 0.3; ///< the hood starts at least this far beyond the pulley's face [m]
+  double hood_entry_max = 2.0; ///< and at most this far [m]
+  double hood_radius_min = 0.8, hood_radius_max = 4.0;     ///< [m]
+  double hood_exit_min = 60.0 * 3.141592653589793 / 180.0; ///< hood lip slope range [rad]
+  double hood_exit_max = 85.0 * 3.141592653589793 / 180.0;
+  double spoon_radius_min = 0.8, spoon_radius_max = 5.0;      ///< [m]
+  double spoon_exit_margin = 2.0 * 3.141592653589793 / 180.0; ///< above the critical angle [rad]
+  double spoon_exit_max = 60.0 * 3.141592653589793 / 180.0;   ///< steepest spoon lip [rad]
+  int grid = 5;               ///< grid points per free parameter in the search
+  double spoon_lead_in = 0.5; ///< length of the spoon's straight back plate [m]
+};
+
+struct HeadChuteInput {
+  BeltLoad load;
+  HeadPulley pulley;
+  AirDrag drag;
+  ChuteLiner liner;
+  ReceivingBelt receiving;
+  double chute_width = 0.0; ///< b_w between the side walls [m]
+  double rho_s = 0.0;       ///< stream density [kg/m^3]
+  HeadChuteLimits limits;
+  double g = 9.81;
+};
+
+/// Throws InputError for impossible geometry: a receiving belt above the discharge, a loading zone
+/// behind the pulley, negative widths, bounds out of order.
+void validate(const HeadChuteInput& input);
+
+/// One constraint of the design, with its margin (>= 0 satisfied).
+struct DesignConstraint {
+  std::string name; ///< "spoon lip steeper than the critical liner angle", ...
+  double margin = 0.0;
+  std::string unit; ///< "deg", "m", "m/s"
+  bool satisfied() const { return margin >= 0.0; }
+};
+
+/// A circular arc of the chute in the x-y plane.
+struct ChuteArc {
+  double centre_x = 0.0, centre_y = 0.0, radius = 0.0;
+  double psi_start = 0.0, psi_end = 0.0; ///< slopes below horizontal at its ends [rad]
+  double x_start = 0.0, y_start = 0.0, x_end = 0.0, y_end = 0.0;
+  bool underside = false; ///< the stream runs below it (hood)
+  /// Points along the arc, every `step` [m] of arc length (and both ends).
+  std::vector<Point2> points(double step = 0.02) const;
+};
+
+struct HeadChuteDesign {
+  enum class Status {
+    designed,     ///< every constraint met
+    constrained,  ///< the best candidate violates a constraint (named in `constraints`)
+    no_discharge, ///< the burden is carried back: no stream to design for
+  };
+  Status status = Status::no_discharge;
+  PulleyDischarge discharge;
+  StreamTrajectories envelopes; ///< lower, centroid, upper, flown freely
+  ChuteArc hood, spoon;
+  /// A straight back plate leading into the spoon along its entry tangent, so that a stream
+  /// falling a little behind the predicted path still lands on the spoon [m, two points].
+  Point2 spoon_lead_in_start, spoon_lead_in_end;
+  // Free parameters chosen.
+  double hood_entry_x = 0.0; ///< [m]
+  // Predictions (closed forms in the search, CVODE in the verification).
+  double hood_entry_speed = 0.0, hood_exit_speed = 0.0; ///< [m/s]
+  double spoon_entry_speed = 0.0, exit_speed = 0.0;     ///< [m/s]
+  double exit_angle = 0.0;                              ///< spoon lip slope [rad]
+  double exit_speed_along_belt = 0.0;                   ///< v cos(psi) at the lip [m/s]
+  double exit_thickness = 0.0;                          ///< stream thickness at the lip [m]
+  double max_pressure = 0.0;                            ///< on hood and spoon [Pa]
+  double objective = 0.0;
+  ChuteFlowResult hood_flow, spoon_flow; ///< CVODE verification
+  Trajectory fall;                       ///< hood lip to spoon
+  std::vector<DesignConstraint> constraints;
+  int candidates = 0; ///< evaluated in the search
+};
+const char* name_of(HeadChuteDesign::Status s);
+
+HeadChuteDesign design_head_chute(const HeadChuteInput& input);
+
+/// Closed form for a stream on the underside of a circular arc (a hood) with constant friction mu:
+/// v^2(psi) = A sin psi + B cos psi + K e^(-2 mu psi), A = 6 g R mu / (1 + 4 mu^2),
+/// B = -2 g R (1 - 2 mu^2) / (1 + 4 mu^2), K from v_0 at psi_0 (derived in docs/models.md §4.8).
+double hood_v2(double v_0, double psi_0, double psi, double mu, double R, double g = 9.81);
+
+} // namespace chute::design

@@ -1,0 +1,116 @@
+#include "core/errors.h"
+#include "design/head_chute/head_chute.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace chute::design;
+
+namespace {
+constexpr double deg = std::numbers::pi / 180.0;
+
+// A 1600 mm belt at 4.5 m/s carrying 4000 t/h of 2.2 t/m^3 ore over a 1250 mm pulley onto a
+// belt 5 m below, a ceramic-lined chute with a 28 deg critical angle.
+HeadChuteInput typical() {
+  HeadChuteInput in;
+  in.load.mdot = 4000.0 / 3.6;
+  in.load.rho_bulk = 2200.0;
+  in.load.V_b = 4.5;
+  in.load.section = BeltSection::rectangular;
+  in.load.b_w = 0.9 * 1.6 - 0.05;
+  in.pulley.R_h = 0.625;
+  in.pulley.t_belt = 0.02;
+  in.liner = {"ceramic", std::tan(25 * deg), 150.0, 28 * deg, 0.4};
+  in.receiving = {4.5, -5.0, 0.5, 4.5, 0.1};
+  in.chute_width = 1.6;
+  in.rho_s = 2200.0;
+  return in;
+}
+} // namespace
+
+TEST_SUITE("design.head_chute") {
+  TEST_CASE("hood closed form: energy at mu = 0 and agreement with the integrated underside flow") {
+    const double R = 1.5, v0 = 5.0, psi0 = 20 * deg;
+    // mu = 0: v^2 = v0^2 + 2 g R (cos psi0 - cos psi), the drop of the arc.
+    CHECK(hood_v2(v0, psi0, 70 * deg, 0.0, R) ==
+          doctest::Approx(v0 * v0 + 2 * 9.81 * R * (std::cos(psi0) - std::cos(70 * deg)))
+              .epsilon(1e-12));
+    for (const double mu : {0.2, 0.5, 0.8}) {
+      CAPTURE(mu);
+      ChuteProfile hood{"hood", psi0, 0.0, 0.0, {ChuteSegment::concave(R, 60 * deg)}, true};
+      const auto r = chute_flow(hood, {"in", 100.0, 2000.0, 1.0, v0}, {"f", mu, 0.0, 1.0, 0.0});
+      REQUIRE(r.status == FlowStatus::exits);
+      // The integrator against the closed form, 1e-6 relative (the CVODE tolerance is 1e-10).
+      CHECK(r.end.v * r.end.v == doctest::Approx(hood_v2(v0, psi0, 80 * deg, mu, R)).epsilon(1e-6));
+      CHECK(r.end.psi == doctest::Approx(80 * deg).epsilon(1e-9)); // the hood turns it downward
+    }
+  }
+
+  TEST_CASE("a slow stream leaves the hood: separation is an event, not a NaN") {
+    ChuteProfile hood{"hood", 0.0, 0.0, 0.0, {ChuteSegment::concave(2.0, 60 * deg)}, true};
+    // v^2 / R < g at psi = 0: gravity pulls it off the underside at once.
+    const auto r = chute_flow(hood, {"in", 100.0, 2000.0, 1.0, 3.0}, {"f", 0.5, 0.0, 1.0, 0.0});
+    CHECK(r.status == FlowStatus::separation);
+  }
+
+  TEST_CASE("a typical transfer gets a design that meets every constraint") {
+    const HeadChuteDesign d = design_head_chute(typical());
+    CAPTURE(d.objective);
+    for (const auto& c : d.constraints) {
+      CAPTURE(c.name);
+      CHECK(c.satisfied());
+    }
+    REQUIRE(d.status == HeadChuteDesign::Status::designed);
+    CHECK(d.exit_angle >= 30 * deg - 1e-12); // critical angle + 2 deg margin
+    CHECK(d.spoon.x_end >= 0.5);
+    CHECK(d.spoon.x_end <= 4.5);
+    CHECK(d.spoon.y_end == doctest::Approx(-4.9).epsilon(1e-6));
+    // The stream delivered along the belt within 30 % of belt speed.
+    CHECK(std::abs(d.exit_speed_along_belt - 4.5) / 4.5 < 0.3);
+    CHECK(d.exit_thickness > 0.0);
+    CHECK(std::isfinite(d.max_pressure));
+    // Energy bound: no faster than a frictionless drop from the discharge.
+    const double drop = d.discharge.centroid.launch.y - d.spoon.y_end;
+    CHECK(d.exit_speed <= std::sqrt(4.5 * 4.5 + 2 * 9.81 * drop));
+  }
+
+  TEST_CASE("a critical angle beyond the steepest allowed lip is reported by constraint") {
+    HeadChuteInput in = typical();
+    in.liner.critical_angle = 65 * deg;
+    const HeadChuteDesign d = design_head_chute(in);
+    CHECK(d.status == HeadChuteDesign::Status::constrained);
+    bool named = false;
+    for (const auto& c : d.constraints)
+      if (c.name.find("allowed maximum") != std::string::npos) {
+        named = true;
+        CHECK(c.margin == doctest::Approx(-7.0).epsilon(1e-9)); // 60 - (65 + 2) deg
+      }
+    CHECK(named);
+  }
+
+  TEST_CASE("a burden the pulley carries back has no design") {
+    HeadChuteInput in = typical();
+    in.pulley.sigma_hold = 1e6; // glued to the belt
+    CHECK(design_head_chute(in).status == HeadChuteDesign::Status::no_discharge);
+  }
+
+  TEST_CASE("impossible geometry is an input error naming the key") {
+    HeadChuteInput in = typical();
+    in.receiving.surface_y = 0.5; // above the discharge
+    try {
+      design_head_chute(in);
+      FAIL("no error");
+    } catch (const chute::InputError& e) {
+      CHECK(e.key() == "receiving_belt.elevation");
+    }
+    in = typical();
+    in.chute_width = -1.0;
+    CHECK_THROWS_AS(design_head_chute(in), chute::InputError);
+    in = typical();
+    in.receiving.x_min = 5.0;
+    in.receiving.x_max = 4.0;
+    CHECK_THROWS_AS(design_head_chute(in), chute::InputError);
+  }
+}
