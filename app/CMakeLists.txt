@@ -3,10 +3,15 @@ add_library(chute_app
   yaml_reader.cpp
   commands/material.cpp
   commands/liner_angle.cpp
+  commands/design.cpp
+  commands/design_input.cpp
   commands/output.cpp
   report/quantity_table.cpp
   report/material_report.cpp
   report/liner_angle_report.cpp
+  report/design_report.cpp
+  report/dxf.cpp
+  report/html_page.cpp
   report/svg_plot.cpp)
 target_link_libraries(chute_app PUBLIC chute_design chute_core
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -4,7 +4,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <numbers>
+#include <tuple>
 
 namespace chute::app {
 namespace {
@@ -170,12 +172,22 @@ design::Liner liner(const YamlNode& node, CaseFile& c) {
   return l;
 }
 
-design::BeltSettings conveyor(const YamlNode& node) {
+design::BeltSettings conveyor(const YamlNode& node, CaseFile& c) {
   node.allow_only({"belt_liner", "belt_speed", "pulley_diameter", "belt_thickness", "belt_width",
-                   "inclination", "wrap_end", "throughput", "carry_back_width",
-                   "burden_kinematics"});
+                   "inclination", "wrap_end", "throughput", "carry_back_width", "burden_kinematics",
+                   "trough"});
   design::BeltSettings b;
-  b.belt_liner = node.required("belt_liner").text();
+  if (const auto l = node.optional("belt_liner"))
+    b.belt_liner = l->text();
+  if (const auto t = node.optional("trough")) {
+    t->allow_only({"centre_roll", "trough_angle", "surcharge_angle", "edge_distance"});
+    design::TroughedBelt tb;
+    tb.centre_roll = t->required("centre_roll").quantity(Dimension::length);
+    tb.trough_angle = t->required("trough_angle").quantity(Dimension::angle);
+    tb.surcharge_angle = t->required("surcharge_angle").quantity(Dimension::angle);
+    tb.edge_distance = t->optional_quantity("edge_distance", Dimension::length);
+    c.trough = tb;
+  }
   b.belt_speed = node.required("belt_speed").quantity(Dimension::velocity);
   b.pulley_diameter = node.required("pulley_diameter").quantity(Dimension::length);
   b.belt_thickness = node.optional_quantity("belt_thickness", Dimension::length).value_or(0.0);
@@ -210,11 +222,96 @@ design::LinerAngleSettings liner_angle(const YamlNode& node) {
   return s;
 }
 
+design::ReceivingBelt receiving_belt(const YamlNode& node) {
+  node.allow_only({"speed", "elevation", "loading_zone", "lip_clearance"});
+  design::ReceivingBelt r;
+  r.speed = node.required("speed").quantity(Dimension::velocity);
+  r.surface_y = node.required("elevation").quantity(Dimension::length);
+  const auto zone = node.required("loading_zone");
+  const auto items = zone.items();
+  if (items.size() != 2)
+    throw InputError(zone.path(), fmt::format("has {} value(s); the loading zone is [from, to] "
+                                              "ahead of the head-pulley centre, e.g. [0.5 m, 4 m]",
+                                              items.size()));
+  r.x_min = items[0].quantity(Dimension::length);
+  r.x_max = items[1].quantity(Dimension::length);
+  r.clearance = node.optional_quantity("lip_clearance", Dimension::length).value_or(0.1);
+  return r;
+}
+
+std::pair<double, double> length_range(const YamlNode& node) {
+  const auto items = node.items();
+  if (items.size() != 2)
+    throw InputError(node.path(),
+                     fmt::format("has {} value(s); expected [min, max]", items.size()));
+  return {items[0].quantity(Dimension::length), items[1].quantity(Dimension::length)};
+}
+
+std::pair<double, double> angle_range(const YamlNode& node) {
+  const auto items = node.items();
+  if (items.size() != 2)
+    throw InputError(node.path(),
+                     fmt::format("has {} value(s); expected [min, max]", items.size()));
+  return {items[0].quantity(Dimension::angle), items[1].quantity(Dimension::angle)};
+}
+
+DesignSection design_section(const YamlNode& node) {
+  node.allow_only({"ore", "moisture_content", "liner", "chute_width", "stream_density",
+                   "impingement_angle", "hood_entry", "hood_radius", "hood_exit_angle",
+                   "spoon_radius", "spoon_exit_margin", "spoon_exit_max", "spoon_lead_in",
+                   "side_wall_pressure_ratio", "search_grid", "air_drag"});
+  DesignSection d;
+  if (const auto o = node.optional("ore"))
+    d.ore = o->text();
+  d.moisture_content = node.optional_quantity("moisture_content", Dimension::fraction);
+  d.liner = node.required("liner").text();
+  d.chute_width = node.required("chute_width").quantity(Dimension::length);
+  d.stream_density = node.optional_quantity("stream_density", Dimension::density);
+  auto& l = d.limits;
+  if (const auto v = node.optional_quantity("impingement_angle", Dimension::angle))
+    l.impingement = *v;
+  if (const auto r = node.optional("hood_entry"))
+    std::tie(l.hood_entry_min, l.hood_entry_max) = length_range(*r);
+  if (const auto r = node.optional("hood_radius"))
+    std::tie(l.hood_radius_min, l.hood_radius_max) = length_range(*r);
+  if (const auto r = node.optional("hood_exit_angle"))
+    std::tie(l.hood_exit_min, l.hood_exit_max) = angle_range(*r);
+  if (const auto r = node.optional("spoon_radius"))
+    std::tie(l.spoon_radius_min, l.spoon_radius_max) = length_range(*r);
+  if (const auto v = node.optional_quantity("spoon_exit_margin", Dimension::angle))
+    l.spoon_exit_margin = *v;
+  if (const auto v = node.optional_quantity("spoon_exit_max", Dimension::angle))
+    l.spoon_exit_max = *v;
+  if (const auto v = node.optional_quantity("spoon_lead_in", Dimension::length))
+    l.spoon_lead_in = *v;
+  if (const auto v = node.optional("side_wall_pressure_ratio"))
+    d.K_v = v->number();
+  if (const auto v = node.optional("search_grid")) {
+    const double n = v->number();
+    if (!(n >= 2 && n <= 15 && n == std::floor(n)))
+      throw InputError(v->path(), fmt::format("= {:g} is out of range (expected a whole number "
+                                              "from 2 to 15)",
+                                              n));
+    l.grid = static_cast<int>(n);
+  }
+  if (const auto a = node.optional("air_drag")) {
+    a->allow_only({"model", "particle_size", "particle_density"});
+    const std::string model = a->required("model").choice({"none", "quadratic"});
+    if (model == "quadratic") {
+      d.drag.model = design::DragModel::quadratic;
+      d.drag.d_p = a->required("particle_size").quantity(Dimension::length);
+      d.drag.rho_p = a->required("particle_density").quantity(Dimension::density);
+    }
+  }
+  return d;
+}
+
 } // namespace
 
 CaseFile read_case_file(const std::string& file, SourceMap& source) {
   const YamlNode root = load_case_file(file, source);
-  root.allow_only({"case", "ore", "ores", "liners", "liner_angle", "conveyor"});
+  root.allow_only(
+      {"case", "ore", "ores", "liners", "liner_angle", "conveyor", "receiving_belt", "design"});
   CaseFile c;
   if (const auto meta = root.optional("case")) {
     meta->allow_only({"name", "description"});
@@ -238,11 +335,17 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
   for (const auto& item : root.required("liners").items(1))
     c.material.liners.push_back(liner(item, c));
   design::validate(c.material);
+  if (const auto belt = root.optional("conveyor"))
+    c.conveyor = conveyor(*belt, c);
   if (const auto la = root.optional("liner_angle")) {
     c.liner_angle = liner_angle(*la);
-    if (const auto belt = root.optional("conveyor"))
-      c.liner_angle->belt = conveyor(*belt);
+    if (c.conveyor && !c.conveyor->belt_liner.empty())
+      c.liner_angle->belt = c.conveyor;
   }
+  if (const auto r = root.optional("receiving_belt"))
+    c.receiving = receiving_belt(*r);
+  if (const auto d = root.optional("design"))
+    c.design = design_section(*d);
   return c;
 }
 

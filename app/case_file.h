@@ -4,11 +4,24 @@
 
 #include "app/yaml_reader.h"
 #include "design/adhesion/liner_angle_study.h"
+#include "design/head_chute/head_chute.h"
 #include "design/material/characterisation.h"
 
 #include <string>
 
 namespace chute::app {
+
+/// The `design` section: which ore, sample and liner the chute is designed for, and the search.
+struct DesignSection {
+  std::string ore;                        ///< default: the only ore
+  std::optional<double> moisture_content; ///< default: the wettest sample (the stickiest case)
+  std::string liner;
+  double chute_width = 0.0;
+  std::optional<double> stream_density;
+  design::HeadChuteLimits limits;
+  double K_v = 0.4;
+  design::AirDrag drag;
+};
 
 struct CaseFile {
   std::string name;
@@ -18,6 +31,10 @@ struct CaseFile {
   std::optional<design::LinerAngleSettings> liner_angle;
   std::vector<std::pair<std::string, double>> installed_angles;     ///< liners[j].installed_angle
   std::vector<std::vector<design::ResidualMassData>> residual_mass; ///< per ore
+  std::optional<design::BeltSettings> conveyor;   ///< `conveyor`; belt_liner may be empty
+  std::optional<design::TroughedBelt> trough;     ///< `conveyor.trough`: CEMA troughed burden
+  std::optional<design::ReceivingBelt> receiving; ///< `receiving_belt`
+  std::optional<DesignSection> design;            ///< `design`
 };
 
 /// Reads and validates the whole case. Throws InputError naming the key path; `source` maps key

@@ -29,6 +29,12 @@ int main(int argc, char** argv) {
   auto* liner_angle = cli.add_subcommand(
       "liner-angle", "critical liner angles, bond depth, self-cleaning verdicts and carry-back");
   add_common(*liner_angle, options);
+  auto* design = cli.add_subcommand(
+      "design", "design a head chute (hood and spoon) from conveyor to receiving belt");
+  add_common(*design, options);
+  auto* trajectory =
+      cli.add_subcommand("trajectory", "discharge at the head pulley and the stream trajectory");
+  add_common(*trajectory, options);
 
   try {
     cli.parse(argc, argv);
@@ -42,6 +48,10 @@ int main(int argc, char** argv) {
       return chute::app::run_material(options, source);
     if (liner_angle->parsed())
       return chute::app::run_liner_angle(options, source);
+    if (design->parsed())
+      return chute::app::run_design(options, source);
+    if (trajectory->parsed())
+      return chute::app::run_trajectory(options, source);
     return 2;
   } catch (const chute::InputError& e) {
     std::cerr << "error: " << source.locate(e.key(), e.what()) << "\n";

@@ -61,6 +61,13 @@ const Entry& entry(Dimension dimension) {
   throw InternalError("units: dimension missing from the table");
 }
 
+// "a velocity", "an angle", "an area".
+std::string with_article(std::string_view name) {
+  const bool vowel =
+      !name.empty() && std::string_view("aeiou").find(name.front()) != std::string_view::npos;
+  return std::string(vowel ? "an " : "a ") + std::string(name);
+}
+
 const Unit* find_unit(Dimension dimension, std::string_view symbol) {
   for (const auto& u : entry(dimension).units)
     if (u.symbol == symbol)
@@ -104,11 +111,13 @@ double to_si(double value, std::string_view unit, Dimension dimension, std::stri
     for (const auto& u : e.units)
       if (u.symbol == unit)
         throw InputError(std::string(key),
-                         fmt::format("has unit '{}', which is a {}; expected a {} ({})", unit,
-                                     e.name, name_of(dimension), accepted_list(dimension)));
+                         fmt::format("has unit '{}', which is {}; expected {} ({})", unit,
+                                     with_article(e.name), with_article(name_of(dimension)),
+                                     accepted_list(dimension)));
   }
-  throw InputError(std::string(key), fmt::format("has unknown unit '{}'; expected a {} ({})", unit,
-                                                 name_of(dimension), accepted_list(dimension)));
+  throw InputError(std::string(key),
+                   fmt::format("has unknown unit '{}'; expected {} ({})", unit,
+                               with_article(name_of(dimension)), accepted_list(dimension)));
 }
 
 double from_si(double value_si, std::string_view unit, Dimension dimension) {
@@ -122,8 +131,8 @@ double parse(std::string_view text, Dimension dimension, std::string_view key) {
   const std::string_view s = trim(text);
   const std::string k(key);
   if (s.empty())
-    throw InputError(k, fmt::format("is empty; expected a {} with a unit ({})", name_of(dimension),
-                                    accepted_list(dimension)));
+    throw InputError(k, fmt::format("is empty; expected {} with a unit ({})",
+                                    with_article(name_of(dimension)), accepted_list(dimension)));
   double value = 0.0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec == std::errc::result_out_of_range)
@@ -137,8 +146,8 @@ double parse(std::string_view text, Dimension dimension, std::string_view key) {
   const std::string_view unit =
       trim(std::string_view(end, static_cast<std::size_t>(s.data() + s.size() - end)));
   if (unit.empty())
-    throw InputError(k, fmt::format("= {} has no unit; expected a {} in {}", s, name_of(dimension),
-                                    accepted_list(dimension)));
+    throw InputError(k, fmt::format("= {} has no unit; expected {} in {}", s,
+                                    with_article(name_of(dimension)), accepted_list(dimension)));
   return to_si(value, unit, dimension, key);
 }
 

@@ -46,6 +46,15 @@ foreach(case ${malformed_liner_angle_cases})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
   set_tests_properties(malformed_liner_angle:${case_name} PROPERTIES LABELS "unit;cli")
 endforeach()
+file(GLOB malformed_design_cases CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/cases/malformed_design/*.yaml)
+foreach(case ${malformed_design_cases})
+  get_filename_component(case_name ${case} NAME_WE)
+  add_test(NAME malformed_design:${case_name}
+           COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCASE=${case} -DCOMMAND=design
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
+  set_tests_properties(malformed_design:${case_name} PROPERTIES LABELS "unit;cli")
+endforeach()
 # The base those cases were cut from is valid.
 add_test(NAME cli:liner_angle_base COMMAND chute liner-angle
          ${CMAKE_CURRENT_SOURCE_DIR}/cases/liner_angle_base.yaml --json)

@@ -16,5 +16,7 @@ struct CommonOptions {
 
 int run_material(const CommonOptions& options, SourceMap& source);
 int run_liner_angle(const CommonOptions& options, SourceMap& source);
+int run_design(const CommonOptions& options, SourceMap& source);
+int run_trajectory(const CommonOptions& options, SourceMap& source);
 
 } // namespace chute::app

@@ -180,7 +180,7 @@ std::string Report::to_text() const {
 }
 
 nlohmann::json Report::to_json() const {
-  nlohmann::json j;
+  nlohmann::json j = extra_json;
   for (const auto& t : tables)
     j["tables"][t.key] = {{"title", t.title}, {"rows", t.to_json()}};
   j["warnings"] = warnings;

@@ -17,6 +17,7 @@ struct Report {
   std::vector<Table> tables;
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, std::string>> files; ///< (file name, content)
+  nlohmann::json extra_json = nlohmann::json::object();   ///< merged into the JSON output
 
   std::string to_text() const;
   nlohmann::json to_json() const;

@@ -59,6 +59,10 @@ void SvgPlot::markers(std::string label, std::vector<double> x, std::vector<doub
   series_.push_back({std::move(label), std::move(x), std::move(y), colour, false, false});
 }
 
+void SvgPlot::note(double x, double y, std::string text) {
+  notes_.push_back({x, y, std::move(text)});
+}
+
 std::string SvgPlot::render(int width, int height) const {
   const double left = 70, right = 190, top = 40, bottom = 55;
   const double pw = width - left - right, ph = height - top - bottom;
@@ -159,6 +163,9 @@ std::string SvgPlot::render(int width, int height) const {
                              X(s.x[i]), Y(s.y[i]), colour_of(s.colour));
     }
   }
+  for (const auto& n : notes_)
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"#333\">{}</text>\n",
+                       X(n.x), Y(n.y), escape(n.text));
   svg += "</g>\n";
   // Legend.
   double ly = top + 8;

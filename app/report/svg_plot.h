@@ -15,6 +15,8 @@ public:
   void line(std::string label, std::vector<double> x, std::vector<double> y, int colour,
             bool dashed = false);
   void markers(std::string label, std::vector<double> x, std::vector<double> y, int colour);
+  /// A text note at data coordinates (dimensions, part names).
+  void note(double x, double y, std::string text);
   /// One unit on x is as long as one unit on y (circles stay round).
   void equal_aspect() { equal_aspect_ = true; }
   void x_from_zero() { x_from_zero_ = true; }
@@ -32,6 +34,11 @@ private:
   };
   std::string title_, x_label_, y_label_;
   std::vector<Series> series_;
+  struct Note {
+    double x, y;
+    std::string text;
+  };
+  std::vector<Note> notes_;
   bool equal_aspect_ = false, x_from_zero_ = false, y_from_zero_ = false;
 };
 

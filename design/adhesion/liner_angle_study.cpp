@@ -164,28 +164,33 @@ void validate(const LinerAngleInput& input) {
     if (!known)
       throw InputError("conveyor.belt_liner",
                        fmt::format("= '{}' is not a liner in the liners section", b->belt_liner));
-    require(b->belt_speed > 0.0, "conveyor.belt_speed", fmt::format("{:.6g} m/s", b->belt_speed),
-            "> 0 m/s");
-    require(b->pulley_diameter > 0.0, "conveyor.pulley_diameter",
-            fmt::format("{:.6g} m", b->pulley_diameter), "> 0 m");
-    require(b->belt_thickness >= 0.0 && b->belt_thickness < 0.5 * b->pulley_diameter,
-            "conveyor.belt_thickness", fmt::format("{:.6g} m", b->belt_thickness),
-            ">= 0 m and below the pulley radius");
-    require(b->belt_width > 0.1, "conveyor.belt_width", fmt::format("{:.6g} m", b->belt_width),
-            "> 0.1 m");
-    require(std::abs(b->inclination) < 90 * deg, "conveyor.inclination",
-            fmt::format("{:.6g} deg", b->inclination / deg), "-90 deg < angle < 90 deg");
-    require(b->wrap_end > -b->inclination && b->wrap_end <= 270 * deg, "conveyor.wrap_end",
-            fmt::format("{:.6g} deg", b->wrap_end / deg),
-            "beyond the tangent point and <= 270 deg from top dead centre");
-    if (b->throughput)
-      require(*b->throughput > 0.0, "conveyor.throughput",
-              fmt::format("{:.6g} kg/s", *b->throughput), "> 0 kg/s");
-    if (b->carry_back_width)
-      require(*b->carry_back_width > 0.0 && *b->carry_back_width <= b->belt_width,
-              "conveyor.carry_back_width", fmt::format("{:.6g} m", *b->carry_back_width),
-              "> 0 m and <= the belt width");
+    validate(*b);
   }
+}
+
+void validate(const BeltSettings& belt) {
+  const BeltSettings* b = &belt;
+  require(b->belt_speed > 0.0, "conveyor.belt_speed", fmt::format("{:.6g} m/s", b->belt_speed),
+          "> 0 m/s");
+  require(b->pulley_diameter > 0.0, "conveyor.pulley_diameter",
+          fmt::format("{:.6g} m", b->pulley_diameter), "> 0 m");
+  require(b->belt_thickness >= 0.0 && b->belt_thickness < 0.5 * b->pulley_diameter,
+          "conveyor.belt_thickness", fmt::format("{:.6g} m", b->belt_thickness),
+          ">= 0 m and below the pulley radius");
+  require(b->belt_width > 0.1, "conveyor.belt_width", fmt::format("{:.6g} m", b->belt_width),
+          "> 0.1 m");
+  require(std::abs(b->inclination) < 90 * deg, "conveyor.inclination",
+          fmt::format("{:.6g} deg", b->inclination / deg), "-90 deg < angle < 90 deg");
+  require(b->wrap_end > -b->inclination && b->wrap_end <= 270 * deg, "conveyor.wrap_end",
+          fmt::format("{:.6g} deg", b->wrap_end / deg),
+          "beyond the tangent point and <= 270 deg from top dead centre");
+  if (b->throughput)
+    require(*b->throughput > 0.0, "conveyor.throughput", fmt::format("{:.6g} kg/s", *b->throughput),
+            "> 0 kg/s");
+  if (b->carry_back_width)
+    require(*b->carry_back_width > 0.0 && *b->carry_back_width <= b->belt_width,
+            "conveyor.carry_back_width", fmt::format("{:.6g} m", *b->carry_back_width),
+            "> 0 m and <= the belt width");
 }
 
 AdhesionProperties adhesion_properties(const Ore& ore, const SampleResult& sample,

@@ -69,6 +69,9 @@ struct LinerAngleInput {
 /// Throws InputError for settings out of range or references that do not resolve (belt liner).
 void validate(const LinerAngleInput& input);
 
+/// The conveyor's numbers: speeds, sizes and angles in range (keys `conveyor.*`).
+void validate(const BeltSettings& belt);
+
 enum class Verdict { self_cleaning, coats, builds_up };
 const char* name_of(Verdict v);
 

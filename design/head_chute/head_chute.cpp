@@ -192,40 +192,40 @@ void validate(const HeadChuteInput& in) {
           fmt::format("below the head pulley by more than its radius plus the lip clearance "
                       "(< {:.4g} m)",
                       -R_s - r.clearance));
-  require(r.clearance >= 0.0, "receiving_belt.clearance", metres(r.clearance), ">= 0 m");
+  require(r.clearance >= 0.0, "receiving_belt.lip_clearance", metres(r.clearance), ">= 0 m");
   require(r.x_max > r.x_min, "receiving_belt.loading_zone",
           fmt::format("[{}, {}]", metres(r.x_min), metres(r.x_max)), "x_min < x_max");
   require(r.x_max > 0.0, "receiving_belt.loading_zone",
           fmt::format("[{}, {}]", metres(r.x_min), metres(r.x_max)),
           "ahead of the head pulley (x_max > 0 m)");
-  require(in.chute_width > 0.0, "chute.width", metres(in.chute_width), "> 0 m");
-  require(in.rho_s > 0.0, "chute.stream_density", fmt::format("{:.4g} kg/m^3", in.rho_s),
+  require(in.chute_width > 0.0, "design.chute_width", metres(in.chute_width), "> 0 m");
+  require(in.rho_s > 0.0, "design.stream_density", fmt::format("{:.4g} kg/m^3", in.rho_s),
           "> 0 kg/m^3");
-  require(in.liner.mu_w >= 0.0 && std::isfinite(in.liner.mu_w), "chute.liner (phi_w)",
+  require(in.liner.mu_w >= 0.0 && std::isfinite(in.liner.mu_w), "design.liner",
           fmt::format("{:.4g}", in.liner.mu_w), "tan(phi_w) >= 0");
-  require(in.liner.tau_wa >= 0.0, "chute.liner (tau_wa)", fmt::format("{:.4g} Pa", in.liner.tau_wa),
+  require(in.liner.tau_wa >= 0.0, "design.liner", fmt::format("{:.4g} Pa", in.liner.tau_wa),
           ">= 0 Pa");
-  require(in.liner.K_v >= 0.0, "chute.side_wall_pressure_ratio",
+  require(in.liner.K_v >= 0.0, "design.side_wall_pressure_ratio",
           fmt::format("{:.4g}", in.liner.K_v), ">= 0");
-  require(l.impingement > 0.0 && l.impingement < 30 * deg, "chute.impingement_angle",
+  require(l.impingement > 0.0 && l.impingement < 30 * deg, "design.impingement_angle",
           degrees(l.impingement), "0 deg < angle < 30 deg");
-  require(l.hood_entry_min >= 0.0 && l.hood_entry_max > l.hood_entry_min, "chute.hood_entry",
+  require(l.hood_entry_min >= 0.0 && l.hood_entry_max > l.hood_entry_min, "design.hood_entry",
           fmt::format("[{}, {}]", metres(l.hood_entry_min), metres(l.hood_entry_max)),
           "0 <= min < max");
-  require(l.hood_radius_min > 0.0 && l.hood_radius_max >= l.hood_radius_min, "chute.hood_radius",
+  require(l.hood_radius_min > 0.0 && l.hood_radius_max >= l.hood_radius_min, "design.hood_radius",
           fmt::format("[{}, {}]", metres(l.hood_radius_min), metres(l.hood_radius_max)),
           "0 < min <= max");
   require(l.spoon_radius_min > 0.0 && l.spoon_radius_max >= l.spoon_radius_min,
-          "chute.spoon_radius",
+          "design.spoon_radius",
           fmt::format("[{}, {}]", metres(l.spoon_radius_min), metres(l.spoon_radius_max)),
           "0 < min <= max");
   require(l.hood_exit_min > 0.0 && l.hood_exit_max >= l.hood_exit_min && l.hood_exit_max < 90 * deg,
-          "chute.hood_exit_angle",
+          "design.hood_exit_angle",
           fmt::format("[{}, {}]", degrees(l.hood_exit_min), degrees(l.hood_exit_max)),
           "0 deg < min <= max < 90 deg");
-  require(l.spoon_exit_max > 0.0 && l.spoon_exit_max < 90 * deg, "chute.spoon_exit_max",
+  require(l.spoon_exit_max > 0.0 && l.spoon_exit_max < 90 * deg, "design.spoon_exit_max",
           degrees(l.spoon_exit_max), "0 deg < angle < 90 deg");
-  require(l.grid >= 2 && l.grid <= 15, "chute.search_grid", fmt::format("{}", l.grid), "2 ... 15");
+  require(l.grid >= 2 && l.grid <= 15, "design.search_grid", fmt::format("{}", l.grid), "2 ... 15");
 }
 
 HeadChuteDesign design_head_chute(const HeadChuteInput& in) {

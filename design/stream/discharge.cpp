@@ -166,7 +166,7 @@ BurdenSection burden_section(const BeltLoad& l) {
     return b;
   const double full = troughed_fill(t, s_edge).area;
   if (b.A_b > full)
-    throw InputError(l.key + ".mdot",
+    throw InputError(l.key + ".throughput",
                      fmt::format("= {} gives a burden section of {} at V_b = {}, more than the "
                                  "troughed belt holds even loaded to its edge ({})",
                                  with_unit(l.mdot, "kg/s"), with_unit(b.A_b, "m^2"),

@@ -353,7 +353,7 @@ TEST_SUITE("design.stream") {
     l.mdot = 1.05 * empty.capacity * l.rho_bulk * l.V_b;
     CHECK(burden_section(l).beyond_edge_distance);
     l.mdot = 10.0 * empty.capacity * l.rho_bulk * l.V_b;
-    CHECK(key_of([&] { burden_section(l); }) == "belt.mdot");
+    CHECK(key_of([&] { burden_section(l); }) == "belt.throughput");
   }
 
   TEST_CASE("horizontal belt: tangent point iff X >= 1, else wrap at acos X") {

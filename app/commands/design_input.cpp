@@ -1,0 +1,140 @@
+#include "app/commands/design_input.h"
+
+#include "core/errors.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace chute::app {
+
+DesignContext design_context(const CaseFile& c) {
+  if (!c.design)
+    throw InputError("design", "is missing; chute design needs the design section (liner, "
+                               "chute_width)");
+  if (!c.conveyor)
+    throw InputError("conveyor", "is missing; the design starts at the head pulley");
+  if (!c.receiving)
+    throw InputError("receiving_belt", "is missing; the design ends on the receiving belt");
+  const DesignSection& ds = *c.design;
+  const design::BeltSettings& belt = *c.conveyor;
+  design::validate(belt);
+  if (!belt.throughput)
+    throw InputError("conveyor.throughput", "is missing; the design needs the mass flow");
+
+  DesignContext ctx;
+  // The ore.
+  const auto& ores = c.material.ores;
+  std::size_t o = 0;
+  if (ds.ore.empty()) {
+    if (ores.size() > 1)
+      throw InputError("design.ore", "is missing; the case has several ores, name one");
+  } else {
+    while (o < ores.size() && ores[o].name != ds.ore)
+      ++o;
+    if (o == ores.size())
+      throw InputError("design.ore", fmt::format("= '{}' is not an ore of this case", ds.ore));
+  }
+  const design::Ore& ore = ores[o];
+  // The sample: the one named, else the wettest (the stickiest case).
+  std::size_t s = 0;
+  for (std::size_t i = 0; i < ore.samples.size(); ++i) {
+    if (ds.moisture_content) {
+      if (std::abs(ore.samples[i].moisture_content - *ds.moisture_content) < 1e-9)
+        s = i;
+    } else if (ore.samples[i].moisture_content > ore.samples[s].moisture_content) {
+      s = i;
+    }
+  }
+  if (ds.moisture_content &&
+      std::abs(ore.samples[s].moisture_content - *ds.moisture_content) >= 1e-9)
+    throw InputError("design.moisture_content",
+                     fmt::format("= {:.4g} % matches no sample of ore '{}'",
+                                 100 * *ds.moisture_content, ore.name));
+  // The liner, with the ore's wall data on it.
+  bool liner_known = false;
+  for (const auto& l : c.material.liners)
+    liner_known = liner_known || l.name == ds.liner;
+  if (!liner_known)
+    throw InputError("design.liner", fmt::format("= '{}' is not in the liners section", ds.liner));
+
+  design::LinerAngleInput la;
+  la.material = &c.material;
+  if (c.liner_angle) {
+    la.settings = *c.liner_angle;
+  } else {
+    la.settings.impact_velocity = belt.belt_speed;
+    ctx.notes.push_back("no liner_angle section: the critical angle is for a stream at the belt "
+                        "speed");
+  }
+  if (!belt.belt_liner.empty())
+    la.settings.belt = belt;
+  la.installed_angles = c.installed_angles;
+  design::validate(la);
+  for (const auto& each : ores)
+    la.characterised.push_back(design::characterise(each, c.material.liners));
+  const design::LinerAngleStudy study = design::liner_angle_study(la);
+  for (const auto& row : study.rows)
+    if (row.ore == ore.name && row.liner == ds.liner && row.sample == s)
+      ctx.liner_row = row;
+  if (!ctx.liner_row)
+    throw InputError("design.liner",
+                     fmt::format("= '{}': ore '{}' has no wall data on it at {:.4g} % moisture",
+                                 ds.liner, ore.name, 100 * ore.samples[s].moisture_content));
+  for (const auto& b : study.belt)
+    if (b.ore == ore.name && std::abs(b.moisture_content - ore.samples[s].moisture_content) < 1e-12)
+      ctx.carry_back = b;
+
+  const design::LinerAngleRow& row = *ctx.liner_row;
+  design::HeadChuteInput& in = ctx.input;
+  in.g = la.settings.g;
+  const double rho = ore.samples[s].bulk_density;
+  in.load.key = "conveyor";
+  in.load.mdot = *belt.throughput;
+  in.load.rho_bulk = rho;
+  in.load.V_b = belt.belt_speed;
+  if (c.trough) {
+    in.load.section = design::BeltSection::cema_troughed;
+    in.load.trough = *c.trough;
+    in.load.trough.belt_width = belt.belt_width;
+  } else {
+    in.load.section = design::BeltSection::rectangular;
+    in.load.b_w = 0.9 * belt.belt_width - 0.05; // CEMA edge distance, flat belt
+  }
+  in.pulley.key = "conveyor";
+  in.pulley.R_h = 0.5 * belt.pulley_diameter;
+  in.pulley.t_belt = belt.belt_thickness;
+  in.pulley.alpha_b = belt.inclination;
+  in.pulley.theta_end = belt.wrap_end;
+  in.pulley.kinematics = belt.kinematics;
+  if (ctx.carry_back)
+    in.pulley.sigma_hold = ctx.carry_back->sigma_hold;
+  in.drag = ds.drag;
+  in.liner.name = ds.liner;
+  in.liner.mu_w = std::tan(row.props.phi_w);
+  in.liner.tau_wa = row.props.tau_wa;
+  in.liner.K_v = ds.K_v;
+  if (row.critical_angle) {
+    in.liner.critical_angle = *row.critical_angle;
+  } else {
+    in.liner.critical_angle = 0.5 * std::numbers::pi;
+    ctx.notes.push_back(fmt::format("liner {} has no critical angle for {} at {:.3g} % (the "
+                                    "window is {}): the spoon-lip constraint cannot be met",
+                                    ds.liner, ore.name, 100 * ore.samples[s].moisture_content,
+                                    design::name_of(row.dynamic.status)));
+  }
+  in.receiving = *c.receiving;
+  in.chute_width = ds.chute_width;
+  in.rho_s = ds.stream_density.value_or(rho);
+  in.limits = ds.limits;
+  ctx.ore = ore.name;
+  ctx.liner = ds.liner;
+  ctx.moisture_content = ore.samples[s].moisture_content;
+  if (ds.chute_width > belt.belt_width * 1.5 || ds.chute_width < 0.5 * belt.belt_width)
+    ctx.notes.push_back(fmt::format("chute width {:.3g} m is far from the belt width {:.3g} m",
+                                    ds.chute_width, belt.belt_width));
+  return ctx;
+}
+
+} // namespace chute::app

@@ -1,0 +1,25 @@
+#pragma once
+// Case file -> the head-chute design input: picks the ore, sample and liner named by `design`,
+// characterises the ore, takes the liner's critical angle from the liner-angle study, and builds
+// the belt load and pulley from `conveyor`. Shared by `chute design` and `chute trajectory`.
+
+#include "app/case_file.h"
+
+#include <string>
+#include <vector>
+
+namespace chute::app {
+
+struct DesignContext {
+  design::HeadChuteInput input;
+  std::string ore, liner;
+  double moisture_content = 0.0;
+  std::optional<design::LinerAngleRow> liner_row; ///< the critical-angle row used
+  std::optional<design::BeltRow> carry_back;      ///< with conveyor.belt_liner
+  std::vector<std::string> notes;
+};
+
+/// Throws InputError naming the missing or contradictory key.
+DesignContext design_context(const CaseFile& c);
+
+} // namespace chute::app

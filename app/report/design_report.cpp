@@ -1,0 +1,352 @@
+#include "app/report/design_report.h"
+
+#include "app/report/dxf.h"
+#include "app/report/html_page.h"
+#include "app/report/svg_plot.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace chute::app {
+namespace {
+
+using design::HeadChuteDesign;
+using units::Dimension;
+constexpr double deg = std::numbers::pi / 180.0;
+constexpr auto STD = Provenance::standard;
+constexpr auto PUBR = Provenance::published_rederived;
+constexpr auto DER = Provenance::derived;
+constexpr auto IN = Provenance::measured;
+
+// A list of named quantities: the summary of a design. JSON rows carry SI values.
+Table summary_table(std::string key, std::string title) {
+  return Table(std::move(key), std::move(title),
+               {Column("quantity", "quantity"), Column("symbol", "symbol"),
+                Column("value", "value"), Column("unit", "unit"),
+                Column("provenance", "provenance")});
+}
+
+void add(Table& t, const std::string& name, const std::string& symbol, double si, Dimension dim,
+         const std::string& unit, Provenance p) {
+  double shown = units::from_si(si, unit, dim);
+  if (shown == 0.0)
+    shown = 0.0; // no "-0"
+  t.add_row({name, symbol, fmt::format("{:.4g}", shown), unit, std::string(tag(p))});
+}
+
+// Summary rows in JSON: SI value, SI unit, provenance.
+nlohmann::json
+summary_json(const std::vector<std::tuple<std::string, double, Dimension, Provenance>>& q) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, si, dim, p] : q)
+    j[name] = {{"value", std::isfinite(si) ? nlohmann::json(si) : nlohmann::json(nullptr)},
+               {"unit", std::string(units::si_symbol(dim))},
+               {"provenance", std::string(tag(p))}};
+  return j;
+}
+
+std::vector<double> xs(const std::vector<design::TrajectoryStation>& st) {
+  std::vector<double> v;
+  for (const auto& s : st)
+    v.push_back(s.x);
+  return v;
+}
+std::vector<double> ys(const std::vector<design::TrajectoryStation>& st) {
+  std::vector<double> v;
+  for (const auto& s : st)
+    v.push_back(s.y);
+  return v;
+}
+
+// Stations of a trajectory up to a vertical level or a horizontal reach, for drawing.
+std::vector<design::TrajectoryStation> clip(const std::vector<design::TrajectoryStation>& st,
+                                            double x_max, double y_min) {
+  std::vector<design::TrajectoryStation> out;
+  for (const auto& s : st) {
+    if (s.x > x_max || s.y < y_min)
+      break;
+    out.push_back(s);
+  }
+  return out;
+}
+
+void draw_conveyor(SvgPlot& p, const DesignContext& ctx, const design::PulleyDischarge& dis) {
+  const double R_h = ctx.input.pulley.R_h, R_s = dis.R_s;
+  std::vector<double> cx, cy;
+  for (int i = 0; i <= 72; ++i) {
+    cx.push_back(R_h * std::cos(i * 5 * deg));
+    cy.push_back(R_h * std::sin(i * 5 * deg));
+  }
+  p.line("head pulley", cx, cy, 7);
+  // The carrying belt approaching the tangent point, and the return run.
+  const double a = ctx.input.pulley.alpha_b;
+  const double tx = R_s * std::sin(-a), ty = R_s * std::cos(-a);
+  p.line("feed belt", {tx - 4.0 * std::cos(a), tx}, {ty - 4.0 * std::sin(a), ty}, 7);
+  p.line("", {-4.0, 0.0}, {-R_s, -R_s}, 7);
+}
+
+} // namespace
+
+Report design_report(const DesignContext& ctx, const HeadChuteDesign& d) {
+  Report rep;
+  const auto& in = ctx.input;
+  Table summary =
+      summary_table("summary", fmt::format("Head-chute design: {} on {} at {:.3g} % "
+                                           "moisture — {}",
+                                           ctx.ore, ctx.liner, 100 * ctx.moisture_content,
+                                           design::name_of(d.status)));
+  std::vector<std::tuple<std::string, double, Dimension, Provenance>> q;
+  auto put = [&](const std::string& name, const std::string& sym, double si, Dimension dim,
+                 const std::string& unit, Provenance p) {
+    add(summary, name, sym, si, dim, unit, p);
+    q.emplace_back(name, si, dim, p);
+  };
+  const auto& c = d.discharge.centroid;
+  put("discharge angle from top dead centre", "theta_d", c.theta_d, Dimension::angle, "deg", STD);
+  put("discharge speed", "V_d", c.V_d, Dimension::velocity, "m/s", STD);
+  put("burden height (rectangular equivalent)", "h_b", d.discharge.burden.h_b, Dimension::length,
+      "mm", STD);
+  put("critical liner angle (design constraint)", "beta_crit", in.liner.critical_angle,
+      Dimension::angle, "deg", DER);
+  put("hood radius", "R_1", d.hood.radius, Dimension::length, "m", DER);
+  put("hood entry, ahead of the pulley centre", "x_1", d.hood.x_start, Dimension::length, "m", DER);
+  put("hood entry slope", "psi_1", d.hood.psi_start, Dimension::angle, "deg", DER);
+  put("hood lip slope", "psi_2", d.hood.psi_end, Dimension::angle, "deg", DER);
+  put("stream speed entering the hood", "v_1", d.hood_entry_speed, Dimension::velocity, "m/s",
+      PUBR);
+  put("stream speed at the hood lip", "v_2", d.hood_exit_speed, Dimension::velocity, "m/s", PUBR);
+  put("spoon radius", "R_2", d.spoon.radius, Dimension::length, "m", DER);
+  put("spoon entry slope", "psi_3", d.spoon.psi_start, Dimension::angle, "deg", DER);
+  put("spoon lip slope", "beta_exit", d.exit_angle, Dimension::angle, "deg", DER);
+  put("spoon lip, ahead of the pulley centre", "x_lip", d.spoon.x_end, Dimension::length, "m", DER);
+  put("spoon lip height below the pulley centre", "y_lip", d.spoon.y_end, Dimension::length, "m",
+      DER);
+  put("stream speed entering the spoon", "v_3", d.spoon_entry_speed, Dimension::velocity, "m/s",
+      PUBR);
+  put("exit speed", "v_exit", d.exit_speed, Dimension::velocity, "m/s", PUBR);
+  put("exit speed along the receiving belt", "v_exit cos beta", d.exit_speed_along_belt,
+      Dimension::velocity, "m/s", PUBR);
+  put("receiving belt speed", "V_b2", in.receiving.speed, Dimension::velocity, "m/s", IN);
+  put("exit stream thickness", "h_exit", d.exit_thickness, Dimension::length, "mm", STD);
+  put("largest normal pressure on hood and spoon", "p_max", d.max_pressure, Dimension::stress,
+      "kPa", PUBR);
+  if (ctx.carry_back) {
+    put("belt carry-back film", "t_bc", ctx.carry_back->carry_back.t_bc, Dimension::length, "mm",
+        DER);
+    put("carry-back rate", "m_cb", ctx.carry_back->carry_back_rate, Dimension::mass_flow, "t/h",
+        DER);
+  }
+
+  Table constraints("constraints", "Design constraints (margin >= 0 is met)",
+                    {Column("constraint", "constraint"),
+                     Column("margin", "margin", std::nullopt, "", DER, 4), Column("unit", "unit"),
+                     Column("met", "met")});
+  for (const auto& k : d.constraints)
+    constraints.add_row({k.name, k.margin, k.unit, std::string(k.satisfied() ? "yes" : "NO")});
+
+  Table profile("profile", "Stream along the chute (CVODE, side walls and adhesion)",
+                {Column("part", "part"), Column("s", "s", Dimension::length, "m", STD),
+                 Column("x", "x", Dimension::length, "m", STD),
+                 Column("y", "y", Dimension::length, "m", STD),
+                 Column("psi", "slope", Dimension::angle, "deg", STD),
+                 Column("v", "v", Dimension::velocity, "m/s", PUBR),
+                 Column("h", "h", Dimension::length, "mm", STD),
+                 Column("p", "p", Dimension::stress, "kPa", PUBR)});
+  std::string csv = "part,s_m,x_m,y_m,slope_rad,v_m_per_s,h_m,p_Pa\n";
+  std::vector<double> s_h, v_h, h_h, p_h, s_s, v_s, h_s, p_s;
+  auto rows = [&](const char* part, const design::ChuteFlowResult& f, std::vector<double>& S,
+                  std::vector<double>& V, std::vector<double>& H, std::vector<double>& P) {
+    for (std::size_t i = 0; i < f.stations.size(); ++i) {
+      const auto& st = f.stations[i];
+      csv += fmt::format("{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", part, st.s, st.x,
+                         st.y, st.psi, st.v, st.h, st.p);
+      S.push_back(st.s);
+      V.push_back(st.v);
+      H.push_back(1e3 * st.h);
+      P.push_back(st.p / 1e3);
+      if (i % 8 == 0 || i + 1 == f.stations.size())
+        profile.add_row({std::string(part), st.s, st.x, st.y, st.psi, st.v, st.h, st.p});
+    }
+  };
+  rows("hood", d.hood_flow, s_h, v_h, h_h, p_h);
+  rows("spoon", d.spoon_flow, s_s, v_s, h_s, p_s);
+  rep.files.emplace_back("profile.csv", csv);
+
+  // The drawing, to scale.
+  SvgPlot draw(fmt::format("{} on {}: head chute to scale ({})", ctx.ore, ctx.liner,
+                           design::name_of(d.status)),
+               "x [m] (forward from the head-pulley centre)", "y [m]");
+  draw.equal_aspect();
+  draw_conveyor(draw, ctx, d.discharge);
+  const double y_floor = in.receiving.surface_y;
+  const double x_reach = std::max(d.hood.x_start, d.spoon.x_end) + 1.0;
+  const char* names[] = {"stream lower boundary", "stream centroid", "stream upper boundary"};
+  int k = 0;
+  for (const auto* t : {&d.envelopes.lower, &d.envelopes.centroid, &d.envelopes.upper}) {
+    if (*t) {
+      const auto st = clip((*t)->stations, d.hood.x_start + 0.3, d.hood.y_start - 0.5);
+      draw.line(names[k], xs(st), ys(st), 0, k != 1);
+    }
+    ++k;
+  }
+  std::vector<double> hx, hy, sx, sy;
+  for (const auto& p : d.hood.points())
+    hx.push_back(p.x), hy.push_back(p.y);
+  draw.line("hood", hx, hy, 1);
+  sx.push_back(d.spoon_lead_in_start.x);
+  sy.push_back(d.spoon_lead_in_start.y);
+  for (const auto& p : d.spoon.points())
+    sx.push_back(p.x), sy.push_back(p.y);
+  draw.line("spoon", sx, sy, 2);
+  if (!d.fall.stations.empty())
+    draw.line("stream, hood lip to spoon", xs(d.fall.stations), ys(d.fall.stations), 0, true);
+  draw.line("receiving belt", {in.receiving.x_min - 0.5, in.receiving.x_max + 0.5},
+            {y_floor, y_floor}, 3);
+  draw.note(d.hood.centre_x, d.hood.centre_y, fmt::format("hood R {:.2f} m", d.hood.radius));
+  draw.note(d.spoon.x_end + 0.1, d.spoon.y_end + 0.15,
+            fmt::format("spoon R {:.2f} m, lip {:.1f} deg", d.spoon.radius, d.exit_angle / deg));
+  draw.note(0.2, y_floor + 0.2, fmt::format("drop {:.2f} m to the receiving belt", -y_floor));
+  draw.note(d.spoon.x_end, y_floor - 0.25, fmt::format("lip at x = {:.2f} m", d.spoon.x_end));
+  (void)x_reach;
+  const std::string drawing = draw.render(900, 720);
+  rep.files.emplace_back("design.svg", drawing);
+
+  auto along = [&](const std::string& title, const std::string& ylabel,
+                   const std::vector<double>& yh, const std::vector<double>& ysp) {
+    SvgPlot p(title, "distance along the chute s [m] (hood, then spoon from its entry)", ylabel);
+    p.x_from_zero();
+    p.y_from_zero();
+    p.line("hood", s_h, yh, 1);
+    p.line("spoon", s_s, ysp, 2);
+    return p.render();
+  };
+  const std::string pv = along("Stream speed", "v [m/s]", v_h, v_s);
+  const std::string ph = along("Stream thickness", "h [mm]", h_h, h_s);
+  const std::string pp = along("Normal pressure on the liner", "p [kPa]", p_h, p_s);
+  rep.files.emplace_back("velocity.svg", pv);
+  rep.files.emplace_back("thickness.svg", ph);
+  rep.files.emplace_back("pressure.svg", pp);
+
+  // DXF for CAD, metres, one layer per part.
+  DxfWriter dxf;
+  dxf.layer("PULLEY", 7);
+  dxf.layer("HOOD", 1);
+  dxf.layer("SPOON", 3);
+  dxf.layer("STREAM", 5);
+  dxf.layer("BELT", 4);
+  dxf.layer("NOTES", 2);
+  dxf.circle("PULLEY", 0, 0, in.pulley.R_h);
+  auto to_pairs = [](const std::vector<design::Point2>& pts) {
+    std::vector<std::pair<double, double>> v;
+    for (const auto& p : pts)
+      v.emplace_back(p.x, p.y);
+    return v;
+  };
+  dxf.polyline("HOOD", to_pairs(d.hood.points()));
+  std::vector<design::Point2> spoon_outline{d.spoon_lead_in_start};
+  for (const auto& p : d.spoon.points())
+    spoon_outline.push_back(p);
+  dxf.polyline("SPOON", to_pairs(spoon_outline));
+  if (d.envelopes.centroid) {
+    std::vector<std::pair<double, double>> st;
+    for (const auto& s : clip(d.envelopes.centroid->stations, d.hood.x_start + 0.3, y_floor))
+      st.emplace_back(s.x, s.y);
+    if (st.size() >= 2)
+      dxf.polyline("STREAM", st);
+  }
+  dxf.line("BELT", in.receiving.x_min, y_floor, in.receiving.x_max, y_floor);
+  dxf.text("NOTES", 0.0, 0.5 + in.pulley.R_h, 0.08,
+           fmt::format("chute: {} on {}, units m", ctx.ore, ctx.liner));
+  rep.files.emplace_back("chute.dxf", dxf.str());
+
+  rep.tables = {summary, constraints, profile};
+  rep.warnings = ctx.notes;
+  if (d.status != HeadChuteDesign::Status::designed)
+    for (const auto& k2 : d.constraints)
+      if (!k2.satisfied())
+        rep.warnings.push_back(
+            fmt::format("constraint not met: {} (margin {:.4g} {})", k2.name, k2.margin, k2.unit));
+
+  HtmlPage page;
+  page.title = summary.title;
+  page.summary.push_back(fmt::format("{}: exit speed {:.2f} m/s at {:.1f} deg, {:.2f} m/s along "
+                                     "the belt (belt {:.2f} m/s)",
+                                     design::name_of(d.status), d.exit_speed, d.exit_angle / deg,
+                                     d.exit_speed_along_belt, in.receiving.speed));
+  page.summary.push_back(fmt::format("hood R {:.2f} m from {:.1f} to {:.1f} deg; spoon R {:.2f} m "
+                                     "from {:.1f} to {:.1f} deg; {} candidates searched",
+                                     d.hood.radius, d.hood.psi_start / deg, d.hood.psi_end / deg,
+                                     d.spoon.radius, d.spoon.psi_start / deg, d.exit_angle / deg,
+                                     d.candidates));
+  page.figures = {{"The head chute to scale", drawing},
+                  {"Stream speed along the chute", pv},
+                  {"Stream thickness along the chute", ph},
+                  {"Normal pressure along the chute", pp}};
+  page.tables = {&rep.tables[0], &rep.tables[1], &rep.tables[2]};
+  page.notes = rep.warnings;
+  page.notes.push_back("Provenance: STD standard mechanics, PUB-R published results re-derived, "
+                       "DER this project's derivation (calibrate), INPUT from the case file.");
+  rep.files.emplace_back("design.html", page.str());
+  rep.extra_json["design"] = summary_json(q);
+  rep.extra_json["status"] = design::name_of(d.status);
+  return rep;
+}
+
+Report trajectory_report(const DesignContext& ctx, const design::PulleyDischarge& dis,
+                         const design::StreamTrajectories& env) {
+  Report rep;
+  Table summary = summary_table("summary", fmt::format("Discharge and trajectory: {} ({})", ctx.ore,
+                                                       design::name_of(dis.status)));
+  std::vector<std::tuple<std::string, double, Dimension, Provenance>> q;
+  auto put = [&](const std::string& name, const std::string& sym, double si, Dimension dim,
+                 const std::string& unit, Provenance p) {
+    add(summary, name, sym, si, dim, unit, p);
+    q.emplace_back(name, si, dim, p);
+  };
+  put("burden cross-section", "A_b", dis.burden.A_b, Dimension::area, "m^2", STD);
+  put("burden height (rectangular equivalent)", "h_b", dis.burden.h_b, Dimension::length, "mm",
+      STD);
+  put("burden-centroid radius", "R_b", dis.R_b, Dimension::length, "m", STD);
+  for (const auto& [name, layer] :
+       {std::pair{"lower", &dis.lower}, std::pair{"centroid", &dis.centroid},
+        std::pair{"upper", &dis.upper}}) {
+    put(fmt::format("{} layer: discharge angle from TDC", name), "theta_d", layer->theta_d,
+        Dimension::angle, "deg", STD);
+    put(fmt::format("{} layer: speed", name), "V_d", layer->V_d, Dimension::velocity, "m/s", STD);
+  }
+  Table path("trajectory", "Stream centroid trajectory",
+             {Column("t", "t", Dimension::time, "s", STD),
+              Column("x", "x", Dimension::length, "m", STD),
+              Column("y", "y", Dimension::length, "m", STD),
+              Column("speed", "|v|", Dimension::velocity, "m/s", STD),
+              Column("L", "L", Dimension::length, "mm", STD)});
+  if (env.centroid) {
+    const auto st = clip(env.centroid->stations, 1e9, ctx.input.receiving.surface_y);
+    for (std::size_t i = 0; i < st.size(); i += 5)
+      path.add_row({st[i].t, st[i].x, st[i].y, st[i].speed, st[i].L});
+  }
+  SvgPlot draw(fmt::format("{}: stream leaving the head pulley", ctx.ore),
+               "x [m] (forward from the head-pulley centre)", "y [m]");
+  draw.equal_aspect();
+  draw_conveyor(draw, ctx, dis);
+  const char* names[] = {"lower boundary", "centroid", "upper boundary"};
+  int k = 0;
+  for (const auto* t : {&env.lower, &env.centroid, &env.upper}) {
+    if (*t) {
+      const auto st = clip((*t)->stations, 1e9, ctx.input.receiving.surface_y);
+      draw.line(names[k], xs(st), ys(st), 0, k != 1);
+    }
+    ++k;
+  }
+  draw.line("receiving belt", {ctx.input.receiving.x_min, ctx.input.receiving.x_max},
+            {ctx.input.receiving.surface_y, ctx.input.receiving.surface_y}, 3);
+  rep.files.emplace_back("trajectory.svg", draw.render(900, 720));
+  rep.tables = {summary, path};
+  rep.extra_json["discharge"] = summary_json(q);
+  rep.warnings = ctx.notes;
+  return rep;
+}
+
+} // namespace chute::app
