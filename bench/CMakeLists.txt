@@ -2,3 +2,7 @@
 add_executable(bench_liner_angle liner_angle_bench.cpp)
 target_link_libraries(bench_liner_angle PRIVATE chute_design fmt::fmt)
 chute_target_defaults(bench_liner_angle)
+
+add_executable(bench_design design_bench.cpp)
+target_link_libraries(bench_design PRIVATE chute_design fmt::fmt)
+chute_target_defaults(bench_design)

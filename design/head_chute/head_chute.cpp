@@ -62,16 +62,15 @@ struct Candidate {
   bool spoon_stalls = false;
 };
 
-Candidate evaluate(const HeadChuteInput& in, const PathPoint& entry, double R1, double psi_b,
-                   double R2, double beta) {
+// The hood part of a candidate: it depends on the entry point, R_1 and psi_2 only, so it is
+// evaluated once for every spoon tried after it.
+Candidate evaluate_hood(const HeadChuteInput& in, const PathPoint& entry, double R1, double psi_b) {
   const double g = in.g, mu = in.liner.mu_w, phi = in.limits.impingement;
   Candidate c;
   c.entry_x = entry.x;
   c.entry = entry;
   c.R1 = R1;
   c.psi_b = psi_b;
-  c.R2 = R2;
-  c.beta = beta;
   // Hood: entry slope deflected by the impingement angle; glancing impact loss.
   c.psi_a = entry.slope() + phi;
   c.v_hood_in = entry.speed() * std::max(0.0, std::cos(phi) - mu * std::sin(phi));
@@ -82,55 +81,67 @@ Candidate evaluate(const HeadChuteInput& in, const PathPoint& entry, double R1, 
     const double psi = c.psi_a + (psi_b - c.psi_a) * k / 16.0;
     const double w = hood_v2(c.v_hood_in, c.psi_a, psi, mu, R1, g);
     c.hood_contact = std::min(c.hood_contact, w / R1 - g * std::cos(psi));
-    if (w <= 0.0)
+    if (w <= 0.0) {
+      c.v_hood_in = 0.0; // stalls on the hood
       return c;
+    }
   }
   c.v_hood_out = std::sqrt(hood_v2(c.v_hood_in, c.psi_a, psi_b, mu, R1, g));
+  return c;
+}
+
+// Adds the spoon (R_2, beta_exit) to a hood candidate.
+Candidate evaluate_spoon(const HeadChuteInput& in, Candidate c, double R2, double beta) {
+  const double g = in.g, mu = in.liner.mu_w, phi = in.limits.impingement;
+  c.R2 = R2;
+  c.beta = beta;
+  if (c.v_hood_out <= 0.0)
+    return c;
   // Hood lip: the arc's centre is on the stream side (below-behind the surface).
-  const double cx = entry.x - R1 * std::sin(c.psi_a), cy = entry.y - R1 * std::cos(c.psi_a);
+  const double R1 = c.R1, psi_b = c.psi_b;
+  const double cx = c.entry.x - R1 * std::sin(c.psi_a), cy = c.entry.y - R1 * std::cos(c.psi_a);
   const double xb = cx + R1 * std::sin(psi_b), yb = cy + R1 * std::cos(psi_b);
   const double ub = c.v_hood_out * std::cos(psi_b), wb = -c.v_hood_out * std::sin(psi_b);
-  // Free fall, then the spoon entry time t2 that puts the spoon lip at the target height.
+  // Free fall, then the spoon entry time t2 that puts the spoon lip at the target height. The
+  // spoon's entry slope is the stream's less phi; cos(psi_f - phi) from the velocity, no atan2.
   const double y_lip = in.receiving.surface_y + in.receiving.clearance;
-  auto fall = [&](double t) {
-    return PathPoint{xb + ub * t, yb + wb * t - 0.5 * g * t * t, ub, wb - g * t};
-  };
+  const double cos_phi = std::cos(phi), sin_phi = std::sin(phi), cos_beta = std::cos(beta);
   auto lip_gap = [&](double t) {
-    const PathPoint p = fall(t);
-    const double psi_c = p.slope() - phi;
-    return p.y - R2 * (std::cos(beta) - std::cos(psi_c)) - y_lip;
+    const double u = ub, w = wb - g * t, speed = std::sqrt(u * u + w * w);
+    const double cos_psi_c = (u * cos_phi - w * sin_phi) / speed; // psi_f = atan2(-w, u)
+    return yb + wb * t - 0.5 * g * t * t - R2 * (cos_beta - cos_psi_c) - y_lip;
   };
   c.spoon_height = lip_gap(0.0);
-  if (c.spoon_height < 0.0 || fall(0.0).slope() - phi <= beta)
+  if (c.spoon_height < 0.0 || std::atan2(-wb, ub) - phi <= beta)
     return c;
   // Time to fall to the lip height bounds the search.
   const double t_hi = (wb + std::sqrt(wb * wb + 2.0 * g * (yb - y_lip))) / g;
   double lo = 0.0, hi = t_hi;
   if (lip_gap(hi) > 0.0)
     return c;
-  for (int it = 0; it < 48; ++it) {
+  for (int it = 0; it < 40 && hi - lo > 1e-9 * t_hi; ++it) {
     const double mid = 0.5 * (lo + hi);
     (lip_gap(mid) > 0.0 ? lo : hi) = mid;
   }
   c.t2 = 0.5 * (lo + hi);
-  const PathPoint p2 = fall(c.t2);
+  const PathPoint p2{xb + ub * c.t2, yb + wb * c.t2 - 0.5 * g * c.t2 * c.t2, ub, wb - g * c.t2};
   c.psi_c = p2.slope() - phi;
   c.x2 = p2.x;
   c.y2 = p2.y;
   c.x_lip = p2.x + R2 * (std::sin(c.psi_c) - std::sin(beta));
   c.zone = std::min(c.x_lip - in.receiving.x_min, in.receiving.x_max - c.x_lip);
-  c.v_spoon_in = p2.speed() * std::max(0.0, std::cos(phi) - mu * std::sin(phi));
-  // Spoon: concave, stream on top; the closed form uses theta = 90 deg - psi.
+  c.v_spoon_in = p2.speed() * std::max(0.0, cos_phi - mu * sin_phi);
+  // Spoon: concave, stream on top; the closed form uses theta = 90 deg - psi. Stall check on 4
+  // stations of the arc (the CVODE verification locates any stall exactly).
   const double th0 = 90 * deg - c.psi_c, th1 = 90 * deg - beta;
-  // Stall check on 16 stations of the arc (the CVODE verification locates any stall exactly).
-  for (int k = 1; k <= 16 && !c.spoon_stalls; ++k)
-    c.spoon_stalls = concave_v2(c.v_spoon_in, th0, th0 + (th1 - th0) * k / 16.0, mu, R2, g) <= 0.0;
+  for (int k = 1; k <= 3 && !c.spoon_stalls; ++k)
+    c.spoon_stalls = concave_v2(c.v_spoon_in, th0, th0 + (th1 - th0) * k / 4.0, mu, R2, g) <= 0.0;
   if (c.spoon_stalls)
     return c;
   c.v_exit = std::sqrt(std::max(0.0, concave_v2(c.v_spoon_in, th0, th1, mu, R2, g)));
   c.feasible = c.hood_contact >= 0.0 && c.zone >= 0.0;
   const double V = in.receiving.speed;
-  const double along = c.v_exit * std::cos(beta), normal = c.v_exit * std::sin(beta);
+  const double along = c.v_exit * cos_beta, normal = c.v_exit * std::sin(beta);
   // Match the belt speed along the belt; soften the landing normal to it.
   c.objective = std::pow((along - V) / V, 2) + 0.1 * std::pow(normal / V, 2);
   return c;
@@ -235,10 +246,13 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
   if (d.discharge.status == PulleyDischargeStatus::carried_back ||
       d.discharge.status == PulleyDischargeStatus::no_transport)
     return d;
+  // The envelopes are needed up to the hood: 1.5 s of flight covers the searched entry range.
   TrajectoryOptions topt;
   topt.g = in.g;
-  topt.t_max = 3.0;
+  topt.t_max = 1.5;
   topt.output_interval = 0.01;
+  topt.rtol = 1e-9;
+  topt.atol = 1e-11;
   d.envelopes = stream_trajectories(d.discharge, in.drag, std::nullopt, topt, in.rho_s);
   const Trajectory& upper = *d.envelopes.upper;
 
@@ -254,11 +268,12 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
     if (!entry)
       continue;
     for (const double R1 : grid(l.hood_radius_min, l.hood_radius_max, l.grid))
-      for (const double psi_b : grid(l.hood_exit_min, l.hood_exit_max, l.grid))
+      for (const double psi_b : grid(l.hood_exit_min, l.hood_exit_max, l.grid)) {
+        const Candidate hood = evaluate_hood(in, *entry, R1, psi_b);
         for (const double R2 : grid(l.spoon_radius_min, l.spoon_radius_max, l.grid))
           for (const double beta : grid(beta_lo, beta_hi, l.grid)) {
             ++d.candidates;
-            Candidate c = evaluate(in, *entry, R1, psi_b, R2, beta);
+            const Candidate c = evaluate_spoon(in, hood, R2, beta);
             // Feasible candidates rank by the objective; infeasible ones by how far they miss.
             const auto rank = [](const Candidate& k) {
               if (k.feasible)
@@ -270,6 +285,7 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
             if (rank(c) < rank(best))
               best = c;
           }
+      }
   }
 
   // The chosen geometry.

@@ -1,0 +1,79 @@
+// Benchmark (not a test): one head-chute design (median of repeated runs), and a sweep of 1000
+// designs over belt speed and moisture content on one core, as a designer's parameter study would.
+// The ore's wall friction, adhesion and critical angle vary with moisture content as in the
+// illustrative examples.
+
+#include "design/head_chute/head_chute.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <string_view>
+#include <vector>
+
+using namespace chute::design;
+
+namespace {
+
+constexpr double deg = std::numbers::pi / 180.0;
+
+HeadChuteInput input(double belt_speed, double mc) {
+  HeadChuteInput in;
+  in.load.mdot = 4000.0 / 3.6;
+  in.load.rho_bulk = 2100.0 + 1000.0 * mc;
+  in.load.V_b = belt_speed;
+  in.load.section = BeltSection::cema_troughed;
+  in.load.trough = {1.6, 0.6, 35 * deg, 20 * deg, std::nullopt};
+  in.pulley.R_h = 0.625;
+  in.pulley.t_belt = 0.022;
+  // Stickier with moisture: tau_wa and the critical angle rise.
+  in.liner = {"ceramic", std::tan((24.0 + 20.0 * mc) * deg), 100.0 + 3000.0 * mc,
+              (24.0 + 40.0 * mc) * deg, 0.4};
+  in.receiving = {4.5, -5.0, 0.5, 4.5, 0.1};
+  in.chute_width = 1.6;
+  in.rho_s = in.load.rho_bulk;
+  return in;
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "--once") { // for callgrind
+    fmt::print("{}\n", name_of(design_head_chute(input(4.5, 0.10)).status));
+    return 0;
+  }
+  std::vector<double> ms;
+  HeadChuteDesign d;
+  for (int run = 0; run < 21; ++run) {
+    const auto t0 = std::chrono::steady_clock::now();
+    d = design_head_chute(input(4.5, 0.10));
+    if (run > 0)
+      ms.push_back(ms_since(t0));
+  }
+  std::sort(ms.begin(), ms.end());
+  fmt::print("one design: median {:.2f} ms (min {:.2f}, max {:.2f}, {} runs, {} candidates) - {}\n",
+             ms[ms.size() / 2], ms.front(), ms.back(), ms.size(), d.candidates, name_of(d.status));
+  fmt::print("  target < 20 ms: {}\n", ms[ms.size() / 2] < 20.0 ? "met" : "NOT met");
+
+  int designed = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 25; ++j) {
+      const HeadChuteDesign s =
+          design_head_chute(input(3.0 + 3.0 * i / 39.0, 0.06 + 0.08 * j / 24.0));
+      designed += s.status == HeadChuteDesign::Status::designed;
+    }
+  const double total = ms_since(t0) / 1e3;
+  fmt::print("sweep of 1000 designs (belt speed 3-6 m/s x moisture 6-14 %): {:.2f} s, {} met "
+             "every constraint\n",
+             total, designed);
+  fmt::print("  target < 5 s on one core: {}\n", total < 5.0 ? "met" : "NOT met");
+  return 0;
+}
