@@ -124,6 +124,17 @@ DesignContext design_context(const CaseFile& c) {
                                     ds.liner, ore.name, 100 * ore.samples[s].moisture_content,
                                     design::name_of(row.dynamic.status)));
   }
+  design::BuildUpProperties bu;
+  bu.tau_wa0 = row.props.tau_wa;
+  bu.k_wa = row.k_wa.value_or(0.0);
+  bu.phi_w = row.props.phi_w;
+  bu.C_h =
+      row.props.bulk.kind == design::YieldLocus::Kind::linear ? row.props.bulk.b : row.props.bulk.C;
+  bu.phi_t = std::atan(row.mu_int);
+  bu.mu_int = row.mu_int;
+  bu.t_min = row.props.t_min;
+  bu.rho_bulk = rho;
+  in.build_up = bu;
   in.receiving = *c.receiving;
   in.chute_width = ds.chute_width;
   in.rho_s = ds.stream_density.value_or(rho);

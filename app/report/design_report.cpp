@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace chute::app {
@@ -132,6 +133,13 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d) {
   put("exit stream thickness", "h_exit", d.exit_thickness, Dimension::length, "mm", STD);
   put("largest normal pressure on hood and spoon", "p_max", d.max_pressure, Dimension::stress,
       "kPa", PUBR);
+  if (d.spoon_build_up) {
+    put("build-up height where the stream lands on the spoon", "H_b", d.spoon_build_up->H_b,
+        Dimension::length, "mm", DER);
+    summary.add_row({std::string("build-up on the spoon"), std::string("-"),
+                     std::string(design::name_of(d.spoon_build_up->status)), std::string("-"),
+                     std::string("DER")});
+  }
   if (ctx.carry_back) {
     put("belt carry-back film", "t_bc", ctx.carry_back->carry_back.t_bc, Dimension::length, "mm",
         DER);
@@ -225,6 +233,25 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d) {
   const std::string pv = along("Stream speed", "v [m/s]", v_h, v_s);
   const std::string ph = along("Stream thickness", "h [mm]", h_h, h_s);
   const std::string pp = along("Normal pressure on the liner", "p [kPa]", p_h, p_s);
+  std::string pb;
+  if (d.spoon_build_up && !d.spoon_build_up->history.empty()) {
+    SvgPlot p("Build-up on the spoon, layer by layer (§4.6)", "layer i",
+              "height [mm]   (solid: build-up H_b; dashed: bond depth of the layer)");
+    p.x_from_zero();
+    p.y_from_zero();
+    std::vector<double> i_s, h_s2, t_s;
+    for (const auto& inc : d.spoon_build_up->history) {
+      i_s.push_back(static_cast<double>(inc.i));
+      h_s2.push_back(1e3 * inc.h_i);
+      t_s.push_back(std::isfinite(inc.t_b) ? 1e3 * inc.t_b
+                                           : std::numeric_limits<double>::quiet_NaN());
+    }
+    p.line("H_b", i_s, h_s2, 1);
+    p.markers("", i_s, h_s2, 1);
+    p.line("t_b", i_s, t_s, 2, true);
+    pb = p.render();
+    rep.files.emplace_back("build_up.svg", pb);
+  }
   rep.files.emplace_back("velocity.svg", pv);
   rep.files.emplace_back("thickness.svg", ph);
   rep.files.emplace_back("pressure.svg", pp);
@@ -284,6 +311,8 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d) {
                   {"Stream speed along the chute", pv},
                   {"Stream thickness along the chute", ph},
                   {"Normal pressure along the chute", pp}};
+  if (!pb.empty())
+    page.figures.emplace_back("Build-up growth on the spoon", pb);
   page.tables = {&rep.tables[0], &rep.tables[1], &rep.tables[2]};
   page.notes = rep.warnings;
   page.notes.push_back("Provenance: STD standard mechanics, PUB-R published results re-derived, "

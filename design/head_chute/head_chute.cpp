@@ -352,6 +352,30 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
             ChuteSegment::straight(std::max(1e-6, l.spoon_lead_in - hit.along)));
       spoon.segments.push_back(ChuteSegment::concave(
           best.R2, std::max(1e-6, (hit.segment == 0 ? best.psi_c : psi_hit) - best.beta)));
+      if (in.build_up && d.spoon_entry_speed > 0.0) {
+        const BuildUpProperties& props = *in.build_up;
+        BuildUpInput bu;
+        bu.key = "design.build_up";
+        bu.mdot = in.load.mdot;
+        bu.v_0 = d.hood_flow.end.v;
+        bu.h_o = std::max(1e-3, d.hood_flow.end.y - hit.at.y);
+        bu.beta_p = std::clamp(psi_hit, 0.0, 89.0 * deg);
+        bu.alpha_p = std::clamp(std::atan2(-hit.at.w, hit.at.u), bu.beta_p, 90.0 * deg);
+        bu.facing = PlateFacing::sloping_away;
+        bu.rho_s = in.rho_s;
+        bu.rho_bulk = props.rho_bulk;
+        bu.tau_wa = LinearStrength{props.tau_wa0, props.k_wa};
+        bu.phi_w = props.phi_w;
+        bu.C_h = LinearStrength{props.C_h, 0.0};
+        bu.phi_t = props.phi_t;
+        bu.mu_w = in.liner.mu_w;
+        bu.mu_int = props.mu_int;
+        bu.t_min = props.t_min;
+        bu.dt_max = std::max(props.t_min, 5e-3);
+        bu.H_max = props.clearance;
+        bu.g = in.g;
+        d.spoon_build_up = build_up(bu);
+      }
       if (d.spoon_entry_speed > 0.0) {
         d.spoon_flow =
             chute_flow(spoon, {"chute.spoon", in.load.mdot, in.rho_s, b_w, d.spoon_entry_speed},

@@ -9,6 +9,7 @@
 // side walls and adhesion. Frame: x forward, y up, origin at the head-pulley centre; psi is a
 // slope below horizontal.
 
+#include "design/buildup/build_up.h"
 #include "design/flow/chute_flow.h"
 #include "design/stream/discharge.h"
 #include "design/stream/trajectory.h"
@@ -52,6 +53,19 @@ struct HeadChuteLimits {
   double spoon_lead_in = 0.5; ///< length of the spoon's straight back plate [m]
 };
 
+/// What the build-up check at the spoon impact needs (§4.6): the ore's wall and bulk strengths.
+struct BuildUpProperties {
+  double tau_wa0 = 0.0;   ///< tau_wa at sigma_1c = 0 [Pa]
+  double k_wa = 0.0;      ///< d tau_wa / d sigma_1c
+  double phi_w = 0.0;     ///< [rad]
+  double C_h = 0.0;       ///< cohesion of deposited ore (IYL intercept b) [Pa]
+  double phi_t = 0.0;     ///< [rad]
+  double mu_int = 0.0;    ///< stream over deposit
+  double t_min = 0.0;     ///< granular floor [m]
+  double rho_bulk = 0.0;  ///< [kg/m^3]
+  double clearance = 0.3; ///< H_max: build-up height at which the spoon is taken as blocked [m]
+};
+
 struct HeadChuteInput {
   BeltLoad load;
   HeadPulley pulley;
@@ -61,6 +75,7 @@ struct HeadChuteInput {
   double chute_width = 0.0; ///< b_w between the side walls [m]
   double rho_s = 0.0;       ///< stream density [kg/m^3]
   HeadChuteLimits limits;
+  std::optional<BuildUpProperties> build_up; ///< enables the build-up check at the spoon impact
   double g = 9.81;
 };
 
@@ -110,7 +125,9 @@ struct HeadChuteDesign {
   double max_pressure = 0.0;                            ///< on hood and spoon [Pa]
   double objective = 0.0;
   ChuteFlowResult hood_flow, spoon_flow; ///< CVODE verification
-  Trajectory fall;                       ///< hood lip to spoon
+  /// Build-up growth where the stream lands on the spoon (§4.6), with the hood lip as reference.
+  std::optional<BuildUpResult> spoon_build_up;
+  Trajectory fall; ///< hood lip to spoon
   std::vector<DesignConstraint> constraints;
   int candidates = 0; ///< evaluated in the search
 };

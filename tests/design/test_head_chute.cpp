@@ -76,6 +76,32 @@ TEST_SUITE("design.head_chute") {
     CHECK(d.exit_speed <= std::sqrt(4.5 * 4.5 + 2 * 9.81 * drop));
   }
 
+  TEST_CASE("the build-up check runs where the stream lands on the spoon") {
+    HeadChuteInput in = typical();
+    BuildUpProperties b;
+    b.tau_wa0 = 150.0;
+    b.phi_w = 25 * deg;
+    b.C_h = 800.0;
+    b.phi_t = 35 * deg;
+    b.mu_int = std::tan(35 * deg);
+    b.t_min = 4e-3;
+    b.rho_bulk = 2200.0;
+    in.build_up = b;
+    const HeadChuteDesign d = design_head_chute(in);
+    REQUIRE(d.spoon_build_up);
+    // A 5 deg glancing landing at several m/s scours a thin film: no layer thicker than one
+    // particle bonds, so the build-up stops at once.
+    CHECK(d.spoon_build_up->status == BuildUpStatus::stops_at_h_crit);
+    CHECK(d.spoon_build_up->H_b == doctest::Approx(0.0));
+    // Much stickier ore on a much flatter spoon entry builds up.
+    in.build_up->tau_wa0 = 2e4;
+    in.build_up->C_h = 2e4;
+    in.limits.impingement = 25 * deg;
+    const HeadChuteDesign sticky = design_head_chute(in);
+    REQUIRE(sticky.spoon_build_up);
+    CHECK(sticky.spoon_build_up->H_b > 0.0);
+  }
+
   TEST_CASE("a critical angle beyond the steepest allowed lip is reported by constraint") {
     HeadChuteInput in = typical();
     in.liner.critical_angle = 65 * deg;
