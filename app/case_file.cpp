@@ -259,7 +259,7 @@ DesignSection design_section(const YamlNode& node) {
   node.allow_only({"ore", "moisture_content", "liner", "chute_width", "stream_density",
                    "impingement_angle", "hood_entry", "hood_radius", "hood_exit_angle",
                    "spoon_radius", "spoon_exit_margin", "spoon_exit_max", "spoon_lead_in",
-                   "side_wall_pressure_ratio", "search_grid", "air_drag"});
+                   "side_wall_pressure_ratio", "search_grid", "air_drag", "rock_box"});
   DesignSection d;
   if (const auto o = node.optional("ore"))
     d.ore = o->text();
@@ -293,6 +293,26 @@ DesignSection design_section(const YamlNode& node) {
                                               "from 2 to 15)",
                                               n));
     l.grid = static_cast<int>(n);
+  }
+  if (const auto rb = node.optional("rock_box")) {
+    rb->allow_only({"static_angle", "lip_height", "floor_above_belt"});
+    d.rock_box_static_angle = rb->optional_quantity("static_angle", Dimension::angle);
+    if (d.rock_box_static_angle &&
+        !(*d.rock_box_static_angle > 0.0 && *d.rock_box_static_angle < 0.5 * std::numbers::pi))
+      throw InputError(rb->path() + ".static_angle",
+                       fmt::format("= {:.4g} deg is out of range (expected 0 deg < angle < 90 deg)",
+                                   *d.rock_box_static_angle * 180.0 / std::numbers::pi));
+    d.rock_box_lip_height = rb->optional_quantity("lip_height", Dimension::length).value_or(0.3);
+    d.rock_box_floor_above_belt =
+        rb->optional_quantity("floor_above_belt", Dimension::length).value_or(1.0);
+    if (!(d.rock_box_lip_height > 0.0))
+      throw InputError(
+          rb->path() + ".lip_height",
+          fmt::format("= {:.4g} m is out of range (expected > 0 m)", d.rock_box_lip_height));
+    if (!(d.rock_box_floor_above_belt > 0.0))
+      throw InputError(
+          rb->path() + ".floor_above_belt",
+          fmt::format("= {:.4g} m is out of range (expected > 0 m)", d.rock_box_floor_above_belt));
   }
   if (const auto a = node.optional("air_drag")) {
     a->allow_only({"model", "particle_size", "particle_density"});

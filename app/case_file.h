@@ -21,6 +21,9 @@ struct DesignSection {
   design::HeadChuteLimits limits;
   double K_v = 0.4;
   design::AirDrag drag;
+  std::optional<double> rock_box_static_angle; ///< gamma_s; default atan(mu_int) + 5 deg
+  double rock_box_lip_height = 0.3;            ///< h_s [m]
+  double rock_box_floor_above_belt = 1.0;      ///< box floor above the receiving belt [m]
 };
 
 struct CaseFile {

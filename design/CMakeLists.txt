@@ -31,4 +31,5 @@ target_sources(chute_design PRIVATE
   impact/impact_plate.cpp
   impact/flow_round.cpp
   buildup/build_up.cpp
-  rock_box/rock_box.cpp)
+  rock_box/rock_box.cpp
+  rock_box/rock_box_design.cpp)

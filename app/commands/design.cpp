@@ -10,7 +10,10 @@ int run_design(const CommonOptions& options, SourceMap& source) {
   const CaseFile c = read_case_file(options.case_file, source);
   const DesignContext ctx = design_context(c);
   const design::HeadChuteDesign d = design::design_head_chute(ctx.input);
-  const Report report = design_report(ctx, d);
+  std::optional<design::RockBoxDesign> box;
+  if (d.envelopes.centroid)
+    box = design::design_rock_box(ctx.rock_box, *d.envelopes.centroid);
+  const Report report = design_report(ctx, d, box);
   emit(report, "design", options,
        {{"command", "design"}, {"case_file", options.case_file}, {"case_name", c.name}});
   // No design that meets every constraint, or no discharge: the physics has no answer (exit 3),

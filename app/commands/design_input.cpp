@@ -135,6 +135,26 @@ DesignContext design_context(const CaseFile& c) {
   bu.t_min = row.props.t_min;
   bu.rho_bulk = rho;
   in.build_up = bu;
+  // The rock-box alternative: floor above the receiving belt, room up to just below the pulley.
+  design::RockBoxDesignInput& rb = ctx.rock_box;
+  rb.floor_y = c.receiving->surface_y + ds.rock_box_floor_above_belt;
+  rb.ceiling_y = -(in.pulley.R_h + in.pulley.t_belt) - 0.3;
+  rb.lip_height = ds.rock_box_lip_height;
+  rb.static_angle =
+      ds.rock_box_static_angle.value_or(std::atan(row.mu_int) + 5.0 * std::numbers::pi / 180.0);
+  rb.x_min = c.receiving->x_min;
+  rb.x_max = c.receiving->x_max;
+  rb.mdot = *belt.throughput;
+  rb.rho_s = ds.stream_density.value_or(rho);
+  rb.b_w = ds.chute_width;
+  rb.mu_int = row.mu_int;
+  rb.tau_a = bu.C_h;
+  // Cohesive or worse at the reference consolidation: treat as wet and sticky.
+  rb.wet_sticky = la.characterised[o].samples[s].K_f < 4.0;
+  rb.g = la.settings.g;
+  if (!ds.rock_box_static_angle)
+    ctx.notes.push_back("rock box: static angle estimated as atan(mu_int) + 5 deg [DER]; measure "
+                        "it (shear box, draw-down) and set design.rock_box.static_angle");
   in.receiving = *c.receiving;
   in.chute_width = ds.chute_width;
   in.rho_s = ds.stream_density.value_or(rho);

@@ -4,6 +4,7 @@
 // the belt load and pulley from `conveyor`. Shared by `chute design` and `chute trajectory`.
 
 #include "app/case_file.h"
+#include "design/rock_box/rock_box_design.h"
 
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@ struct DesignContext {
   double moisture_content = 0.0;
   std::optional<design::LinerAngleRow> liner_row; ///< the critical-angle row used
   std::optional<design::BeltRow> carry_back;      ///< with conveyor.belt_liner
+  design::RockBoxDesignInput rock_box; ///< the rock-box alternative
   std::vector<std::string> notes;
 };
 

@@ -3,6 +3,7 @@
 #include "app/report/dxf.h"
 #include "app/report/html_page.h"
 #include "app/report/svg_plot.h"
+#include "design/rock_box/rock_box_design.h"
 
 #include <fmt/format.h>
 
@@ -88,9 +89,28 @@ void draw_conveyor(SvgPlot& p, const DesignContext& ctx, const design::PulleyDis
   p.line("", {-4.0, 0.0}, {-R_s, -R_s}, 7);
 }
 
+std::string rock_box_verdict(design::RockBoxRecommendation r) {
+  using R = design::RockBoxRecommendation;
+  switch (r) {
+  case R::suitable:
+    return "suitable: the stream lands on retained ore and drains over the lip";
+  case R::not_self_draining:
+    return "not self-draining: the flowing layer feeds the static zone (build-up)";
+  case R::overfills_clearance:
+    return "overfills: retained ore plus the flowing layer exceed the clearance";
+  case R::trajectory_misses_static_zone:
+    return "no box in the searched range catches the stream on retained ore";
+  case R::wrong_choice_for_wet_sticky:
+    return "the wrong choice for this ore: wet and sticky, its static zone grows; prefer the "
+           "hood and spoon inside the liner's self-cleaning window";
+  }
+  return "?";
+}
+
 } // namespace
 
-Report design_report(const DesignContext& ctx, const HeadChuteDesign& d) {
+Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
+                     const std::optional<design::RockBoxDesign>& rock_box) {
   Report rep;
   const auto& in = ctx.input;
   Table summary =
@@ -289,6 +309,38 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d) {
   rep.files.emplace_back("chute.dxf", dxf.str());
 
   rep.tables = {summary, constraints, profile};
+  std::string page_rock_box;
+  if (rock_box) {
+    const auto& r = rock_box->result;
+    Table box = summary_table("rock_box", "Rock-box alternative: " +
+                                              rock_box_verdict(rock_box->recommendation));
+    std::vector<std::tuple<std::string, double, Dimension, Provenance>> qb;
+    auto putb = [&](const std::string& name, const std::string& sym, double si, Dimension dim,
+                    const std::string& unit, Provenance p) {
+      add(box, name, sym, si, dim, unit, p);
+      qb.emplace_back(name, si, dim, p);
+    };
+    putb("lip, ahead of the pulley centre", "x_lip", rock_box->lip_x, Dimension::length, "m", DER);
+    putb("box width, lip to back wall", "W_rb", rock_box->width, Dimension::length, "m", DER);
+    putb("box floor height", "y_floor", ctx.rock_box.floor_y, Dimension::length, "m", IN);
+    putb("lip height", "h_s", ctx.rock_box.lip_height, Dimension::length, "m", IN);
+    putb("static shear angle", "gamma_s", ctx.rock_box.static_angle, Dimension::angle, "deg", DER);
+    putb("static zone width", "W_s", r.zone.W_s, Dimension::length, "m", DER);
+    putb("impact on the static zone, from the lip", "x_imp", r.impact_point.x, Dimension::length,
+         "m", DER);
+    putb("speed over the lip", "v_lip", r.v_lip, Dimension::velocity, "m/s", PUBR);
+    putb("drain angle atan(mu_eff)", "", r.drain_angle, Dimension::angle, "deg", DER);
+    box.add_row({std::string("self-draining"), std::string("-"),
+                 std::string(r.self_draining ? "yes" : "no"), std::string("-"),
+                 std::string("DER")});
+    box.add_row({std::string("ore treated as wet and sticky"), std::string("-"),
+                 std::string(ctx.rock_box.wet_sticky ? "yes (ff_c < 4)" : "no"), std::string("-"),
+                 std::string("DER")});
+    rep.tables.push_back(box);
+    rep.extra_json["rock_box"] = summary_json(qb);
+    rep.extra_json["rock_box_recommendation"] = design::name_of(rock_box->recommendation);
+    page_rock_box = "Rock-box alternative: " + rock_box_verdict(rock_box->recommendation);
+  }
   rep.warnings = ctx.notes;
   if (d.status != HeadChuteDesign::Status::designed)
     for (const auto& k2 : d.constraints)
@@ -307,13 +359,16 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d) {
                                      d.hood.radius, d.hood.psi_start / deg, d.hood.psi_end / deg,
                                      d.spoon.radius, d.spoon.psi_start / deg, d.exit_angle / deg,
                                      d.candidates));
+  if (!page_rock_box.empty())
+    page.summary.push_back(page_rock_box);
   page.figures = {{"The head chute to scale", drawing},
                   {"Stream speed along the chute", pv},
                   {"Stream thickness along the chute", ph},
                   {"Normal pressure along the chute", pp}};
   if (!pb.empty())
     page.figures.emplace_back("Build-up growth on the spoon", pb);
-  page.tables = {&rep.tables[0], &rep.tables[1], &rep.tables[2]};
+  for (const auto& t : rep.tables)
+    page.tables.push_back(&t);
   page.notes = rep.warnings;
   page.notes.push_back("Provenance: STD standard mechanics, PUB-R published results re-derived, "
                        "DER this project's derivation (calibrate), INPUT from the case file.");

@@ -7,7 +7,8 @@
 
 namespace chute::app {
 
-Report design_report(const DesignContext& ctx, const design::HeadChuteDesign& d);
+Report design_report(const DesignContext& ctx, const design::HeadChuteDesign& d,
+                     const std::optional<design::RockBoxDesign>& rock_box);
 
 /// The trajectory alone: discharge, envelopes, a table of stations and the drawing.
 Report trajectory_report(const DesignContext& ctx, const design::PulleyDischarge& discharge,

@@ -71,7 +71,6 @@ RockBoxResult evaluate(const RockBoxInput& in, const StaticZone& zone,
     r.mu_eff = in.mu_int + in.tau_a / sigma_n;
   }
   r.drain_angle = std::atan(r.mu_eff);
-  r.self_draining = gs > r.drain_angle && v_out > 0.0;
 
   // Flow toward the lip (straight chute, constant mu, §4.2).
   double v_start = v_out;
@@ -89,8 +88,17 @@ RockBoxResult evaluate(const RockBoxInput& in, const StaticZone& zone,
     v_start = 0.0;
   }
   r.flow_length = r.flow_start_x / cg;
-  const double a = in.g * (sg - r.mu_eff * cg); // v dv/ds down the static surface
-  const double v2_lip = v_start * v_start + 2.0 * a * r.flow_length;
+  double a = in.g * (sg - r.mu_eff * cg); // v dv/ds down the static surface
+  double v2_lip = v_start * v_start + 2.0 * a * r.flow_length;
+  if (!r.h_d && v2_lip > 0.0) {
+    // A stalled impact (the usual rock-box case: the retained ore absorbs the stream's momentum)
+    // drains from rest; its layer thickness, and with it the adhesion term, is the one at the lip.
+    r.h_d = in.mdot / (in.rho_s * in.b_w * std::sqrt(v2_lip));
+    r.mu_eff = in.mu_int + in.tau_a / (in.rho_s * in.g * *r.h_d * cg);
+    r.drain_angle = std::atan(r.mu_eff);
+    a = in.g * (sg - r.mu_eff * cg);
+    v2_lip = v_start * v_start + 2.0 * a * r.flow_length;
+  }
   if (v2_lip > 0.0) {
     r.lip_status = LipFlowStatus::reaches_lip;
     r.v_lip = std::sqrt(v2_lip);
@@ -100,6 +108,8 @@ RockBoxResult evaluate(const RockBoxInput& in, const StaticZone& zone,
     r.v_lip = 0.0;
     r.s_stop = a < 0.0 ? v_start * v_start / (-2.0 * a) : 0.0;
   }
+
+  r.self_draining = gs > r.drain_angle && r.lip_status == LipFlowStatus::reaches_lip;
 
   if (r.h_d) {
     r.top_of_dynamic_layer = zone.y_back() + *r.h_d;

@@ -150,12 +150,13 @@ struct RockBoxResult {
   double gamma_d = 0.0; ///< gamma_d used [rad]
   double W_d = 0.0;     ///< W_d: the input, else x_imp [m]
   /// h_d = mdot / (rho_s b_w v_d) with v_d = v_out, the dynamic layer as it leaves the impact;
-  /// empty when the impact stalls (v_out = 0) [m].
+  /// when the impact stalls (v_out = 0) the layer drains from rest and v_d = v_lip; empty when
+  /// it stalls on the static surface too [m].
   std::optional<double> h_d;
   double shear_band_length = 0.0; ///< interface of the zones from the impact to the lip crest [m]
   double mu_eff = 0.0;            ///< mu_int + tau_a / sigma_n (mu_int when h_d is empty)
   double drain_angle = 0.0;       ///< atan(mu_eff) [rad]
-  /// gamma_s > atan(mu_eff) and the impact does not stall.
+  /// gamma_s > atan(mu_eff) and the layer reaches the lip (from a stalled impact, from rest).
   bool self_draining = false;
   /// A stream turned up the static surface climbs s_up = v_out^2 / (2 g (sin gamma_s + mu_eff cos
   /// gamma_s)) and returns from rest; true when the climb reaches the end of the static zone.

@@ -1,5 +1,6 @@
 #include "core/errors.h"
 #include "design/head_chute/head_chute.h"
+#include "design/rock_box/rock_box_design.h"
 
 #include <doctest/doctest.h>
 
@@ -100,6 +101,36 @@ TEST_SUITE("design.head_chute") {
     const HeadChuteDesign sticky = design_head_chute(in);
     REQUIRE(sticky.spoon_build_up);
     CHECK(sticky.spoon_build_up->H_b > 0.0);
+  }
+
+  TEST_CASE("rock-box alternative: suitable for free-draining ore, wrong for wet and sticky ore") {
+    const HeadChuteDesign d = design_head_chute(typical());
+    REQUIRE(d.envelopes.centroid);
+    RockBoxDesignInput rb;
+    rb.floor_y = -4.0;
+    rb.ceiling_y = -1.0;
+    rb.lip_height = 0.3;
+    rb.static_angle = 45 * deg; // steeper than atan(mu_int) = 35 deg: the layer drains
+    rb.x_min = 0.5;
+    rb.x_max = 4.5;
+    rb.mdot = 4000.0 / 3.6;
+    rb.rho_s = 2200.0;
+    rb.b_w = 1.6;
+    rb.mu_int = std::tan(35 * deg);
+    const RockBoxDesign dry = design_rock_box(rb, *d.envelopes.centroid);
+    CHECK(dry.recommendation == RockBoxRecommendation::suitable);
+    REQUIRE(dry.result.impact_point.status == ImpactPointStatus::on_static_surface);
+    // The stream lands on retained ore inside the static zone, which W_s bounds by its width.
+    CHECK(dry.result.impact_point.x > 0.0);
+    CHECK(dry.result.impact_point.x <= dry.result.zone.W_s - rb.margin + 1e-12);
+    CHECK(dry.result.v_lip > 0.0);
+    // The same box for wet and sticky ore whose static angle is flatter than its drain angle.
+    rb.static_angle = 30 * deg;
+    rb.wet_sticky = true;
+    CHECK(design_rock_box(rb, *d.envelopes.centroid).recommendation ==
+          RockBoxRecommendation::wrong_choice_for_wet_sticky);
+    rb.ceiling_y = rb.floor_y + 0.1; // no room above the lip
+    CHECK_THROWS_AS(design_rock_box(rb, *d.envelopes.centroid), chute::InputError);
   }
 
   TEST_CASE("a critical angle beyond the steepest allowed lip is reported by constraint") {
