@@ -110,6 +110,13 @@ DesignContext design_context(const CaseFile& c) {
   in.pulley.kinematics = belt.kinematics;
   if (ctx.carry_back)
     in.pulley.sigma_hold = ctx.carry_back->sigma_hold;
+  // Slip check with the ore's wall locus on the belt cover (kinetic phi_w stands for mu_st).
+  if (!belt.belt_liner.empty())
+    for (const auto& w : la.characterised[o].samples[s].walls)
+      if (w.liner == belt.belt_liner) {
+        in.pulley.belt_mu_static = std::tan(w.pooled.phi_w);
+        in.pulley.belt_tau_wa = std::max(0.0, w.pooled.tau_wa);
+      }
   in.drag = ds.drag;
   in.liner.name = ds.liner;
   in.liner.mu_w = std::tan(row.props.phi_w);

@@ -308,6 +308,12 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
            fmt::format("chute: {} on {}, units m", ctx.ore, ctx.liner));
   rep.files.emplace_back("chute.dxf", dxf.str());
 
+  if (d.discharge.slip_angle)
+    rep.warnings.push_back(
+        fmt::format("the burden slips on the belt from {:.1f} deg after top dead "
+                    "centre, before it discharges: the discharge speed falls "
+                    "below the belt speed",
+                    *d.discharge.slip_angle / deg));
   rep.tables = {summary, constraints, profile};
   std::string page_rock_box;
   if (rock_box) {
@@ -341,7 +347,7 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
     rep.extra_json["rock_box_recommendation"] = design::name_of(rock_box->recommendation);
     page_rock_box = "Rock-box alternative: " + rock_box_verdict(rock_box->recommendation);
   }
-  rep.warnings = ctx.notes;
+  rep.warnings.insert(rep.warnings.begin(), ctx.notes.begin(), ctx.notes.end());
   if (d.status != HeadChuteDesign::Status::designed)
     for (const auto& k2 : d.constraints)
       if (!k2.satisfied())

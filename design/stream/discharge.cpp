@@ -234,6 +234,19 @@ PulleyDischarge head_pulley_discharge(const BeltLoad& load, const HeadPulley& pu
     const LayerDischarge free = make(d.R_b, 0.0);
     d.delayed_by_adhesion = d.centroid.status != free.status || d.centroid.theta_d > free.theta_d;
   }
+  if (pulley.belt_mu_static && b.h_b > 0.0 && d.centroid.status == PulleyDischargeStatus::wrap) {
+    // Slip check over the wrap, from the tangent point to the discharge, every 0.1 deg (a burden
+    // that leaves at the tangent point does not ride the pulley, so it cannot slip on it).
+    const double mu = *pulley.belt_mu_static, V_c = d.centroid.V_d;
+    const double hold = pulley.belt_tau_wa / (load.rho_bulk * b.h_b);
+    const double end = std::min(d.centroid.theta_d, pulley.theta_end);
+    const double step = 0.1 * std::numbers::pi / 180.0;
+    for (double th = d.theta_0; th < end; th += step)
+      if (g * std::sin(th) > mu * (g * std::cos(th) - V_c * V_c / d.R_b) + hold) {
+        d.slip_angle = th;
+        break;
+      }
+  }
   return d;
 }
 

@@ -96,6 +96,10 @@ struct HeadPulley {
   /// sigma_hold, the holding strength of the burden on the belt [Pa] (see holding_strength());
   /// given, it shifts the discharge condition to X_eff [DER].
   std::optional<double> sigma_hold;
+  /// Optional slip check [DER, after Korzen's slip angle]: the static friction coefficient mu_st
+  /// of the burden on the belt cover and the belt-ore adhesion tau_wa [Pa].
+  std::optional<double> belt_mu_static;
+  double belt_tau_wa = 0.0;
 };
 
 enum class PulleyDischargeStatus {
@@ -138,6 +142,10 @@ struct PulleyDischarge {
   LayerDischarge centroid;           ///< R = R_b, V_d = V_c
   LayerDischarge upper;              ///< the burden crest, R = R_s + h_top
   bool delayed_by_adhesion = false;  ///< sigma_hold moved the centroid's discharge or prevented it
+  /// With the slip check: the first wrap position before discharge where the burden slips on the
+  /// belt, g sin theta > mu_st (g cos theta - V_c^2 / R_b) + tau_wa / (rho h_b) [rad]; V_d then
+  /// falls below V_c (a warning: the trajectories still use V_c).
+  std::optional<double> slip_angle;
   Provenance provenance = Provenance::standard; ///< STD; DER when sigma_hold is given
 };
 

@@ -49,6 +49,26 @@ TEST_SUITE("design.head_chute") {
     }
   }
 
+  TEST_CASE("slip check: a slow belt's burden slips where gravity beats friction and adhesion") {
+    BeltLoad load;
+    load.mdot = 300.0;
+    load.rho_bulk = 2000.0;
+    load.V_b = 1.0; // slow: the burden wraps the pulley
+    load.b_w = 1.0;
+    HeadPulley pulley;
+    pulley.R_h = 0.5;
+    pulley.belt_mu_static = 0.5;
+    const PulleyDischarge d = head_pulley_discharge(load, pulley);
+    REQUIRE(d.status == PulleyDischargeStatus::wrap);
+    REQUIRE(d.slip_angle);
+    // Without adhesion the closed form: g sin t = mu (g cos t - V^2/R_b).
+    const double th = *d.slip_angle, V2R = 1.0 / d.R_b;
+    CHECK(9.81 * std::sin(th) >= 0.5 * (9.81 * std::cos(th) - V2R));
+    CHECK(9.81 * std::sin(th - 0.2 * deg) < 0.5 * (9.81 * std::cos(th - 0.2 * deg) - V2R));
+    pulley.belt_tau_wa = 1e5; // glued: no slip before discharge
+    CHECK_FALSE(head_pulley_discharge(load, pulley).slip_angle.has_value());
+  }
+
   TEST_CASE("a slow stream leaves the hood: separation is an event, not a NaN") {
     ChuteProfile hood{"hood", 0.0, 0.0, 0.0, {ChuteSegment::concave(2.0, 60 * deg)}, true};
     // v^2 / R < g at psi = 0: gravity pulls it off the underside at once.
