@@ -144,6 +144,14 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
   put("spoon lip, ahead of the pulley centre", "x_lip", d.spoon.x_end, Dimension::length, "m", DER);
   put("spoon lip height below the pulley centre", "y_lip", d.spoon.y_end, Dimension::length, "m",
       DER);
+  if (d.fall.hit) {
+    put("impact point on the spoon, x", "x_imp", d.fall.hit->at.x, Dimension::length, "m", STD);
+    put("impact point on the spoon, y", "y_imp", d.fall.hit->at.y, Dimension::length, "m", STD);
+    put("impact speed on the spoon", "v_imp", d.fall.hit->at.speed, Dimension::velocity, "m/s",
+        STD);
+    put("impingement angle on the spoon", "phi_imp", d.fall.hit->impingement, Dimension::angle,
+        "deg", STD);
+  }
   put("stream speed entering the spoon", "v_3", d.spoon_entry_speed, Dimension::velocity, "m/s",
       PUBR);
   put("exit speed", "v_exit", d.exit_speed, Dimension::velocity, "m/s", PUBR);
