@@ -4,6 +4,7 @@
 // accepts. Not part of the API; include only from the adhesion sources.
 
 #include "core/errors.h"
+#include "design/checks.h"
 
 #include <fmt/format.h>
 
@@ -16,52 +17,18 @@
 
 namespace chute::design::adhesion_detail {
 
+// The shared checks (design/checks.h).
+using checks::deg;
+using checks::out_of_range;
+using checks::pi;
+using checks::require_angle;
+using checks::require_finite;
+using checks::require_non_negative;
+using checks::require_non_negative_or_inf;
+using checks::require_positive;
+using checks::with_unit;
+
 constexpr double inf = std::numeric_limits<double>::infinity();
-constexpr double pi = std::numbers::pi;
-constexpr double deg = pi / 180.0;
-
-[[noreturn]] inline void out_of_range(const std::string& key, const std::string& value,
-                                      const std::string& expected) {
-  throw InputError(key, fmt::format("= {} is out of range (expected {})", value, expected));
-}
-
-inline std::string with_unit(double v, const char* unit) {
-  return *unit ? fmt::format("{:.6g} {}", v, unit) : fmt::format("{:.6g}", v);
-}
-
-/// Finite and > 0.
-inline void require_positive(double v, const std::string& key, const char* unit) {
-  if (!(std::isfinite(v) && v > 0.0))
-    out_of_range(key, with_unit(v, unit),
-                 fmt::format("finite and > 0{}{}", *unit ? " " : "", unit));
-}
-
-/// Finite and >= 0.
-inline void require_non_negative(double v, const std::string& key, const char* unit) {
-  if (!(std::isfinite(v) && v >= 0.0))
-    out_of_range(key, with_unit(v, unit),
-                 fmt::format("finite and >= 0{}{}", *unit ? " " : "", unit));
-}
-
-/// >= 0, +infinity allowed (an absent cut-off).
-inline void require_non_negative_or_inf(double v, const std::string& key, const char* unit) {
-  if (!(v >= 0.0))
-    out_of_range(key, with_unit(v, unit),
-                 fmt::format(">= 0{}{} (infinity for no limit)", *unit ? " " : "", unit));
-}
-
-/// Any finite value.
-inline void require_finite(double v, const std::string& key, const char* unit) {
-  if (!std::isfinite(v))
-    out_of_range(key, with_unit(v, unit), "a finite value");
-}
-
-/// An angle in [lo, hi] (rad); the message shows degrees.
-inline void require_angle(double a, double lo, double hi, const std::string& key) {
-  if (!(std::isfinite(a) && a >= lo && a <= hi))
-    out_of_range(key, fmt::format("{:.6g} deg", a / deg),
-                 fmt::format("{:.6g} deg <= angle <= {:.6g} deg", lo / deg, hi / deg));
-}
 
 /// A wall friction angle: 0 <= phi_w < 90 deg.
 inline void require_wall_angle(double phi_w, const std::string& key) {

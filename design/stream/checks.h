@@ -3,6 +3,7 @@
 // key path, and a bisection. Not part of the API; include only from those sources.
 
 #include "core/errors.h"
+#include "design/checks.h"
 
 #include <fmt/format.h>
 
@@ -12,87 +13,22 @@
 
 namespace chute::design::stream_detail {
 
-constexpr double pi = std::numbers::pi;
-constexpr double deg = pi / 180.0;
-
-[[noreturn]] inline void out_of_range(const std::string& key, const std::string& value,
-                                      const std::string& expected) {
-  throw InputError(key, fmt::format("= {} is out of range (expected {})", value, expected));
-}
-
-inline std::string with_unit(double v, const char* unit) {
-  return *unit ? fmt::format("{:.6g} {}", v, unit) : fmt::format("{:.6g}", v);
-}
-
-inline std::string unit_suffix(const char* unit) {
-  return *unit ? fmt::format(" {}", unit) : std::string();
-}
-
-/// Finite and > 0.
-inline void require_positive(double v, const std::string& key, const char* unit) {
-  if (!(std::isfinite(v) && v > 0.0))
-    out_of_range(key, with_unit(v, unit), "finite and > 0" + unit_suffix(unit));
-}
-
-/// Finite and >= 0.
-inline void require_non_negative(double v, const std::string& key, const char* unit) {
-  if (!(std::isfinite(v) && v >= 0.0))
-    out_of_range(key, with_unit(v, unit), "finite and >= 0" + unit_suffix(unit));
-}
-
-/// Any finite value.
-inline void require_finite(double v, const std::string& key, const char* unit) {
-  if (!std::isfinite(v))
-    out_of_range(key, with_unit(v, unit), "a finite value");
-}
-
-/// An angle strictly inside (lo, hi) [rad]; the message shows degrees.
-inline void require_angle_open(double a, double lo, double hi, const std::string& key) {
-  if (!(std::isfinite(a) && a > lo && a < hi))
-    out_of_range(key, fmt::format("{:.6g} deg", a / deg),
-                 fmt::format("{:.6g} deg < angle < {:.6g} deg", lo / deg, hi / deg));
-}
-
-/// An angle in [lo, hi] [rad].
-inline void require_angle(double a, double lo, double hi, const std::string& key) {
-  if (!(std::isfinite(a) && a >= lo && a <= hi))
-    out_of_range(key, fmt::format("{:.6g} deg", a / deg),
-                 fmt::format("{:.6g} deg <= angle <= {:.6g} deg", lo / deg, hi / deg));
-}
-
-/// An angle in [lo, hi) [rad].
-inline void require_angle_below(double a, double lo, double hi, const std::string& key) {
-  if (!(std::isfinite(a) && a >= lo && a < hi))
-    out_of_range(key, fmt::format("{:.6g} deg", a / deg),
-                 fmt::format("{:.6g} deg <= angle < {:.6g} deg", lo / deg, hi / deg));
-}
+// The shared checks (design/checks.h).
+using checks::bisect_root;
+using checks::deg;
+using checks::out_of_range;
+using checks::pi;
+using checks::require_angle;
+using checks::require_angle_below;
+using checks::require_angle_open;
+using checks::require_finite;
+using checks::require_non_negative;
+using checks::require_positive;
+using checks::unit_suffix;
+using checks::with_unit;
 
 inline void require_gravity(double g) {
   require_positive(g, "g", "m/s^2");
-}
-
-/// Root of f on [a, b] with f(a), f(b) of opposite signs (or one of them zero), to the last bit.
-template <class F> double bisect_root(F&& f, double a, double b) {
-  double fa = f(a);
-  if (fa == 0.0)
-    return a;
-  if (f(b) == 0.0)
-    return b;
-  for (int it = 0; it < 300; ++it) {
-    const double mid = 0.5 * (a + b);
-    if (mid == a || mid == b)
-      break;
-    const double fm = f(mid);
-    if (fm == 0.0)
-      return mid;
-    if ((fm < 0.0) == (fa < 0.0)) {
-      a = mid;
-      fa = fm;
-    } else {
-      b = mid;
-    }
-  }
-  return 0.5 * (a + b);
 }
 
 } // namespace chute::design::stream_detail
