@@ -17,7 +17,7 @@ struct DesignContext {
   double moisture_content = 0.0;
   std::optional<design::LinerAngleRow> liner_row; ///< the critical-angle row used
   std::optional<design::BeltRow> carry_back;      ///< with conveyor.belt_liner
-  design::RockBoxDesignInput rock_box; ///< the rock-box alternative
+  design::RockBoxDesignInput rock_box;            ///< the rock-box alternative
   std::vector<std::string> notes;
 };
 
