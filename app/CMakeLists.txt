@@ -5,6 +5,7 @@ add_library(chute_app
   commands/liner_angle.cpp
   commands/design.cpp
   commands/design_input.cpp
+  commands/mesh.cpp
   commands/output.cpp
   report/quantity_table.cpp
   report/material_report.cpp
@@ -14,9 +15,9 @@ add_library(chute_app
   report/html_page.cpp
   report/svg_plot.cpp)
 target_link_libraries(chute_app PUBLIC chute_design chute_core
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
+  PRIVATE chute_geometry yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
 chute_target_defaults(chute_app)
 
 add_executable(chute main.cpp)
-target_link_libraries(chute PRIVATE chute_app CLI11::CLI11 fmt::fmt)
+target_link_libraries(chute PRIVATE chute_app chute_geometry CLI11::CLI11 fmt::fmt)
 chute_target_defaults(chute)

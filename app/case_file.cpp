@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <tuple>
 
@@ -326,12 +327,37 @@ DesignSection design_section(const YamlNode& node) {
   return d;
 }
 
+MeshSection mesh_section(const YamlNode& node, const std::string& case_file) {
+  node.allow_only({"target_edge_length", "import"});
+  MeshSection m;
+  m.target_edge_length = node.optional_quantity("target_edge_length", Dimension::length);
+  if (m.target_edge_length && !(*m.target_edge_length >= 1e-3 && *m.target_edge_length <= 1.0))
+    throw InputError(
+        node.path() + ".target_edge_length",
+        fmt::format("= {:.4g} m is out of range (expected 1 mm ... 1 m)", *m.target_edge_length));
+  if (const auto list = node.optional("import")) {
+    const std::filesystem::path base = std::filesystem::path(case_file).parent_path();
+    for (const auto& item : list->items(1)) {
+      item.allow_only({"file", "part", "liner", "closed"});
+      MeshImport im;
+      const std::filesystem::path f(item.required("file").text());
+      im.file = (f.is_absolute() ? f : base / f).string();
+      im.part = item.required("part").text();
+      im.liner = item.required("liner").text();
+      if (const auto cl = item.optional("closed"))
+        im.closed = cl->choice({"true", "false"}) == "true";
+      m.imports.push_back(im);
+    }
+  }
+  return m;
+}
+
 } // namespace
 
 CaseFile read_case_file(const std::string& file, SourceMap& source) {
   const YamlNode root = load_case_file(file, source);
-  root.allow_only(
-      {"case", "ore", "ores", "liners", "liner_angle", "conveyor", "receiving_belt", "design"});
+  root.allow_only({"case", "ore", "ores", "liners", "liner_angle", "conveyor", "receiving_belt",
+                   "design", "mesh"});
   CaseFile c;
   if (const auto meta = root.optional("case")) {
     meta->allow_only({"name", "description"});
@@ -366,6 +392,18 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
     c.receiving = receiving_belt(*r);
   if (const auto d = root.optional("design"))
     c.design = design_section(*d);
+  if (const auto m = root.optional("mesh")) {
+    c.mesh = mesh_section(*m, file);
+    for (std::size_t i = 0; i < c.mesh->imports.size(); ++i) {
+      bool known = false;
+      for (const auto& l : c.material.liners)
+        known = known || l.name == c.mesh->imports[i].liner;
+      if (!known)
+        throw InputError(
+            fmt::format("mesh.import[{}].liner", i),
+            fmt::format("= '{}' is not in the liners section", c.mesh->imports[i].liner));
+    }
+  }
   return c;
 }
 

@@ -26,6 +26,19 @@ struct DesignSection {
   double rock_box_floor_above_belt = 1.0;      ///< box floor above the receiving belt [m]
 };
 
+/// A user's chute surface to import (`mesh.import[i]`).
+struct MeshImport {
+  std::string file; ///< resolved against the case file's folder
+  std::string part, liner;
+  bool closed = false;
+};
+
+/// The `mesh` section (for `chute mesh`).
+struct MeshSection {
+  std::optional<double> target_edge_length; ///< default 2 d50, clamped to [10 mm, 100 mm]
+  std::vector<MeshImport> imports;
+};
+
 struct CaseFile {
   std::string name;
   std::string description;
@@ -38,6 +51,7 @@ struct CaseFile {
   std::optional<design::TroughedBelt> trough;     ///< `conveyor.trough`: CEMA troughed burden
   std::optional<design::ReceivingBelt> receiving; ///< `receiving_belt`
   std::optional<DesignSection> design;            ///< `design`
+  std::optional<MeshSection> mesh;                ///< `mesh`
 };
 
 /// Reads and validates the whole case. Throws InputError naming the key path; `source` maps key

@@ -3,6 +3,7 @@
 
 #include "app/commands/commands.h"
 #include "core/errors.h"
+#include "geometry/tri_mesh.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
   auto* trajectory =
       cli.add_subcommand("trajectory", "discharge at the head pulley and the stream trajectory");
   add_common(*trajectory, options);
+  auto* mesh = cli.add_subcommand(
+      "mesh", "triangle meshes of the designed (or an imported) chute for DEM and CAD: -o DIR");
+  add_common(*mesh, options);
 
   try {
     cli.parse(argc, argv);
@@ -52,9 +56,15 @@ int main(int argc, char** argv) {
       return chute::app::run_design(options, source);
     if (trajectory->parsed())
       return chute::app::run_trajectory(options, source);
+    if (mesh->parsed())
+      return chute::app::run_mesh(options, source);
     return 2;
   } catch (const chute::InputError& e) {
     std::cerr << "error: " << source.locate(e.key(), e.what()) << "\n";
+    return 2;
+  } catch (const chute::geometry::InvalidMesh& e) {
+    // A mesh the user supplied (or a design) that fails a check: fixable input, not a crash.
+    std::cerr << "error: invalid mesh: " << e.what() << "\n";
     return 2;
   } catch (const chute::NoSolution& e) {
     std::cerr << "no solution: " << e.what() << "\n";

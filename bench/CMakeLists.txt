@@ -6,3 +6,7 @@ chute_target_defaults(bench_liner_angle)
 add_executable(bench_design design_bench.cpp)
 target_link_libraries(bench_design PRIVATE chute_design fmt::fmt)
 chute_target_defaults(bench_design)
+
+add_executable(bench_mesh mesh_bench.cpp)
+target_link_libraries(bench_mesh PRIVATE chute_geometry fmt::fmt)
+chute_target_defaults(bench_mesh)

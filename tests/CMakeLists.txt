@@ -60,6 +60,25 @@ add_test(NAME cli:liner_angle_base COMMAND chute liner-angle
          ${CMAKE_CURRENT_SOURCE_DIR}/cases/liner_angle_base.yaml --json)
 set_tests_properties(cli:liner_angle_base PROPERTIES LABELS "unit;cli")
 
+# chute mesh: the designed chute (coarse) and imported user meshes, good and broken.
+add_test(NAME cli:mesh_head_chute COMMAND chute mesh
+         ${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/head_chute_coarse.yaml -o
+         ${CMAKE_CURRENT_BINARY_DIR}/mesh_head_chute)
+add_test(NAME cli:mesh_import_plate COMMAND chute mesh
+         ${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/import_plate.yaml -o
+         ${CMAKE_CURRENT_BINARY_DIR}/mesh_import_plate)
+set_tests_properties(cli:mesh_head_chute cli:mesh_import_plate PROPERTIES LABELS "unit;cli")
+add_test(NAME cli:mesh_import_broken COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+         -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/import_broken.yaml -DCOMMAND=mesh
+         -DEXTRA_ARGS=-o\;${CMAKE_CURRENT_BINARY_DIR}/mesh_import_broken -DNO_FILE_CHECK=ON
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
+add_test(NAME cli:mesh_import_unknown_liner COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+         -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/import_unknown_liner.yaml -DCOMMAND=mesh
+         -DEXTRA_ARGS=-o\;${CMAKE_CURRENT_BINARY_DIR}/mesh_import_unknown_liner
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
+set_tests_properties(cli:mesh_import_broken cli:mesh_import_unknown_liner
+                     PROPERTIES LABELS "unit;cli")
+
 # Whole-file errors that cannot live in the corpus as files: a missing file and a directory.
 add_test(NAME cli:missing_file COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
          -DCASE=${CMAKE_CURRENT_BINARY_DIR}/no_such_case.yaml -DEXPECT=does\ not\ exist
@@ -91,3 +110,6 @@ chute_add_test_executable(test_design_flow design/test_stream_flow.cpp design/te
 
 set(CHUTE_TEST_LIBS chute_design)
 chute_add_test_executable(test_design_impact design/test_impact_buildup_rockbox.cpp)
+
+set(CHUTE_TEST_LIBS chute_geometry)
+chute_add_test_executable(test_geometry geometry/test_geometry.cpp)

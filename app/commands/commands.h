@@ -18,5 +18,6 @@ int run_material(const CommonOptions& options, SourceMap& source);
 int run_liner_angle(const CommonOptions& options, SourceMap& source);
 int run_design(const CommonOptions& options, SourceMap& source);
 int run_trajectory(const CommonOptions& options, SourceMap& source);
+int run_mesh(const CommonOptions& options, SourceMap& source);
 
 } // namespace chute::app

@@ -1,0 +1,149 @@
+#include "app/case_file.h"
+#include "app/commands/commands.h"
+#include "app/commands/design_input.h"
+#include "app/commands/output.h"
+#include "app/report/quantity_table.h"
+#include "core/errors.h"
+#include "geometry/head_chute_mesh.h"
+#include "geometry/mesh_io.h"
+#include "geometry/mesh_query.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <iostream>
+
+namespace chute::app {
+namespace {
+
+Table parts_table(const geometry::MeshReport& mesh_report, const std::string& title) {
+  Table parts(
+      "mesh", title,
+      {Column("part", "part"), Column("liner", "liner"),
+       Column("triangles", "triangles", std::nullopt, "", Provenance::standard, 6),
+       Column("area", "area", units::Dimension::area, "m^2", Provenance::standard),
+       Column("edge_min", "edge min", units::Dimension::length, "mm", Provenance::standard),
+       Column("edge_mean", "edge mean", units::Dimension::length, "mm", Provenance::standard),
+       Column("edge_max", "edge max", units::Dimension::length, "mm", Provenance::standard),
+       Column("active_edges", "active edges", std::nullopt, "", Provenance::standard, 6)});
+  for (const auto& p : mesh_report.parts)
+    parts.add_row({p.part, p.liner, static_cast<double>(p.triangles), p.area, p.edge_min,
+                   p.edge_mean, p.edge_max, static_cast<double>(p.active_edges)});
+  return parts;
+}
+
+std::size_t write_all(const std::filesystem::path& dir, const geometry::MeshAssembly& assembly) {
+  std::size_t written = 0;
+  for (const auto format :
+       {geometry::MeshFormat::stl_binary, geometry::MeshFormat::vtp, geometry::MeshFormat::off})
+    // One sub-folder per format (stl/, vtp/, off/), each with every part and the assembly.
+    written += geometry::write_parts(dir / std::string(geometry::extension(format)).substr(1),
+                                     assembly, format)
+                   .size();
+  return written;
+}
+
+// A user's own chute: imported, repaired where CGAL can, checked, reported and written back out.
+int run_mesh_import(const CaseFile& c, const CommonOptions& options) {
+  geometry::MeshAssembly assembly;
+  std::vector<std::string> repairs;
+  for (const auto& im : c.mesh->imports) {
+    geometry::ImportOptions io;
+    io.part = im.part;
+    io.liner = im.liner;
+    io.require_closed = im.closed;
+    geometry::ImportedMesh m = geometry::import_mesh(im.file, io);
+    for (const auto& r : m.repairs)
+      repairs.push_back(im.part + ": " + r);
+    assembly.parts.push_back(std::move(m.mesh));
+  }
+  Report rep;
+  rep.tables = {parts_table(geometry::report(assembly), "Imported meshes")};
+  rep.warnings = repairs;
+  emit(rep, "mesh", options,
+       {{"command", "mesh"}, {"case_file", options.case_file}, {"case_name", c.name}});
+  const std::size_t written = write_all(options.output_dir, assembly);
+  if (!options.json)
+    std::cout << fmt::format("wrote {} mesh file(s) (STL, VTP, OFF) under {}\n", written,
+                             options.output_dir);
+  return 0;
+}
+
+} // namespace
+
+int run_mesh(const CommonOptions& options, SourceMap& source) {
+  if (options.output_dir.empty())
+    throw InputError("-o", "is missing; chute mesh writes its meshes into a folder (-o DIR)");
+  const CaseFile c = read_case_file(options.case_file, source);
+  if (c.mesh && !c.mesh->imports.empty())
+    return run_mesh_import(c, options);
+  const DesignContext ctx = design_context(c);
+  const design::HeadChuteDesign d = design::design_head_chute(ctx.input);
+  if (d.status == design::HeadChuteDesign::Status::no_discharge)
+    throw NoSolution("the burden is carried back at the head pulley: there is no chute to mesh");
+
+  // Triangles about ten particle sizes long (20-100 mm): a sphere on a liner spans few triangles
+  // and the DEM's wall bins stay small; set mesh.target_edge_length for finer meshes.
+  geometry::HeadChuteMeshOptions mo;
+  double d50 = 0.0;
+  for (const auto& ore : c.material.ores)
+    if (ore.name == ctx.ore && ore.d50)
+      d50 = *ore.d50;
+  mo.target_edge_length = c.mesh && c.mesh->target_edge_length ? *c.mesh->target_edge_length
+                                                               : std::clamp(10.0 * d50, 0.02, 0.1);
+  if (c.conveyor && !c.conveyor->belt_liner.empty())
+    mo.belt_liner = c.conveyor->belt_liner;
+  const geometry::MeshAssembly assembly = geometry::mesh_head_chute(d, ctx.input, mo);
+  const geometry::MeshReport mesh_report = geometry::report(assembly);
+
+  // Clearance between the predicted stream envelopes and the chute liners (not the belts, which
+  // the stream leaves from and lands on).
+  geometry::MeshAssembly liners;
+  for (const auto& part : assembly.parts)
+    if (part.part == "hood" || part.part == "side_wall_left" || part.part == "side_wall_right")
+      liners.parts.push_back(part);
+  const geometry::MeshDistance distance(liners);
+  // The stream's free flight up to the hood, across the burden width.
+  std::vector<geometry::Vec3> stream_points;
+  const double half = 0.5 * d.discharge.burden.b_w;
+  for (const auto* t : {&d.envelopes.lower, &d.envelopes.centroid, &d.envelopes.upper})
+    if (*t)
+      for (const auto& st : (*t)->stations) {
+        if (st.x >= d.hood.x_start)
+          break;
+        for (int k = 0; k <= 4; ++k)
+          stream_points.push_back({st.x, st.y, -half + half * k / 2.0});
+      }
+  if (stream_points.empty())
+    throw NoSolution("the stream does not reach the hood: no envelope to check the clearance of");
+  const auto clearance = distance.min_clearance(stream_points);
+
+  const Table parts =
+      parts_table(mesh_report, fmt::format("Meshes of the head chute (target edge {:.0f} mm)",
+                                           1e3 * mo.target_edge_length));
+  Table clear(
+      "clearance",
+      "Clearance between the stream envelopes (free flight up to the hood) and the liners",
+      {Column("distance", "min clearance", units::Dimension::length, "mm", Provenance::standard),
+       Column("x", "at x", units::Dimension::length, "m", Provenance::standard),
+       Column("y", "y", units::Dimension::length, "m", Provenance::standard),
+       Column("z", "z", units::Dimension::length, "m", Provenance::standard),
+       Column("part", "nearest part")});
+  clear.add_row({clearance.distance, clearance.point[0], clearance.point[1], clearance.point[2],
+                 liners.parts.at(clearance.closest.part).part});
+
+  Report rep;
+  rep.tables = {parts, clear};
+  emit(rep, "mesh", options,
+       {{"command", "mesh"},
+        {"case_file", options.case_file},
+        {"case_name", c.name},
+        {"design_status", design::name_of(d.status)}});
+  const std::size_t written = write_all(options.output_dir, assembly);
+  if (!options.json)
+    std::cout << fmt::format("wrote {} mesh file(s) (STL, VTP, OFF) under {}\n", written,
+                             options.output_dir);
+  return 0;
+}
+
+} // namespace chute::app

@@ -1,0 +1,71 @@
+// Meshing the typical head chute (tests/design/test_head_chute.cpp) at a 10 mm target edge length:
+// the design, each part's remeshing and checks, and the distance tree. Run by hand; figures go in
+// bench/README.md.
+
+#include "design/head_chute/head_chute.h"
+#include "geometry/head_chute_mesh.h"
+#include "geometry/mesh.h"
+#include "geometry/mesh_query.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+#include <string>
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+} // namespace
+
+int main(int argc, char** argv) {
+  using namespace chute::design;
+  constexpr double deg = std::numbers::pi / 180.0;
+  HeadChuteInput in;
+  in.load.mdot = 4000.0 / 3.6;
+  in.load.rho_bulk = 2200.0;
+  in.load.V_b = 4.5;
+  in.load.section = BeltSection::rectangular;
+  in.load.b_w = 0.9 * 1.6 - 0.05;
+  in.pulley.R_h = 0.625;
+  in.pulley.t_belt = 0.02;
+  in.liner = {"ceramic", std::tan(25 * deg), 150.0, 28 * deg, 0.4};
+  in.receiving = {4.5, -5.0, 0.5, 4.5, 0.1};
+  in.chute_width = 1.6;
+  in.rho_s = 2200.0;
+
+  chute::geometry::HeadChuteMeshOptions o;
+  o.target_edge_length = argc > 1 ? std::atof(argv[1]) : 0.010;
+
+  auto t0 = Clock::now();
+  const HeadChuteDesign d = design_head_chute(in);
+  const double t_design = seconds_since(t0);
+
+  t0 = Clock::now();
+  const chute::geometry::MeshAssembly a = chute::geometry::mesh_head_chute(d, in, o);
+  const double t_mesh = seconds_since(t0);
+
+  t0 = Clock::now();
+  const chute::geometry::MeshDistance tree(a);
+  const auto points = chute::geometry::sample_envelopes(d.envelopes, in.chute_width, 5);
+  const auto c = tree.min_clearance(points);
+  const double t_query = seconds_since(t0);
+
+  fmt::print("target edge length {:.4g} m\n", o.target_edge_length);
+  fmt::print("design {:.3f} s, meshing (remesh + checks + flags) {:.3f} s, tree + {} queries "
+             "{:.3f} s\n",
+             t_design, t_mesh, points.size(), t_query);
+  fmt::print("{:<16} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "part", "triangles", "area m2",
+             "edge min", "edge mean", "edge max");
+  const auto r = chute::geometry::report(a);
+  for (const auto& p : r.parts)
+    fmt::print("{:<16} {:>10} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f}\n", p.part, p.triangles,
+               p.area, p.edge_min, p.edge_mean, p.edge_max);
+  fmt::print("total {} triangles, {:.3f} m2; min stream clearance {:.4f} m (part {})\n",
+             r.triangles, r.area, c.distance, a.parts[c.closest.part].part);
+  return 0;
+}

@@ -1,0 +1,422 @@
+#include "geometry/mesh_io.h"
+
+#include "geometry/mesh.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <system_error>
+
+namespace chute::geometry {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The triangles of every part as one mesh, with each triangle's part index.
+TriMesh merged(const MeshAssembly& a, std::vector<int>* part_ids) {
+  TriMesh m;
+  m.part = "assembly";
+  for (std::size_t p = 0; p < a.parts.size(); ++p) {
+    const TriMesh& part = a.parts[p];
+    const auto offset = static_cast<std::uint32_t>(m.vertices.size());
+    m.vertices.insert(m.vertices.end(), part.vertices.begin(), part.vertices.end());
+    for (const auto& t : part.triangles) {
+      m.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+      if (part_ids != nullptr)
+        part_ids->push_back(static_cast<int>(p));
+    }
+  }
+  compute_normals(m);
+  return m;
+}
+
+void write_file(const fs::path& path, const std::string& data) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out)
+    throw chute::Error(fmt::format("cannot write the mesh file '{}'", path.string()));
+  out.write(data.data(), static_cast<std::streamsize>(data.size()));
+  if (!out)
+    throw chute::Error(fmt::format("writing the mesh file '{}' failed", path.string()));
+}
+
+Vec3 normal_of(const TriMesh& m, std::size_t t) {
+  if (t < m.normals.size())
+    return m.normals[t];
+  return {0.0, 0.0, 0.0};
+}
+
+std::string stl_ascii(const TriMesh& m) {
+  std::string s;
+  auto out = std::back_inserter(s);
+  const std::string name = m.part.empty() ? "chute" : m.part;
+  fmt::format_to(out, "solid {}\n", name);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const Vec3 n = normal_of(m, t);
+    fmt::format_to(out, "  facet normal {:.9g} {:.9g} {:.9g}\n    outer loop\n",
+                   static_cast<float>(n[0]), static_cast<float>(n[1]), static_cast<float>(n[2]));
+    for (const std::uint32_t i : m.triangles[t]) {
+      const Vec3& v = m.vertices[i];
+      fmt::format_to(out, "      vertex {:.9g} {:.9g} {:.9g}\n", static_cast<float>(v[0]),
+                     static_cast<float>(v[1]), static_cast<float>(v[2]));
+    }
+    fmt::format_to(out, "    endloop\n  endfacet\n");
+  }
+  fmt::format_to(out, "endsolid {}\n", name);
+  return s;
+}
+
+void put_float(std::string& s, double x) {
+  const auto f = static_cast<float>(x);
+  char b[4];
+  std::memcpy(b, &f, 4);
+  s.append(b, 4);
+}
+
+std::string stl_binary(const TriMesh& m) {
+  std::string s(80, ' ');
+  const std::string head = "chute binary STL: " + m.part;
+  std::copy_n(head.begin(), std::min<std::size_t>(head.size(), 80), s.begin());
+  const auto n = static_cast<std::uint32_t>(m.triangles.size());
+  char b[4];
+  std::memcpy(b, &n, 4);
+  s.append(b, 4);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    for (const double x : normal_of(m, t))
+      put_float(s, x);
+    for (const std::uint32_t i : m.triangles[t])
+      for (const double x : m.vertices[i])
+        put_float(s, x);
+    s.append(2, '\0');
+  }
+  return s;
+}
+
+std::string off(const TriMesh& m) {
+  std::string s;
+  auto out = std::back_inserter(s);
+  fmt::format_to(out, "OFF\n{} {} 0\n", m.vertices.size(), m.triangles.size());
+  for (const Vec3& v : m.vertices)
+    fmt::format_to(out, "{:.17g} {:.17g} {:.17g}\n", v[0], v[1], v[2]);
+  for (const auto& t : m.triangles)
+    fmt::format_to(out, "3 {} {} {}\n", t[0], t[1], t[2]);
+  return s;
+}
+
+std::string vtp(const TriMesh& m, const std::vector<int>& part_ids,
+                const std::vector<std::string>& part_names) {
+  std::string s;
+  auto out = std::back_inserter(s);
+  fmt::format_to(out, "<?xml version=\"1.0\"?>\n");
+  for (std::size_t p = 0; p < part_names.size(); ++p)
+    fmt::format_to(out, "<!-- part_id {}: {} -->\n", p, part_names[p]);
+  fmt::format_to(out, "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                      "<PolyData>\n");
+  fmt::format_to(out,
+                 "<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
+                 "NumberOfStrips=\"0\" NumberOfPolys=\"{}\">\n",
+                 m.vertices.size(), m.triangles.size());
+  fmt::format_to(out, "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+                      "format=\"ascii\">\n");
+  for (const Vec3& v : m.vertices)
+    fmt::format_to(out, "{:.17g} {:.17g} {:.17g}\n", v[0], v[1], v[2]);
+  fmt::format_to(out, "</DataArray>\n</Points>\n<Polys>\n"
+                      "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
+  for (const auto& t : m.triangles)
+    fmt::format_to(out, "{} {} {}\n", t[0], t[1], t[2]);
+  fmt::format_to(out, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
+                      "format=\"ascii\">\n");
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    fmt::format_to(out, "{}\n", 3 * (t + 1));
+  fmt::format_to(out, "</DataArray>\n</Polys>\n<CellData Scalars=\"part_id\" Normals=\"normal\">\n"
+                      "<DataArray type=\"Int32\" Name=\"part_id\" format=\"ascii\">\n");
+  for (const int id : part_ids)
+    fmt::format_to(out, "{}\n", id);
+  fmt::format_to(out, "</DataArray>\n<DataArray type=\"Float64\" Name=\"normal\" "
+                      "NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const Vec3 n = normal_of(m, t);
+    fmt::format_to(out, "{:.9g} {:.9g} {:.9g}\n", n[0], n[1], n[2]);
+  }
+  fmt::format_to(out, "</DataArray>\n</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n");
+  return s;
+}
+
+std::string encode(const TriMesh& m, MeshFormat f, const std::vector<int>& part_ids,
+                   const std::vector<std::string>& part_names) {
+  switch (f) {
+  case MeshFormat::stl_ascii:
+    return stl_ascii(m);
+  case MeshFormat::stl_binary:
+    return stl_binary(m);
+  case MeshFormat::off:
+    return off(m);
+  case MeshFormat::vtp:
+    return vtp(m, part_ids, part_names);
+  }
+  throw chute::InternalError("unknown mesh format");
+}
+
+// ---- reading ----
+
+[[noreturn]] void fail(const std::string& part, const std::string& detail) {
+  throw InvalidMesh(part, "read", detail);
+}
+
+bool parse_double(const std::string& token, double& x) {
+  if (token.empty())
+    return false;
+  char* end = nullptr;
+  x = std::strtod(token.c_str(), &end);
+  return end == token.c_str() + token.size();
+}
+
+bool parse_size(const std::string& token, std::size_t& n) {
+  if (token.empty() || token.size() > 18 ||
+      !std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return false;
+  n = static_cast<std::size_t>(std::strtoull(token.c_str(), nullptr, 10));
+  return true;
+}
+
+constexpr double max_coordinate = 1e6; // [m]
+
+std::size_t add_point(PolygonSoup& soup, const Vec3& p, const std::string& part) {
+  for (const double x : p)
+    if (!std::isfinite(x) || std::abs(x) > max_coordinate)
+      fail(part, fmt::format("a vertex coordinate ({}) is not finite or beyond {:g} m", x,
+                             max_coordinate));
+  soup.points.push_back(p);
+  return soup.points.size() - 1;
+}
+
+void add_polygon(PolygonSoup& soup, const std::vector<std::size_t>& f) {
+  for (std::size_t i = 1; i + 1 < f.size(); ++i)
+    soup.triangles.push_back({f[0], f[i], f[i + 1]});
+}
+
+PolygonSoup read_stl_binary(const std::string& data, const std::string& part) {
+  std::uint32_t n = 0;
+  std::memcpy(&n, data.data() + 80, 4);
+  PolygonSoup soup;
+  soup.points.reserve(3 * std::size_t{n});
+  soup.triangles.reserve(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    const char* rec = data.data() + 84 + 50 * t;
+    std::vector<std::size_t> f;
+    for (std::size_t k = 0; k < 3; ++k) {
+      float xyz[3];
+      std::memcpy(xyz, rec + 12 + 12 * k, 12);
+      f.push_back(add_point(soup, {xyz[0], xyz[1], xyz[2]}, part));
+    }
+    add_polygon(soup, f);
+  }
+  return soup;
+}
+
+PolygonSoup read_stl_ascii(const std::string& data, const std::string& part) {
+  std::istringstream in(data);
+  std::string tok;
+  in >> tok; // "solid"
+  PolygonSoup soup;
+  bool ended = false;
+  while (in >> tok) {
+    if (tok == "endsolid") {
+      ended = true;
+      break;
+    }
+    if (tok != "facet")
+      continue; // the solid's name
+    std::string a, b;
+    double x = 0.0;
+    if (!(in >> a) || a != "normal")
+      fail(part, fmt::format("facet {}: expected 'normal'", soup.triangles.size()));
+    for (int k = 0; k < 3; ++k)
+      if (!(in >> a) || !parse_double(a, x))
+        fail(part,
+             fmt::format("facet {}: a normal component is not a number", soup.triangles.size()));
+    if (!(in >> a >> b) || a != "outer" || b != "loop")
+      fail(part, fmt::format("facet {}: expected 'outer loop'", soup.triangles.size()));
+    std::vector<std::size_t> f;
+    while (in >> a && a == "vertex") {
+      Vec3 p{};
+      for (double& c : p)
+        if (!(in >> b) || !parse_double(b, c))
+          fail(part,
+               fmt::format("facet {}: a vertex coordinate is not a number", soup.triangles.size()));
+      f.push_back(add_point(soup, p, part));
+    }
+    if (a != "endloop")
+      fail(part, fmt::format("facet {}: expected 'vertex' or 'endloop', got '{}'",
+                             soup.triangles.size(), a.substr(0, 40)));
+    if (f.size() < 3)
+      fail(part, fmt::format("facet {}: fewer than 3 vertices", soup.triangles.size()));
+    if (!(in >> a) || a != "endfacet")
+      fail(part, fmt::format("facet {}: expected 'endfacet'", soup.triangles.size()));
+    add_polygon(soup, f);
+  }
+  if (!ended)
+    fail(part, "ASCII STL without 'endsolid' (truncated?)");
+  return soup;
+}
+
+PolygonSoup read_off(const std::string& data, const std::string& part) {
+  std::istringstream in(data);
+  std::vector<std::vector<std::string>> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (const auto hash = line.find('#'); hash != std::string::npos)
+      line.erase(hash);
+    std::istringstream ls(line);
+    std::vector<std::string> tokens;
+    for (std::string t; ls >> t;)
+      tokens.push_back(t);
+    if (!tokens.empty())
+      lines.push_back(std::move(tokens));
+  }
+  if (lines.empty() || lines[0][0] != "OFF")
+    fail(part, "an OFF file must start with 'OFF'");
+  std::size_t li = 0;
+  std::vector<std::string> counts(lines[0].begin() + 1, lines[0].end());
+  if (counts.empty()) {
+    if (lines.size() < 2)
+      fail(part, "OFF without vertex and face counts");
+    counts = lines[++li];
+  }
+  std::size_t nv = 0, nf = 0;
+  if (counts.size() < 2 || !parse_size(counts[0], nv) || !parse_size(counts[1], nf))
+    fail(part, "OFF counts are not non-negative integers");
+  if (nv + nf > lines.size() - li - 1 || nv > lines.size() || nf > lines.size())
+    fail(part, fmt::format("OFF declares {} vertices and {} faces but has {} lines (truncated?)",
+                           nv, nf, lines.size() - li - 1));
+  PolygonSoup soup;
+  for (std::size_t i = 0; i < nv; ++i) {
+    const auto& t = lines[++li];
+    Vec3 p{};
+    if (t.size() < 3 || !parse_double(t[0], p[0]) || !parse_double(t[1], p[1]) ||
+        !parse_double(t[2], p[2]))
+      fail(part, fmt::format("OFF vertex {} is not three numbers", i));
+    add_point(soup, p, part);
+  }
+  for (std::size_t i = 0; i < nf; ++i) {
+    const auto& t = lines[++li];
+    std::size_t k = 0;
+    if (!parse_size(t[0], k) || k < 3 || t.size() < k + 1)
+      fail(part, fmt::format("OFF face {} is not a polygon of 3 or more vertices", i));
+    std::vector<std::size_t> f(k);
+    for (std::size_t j = 0; j < k; ++j)
+      if (!parse_size(t[j + 1], f[j]) || f[j] >= nv)
+        fail(part, fmt::format("OFF face {} uses a vertex index out of range", i));
+    add_polygon(soup, f);
+  }
+  return soup;
+}
+
+std::string lower_extension(const fs::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](char c) {
+    return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+  });
+  return e;
+}
+
+} // namespace
+
+const char* extension(MeshFormat f) {
+  switch (f) {
+  case MeshFormat::stl_ascii:
+  case MeshFormat::stl_binary:
+    return ".stl";
+  case MeshFormat::off:
+    return ".off";
+  case MeshFormat::vtp:
+    return ".vtp";
+  }
+  return "";
+}
+
+void write_mesh(const fs::path& path, const TriMesh& mesh, MeshFormat format) {
+  TriMesh m = mesh;
+  if (m.normals.size() != m.triangles.size())
+    compute_normals(m);
+  write_file(path, encode(m, format, std::vector<int>(m.triangles.size(), 0), {m.part}));
+}
+
+void write_assembly(const fs::path& path, const MeshAssembly& assembly, MeshFormat format) {
+  std::vector<int> ids;
+  std::vector<std::string> names;
+  for (const TriMesh& p : assembly.parts)
+    names.push_back(p.part);
+  write_file(path, encode(merged(assembly, &ids), format, ids, names));
+}
+
+std::vector<fs::path> write_parts(const fs::path& dir, const MeshAssembly& assembly,
+                                  MeshFormat format) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw chute::Error(fmt::format("cannot create the mesh folder '{}'", dir.string()));
+  std::vector<fs::path> written;
+  for (const TriMesh& p : assembly.parts) {
+    std::string name = p.part.empty() ? "part" : p.part;
+    for (char& c : name)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+        c = '_';
+    written.push_back(dir / (name + extension(format)));
+    write_mesh(written.back(), p, format);
+  }
+  written.push_back(dir / (std::string("assembly") + extension(format)));
+  write_assembly(written.back(), assembly, format);
+  return written;
+}
+
+PolygonSoup read_polygon_soup(const fs::path& path, const std::string& part) {
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    fail(part, fmt::format("'{}' does not exist", path.string()));
+  if (!fs::is_regular_file(path, ec))
+    fail(part, fmt::format("'{}' is not a regular file", path.string()));
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    fail(part, fmt::format("cannot open '{}'", path.string()));
+  const auto size = fs::file_size(path, ec);
+  if (ec)
+    fail(part, fmt::format("cannot read the size of '{}'", path.string()));
+  std::string data(static_cast<std::size_t>(size), '\0');
+  in.read(data.data(), static_cast<std::streamsize>(data.size()));
+  if (!in)
+    fail(part, fmt::format("cannot read '{}'", path.string()));
+  if (data.empty())
+    fail(part, fmt::format("'{}' is empty", path.string()));
+  const std::string ext = lower_extension(path);
+  PolygonSoup soup;
+  if (ext == ".stl") {
+    std::uint32_t n = 0;
+    if (data.size() >= 84)
+      std::memcpy(&n, data.data() + 80, 4);
+    const bool binary = data.size() >= 84 && data.size() == 84 + 50 * std::size_t{n};
+    if (binary)
+      soup = read_stl_binary(data, part);
+    else if (data.compare(0, 5, "solid") == 0)
+      soup = read_stl_ascii(data, part);
+    else
+      fail(part, fmt::format("'{}' is neither ASCII STL ('solid ...') nor binary STL (84 + 50 n "
+                             "bytes; it has {} bytes)",
+                             path.string(), data.size()));
+  } else if (ext == ".off") {
+    soup = read_off(data, part);
+  } else {
+    fail(part, fmt::format("'{}': unknown mesh format (expected .stl or .off)", path.string()));
+  }
+  if (soup.triangles.empty())
+    fail(part, fmt::format("'{}' holds no triangles", path.string()));
+  return soup;
+}
+
+} // namespace chute::geometry
