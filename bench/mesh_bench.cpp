@@ -2,6 +2,8 @@
 // the design, each part's remeshing and checks, and the distance tree. Run by hand; figures go in
 // bench/README.md.
 
+#include "tests/support/typical_head_chute.h"
+
 #include "design/head_chute/head_chute.h"
 #include "geometry/head_chute_mesh.h"
 #include "geometry/mesh.h"
@@ -24,19 +26,7 @@ double seconds_since(Clock::time_point t0) {
 
 int main(int argc, char** argv) {
   using namespace chute::design;
-  constexpr double deg = std::numbers::pi / 180.0;
-  HeadChuteInput in;
-  in.load.mdot = 4000.0 / 3.6;
-  in.load.rho_bulk = 2200.0;
-  in.load.V_b = 4.5;
-  in.load.section = BeltSection::rectangular;
-  in.load.b_w = 0.9 * 1.6 - 0.05;
-  in.pulley.R_h = 0.625;
-  in.pulley.t_belt = 0.02;
-  in.liner = {"ceramic", std::tan(25 * deg), 150.0, 28 * deg, 0.4};
-  in.receiving = {4.5, -5.0, 0.5, 4.5, 0.1};
-  in.chute_width = 1.6;
-  in.rho_s = 2200.0;
+  const HeadChuteInput in = chute::testing::typical_head_chute();
 
   chute::geometry::HeadChuteMeshOptions o;
   o.target_edge_length = argc > 1 ? std::atof(argv[1]) : 0.010;

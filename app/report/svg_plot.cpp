@@ -1,5 +1,7 @@
 #include "app/report/svg_plot.h"
 
+#include "app/report/html_page.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,26 +17,6 @@ constexpr std::array<const char*, 8> palette{"#1f77b4", "#d62728", "#2ca02c", "#
 
 const char* colour_of(int i) {
   return palette[static_cast<std::size_t>(i) % palette.size()];
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-    case '<':
-      out += "&lt;";
-      break;
-    case '>':
-      out += "&gt;";
-      break;
-    case '&':
-      out += "&amp;";
-      break;
-    default:
-      out += c;
-    }
-  }
-  return out;
 }
 
 // Round tick spacing (1, 2 or 5 times a power of ten) giving about `target` ticks.
@@ -111,7 +93,7 @@ std::string SvgPlot::render(int width, int height) const {
       "fill=\"white\"/>\n",
       width, height, width, height);
   svg += fmt::format("<text x=\"{}\" y=\"22\" font-size=\"15\" font-weight=\"bold\">{}</text>\n",
-                     left, escape(title_));
+                     left, html_escape(title_));
   // Grid and ticks.
   const double dx = tick_step(x1 - x0, 6), dy = tick_step(y1 - y0, 6);
   for (double t = std::ceil(x0 / dx) * dx; t <= x1 + 1e-9 * dx; t += dx) {
@@ -139,10 +121,10 @@ std::string SvgPlot::render(int width, int height) const {
                      "stroke=\"#333\"/>\n",
                      left, top, pw, ph);
   svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", left + pw / 2,
-                     height - 14, escape(x_label_));
+                     height - 14, html_escape(x_label_));
   svg += fmt::format("<text transform=\"translate(18,{}) rotate(-90)\" "
                      "text-anchor=\"middle\">{}</text>\n",
-                     top + ph / 2, escape(y_label_));
+                     top + ph / 2, html_escape(y_label_));
   // Data, clipped to the plot area.
   svg += fmt::format("<clipPath id=\"plot\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>"
                      "</clipPath>\n<g clip-path=\"url(#plot)\">\n",
@@ -165,7 +147,7 @@ std::string SvgPlot::render(int width, int height) const {
   }
   for (const auto& n : notes_)
     svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"#333\">{}</text>\n",
-                       X(n.x), Y(n.y), escape(n.text));
+                       X(n.x), Y(n.y), html_escape(n.text));
   svg += "</g>\n";
   // Legend.
   double ly = top + 8;
@@ -181,7 +163,8 @@ std::string SvgPlot::render(int width, int height) const {
     else
       svg += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"{}\"/>\n", lx + 11, ly,
                          colour_of(s.colour));
-    svg += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", lx + 28, ly + 4, escape(s.label));
+    svg +=
+        fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", lx + 28, ly + 4, html_escape(s.label));
     ly += 18;
   }
   svg += "</svg>\n";

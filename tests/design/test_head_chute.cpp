@@ -1,3 +1,5 @@
+#include "tests/support/typical_head_chute.h"
+
 #include "core/errors.h"
 #include "design/head_chute/head_chute.h"
 #include "design/rock_box/rock_box_design.h"
@@ -12,22 +14,8 @@ using namespace chute::design;
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
-// A 1600 mm belt at 4.5 m/s carrying 4000 t/h of 2.2 t/m^3 ore over a 1250 mm pulley onto a
-// belt 5 m below, a ceramic-lined chute with a 28 deg critical angle.
 HeadChuteInput typical() {
-  HeadChuteInput in;
-  in.load.mdot = 4000.0 / 3.6;
-  in.load.rho_bulk = 2200.0;
-  in.load.V_b = 4.5;
-  in.load.section = BeltSection::rectangular;
-  in.load.b_w = 0.9 * 1.6 - 0.05;
-  in.pulley.R_h = 0.625;
-  in.pulley.t_belt = 0.02;
-  in.liner = {"ceramic", std::tan(25 * deg), 150.0, 28 * deg, 0.4};
-  in.receiving = {4.5, -5.0, 0.5, 4.5, 0.1};
-  in.chute_width = 1.6;
-  in.rho_s = 2200.0;
-  return in;
+  return chute::testing::typical_head_chute();
 }
 } // namespace
 

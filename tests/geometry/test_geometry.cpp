@@ -1,3 +1,5 @@
+#include "tests/support/typical_head_chute.h"
+
 #include "core/errors.h"
 #include "design/head_chute/head_chute.h"
 #include "geometry/head_chute_mesh.h"
@@ -25,23 +27,8 @@ namespace fs = std::filesystem;
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
-// The typical input of tests/design/test_head_chute.cpp: a 1600 mm belt at 4.5 m/s carrying
-// 4000 t/h of 2.2 t/m^3 ore over a 1250 mm pulley onto a belt 5 m below, ceramic liner.
 chute::design::HeadChuteInput typical() {
-  using namespace chute::design;
-  HeadChuteInput in;
-  in.load.mdot = 4000.0 / 3.6;
-  in.load.rho_bulk = 2200.0;
-  in.load.V_b = 4.5;
-  in.load.section = BeltSection::rectangular;
-  in.load.b_w = 0.9 * 1.6 - 0.05;
-  in.pulley.R_h = 0.625;
-  in.pulley.t_belt = 0.02;
-  in.liner = {"ceramic", std::tan(25 * deg), 150.0, 28 * deg, 0.4};
-  in.receiving = {4.5, -5.0, 0.5, 4.5, 0.1};
-  in.chute_width = 1.6;
-  in.rho_s = 2200.0;
-  return in;
+  return chute::testing::typical_head_chute();
 }
 
 /// A fresh scratch folder per test run.
