@@ -316,6 +316,24 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
            fmt::format("chute: {} on {}, units m", ctx.ore, ctx.liner));
   rep.files.emplace_back("chute.dxf", dxf.str());
 
+  // A parameter on a bound of its search range: widening the range may give a better design.
+  {
+    const auto& l = in.limits;
+    auto at = [](double v, double bound) {
+      return std::abs(v - bound) <= 1e-9 * std::max(1.0, std::abs(bound));
+    };
+    std::vector<std::string> on;
+    if (at(d.hood.radius, l.hood_radius_min) || at(d.hood.radius, l.hood_radius_max))
+      on.push_back(fmt::format("hood radius {:.2f} m", d.hood.radius));
+    if (at(d.hood.psi_end, l.hood_exit_min) || at(d.hood.psi_end, l.hood_exit_max))
+      on.push_back(fmt::format("hood lip slope {:.1f} deg", d.hood.psi_end / deg));
+    if (at(d.spoon.radius, l.spoon_radius_min) || at(d.spoon.radius, l.spoon_radius_max))
+      on.push_back(fmt::format("spoon radius {:.2f} m", d.spoon.radius));
+    for (const auto& what : on)
+      rep.warnings.push_back(what + " is on a bound of its search range (design.hood_radius, "
+                                    "design.hood_exit_angle, design.spoon_radius): a wider range "
+                                    "may do better");
+  }
   if (d.discharge.slip_angle)
     rep.warnings.push_back(
         fmt::format("the burden slips on the belt from {:.1f} deg after top dead "

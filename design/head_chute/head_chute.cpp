@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -262,7 +263,16 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
   const double face = d.discharge.R_s + d.discharge.burden.h_top;
   const double beta_lo = in.liner.critical_angle + l.spoon_exit_margin;
   const double beta_hi = std::max(beta_lo, l.spoon_exit_max);
+  // Feasible candidates rank by the objective; infeasible ones by how far they miss.
+  const auto rank = [](const Candidate& k) {
+    if (k.feasible)
+      return k.objective;
+    const double miss = std::max(0.0, -k.hood_contact) / 9.81 + std::max(0.0, -k.zone) +
+                        std::max(0.0, -k.spoon_height) + (k.spoon_stalls ? 10.0 : 0.0);
+    return 1e3 + (std::isfinite(miss) ? miss : 1e6);
+  };
   Candidate best;
+  double best_dx = l.hood_entry_min;
   for (const double dx : grid(l.hood_entry_min, l.hood_entry_max, l.grid)) {
     const auto entry = at_x(upper, face + dx);
     if (!entry)
@@ -274,18 +284,50 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
           for (const double beta : grid(beta_lo, beta_hi, l.grid)) {
             ++d.candidates;
             const Candidate c = evaluate_spoon(in, hood, R2, beta);
-            // Feasible candidates rank by the objective; infeasible ones by how far they miss.
-            const auto rank = [](const Candidate& k) {
-              if (k.feasible)
-                return k.objective;
-              const double miss = std::max(0.0, -k.hood_contact) / 9.81 + std::max(0.0, -k.zone) +
-                                  std::max(0.0, -k.spoon_height) + (k.spoon_stalls ? 10.0 : 0.0);
-              return 1e3 + (std::isfinite(miss) ? miss : 1e6);
-            };
-            if (rank(c) < rank(best))
+            if (rank(c) < rank(best)) {
               best = c;
+              best_dx = dx;
+            }
           }
       }
+  }
+
+  // Local refinement of a feasible grid optimum: a compass search on the five parameters, each
+  // step half the grid spacing, halved four times, every trial kept inside the bounds.
+  if (best.feasible) {
+    struct Param {
+      double lo, hi, step;
+    };
+    const double n = l.grid - 1;
+    std::array<Param, 5> p{Param{l.hood_entry_min, l.hood_entry_max, 0.0},
+                           Param{l.hood_radius_min, l.hood_radius_max, 0.0},
+                           Param{l.hood_exit_min, l.hood_exit_max, 0.0},
+                           Param{l.spoon_radius_min, l.spoon_radius_max, 0.0},
+                           Param{beta_lo, beta_hi, 0.0}};
+    for (auto& q : p)
+      q.step = 0.5 * (q.hi - q.lo) / n;
+    std::array<double, 5> x{best_dx, best.R1, best.psi_b, best.R2, best.beta};
+    for (int round = 0; round < 4; ++round) {
+      for (std::size_t k = 0; k < x.size(); ++k)
+        for (const double sign : {-1.0, 1.0}) {
+          std::array<double, 5> trial = x;
+          trial[k] = std::clamp(x[k] + sign * p[k].step, p[k].lo, p[k].hi);
+          if (trial[k] == x[k])
+            continue;
+          const auto entry = at_x(upper, face + trial[0]);
+          if (!entry)
+            continue;
+          ++d.candidates;
+          const Candidate c =
+              evaluate_spoon(in, evaluate_hood(in, *entry, trial[1], trial[2]), trial[3], trial[4]);
+          if (c.feasible && c.objective < best.objective) {
+            best = c;
+            x = trial;
+          }
+        }
+      for (auto& q : p)
+        q.step *= 0.5;
+    }
   }
 
   // The chosen geometry.
