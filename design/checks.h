@@ -22,6 +22,13 @@ constexpr double deg = pi / 180.0;
   throw InputError(key, fmt::format("= {} is out of range (expected {})", value, expected));
 }
 
+/// Throws the out-of-range error unless `ok`; `value` is already formatted with its unit.
+inline void require(bool ok, const std::string& key, const std::string& value,
+                    const std::string& expected) {
+  if (!ok)
+    out_of_range(key, value, expected);
+}
+
 inline std::string with_unit(double v, const char* unit) {
   return *unit ? fmt::format("{:.6g} {}", v, unit) : fmt::format("{:.6g}", v);
 }

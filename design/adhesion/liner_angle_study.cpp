@@ -1,6 +1,7 @@
 #include "design/adhesion/liner_angle_study.h"
 
 #include "core/errors.h"
+#include "design/checks.h"
 
 #include <fmt/format.h>
 
@@ -15,11 +16,7 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double deg = std::numbers::pi / 180.0;
 
-void require(bool ok, const std::string& key, const std::string& value,
-             const std::string& expected) {
-  if (!ok)
-    throw InputError(key, fmt::format("= {} is out of range (expected {})", value, expected));
-}
+using checks::require;
 
 // The consolidation level nearest the reference consolidation: its locus stands for the bulk.
 const LevelResult& reference_level(const SampleResult& s, double sigma_ref) {

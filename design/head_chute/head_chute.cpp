@@ -1,6 +1,7 @@
 #include "design/head_chute/head_chute.h"
 
 #include "core/errors.h"
+#include "design/checks.h"
 
 #include <fmt/format.h>
 
@@ -16,11 +17,7 @@ namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-void require(bool ok, const std::string& key, const std::string& value,
-             const std::string& expected) {
-  if (!ok)
-    throw InputError(key, fmt::format("= {} is out of range (expected {})", value, expected));
-}
+using checks::require;
 
 std::string metres(double v) {
   return fmt::format("{:.4g} m", v);

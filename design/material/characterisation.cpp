@@ -1,6 +1,7 @@
 #include "design/material/characterisation.h"
 
 #include "core/errors.h"
+#include "design/checks.h"
 
 #include <fmt/format.h>
 
@@ -23,22 +24,18 @@ std::string degrees(double rad) {
   return fmt::format("{:.6g} deg", rad / deg);
 }
 
-void require_range(bool ok, const std::string& key, const std::string& value,
-                   const std::string& expected) {
-  if (!ok)
-    throw InputError(key, fmt::format("= {} is out of range (expected {})", value, expected));
-}
+using checks::require;
 
 void validate_pull_off(const PullOffTest& t, const std::string& key) {
-  require_range(t.stress >= 0.0, key + ".stress", pa(t.stress), ">= 0 Pa");
+  require(t.stress >= 0.0, key + ".stress", pa(t.stress), ">= 0 Pa");
   if (t.consolidation)
-    require_range(*t.consolidation > 0.0, key + ".consolidation", pa(*t.consolidation), "> 0 Pa");
+    require(*t.consolidation > 0.0, key + ".consolidation", pa(*t.consolidation), "> 0 Pa");
   if (t.separation)
-    require_range(*t.separation > 0.0, key + ".separation", fmt::format("{:.6g} m", *t.separation),
-                  "> 0 m");
+    require(*t.separation > 0.0, key + ".separation", fmt::format("{:.6g} m", *t.separation),
+            "> 0 m");
   if (t.sample_height)
-    require_range(*t.sample_height > 0.0, key + ".sample_height",
-                  fmt::format("{:.6g} m", *t.sample_height), "> 0 m");
+    require(*t.sample_height > 0.0, key + ".sample_height",
+            fmt::format("{:.6g} m", *t.sample_height), "> 0 m");
 }
 
 void validate_points(const std::vector<StressPoint>& points, const std::string& key,
@@ -49,12 +46,12 @@ void validate_points(const std::vector<StressPoint>& points, const std::string& 
   std::set<double> distinct;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string k = fmt::format("{}[{}]", key, i);
-    require_range(points[i].sigma > 0.0, k, pa(points[i].sigma),
-                  "normal stress > 0 Pa (compression positive)");
+    require(points[i].sigma > 0.0, k, pa(points[i].sigma),
+            "normal stress > 0 Pa (compression positive)");
     if (tau_strictly_positive)
-      require_range(points[i].tau > 0.0, k, pa(points[i].tau), "shear stress > 0 Pa");
+      require(points[i].tau > 0.0, k, pa(points[i].tau), "shear stress > 0 Pa");
     else
-      require_range(points[i].tau >= 0.0, k, pa(points[i].tau), "shear stress >= 0 Pa");
+      require(points[i].tau >= 0.0, k, pa(points[i].tau), "shear stress >= 0 Pa");
     distinct.insert(points[i].sigma);
   }
   if (distinct.size() < 2)
@@ -145,13 +142,13 @@ void validate_ore(const Ore& ore, const std::set<std::string>& liner_names) {
   if (ore.name.empty())
     throw InputError(ok + ".name", "is empty; give the ore a name");
   if (ore.particle_density)
-    require_range(*ore.particle_density > 0.0, ok + ".particle_density",
-                  fmt::format("{:.6g} kg/m^3", *ore.particle_density), "> 0 kg/m^3");
+    require(*ore.particle_density > 0.0, ok + ".particle_density",
+            fmt::format("{:.6g} kg/m^3", *ore.particle_density), "> 0 kg/m^3");
   if (ore.d50)
-    require_range(*ore.d50 > 0.0, ok + ".d50", fmt::format("{:.6g} m", *ore.d50), "> 0 m");
+    require(*ore.d50 > 0.0, ok + ".d50", fmt::format("{:.6g} m", *ore.d50), "> 0 m");
   if (ore.reference_consolidation)
-    require_range(*ore.reference_consolidation > 0.0, ok + ".reference_consolidation",
-                  pa(*ore.reference_consolidation), "> 0 Pa");
+    require(*ore.reference_consolidation > 0.0, ok + ".reference_consolidation",
+            pa(*ore.reference_consolidation), "> 0 Pa");
   if (ore.samples.empty())
     throw InputError(ok + ".samples", "is empty; give at least one sample (one moisture content)");
 
@@ -159,57 +156,56 @@ void validate_ore(const Ore& ore, const std::set<std::string>& liner_names) {
   for (std::size_t s = 0; s < ore.samples.size(); ++s) {
     const OreSample& sample = ore.samples[s];
     const std::string key = fmt::format("{}.samples[{}]", ok, s);
-    require_range(sample.moisture_content >= 0.0 && sample.moisture_content < 1.0,
-                  key + ".moisture_content", fmt::format("{:.6g} %", 100 * sample.moisture_content),
-                  "0 % <= MC < 100 %");
+    require(sample.moisture_content >= 0.0 && sample.moisture_content < 1.0,
+            key + ".moisture_content", fmt::format("{:.6g} %", 100 * sample.moisture_content),
+            "0 % <= MC < 100 %");
     if (!moisture.insert(sample.moisture_content).second)
       throw InputError(key + ".moisture_content",
                        fmt::format("= {:.6g} % repeats another sample's moisture content; merge "
                                    "their tests into one sample",
                                    100 * sample.moisture_content));
-    require_range(sample.bulk_density > 0.0, key + ".bulk_density",
-                  fmt::format("{:.6g} kg/m^3", sample.bulk_density), "> 0 kg/m^3");
+    require(sample.bulk_density > 0.0, key + ".bulk_density",
+            fmt::format("{:.6g} kg/m^3", sample.bulk_density), "> 0 kg/m^3");
     if (ore.particle_density)
-      require_range(sample.bulk_density < *ore.particle_density, key + ".bulk_density",
-                    fmt::format("{:.6g} kg/m^3", sample.bulk_density),
-                    fmt::format("< {}.particle_density = {:.6g} kg/m^3 (voidage must be > 0)", ok,
-                                *ore.particle_density));
+      require(sample.bulk_density < *ore.particle_density, key + ".bulk_density",
+              fmt::format("{:.6g} kg/m^3", sample.bulk_density),
+              fmt::format("< {}.particle_density = {:.6g} kg/m^3 (voidage must be > 0)", ok,
+                          *ore.particle_density));
     if (sample.shear_tests.empty() == !sample.given_locus)
       throw InputError(key, "needs exactly one of shear_tests (Jenike data) or yield_locus "
                             "(properties given directly)");
     for (std::size_t t = 0; t < sample.shear_tests.size(); ++t) {
       const ShearTest& test = sample.shear_tests[t];
       const std::string tk = fmt::format("{}.shear_tests[{}]", key, t);
-      require_range(test.pre_shear.sigma > 0.0 && test.pre_shear.tau > 0.0, tk + ".pre_shear",
-                    fmt::format("({}, {})", pa(test.pre_shear.sigma), pa(test.pre_shear.tau)),
-                    "normal and shear stress > 0 Pa");
+      require(test.pre_shear.sigma > 0.0 && test.pre_shear.tau > 0.0, tk + ".pre_shear",
+              fmt::format("({}, {})", pa(test.pre_shear.sigma), pa(test.pre_shear.tau)),
+              "normal and shear stress > 0 Pa");
       validate_points(test.points, tk + ".shear_points", 2, true);
       for (std::size_t p = 0; p < test.points.size(); ++p)
-        require_range(test.points[p].sigma < test.pre_shear.sigma,
-                      fmt::format("{}.shear_points[{}]", tk, p), pa(test.points[p].sigma),
-                      fmt::format("normal stress < the pre-shear normal stress {} (ASTM D6128)",
-                                  pa(test.pre_shear.sigma)));
+        require(test.points[p].sigma < test.pre_shear.sigma,
+                fmt::format("{}.shear_points[{}]", tk, p), pa(test.points[p].sigma),
+                fmt::format("normal stress < the pre-shear normal stress {} (ASTM D6128)",
+                            pa(test.pre_shear.sigma)));
     }
     if (sample.given_locus) {
       const std::string lk = key + ".yield_locus";
       const YieldLocus& l = sample.given_locus->locus;
       if (l.kind == YieldLocus::Kind::linear) {
-        require_range(l.b >= 0.0, lk + ".cohesion", pa(l.b), ">= 0 Pa");
-        require_range(l.tan_phi > 0.0, lk + ".internal_friction_angle",
-                      degrees(std::atan(l.tan_phi)), "0 deg < phi_t < 90 deg");
+        require(l.b >= 0.0, lk + ".cohesion", pa(l.b), ">= 0 Pa");
+        require(l.tan_phi > 0.0, lk + ".internal_friction_angle", degrees(std::atan(l.tan_phi)),
+                "0 deg < phi_t < 90 deg");
       } else {
-        require_range(l.C > 0.0, lk + ".cohesion", pa(l.C), "> 0 Pa");
-        require_range(l.T > 0.0, lk + ".tensile_strength", pa(l.T), "> 0 Pa");
-        require_range(l.n >= 1.0 && l.n <= 2.0, lk + ".shear_index", fmt::format("{:.6g}", l.n),
-                      "1 <= n <= 2");
+        require(l.C > 0.0, lk + ".cohesion", pa(l.C), "> 0 Pa");
+        require(l.T > 0.0, lk + ".tensile_strength", pa(l.T), "> 0 Pa");
+        require(l.n >= 1.0 && l.n <= 2.0, lk + ".shear_index", fmt::format("{:.6g}", l.n),
+                "1 <= n <= 2");
       }
       if (!sample.given_locus->pre_shear)
         throw InputError(lk + ".pre_shear", "is missing; a yield locus belongs to a consolidation "
                                             "state, give its pre-shear point [sigma_P, tau_P]");
       const StressPoint P = *sample.given_locus->pre_shear;
-      require_range(P.sigma > 0.0 && P.tau > 0.0, lk + ".pre_shear",
-                    fmt::format("({}, {})", pa(P.sigma), pa(P.tau)),
-                    "normal and shear stress > 0 Pa");
+      require(P.sigma > 0.0 && P.tau > 0.0, lk + ".pre_shear",
+              fmt::format("({}, {})", pa(P.sigma), pa(P.tau)), "normal and shear stress > 0 Pa");
     }
     if (sample.inter_particle_adhesion)
       validate_pull_off(*sample.inter_particle_adhesion, key + ".inter_particle_adhesion");
@@ -232,18 +228,17 @@ void validate_ore(const Ore& ore, const std::set<std::string>& liner_names) {
         throw InputError(wk, "needs exactly one of tests (wall yield locus points) or "
                              "wall_friction_angle with wall_adhesion");
       if (given) {
-        require_range(*wall.given_phi_w >= 0.0 && *wall.given_phi_w < 90.0 * deg,
-                      wk + ".wall_friction_angle", degrees(*wall.given_phi_w),
-                      "0 deg <= phi_w < 90 deg");
-        require_range(wall.given_tau_wa.value_or(-1.0) >= 0.0, wk + ".wall_adhesion",
-                      pa(wall.given_tau_wa.value_or(-1.0)), ">= 0 Pa");
+        require(*wall.given_phi_w >= 0.0 && *wall.given_phi_w < 90.0 * deg,
+                wk + ".wall_friction_angle", degrees(*wall.given_phi_w), "0 deg <= phi_w < 90 deg");
+        require(wall.given_tau_wa.value_or(-1.0) >= 0.0, wk + ".wall_adhesion",
+                pa(wall.given_tau_wa.value_or(-1.0)), ">= 0 Pa");
       }
       for (std::size_t t = 0; t < wall.tests.size(); ++t) {
         const std::string tk = fmt::format("{}.tests[{}]", wk, t);
         validate_points(wall.tests[t].points, tk + ".shear_points", 2, false);
         if (wall.tests[t].consolidation)
-          require_range(*wall.tests[t].consolidation > 0.0, tk + ".consolidation",
-                        pa(*wall.tests[t].consolidation), "> 0 Pa");
+          require(*wall.tests[t].consolidation > 0.0, tk + ".consolidation",
+                  pa(*wall.tests[t].consolidation), "> 0 Pa");
       }
       if (wall.tensile_adhesion)
         validate_pull_off(*wall.tensile_adhesion, wk + ".tensile_adhesion");
@@ -263,8 +258,8 @@ void validate(const MaterialInput& input) {
       throw InputError(key + ".name",
                        fmt::format("= '{}' names a liner twice", input.liners[i].name));
     if (input.liners[i].roughness_Ra)
-      require_range(*input.liners[i].roughness_Ra >= 0.0, key + ".roughness_ra",
-                    fmt::format("{:.6g} m", *input.liners[i].roughness_Ra), ">= 0 m");
+      require(*input.liners[i].roughness_Ra >= 0.0, key + ".roughness_ra",
+              fmt::format("{:.6g} m", *input.liners[i].roughness_Ra), ">= 0 m");
   }
   if (input.ores.empty())
     throw InputError("ore", "is missing; the case needs an ore (or a list under ores)");
