@@ -1,1 +1,15 @@
-# dem/ is the MPI-parallel DEM solver (issues 6 and 7). Nothing is built here yet.
+# dem/: the DEM solver (issue 6; docs/ARCHITECTURE.md "dem/", docs/models.md §6). Physics sees
+# local particles and ghosts in structure-of-arrays and never calls MPI (issue 7 adds
+# dem/parallel/). Each sub-folder is one library with one job:
+#   contact/   contact laws (header-only slot models, composed at compile time, picked at run time)
+#   neighbour/ linked cells, Verlet pair list with a skin, contact history kept across rebuilds
+#   wall/      triangle-mesh walls: sphere-triangle contact by face, edge or corner, active flags
+#   io/        VTK (.vtu/.pvd/.vtp) and CSV output, the LIGGGHTS export
+#   (this folder) time integration, insertion, the force pass and the simulation loop
+add_library(chute_dem_types INTERFACE)
+target_link_libraries(chute_dem_types INTERFACE chute_core)
+
+add_subdirectory(contact)
+add_subdirectory(neighbour)
+add_subdirectory(wall)
+add_subdirectory(io)

@@ -113,3 +113,5 @@ chute_add_test_executable(test_design_impact design/test_impact_buildup_rockbox.
 
 set(CHUTE_TEST_LIBS chute_geometry)
 chute_add_test_executable(test_geometry geometry/test_geometry.cpp)
+
+add_subdirectory(dem)

@@ -1,0 +1,74 @@
+#pragma once
+// The physical properties a case file gives, before mixing: per species (particles and wall
+// liners), per species pair, and global liquid and option settings. Contact laws mix them into
+// their own per-pair parameters once at set-up (contact/params.h). Names follow the seed
+// nomenclature; the LIGGGHTS property each maps to is given for the export (dem-models.md §1.6,
+// §3.9, §4.2).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace chute::dem {
+
+/// One species: an ore particle class or a wall material (liner, belt).
+struct Material {
+  std::string name;
+  double youngs_modulus = 0.0; ///< E [Pa] (youngsModulus)
+  double poisson_ratio = 0.0;  ///< ν [-] (poissonsRatio)
+  double density = 0.0;        ///< ρ [kg/m³]; walls: 0 (not used)
+  double contact_angle = 0.0;  ///< liquid contact angle θ [rad] (contactAngle, in degrees there)
+  bool is_wall = false;
+};
+
+/// Properties of one species pair (symmetric).
+struct Interaction {
+  double restitution = 0.5;         ///< e [-] (coefficientRestitution), 0.05 < e <= 1
+  double friction = 0.5;            ///< μ [-] (coefficientFriction)
+  double rolling_friction = 0.0;    ///< μ_r [-] (coefficientRollingFriction)
+  double cohesion_energy_density = 0.0; ///< k: Ω_CED (pairs) or Ω_AED (walls) [J/m³]
+  // EEPA (dem-models.md §4.2)
+  double unloading_stiffness_ratio = 1.0; ///< k_2/k_1 >= 1 (UnloadingStiffness)
+  double pull_off_force = 0.0;            ///< f_o [N], negative = attractive (pullOffForce)
+  double surface_energy = 0.0;            ///< Δγ [J/m²] (surfaceEnergy)
+};
+
+/// Global liquid-bridge (Easo) settings (dem-models.md §3.9).
+struct LiquidBridge {
+  double surface_tension = 0.072;        ///< γ [N/m]
+  double viscosity = 1.0e-3;             ///< μ_f [Pa s]
+  double min_separation_ratio = 1.01;    ///< λ_min [-]
+  double max_separation_ratio = 1.1;     ///< λ_max [-]
+};
+
+/// EEPA exponents (global in LIGGGHTS).
+struct EepaExponents {
+  double overlap = 1.5;  ///< n (overlapExponent)
+  double adhesion = 1.5; ///< x (adhesionExponent)
+};
+
+/// Switches that mirror LIGGGHTS' model options (dem-models.md §8.2).
+struct ContactOptions {
+  bool limit_force = false;       ///< clip F_n >= 0 (no tensile damping); EEPA: on in LIGGGHTS
+  bool tangential_damping = true; ///< dashpot on the tangential spring
+  bool tangential_reduce = false; ///< cohesion enters the Coulomb limit
+};
+
+/// Everything a contact law is mixed from. interactions is n x n, row-major over species.
+struct ContactProperties {
+  std::vector<Material> species;
+  std::vector<Interaction> interactions;
+  LiquidBridge liquid;
+  EepaExponents eepa;
+  ContactOptions options;
+
+  std::size_t species_count() const { return species.size(); }
+  const Interaction& interaction(std::size_t a, std::size_t b) const {
+    return interactions[a * species.size() + b];
+  }
+  Interaction& interaction(std::size_t a, std::size_t b) {
+    return interactions[a * species.size() + b];
+  }
+};
+
+} // namespace chute::dem

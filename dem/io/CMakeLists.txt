@@ -1,0 +1,1 @@
+# dem/io: see dem/CMakeLists.txt. Filled in by its own change.

@@ -1,0 +1,1 @@
+# dem/neighbour: see dem/CMakeLists.txt. Filled in by its own change.

@@ -1,0 +1,1 @@
+# dem/wall: see dem/CMakeLists.txt. Filled in by its own change.

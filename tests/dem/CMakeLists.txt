@@ -1,0 +1,7 @@
+# DEM tests: one executable per dem/ sub-library, plus the verification suite (Chung & Ooi 2011 and
+# closed-form checks, docs/models.md §6) in verification/.
+add_subdirectory(contact)
+add_subdirectory(neighbour)
+add_subdirectory(wall)
+add_subdirectory(io)
+add_subdirectory(verification)

@@ -1,0 +1,1 @@
+# tests/dem/contact: see tests/dem/CMakeLists.txt.

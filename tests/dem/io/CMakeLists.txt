@@ -1,0 +1,1 @@
+# tests/dem/io: see tests/dem/CMakeLists.txt.

@@ -1,0 +1,1 @@
+# tests/dem/neighbour: see tests/dem/CMakeLists.txt.

@@ -1,0 +1,1 @@
+# tests/dem/verification: see tests/dem/CMakeLists.txt.

@@ -1,0 +1,1 @@
+# tests/dem/wall: see tests/dem/CMakeLists.txt.
