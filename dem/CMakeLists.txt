@@ -7,7 +7,7 @@
 #   io/        VTK (.vtu/.pvd/.vtp) and CSV output, the LIGGGHTS export
 #   (this folder) time integration, insertion, the force pass and the simulation loop
 add_library(chute_dem_types INTERFACE)
-target_link_libraries(chute_dem_types INTERFACE chute_core)
+target_link_libraries(chute_dem_types INTERFACE chute_core chute_geometry_types)
 
 add_subdirectory(contact)
 add_subdirectory(neighbour)

@@ -22,8 +22,8 @@ struct ParticleStore {
   std::vector<Vec3> torque;           ///< accumulated torque [N m]
   std::vector<double> radius;         ///< R [m]
   std::vector<double> mass;           ///< m [kg]
-  std::vector<double> liquid;         ///< surface liquid content s, volume fraction of the solid [-]
-  std::vector<double> liquid_flux;    ///< ds/dt accumulated in the force pass [1/s]
+  std::vector<double> liquid;      ///< surface liquid content s, volume fraction of the solid [-]
+  std::vector<double> liquid_flux; ///< ds/dt accumulated in the force pass [1/s]
   std::vector<std::uint32_t> species; ///< index into the species table
   std::vector<ParticleId> id;         ///< global id
   std::size_t n_local = 0;            ///< owned particles: indices [0, n_local)

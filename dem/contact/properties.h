@@ -23,9 +23,9 @@ struct Material {
 
 /// Properties of one species pair (symmetric).
 struct Interaction {
-  double restitution = 0.5;         ///< e [-] (coefficientRestitution), 0.05 < e <= 1
-  double friction = 0.5;            ///< μ [-] (coefficientFriction)
-  double rolling_friction = 0.0;    ///< μ_r [-] (coefficientRollingFriction)
+  double restitution = 0.5;             ///< e [-] (coefficientRestitution), 0.05 < e <= 1
+  double friction = 0.5;                ///< μ [-] (coefficientFriction)
+  double rolling_friction = 0.0;        ///< μ_r [-] (coefficientRollingFriction)
   double cohesion_energy_density = 0.0; ///< k: Ω_CED (pairs) or Ω_AED (walls) [J/m³]
   // EEPA (dem-models.md §4.2)
   double unloading_stiffness_ratio = 1.0; ///< k_2/k_1 >= 1 (UnloadingStiffness)
@@ -35,10 +35,10 @@ struct Interaction {
 
 /// Global liquid-bridge (Easo) settings (dem-models.md §3.9).
 struct LiquidBridge {
-  double surface_tension = 0.072;        ///< γ [N/m]
-  double viscosity = 1.0e-3;             ///< μ_f [Pa s]
-  double min_separation_ratio = 1.01;    ///< λ_min [-]
-  double max_separation_ratio = 1.1;     ///< λ_max [-]
+  double surface_tension = 0.072;     ///< γ [N/m]
+  double viscosity = 1.0e-3;          ///< μ_f [Pa s]
+  double min_separation_ratio = 1.01; ///< λ_min [-]
+  double max_separation_ratio = 1.1;  ///< λ_max [-]
 };
 
 /// EEPA exponents (global in LIGGGHTS).
@@ -69,6 +69,23 @@ struct ContactProperties {
   Interaction& interaction(std::size_t a, std::size_t b) {
     return interactions[a * species.size() + b];
   }
+};
+
+} // namespace chute::dem
+
+namespace chute::dem {
+
+/// The contact law a case chooses (dem-models.md §8.1): one normal model, one cohesion term (or the
+/// SJKR + Easo sum the research used), one rolling-resistance model. The tangential model is always
+/// Mindlin with history and a Coulomb limit.
+enum class NormalModel { hertz, eepa };
+enum class CohesionModel { none, sjkr, sjkr2, easo, sjkr_easo };
+enum class RollingModel { none, cdt, epsd2 };
+
+struct ContactModelSpec {
+  NormalModel normal = NormalModel::hertz;
+  CohesionModel cohesion = CohesionModel::none;
+  RollingModel rolling = RollingModel::none;
 };
 
 } // namespace chute::dem

@@ -1,0 +1,92 @@
+#pragma once
+// One DEM run as the case file's `dem:` section describes it, in SI units: materials and contact
+// law, walls, insertion, time stepping and output. app/ builds it; dem/ runs it; io/ exports it to
+// LIGGGHTS. Plain values only.
+
+#include "dem/contact/properties.h"
+#include "dem/vec3.h"
+#include "geometry/tri_mesh.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chute::dem {
+
+/// An axis-aligned box [m].
+struct Box {
+  Vec3 lo;
+  Vec3 hi;
+};
+
+/// One size class of a particle size distribution: spheres of radius R make up this fraction of
+/// the inserted mass.
+struct SizeClass {
+  double radius = 0.0;        ///< R [m]
+  double mass_fraction = 1.0; ///< [-], the classes of one distribution sum to 1
+};
+
+/// A loose random pack: `count` spheres placed without overlap in `region`, at rest (or
+/// `velocity`).
+struct PackInsertion {
+  std::uint32_t species = 0;
+  std::vector<SizeClass> sizes;
+  Box region;
+  std::uint64_t count = 0;
+  Vec3 velocity;
+};
+
+/// A stream: spheres enter through a rectangle (centre, two half-extent vectors spanning it) at
+/// a mass flow rate, all with the same velocity, between start and end time. Particles are
+/// placed a little behind the plane so that no two overlap.
+struct StreamInsertion {
+  std::uint32_t species = 0;
+  std::vector<SizeClass> sizes;
+  Vec3 centre;
+  Vec3 half_u;                 ///< half the rectangle along its first side [m]
+  Vec3 half_v;                 ///< half the rectangle along its second side [m]
+  double mass_flow_rate = 0.0; ///< [kg/s]
+  Vec3 velocity;               ///< [m/s], must cross the plane
+  double start_time = 0.0;     ///< [s]
+  double end_time = 1.0e30;    ///< [s]
+};
+
+/// An infinite plane wall; particles stay on the side the normal points to.
+struct PlaneWall {
+  std::string name;
+  std::uint32_t species = 0; ///< wall material
+  Vec3 point;
+  Vec3 normal; ///< unit
+};
+
+/// A triangle-mesh wall: the mesh and the species its liner maps to.
+struct MeshWall {
+  geometry::TriMesh mesh;
+  std::uint32_t species = 0;
+};
+
+struct OutputSettings {
+  double vtk_interval = 0.0;      ///< simulated time between particle snapshots, 0 = none [s]
+  double series_interval = 0.0;   ///< between CSV time-series rows, 0 = every 100 steps [s]
+  double progress_interval = 2.0; ///< wall-clock seconds between progress lines
+};
+
+struct SimulationSetup {
+  ContactProperties properties; ///< species 0..n-1: particles and wall materials
+  ContactModelSpec model;
+  Vec3 gravity{0.0, -9.81, 0.0};  ///< [m/s²]; the chute frame has y up
+  Box domain;                     ///< particles leaving it are removed and counted as mass out
+  double time_step = 0.0;         ///< Δt [s]; 0 = from the Rayleigh time and the safety factor
+  double rayleigh_fraction = 0.2; ///< Δt as a fraction of the Rayleigh time [-]
+  double end_time = 0.0;          ///< [s]
+  double skin = 0.0;              ///< Verlet skin [m]; 0 = 0.2 of the smallest diameter
+  std::uint64_t seed = 12345;
+  std::vector<PackInsertion> packs;
+  std::vector<StreamInsertion> streams;
+  std::vector<PlaneWall> planes;
+  std::vector<MeshWall> meshes;
+  OutputSettings output;
+};
+
+} // namespace chute::dem
