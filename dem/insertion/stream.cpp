@@ -1,0 +1,184 @@
+#include "dem/insertion/stream.h"
+
+#include "core/errors.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace chute::dem {
+namespace {
+
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+std::string show(const Vec3& v) {
+  return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x, v.y, v.z);
+}
+
+/// Random positions tried per sphere and step before it waits for the next step.
+constexpr std::size_t attempts_per_sphere = 1000;
+
+} // namespace
+
+StreamInserter::StreamInserter(const StreamInsertion& stream, double density,
+                               const std::string& key)
+    : stream_(stream), sizes_(stream.sizes, key + ".sizes"), key_(key), density_(density) {
+  if (!(std::isfinite(density) && density > 0.0))
+    throw InputError(key + ".species",
+                     fmt::format("material density = {:.6g} kg/m^3 is out of range (expected "
+                                 "finite and > 0 kg/m^3)",
+                                 density));
+  if (!finite(stream.centre))
+    throw InputError(key + ".centre",
+                     fmt::format("= {} m is out of range (expected finite)", show(stream.centre)));
+  const double R_max = sizes_.largest_radius();
+  half_u_ = norm(stream.half_u);
+  half_v_ = norm(stream.half_v);
+  const double area = 4.0 * norm(cross(stream.half_u, stream.half_v));
+  if (!(finite(stream.half_u) && finite(stream.half_v) && area > 0.0))
+    throw InputError(key + ".half_v",
+                     fmt::format("= {} m with half_u = {} m spans a rectangle of area {:.6g} m^2 "
+                                 "(expected two finite, non-parallel, non-zero sides)",
+                                 show(stream.half_v), show(stream.half_u), area));
+  e_u_ = stream.half_u / half_u_;
+  e_v_ = stream.half_v / half_v_;
+  if (std::abs(dot(e_u_, e_v_)) > 1.0e-6)
+    throw InputError(key + ".half_v",
+                     fmt::format("= {} m is not perpendicular to half_u = {} m (expected a "
+                                 "rectangle: |cos angle| <= 1e-6, got {:.6g})",
+                                 show(stream.half_v), show(stream.half_u), dot(e_u_, e_v_)));
+  if (!(half_u_ > R_max))
+    throw InputError(key + ".half_u",
+                     fmt::format("= {:.6g} m long is out of range (expected > the largest sphere "
+                                 "radius, {:.6g} m)",
+                                 half_u_, R_max));
+  if (!(half_v_ > R_max))
+    throw InputError(key + ".half_v",
+                     fmt::format("= {:.6g} m long is out of range (expected > the largest sphere "
+                                 "radius, {:.6g} m)",
+                                 half_v_, R_max));
+  Vec3 n = cross(e_u_, e_v_);
+  n = n / norm(n);
+  const double vn = dot(stream.velocity, n);
+  if (!(finite(stream.velocity) && vn != 0.0))
+    throw InputError(key + ".velocity",
+                     fmt::format("= {} m/s does not cross the rectangle (expected finite with a "
+                                 "component along its normal {}, got v.n = {:.6g} m/s)",
+                                 show(stream.velocity), show(n), vn));
+  normal_ = vn > 0.0 ? n : -n;
+  normal_speed_ = std::abs(vn);
+  if (!(std::isfinite(stream.mass_flow_rate) && stream.mass_flow_rate > 0.0))
+    throw InputError(key + ".mass_flow_rate",
+                     fmt::format("= {:.6g} kg/s is out of range (expected finite and > 0 kg/s)",
+                                 stream.mass_flow_rate));
+  if (!(std::isfinite(stream.start_time) && stream.start_time >= 0.0))
+    throw InputError(
+        key + ".start_time",
+        fmt::format("= {:.6g} s is out of range (expected finite and >= 0 s)", stream.start_time));
+  if (!(stream.end_time > stream.start_time))
+    throw InputError(key + ".end_time",
+                     fmt::format("= {:.6g} s is out of range (expected > start_time = {:.6g} s)",
+                                 stream.end_time, stream.start_time));
+  const double centre_area = 4.0 * (half_u_ - R_max) * (half_v_ - R_max);
+  volume_fraction_ = stream.mass_flow_rate / (density * normal_speed_ * centre_area);
+  if (!(volume_fraction_ <= stream_max_volume_fraction))
+    throw InputError(
+        key + ".mass_flow_rate",
+        fmt::format("= {:.6g} kg/s, the normal speed {:.6g} m/s and the area {:.6g} m^2 open to "
+                    "sphere centres do not fit: the stream needs a volume fraction of {:.3f} "
+                    "behind the rectangle (expected <= {:.2g}: lower the rate, raise the speed or "
+                    "enlarge the rectangle)",
+                    stream.mass_flow_rate, normal_speed_, centre_area, volume_fraction_,
+                    stream_max_volume_fraction));
+}
+
+double StreamInserter::mass_due(double t) const {
+  const double elapsed =
+      std::clamp(t - stream_.start_time, 0.0, stream_.end_time - stream_.start_time);
+  return stream_.mass_flow_rate * elapsed;
+}
+
+std::size_t StreamInserter::insert(ParticleStore& store, double time, double dt,
+                                   ParticleId& next_id, std::mt19937_64& rng) {
+  CHUTE_REQUIRE(std::isfinite(time) && std::isfinite(dt) && dt > 0.0, "time and dt > 0 finite");
+  CHUTE_REQUIRE(store.ghost_count() == 0, "insert particles before ghosts are made");
+  if (time >= stream_.end_time || time + dt <= stream_.start_time)
+    return 0;
+  const double due = mass_due(time + dt);
+  const auto mass_of = [&](double R) { return density_ * sphere_volume(R); };
+  if (pending_radius_ == 0.0)
+    pending_radius_ = sizes_.sample(rng);
+  if (inserted_mass_ + 0.5 * mass_of(pending_radius_) > due)
+    return 0;
+
+  // Slab of sphere surfaces [0, H] behind the plane; centres at depth s in [R, R + H].
+  const double R_max = sizes_.largest_radius();
+  const double R_min = sizes_.smallest_radius();
+  const double H = std::max(normal_speed_ * dt, 4.0 * R_max);
+  const Vec3 upstream = -normal_;
+  const auto near_slab = [&](const Vec3& x, double R) {
+    const Vec3 d = x - stream_.centre;
+    const double pad = R + R_max;
+    const double s = dot(d, upstream);
+    return s > R_min - pad && s < R_max + H + pad && std::abs(dot(d, e_u_)) < half_u_ + pad &&
+           std::abs(dot(d, e_v_)) < half_v_ + pad;
+  };
+  std::size_t nearby = 0;
+  for (std::size_t j = 0; j < store.size(); ++j)
+    nearby += near_slab(store.position[j], store.radius[j]) ? 1U : 0U;
+  const auto expected_new =
+      static_cast<std::size_t>((due - inserted_mass_) / sizes_.mean_mass(density_)) + 1;
+
+  insertion_detail::Frame frame;
+  frame.e1 = e_u_;
+  frame.e2 = e_v_;
+  frame.e3 = upstream;
+  frame.origin = stream_.centre - (half_u_ + R_max) * e_u_ - (half_v_ + R_max) * e_v_ +
+                 (R_min - R_max) * upstream;
+  grid_.reset(frame, {2.0 * (half_u_ + R_max), 2.0 * (half_v_ + R_max), H + 3.0 * R_max - R_min},
+              R_max, nearby + expected_new);
+  for (std::size_t j = 0; j < store.size(); ++j)
+    if (near_slab(store.position[j], store.radius[j]))
+      grid_.add(store.position[j], store.radius[j]);
+
+  store.reserve(store.size() + expected_new);
+  std::size_t added = 0;
+  while (inserted_mass_ + 0.5 * mass_of(pending_radius_) <= due) {
+    const double R = pending_radius_;
+    bool placed = false;
+    for (std::size_t attempt = 0; attempt < attempts_per_sphere && !placed; ++attempt) {
+      const double a = (half_u_ - R) * (2.0 * uniform01(rng) - 1.0);
+      const double b = (half_v_ - R) * (2.0 * uniform01(rng) - 1.0);
+      const double s = R + H * uniform01(rng);
+      const Vec3 x = stream_.centre + a * e_u_ + b * e_v_ + s * upstream;
+      if (grid_.is_free(x, R)) {
+        grid_.add(x, R);
+        store.add_local(next_id++, stream_.species, R, mass_of(R), x, stream_.velocity);
+        placed = true;
+      }
+    }
+    if (!placed)
+      break;
+    ++added;
+    inserted_mass_ += mass_of(R);
+    pending_radius_ = sizes_.sample(rng);
+  }
+
+  const double backlog = due - inserted_mass_;
+  const double slab_mass = stream_.mass_flow_rate * H / normal_speed_;
+  if (backlog > slab_mass + 10.0 * mass_of(R_max))
+    throw InputError(
+        key_ + ".mass_flow_rate",
+        fmt::format("= {:.6g} kg/s, the normal speed {:.6g} m/s and the rectangle {:.6g} m x "
+                    "{:.6g} m do not fit: at t = {:.6g} s {:.6g} kg are still waiting for room "
+                    "behind the rectangle (particles already there block it; expected a lower "
+                    "rate, a higher speed or a larger rectangle)",
+                    stream_.mass_flow_rate, normal_speed_, 2.0 * half_u_, 2.0 * half_v_, time,
+                    backlog));
+  return added;
+}
+
+} // namespace chute::dem
