@@ -18,6 +18,7 @@ struct Material {
   double poisson_ratio = 0.0;  ///< ν [-] (poissonsRatio)
   double density = 0.0;        ///< ρ [kg/m³]; walls: 0 (not used)
   double contact_angle = 0.0;  ///< liquid contact angle θ [rad] (contactAngle, in degrees there)
+  double liquid_content = 0.0; ///< initial surface liquid s of inserted particles, volume fraction
   bool is_wall = false;
 };
 

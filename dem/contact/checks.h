@@ -1,0 +1,95 @@
+#pragma once
+// Input checks used by the contact laws' mix() and by validate(): each failure is an InputError
+// whose key names the case-file field ("dem.species[ore].youngs_modulus",
+// "dem.interactions[ore,liner].restitution", "dem.liquid_bridge.max_separation_ratio") and whose
+// detail states the value and the allowed range. Set-up code only; never called per contact.
+
+#include "core/errors.h"
+#include "dem/contact/properties.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <string>
+
+namespace chute::dem::contact_checks {
+
+[[noreturn]] inline void out_of_range(const std::string& key, const std::string& value,
+                                      const std::string& expected) {
+  throw InputError(key, fmt::format("= {} is out of range (expected {})", value, expected));
+}
+
+inline std::string with_unit(double v, const char* unit) {
+  return *unit ? fmt::format("{:.6g} {}", v, unit) : fmt::format("{:.6g}", v);
+}
+
+inline std::string unit_suffix(const char* unit) {
+  return *unit ? fmt::format(" {}", unit) : std::string();
+}
+
+/// Finite and > 0.
+inline void positive(double v, const std::string& key, const char* unit) {
+  if (!(std::isfinite(v) && v > 0.0))
+    out_of_range(key, with_unit(v, unit), "finite and > 0" + unit_suffix(unit));
+}
+
+/// Finite and >= 0.
+inline void non_negative(double v, const std::string& key, const char* unit) {
+  if (!(std::isfinite(v) && v >= 0.0))
+    out_of_range(key, with_unit(v, unit), "finite and >= 0" + unit_suffix(unit));
+}
+
+/// lo <= v <= hi; `symbol` names the quantity in the message ("0 <= nu <= 0.5").
+inline void closed_range(double v, double lo, double hi, const std::string& key, const char* unit,
+                         const char* symbol) {
+  if (!(std::isfinite(v) && v >= lo && v <= hi))
+    out_of_range(key, with_unit(v, unit),
+                 fmt::format("{:.6g} <= {} <= {:.6g}{}", lo, symbol, hi, unit_suffix(unit)));
+}
+
+/// Restitution as LIGGGHTS accepts it: 0.05 < e <= 1.
+inline void restitution(double e, const std::string& key) {
+  if (!(std::isfinite(e) && e > 0.05 && e <= 1.0))
+    out_of_range(key, with_unit(e, ""), "0.05 < e <= 1");
+}
+
+/// An angle in [0, 180] deg, stored in radians; the message shows degrees.
+inline void contact_angle(double theta, const std::string& key) {
+  constexpr double deg = std::numbers::pi / 180.0;
+  if (!(std::isfinite(theta) && theta >= 0.0 && theta <= std::numbers::pi))
+    out_of_range(key, fmt::format("{:.6g} deg", theta / deg), "0 deg <= theta <= 180 deg");
+}
+
+inline std::string species_name(const ContactProperties& p, std::uint32_t a) {
+  const std::string& name = p.species[a].name;
+  return name.empty() ? std::to_string(a) : name;
+}
+
+/// "dem.species[ore].<field>"
+inline std::string species_key(const ContactProperties& p, std::uint32_t a, const char* field) {
+  return fmt::format("dem.species[{}].{}", species_name(p, a), field);
+}
+
+/// "dem.interactions[ore,liner].<field>"
+inline std::string pair_key(const ContactProperties& p, std::uint32_t a, std::uint32_t b,
+                            const char* field) {
+  return fmt::format("dem.interactions[{},{}].{}", species_name(p, a), species_name(p, b), field);
+}
+
+/// Both indices exist and the interaction table is n x n (a caller bug otherwise).
+inline void require_pair(const ContactProperties& p, std::uint32_t a, std::uint32_t b) {
+  CHUTE_REQUIRE(p.interactions.size() == p.species.size() * p.species.size(),
+                "interaction table must be n x n");
+  CHUTE_REQUIRE(a < p.species.size() && b < p.species.size(), "species index out of range");
+}
+
+/// Young's modulus and Poisson ratio of one species (Hertz and EEPA read both).
+inline void elastic(const ContactProperties& p, std::uint32_t a) {
+  const Material& m = p.species[a];
+  positive(m.youngs_modulus, species_key(p, a, "youngs_modulus"), "Pa");
+  closed_range(m.poisson_ratio, 0.0, 0.5, species_key(p, a, "poisson_ratio"), "", "nu");
+}
+
+} // namespace chute::dem::contact_checks

@@ -1,0 +1,99 @@
+#pragma once
+// The closed table of contact laws (style-anchors §3.4 item 4): every supported combination is one
+// alternative of AnyContactLaw; the force loop is a template on the law, entered through one
+// std::visit per force pass. Also: parsing the case-file words, validation of the properties, and
+// the per-species-pair parameter table.
+//
+// Supported: hertz x {none, sjkr, sjkr2, easo, sjkr + easo} x {none, cdt, epsd2} and
+// eepa x {none, cdt, epsd2} (EEPA carries its own adhesion, so no separate cohesion term).
+
+#include "dem/contact/cohesion/easo.h"
+#include "dem/contact/cohesion/none.h"
+#include "dem/contact/cohesion/sjkr.h"
+#include "dem/contact/cohesion/sum.h"
+#include "dem/contact/law.h"
+#include "dem/contact/normal/eepa.h"
+#include "dem/contact/normal/hertz.h"
+#include "dem/contact/properties.h"
+#include "dem/contact/rolling/rolling.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace chute::dem {
+
+using AnyContactLaw = std::variant<           //
+    ContactLaw<Hertz, NoCohesion, NoRolling>, //
+    ContactLaw<Hertz, NoCohesion, Cdt>,       //
+    ContactLaw<Hertz, NoCohesion, Epsd2>,     //
+    ContactLaw<Hertz, Sjkr, NoRolling>,       //
+    ContactLaw<Hertz, Sjkr, Cdt>,             //
+    ContactLaw<Hertz, Sjkr, Epsd2>,           //
+    ContactLaw<Hertz, Sjkr2, NoRolling>,      //
+    ContactLaw<Hertz, Sjkr2, Cdt>,            //
+    ContactLaw<Hertz, Sjkr2, Epsd2>,          //
+    ContactLaw<Hertz, Easo, NoRolling>,       //
+    ContactLaw<Hertz, Easo, Cdt>,             //
+    ContactLaw<Hertz, Easo, Epsd2>,           //
+    ContactLaw<Hertz, SjkrEaso, NoRolling>,   //
+    ContactLaw<Hertz, SjkrEaso, Cdt>,         //
+    ContactLaw<Hertz, SjkrEaso, Epsd2>,       //
+    ContactLaw<Eepa, NoCohesion, NoRolling>,  //
+    ContactLaw<Eepa, NoCohesion, Cdt>,        //
+    ContactLaw<Eepa, NoCohesion, Epsd2>>;
+
+/// Mixed parameters of every species pair, n x n, built once at set-up. Pairs of two wall
+/// materials never meet and keep default parameters.
+template <class Law> class PairTable {
+public:
+  explicit PairTable(const ContactProperties& props) : n_(props.species_count()), table_(n_ * n_) {
+    for (std::size_t a = 0; a < n_; ++a)
+      for (std::size_t b = 0; b < n_; ++b)
+        if (!(props.species[a].is_wall && props.species[b].is_wall))
+          table_[a * n_ + b] =
+              Law::mix(props, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
+  }
+  const typename Law::Params& operator()(std::uint32_t a, std::uint32_t b) const {
+    return table_[a * n_ + b];
+  }
+  std::size_t species_count() const { return n_; }
+
+private:
+  std::size_t n_;
+  std::vector<typename Law::Params> table_;
+};
+
+/// The law for a model choice; an unsupported combination is an InputError("dem.contact", ...)
+/// that lists the supported ones.
+AnyContactLaw make_contact_law(const ContactModelSpec& spec);
+
+/// "hertz + mindlin + sjkr + epsd2" (also for unsupported combinations).
+std::string describe(const ContactModelSpec& spec);
+
+/// Names of every supported combination, in AnyContactLaw order.
+std::vector<std::string> supported_contact_laws();
+
+/// Reads the three case-file words: normal "hertz" | "eepa"; cohesion "none" | "sjkr" | "sjkr2" |
+/// "easo" | "sjkr+easo"; rolling "none" | "cdt" | "epsd2". An unknown word is an InputError keyed
+/// key_prefix + ".normal" (".cohesion", ".rolling") listing the choices; EEPA with a cohesion term
+/// is an InputError keyed key_prefix + ".cohesion".
+ContactModelSpec parse_contact_model(const std::string& normal, const std::string& cohesion,
+                                     const std::string& rolling, const std::string& key_prefix);
+
+/// Every species and species-pair value the chosen law reads is in range, the interaction table
+/// is symmetric and there is at least one particle species. InputError keys:
+/// "dem.species[<name>].<field>", "dem.interactions[<a>,<b>].<field>", "dem.liquid_bridge.<field>",
+/// "dem.eepa.<field>", "dem.contact" (see docs/dem/contact-laws.md).
+void validate(const ContactProperties& props, const ContactModelSpec& spec);
+
+/// Wall rule for the neighbour search: list a particle-wall contact while the centre-to-wall
+/// distance d <= (2 f_c − 1) R_i, i.e. treat the wall as a sphere of radius R_i in the pair rule
+/// r <= f_c (R_i + R_j) (Easo does the same: R_j := R_i). f_c = 1 gives d <= R_i.
+inline double wall_contact_distance(double contact_distance_factor, double R_i) {
+  return (2.0 * contact_distance_factor - 1.0) * R_i;
+}
+
+} // namespace chute::dem

@@ -1,0 +1,58 @@
+#pragma once
+// Mindlin tangential spring with history and a Coulomb limit, as LIGGGHTS 3.8
+// `tangential history` (dem-models.md §1.3). History: the shear displacement ξ (3 doubles).
+//   ξ ← ξ + v_t Δt;  ξ ← ξ − (ξ·n) n   (projection, not magnitude preserving)
+//   F_el = −k_t ξ;  F_c = μ |F_n|
+//   k_t|ξ| > F_c:  F_t = F_el F_c/(k_t|ξ|), ξ ← −F_t/k_t   (slip, no dashpot)
+//   otherwise:     F_t = −k_t ξ − γ_t v_t                  (stick; γ_t = 0 without damping)
+// F_n is the normal-model force, plus the cohesion force with tangential_reduce (§2.4).
+
+#include "dem/contact/checks.h"
+#include "dem/contact/slots.h"
+
+#include <cmath>
+#include <cstdint>
+
+namespace chute::dem {
+
+struct Mindlin {
+  struct Params {
+    double friction = 0.0; ///< μ [-]
+    bool damping = true;   ///< tangential_damping
+    bool reduce = false;   ///< tangential_reduce: cohesion enters the Coulomb limit
+  };
+  static constexpr std::size_t history_size = 3;
+  static constexpr const char* name = "mindlin";
+
+  static Params mix(const ContactProperties& props, std::uint32_t a, std::uint32_t b) {
+    contact_checks::require_pair(props, a, b);
+    const double mu = props.interaction(a, b).friction;
+    contact_checks::non_negative(mu, contact_checks::pair_key(props, a, b, "friction"), "");
+    return {mu, props.options.tangential_damping, props.options.tangential_reduce};
+  }
+
+  /// Touching contacts only. `normal` carries k_t and γ_t, `coulomb_normal` the F_n of the limit.
+  static Vec3 force(const Params& p, const ContactGeometry& g, const NormalResult& normal,
+                    double coulomb_normal, double* h) {
+    Vec3 xi{h[0] + g.v_t.x * g.dt, h[1] + g.v_t.y * g.dt, h[2] + g.v_t.z * g.dt};
+    xi -= dot(xi, g.n) * g.n;
+    const double k_t = normal.k_t;
+    const Vec3 elastic = -k_t * xi;
+    const double limit = p.friction * std::abs(coulomb_normal);
+    const double spring = std::sqrt(norm2(elastic));
+    Vec3 f;
+    if (spring > limit) {
+      f = elastic * (limit / spring);
+      xi = f * (-1.0 / k_t);
+    } else {
+      const double gamma_t = p.damping ? normal.gamma_t : 0.0;
+      f = elastic - gamma_t * g.v_t;
+    }
+    h[0] = xi.x;
+    h[1] = xi.y;
+    h[2] = xi.z;
+    return f;
+  }
+};
+
+} // namespace chute::dem
