@@ -1,1 +1,11 @@
-# dem/io: see dem/CMakeLists.txt. Filled in by its own change.
+# dem/io: see dem/CMakeLists.txt. VTK XML output (.vtu particle snapshots, .pvd series, .vtp
+# walls), CSV time series, STL writers and the LIGGGHTS 3.8 export (docs/dem/output-and-export.md).
+# STL is written here from geometry::TriMesh, so this library never links CGAL (chute_geometry).
+add_library(chute_dem_io STATIC
+  output_file.cpp
+  vtk.cpp
+  time_series.cpp
+  stl.cpp
+  liggghts_export.cpp)
+target_link_libraries(chute_dem_io PUBLIC chute_dem_types PRIVATE fmt::fmt)
+chute_target_defaults(chute_dem_io)

@@ -1,0 +1,849 @@
+#include "dem/io/liggghts_export.h"
+
+#include "core/errors.h"
+#include "dem/contact/checks.h"
+#include "dem/io/output_file.h"
+#include "dem/io/stl.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <set>
+#include <string_view>
+
+namespace chute::dem {
+
+namespace {
+
+namespace cc = contact_checks;
+namespace fs = std::filesystem;
+
+/// Shortest decimal that reads back to the same double.
+std::string num(double v) {
+  return fmt::format("{}", v);
+}
+
+std::string vec(const Vec3& v) {
+  return fmt::format("{} {} {}", v.x, v.y, v.z);
+}
+
+bool uses_sjkr(CohesionModel c) {
+  return c == CohesionModel::sjkr || c == CohesionModel::sjkr2 || c == CohesionModel::sjkr_easo;
+}
+bool uses_easo(CohesionModel c) {
+  return c == CohesionModel::easo || c == CohesionModel::sjkr_easo;
+}
+
+/// The smallest prime > n (trial division; n stays below a few million here).
+std::uint64_t next_prime(std::uint64_t n) {
+  for (std::uint64_t c = n + 1;; ++c) {
+    bool prime = c >= 2;
+    for (std::uint64_t d = 2; d * d <= c && prime; ++d)
+      prime = c % d != 0;
+    if (prime)
+      return c;
+  }
+}
+
+/// Distinct primes > 10000 derived from the case seed (LIGGGHTS asks for prime seeds > 10000).
+class PrimeSeeds {
+public:
+  explicit PrimeSeeds(std::uint64_t seed) : last_(10000 + seed % 1000000) {}
+  std::uint64_t next() { return last_ = next_prime(last_); }
+
+private:
+  std::uint64_t last_;
+};
+
+/// A LIGGGHTS identifier (fix/region ID, file stem): letters, digits and underscores.
+std::string identifier(std::string_view s, std::string_view fallback) {
+  std::string out;
+  for (const char c : s)
+    out += (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_') ? c : '_';
+  return out.empty() ? std::string(fallback) : out;
+}
+
+/// Makes `name` unique among `taken` by appending _2, _3, ...
+std::string unique(std::string name, std::set<std::string>& taken) {
+  std::string candidate = name;
+  for (int k = 2; taken.count(candidate) != 0; ++k)
+    candidate = fmt::format("{}_{}", name, k);
+  taken.insert(candidate);
+  return candidate;
+}
+
+bool inside(const Box& b, const Vec3& x, double tol) {
+  return x.x >= b.lo.x - tol && x.x <= b.hi.x + tol && x.y >= b.lo.y - tol && x.y <= b.hi.y + tol &&
+         x.z >= b.lo.z - tol && x.z <= b.hi.z + tol;
+}
+
+void require_finite(const Vec3& v, const std::string& key, const char* unit) {
+  if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)))
+    throw InputError(key, fmt::format("= ({}, {}, {}) {} is not finite", v.x, v.y, v.z, unit));
+}
+
+void check_sizes(const std::vector<SizeClass>& sizes, const std::string& key) {
+  if (sizes.empty())
+    throw InputError(key, "is empty; give at least one size class");
+  double sum = 0.0;
+  for (std::size_t c = 0; c < sizes.size(); ++c) {
+    cc::positive(sizes[c].radius, fmt::format("{}[{}].radius", key, c), "m");
+    cc::positive(sizes[c].mass_fraction, fmt::format("{}[{}].mass_fraction", key, c), "");
+    sum += sizes[c].mass_fraction;
+  }
+  if (!(std::abs(sum - 1.0) <= 1e-6))
+    throw InputError(key, fmt::format("mass fractions sum to {:.6g} (expected 1)", sum));
+}
+
+/// Rayleigh time of a sphere (dem-models.md §7.1): π R √(ρ/G) / (0.1631 ν + 0.8766).
+double rayleigh_time(const Material& m, double R) {
+  const double G = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
+  return std::numbers::pi * R * std::sqrt(m.density / G) / (0.1631 * m.poisson_ratio + 0.8766);
+}
+
+/// A species inserted as particles: in range, a particle material with a density.
+void check_particle_species(const ContactProperties& p, std::uint32_t s, const std::string& key) {
+  if (s >= p.species_count())
+    throw InputError(key,
+                     fmt::format("= {} is not a species (the setup has {})", s, p.species_count()));
+  if (p.species[s].is_wall)
+    throw InputError(key, fmt::format("= '{}' is a wall material; insert a particle species",
+                                      cc::species_name(p, s)));
+  cc::positive(p.species[s].density, cc::species_key(p, s, "density"), "kg/m^3");
+}
+
+void check_wall_species(const ContactProperties& p, std::uint32_t s, const std::string& key) {
+  if (s >= p.species_count())
+    throw InputError(key,
+                     fmt::format("= {} is not a species (the setup has {})", s, p.species_count()));
+}
+
+/// Everything LIGGGHTS reads, checked before any file is written.
+void validate(const SimulationSetup& s) {
+  const ContactProperties& p = s.properties;
+  const std::size_t n = p.species_count();
+  if (n == 0)
+    throw InputError("dem.species", "is empty; the export needs at least one particle species");
+  if (p.interactions.size() != n * n)
+    throw InputError("dem.interactions", fmt::format("holds {} entries (expected {} x {} = {})",
+                                                     p.interactions.size(), n, n, n * n));
+  if (std::none_of(p.species.begin(), p.species.end(),
+                   [](const Material& m) { return !m.is_wall; }))
+    throw InputError("dem.species", "has only wall materials; add a particle species");
+
+  const ContactModelSpec& model = s.model;
+  for (std::uint32_t a = 0; a < n; ++a) {
+    const Material& m = p.species[a];
+    cc::positive(m.youngs_modulus, cc::species_key(p, a, "youngs_modulus"), "Pa");
+    cc::closed_range(m.poisson_ratio, 0.0, 0.5, cc::species_key(p, a, "poisson_ratio"), "", "nu");
+    if (uses_easo(model.cohesion)) {
+      cc::contact_angle(m.contact_angle, cc::species_key(p, a, "contact_angle"));
+      if (!m.is_wall)
+        cc::closed_range(m.liquid_content, 0.0, 1.0, cc::species_key(p, a, "liquid_content"), "",
+                         "s");
+    }
+  }
+  for (std::uint32_t a = 0; a < n; ++a)
+    for (std::uint32_t b = a; b < n; ++b) {
+      if (p.species[a].is_wall && p.species[b].is_wall)
+        continue; // walls never touch; the tables get neutral values there
+      for (const auto& [i, j] : {std::pair{a, b}, std::pair{b, a}}) {
+        const Interaction& x = p.interaction(i, j);
+        cc::restitution(x.restitution, cc::pair_key(p, i, j, "restitution"));
+        cc::non_negative(x.friction, cc::pair_key(p, i, j, "friction"), "");
+        if (model.rolling != RollingModel::none)
+          cc::non_negative(x.rolling_friction, cc::pair_key(p, i, j, "rolling_friction"), "");
+        if (uses_sjkr(model.cohesion))
+          cc::non_negative(x.cohesion_energy_density,
+                           cc::pair_key(p, i, j, "cohesion_energy_density"), "J/m^3");
+        if (model.normal == NormalModel::eepa) {
+          if (!(std::isfinite(x.unloading_stiffness_ratio) && x.unloading_stiffness_ratio >= 1.0))
+            cc::out_of_range(cc::pair_key(p, i, j, "unloading_stiffness_ratio"),
+                             cc::with_unit(x.unloading_stiffness_ratio, ""), "k2/k1 >= 1");
+          if (!std::isfinite(x.pull_off_force))
+            cc::out_of_range(cc::pair_key(p, i, j, "pull_off_force"),
+                             cc::with_unit(x.pull_off_force, "N"), "finite");
+          cc::non_negative(x.surface_energy, cc::pair_key(p, i, j, "surface_energy"), "J/m^2");
+        }
+      }
+      const Interaction& x = p.interaction(a, b);
+      const Interaction& y = p.interaction(b, a);
+      if (x.restitution != y.restitution || x.friction != y.friction ||
+          x.rolling_friction != y.rolling_friction ||
+          x.cohesion_energy_density != y.cohesion_energy_density ||
+          x.unloading_stiffness_ratio != y.unloading_stiffness_ratio ||
+          x.pull_off_force != y.pull_off_force || x.surface_energy != y.surface_energy)
+        throw InputError(
+            fmt::format("dem.interactions[{},{}]", cc::species_name(p, a), cc::species_name(p, b)),
+            "differs from the reverse pair; interactions must be symmetric");
+    }
+  if (uses_easo(model.cohesion)) {
+    const LiquidBridge& l = p.liquid;
+    cc::non_negative(l.surface_tension, "dem.liquid_bridge.surface_tension", "N/m");
+    cc::non_negative(l.viscosity, "dem.liquid_bridge.viscosity", "Pa s");
+    if (!(std::isfinite(l.min_separation_ratio) && l.min_separation_ratio >= 1.0))
+      cc::out_of_range("dem.liquid_bridge.min_separation_ratio",
+                       cc::with_unit(l.min_separation_ratio, ""), "lambda_min >= 1");
+    if (!(std::isfinite(l.max_separation_ratio) && l.max_separation_ratio > l.min_separation_ratio))
+      cc::out_of_range("dem.liquid_bridge.max_separation_ratio",
+                       cc::with_unit(l.max_separation_ratio, ""),
+                       fmt::format("lambda_max > lambda_min = {:.6g}", l.min_separation_ratio));
+  }
+  if (model.normal == NormalModel::eepa) {
+    cc::positive(p.eepa.overlap, "dem.eepa.overlap_exponent", "");
+    cc::positive(p.eepa.adhesion, "dem.eepa.adhesion_exponent", "");
+  }
+
+  const Box& d = s.domain;
+  require_finite(d.lo, "dem.domain.min", "m");
+  require_finite(d.hi, "dem.domain.max", "m");
+  if (!(d.hi.x > d.lo.x && d.hi.y > d.lo.y && d.hi.z > d.lo.z))
+    throw InputError("dem.domain", fmt::format("max ({}) m must exceed min ({}) m along every axis",
+                                               vec(d.hi), vec(d.lo)));
+  require_finite(s.gravity, "dem.gravity", "m/s^2");
+  cc::positive(s.end_time, "dem.end_time", "s");
+  cc::non_negative(s.time_step, "dem.time_step", "s");
+  cc::non_negative(s.skin, "dem.skin", "m");
+  if (s.time_step == 0.0 && !(s.rayleigh_fraction > 0.0 && s.rayleigh_fraction <= 0.3))
+    cc::out_of_range("dem.rayleigh_fraction", cc::with_unit(s.rayleigh_fraction, ""),
+                     "0 < f <= 0.3");
+  cc::non_negative(s.output.vtk_interval, "dem.output.vtk_interval", "s");
+  cc::non_negative(s.output.series_interval, "dem.output.series_interval", "s");
+
+  for (std::size_t k = 0; k < s.packs.size(); ++k) {
+    const PackInsertion& pk = s.packs[k];
+    const std::string key = fmt::format("dem.insert[{}]", k);
+    check_particle_species(p, pk.species, key + ".species");
+    check_sizes(pk.sizes, key + ".sizes");
+    require_finite(pk.region.lo, key + ".region.min", "m");
+    require_finite(pk.region.hi, key + ".region.max", "m");
+    if (!(pk.region.hi.x > pk.region.lo.x && pk.region.hi.y > pk.region.lo.y &&
+          pk.region.hi.z > pk.region.lo.z))
+      throw InputError(key + ".region", fmt::format("max ({}) m must exceed min ({}) m along "
+                                                    "every axis",
+                                                    vec(pk.region.hi), vec(pk.region.lo)));
+    if (pk.count == 0)
+      throw InputError(key + ".count", "= 0 is out of range (expected >= 1)");
+    require_finite(pk.velocity, key + ".velocity", "m/s");
+  }
+  for (std::size_t k = 0; k < s.streams.size(); ++k) {
+    const StreamInsertion& st = s.streams[k];
+    const std::string key = fmt::format("dem.streams[{}]", k);
+    check_particle_species(p, st.species, key + ".species");
+    check_sizes(st.sizes, key + ".sizes");
+    require_finite(st.centre, key + ".centre", "m");
+    require_finite(st.half_u, key + ".half_u", "m");
+    require_finite(st.half_v, key + ".half_v", "m");
+    require_finite(st.velocity, key + ".velocity", "m/s");
+    const Vec3 face_normal = cross(st.half_u, st.half_v);
+    if (!(norm(face_normal) > 0.0))
+      throw InputError(key + ".half_v", "is parallel to half_u (or one is zero); the insertion "
+                                        "rectangle has no area");
+    if (!(std::abs(dot(st.velocity, face_normal / norm(face_normal))) > 1e-9 * norm(st.velocity)) ||
+        !(norm(st.velocity) > 0.0))
+      throw InputError(
+          key + ".velocity",
+          fmt::format("= ({}) m/s does not cross the insertion rectangle", vec(st.velocity)));
+    cc::positive(st.mass_flow_rate, key + ".mass_flow_rate", "kg/s");
+    cc::non_negative(st.start_time, key + ".start_time", "s");
+    if (!(st.end_time > st.start_time))
+      throw InputError(key + ".end_time",
+                       fmt::format("= {} s is out of range (expected > start_time = {} s)",
+                                   st.end_time, st.start_time));
+  }
+  for (std::size_t k = 0; k < s.planes.size(); ++k) {
+    const PlaneWall& w = s.planes[k];
+    const std::string key = fmt::format("dem.walls.planes[{}]", k);
+    check_wall_species(p, w.species, key + ".species");
+    require_finite(w.point, key + ".point", "m");
+    require_finite(w.normal, key + ".normal", "");
+    if (!(norm(w.normal) > 0.0))
+      throw InputError(key + ".normal", "is the zero vector; a plane needs a normal");
+  }
+  for (std::size_t k = 0; k < s.meshes.size(); ++k) {
+    const MeshWall& w = s.meshes[k];
+    const std::string key = fmt::format("dem.walls.meshes[{}]", k);
+    check_wall_species(p, w.species, key + ".species");
+    for (const auto& t : w.mesh.triangles)
+      CHUTE_REQUIRE(t[0] < w.mesh.vertices.size() && t[1] < w.mesh.vertices.size() &&
+                        t[2] < w.mesh.vertices.size(),
+                    "triangle corners index the mesh's vertices");
+  }
+}
+
+/// "fix <id> all property/global <name> peratomtype v1 ... vN"
+std::string per_type(const std::string& id, const std::string& name,
+                     const std::vector<double>& values) {
+  std::string line = fmt::format("fix {} all property/global {} peratomtype", id, name);
+  for (const double v : values)
+    fmt::format_to(std::back_inserter(line), " {}", v);
+  return line + "\n";
+}
+
+/// "fix <id> all property/global <name> peratomtypepair N" and the N x N table, one row a line.
+std::string per_pair(const std::string& id, const std::string& name, const ContactProperties& p,
+                     const std::function<double(const Interaction&)>& field) {
+  const std::size_t n = p.species_count();
+  std::string text =
+      fmt::format("fix {} all property/global {} peratomtypepair {} &\n", id, name, n);
+  const Interaction neutral{};
+  for (std::size_t a = 0; a < n; ++a) {
+    text += "   ";
+    for (std::size_t b = 0; b < n; ++b) {
+      const bool walls = p.species[a].is_wall && p.species[b].is_wall;
+      fmt::format_to(std::back_inserter(text), " {}", field(walls ? neutral : p.interaction(a, b)));
+    }
+    text += a + 1 < n ? " &\n" : "\n";
+  }
+  return text;
+}
+
+std::string scalar(const std::string& id, const std::string& name, const std::string& value) {
+  return fmt::format("fix {} all property/global {} scalar {}\n", id, name, value);
+}
+
+/// The plane {x : n·(x − point) = 0} clipped to the box, as a convex polygon fanned into
+/// triangles with normal n, pulled a hair inside the box so LIGGGHTS sees every node in it.
+geometry::TriMesh clipped_plane(const PlaneWall& w, const Box& box, const std::string& part) {
+  const Vec3 n = w.normal / norm(w.normal);
+  const Vec3 c[8] = {{box.lo.x, box.lo.y, box.lo.z}, {box.hi.x, box.lo.y, box.lo.z},
+                     {box.lo.x, box.hi.y, box.lo.z}, {box.hi.x, box.hi.y, box.lo.z},
+                     {box.lo.x, box.lo.y, box.hi.z}, {box.hi.x, box.lo.y, box.hi.z},
+                     {box.lo.x, box.hi.y, box.hi.z}, {box.hi.x, box.hi.y, box.hi.z}};
+  const int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
+                            {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  const double diag = norm(box.hi - box.lo);
+  std::vector<Vec3> pts;
+  const auto add = [&](const Vec3& q) {
+    for (const Vec3& o : pts)
+      if (norm(o - q) <= 1e-12 * diag)
+        return;
+    pts.push_back(q);
+  };
+  for (const auto& e : edges) {
+    const Vec3& a = c[e[0]];
+    const Vec3& b = c[e[1]];
+    const double da = dot(n, a - w.point);
+    const double db = dot(n, b - w.point);
+    if (da == 0.0)
+      add(a);
+    if (db == 0.0)
+      add(b);
+    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0))
+      add(a + (b - a) * (da / (da - db)));
+  }
+  geometry::TriMesh m;
+  m.part = part;
+  if (pts.size() < 3)
+    return m;
+  Vec3 centre;
+  for (const Vec3& q : pts)
+    centre += q;
+  centre = centre / static_cast<double>(pts.size());
+  // An in-plane basis (e1, e2) with e1 x e2 = n: sorting by angle gives a counter-clockwise
+  // polygon seen from the normal.
+  const Vec3 helper = std::abs(n.x) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 1.0, 0.0};
+  const Vec3 e1 = cross(helper, n) / norm(cross(helper, n));
+  const Vec3 e2 = cross(n, e1);
+  std::sort(pts.begin(), pts.end(), [&](const Vec3& a, const Vec3& b) {
+    return std::atan2(dot(a - centre, e2), dot(a - centre, e1)) <
+           std::atan2(dot(b - centre, e2), dot(b - centre, e1));
+  });
+  constexpr double shrink = 1.0 - 1e-7;
+  for (const Vec3& q : pts) {
+    const Vec3 r = centre + (q - centre) * shrink;
+    m.vertices.push_back({r.x, r.y, r.z});
+  }
+  for (std::uint32_t k = 1; k + 1 < pts.size(); ++k) {
+    m.triangles.push_back({0, k, k + 1});
+    m.normals.push_back({n.x, n.y, n.z});
+  }
+  m.flags.resize(m.triangles.size());
+  return m;
+}
+
+/// The insertion rectangle of a stream as two triangles, normal half_u x half_v.
+geometry::TriMesh insertion_face(const StreamInsertion& st, const std::string& part) {
+  geometry::TriMesh m;
+  m.part = part;
+  const Vec3 corners[4] = {st.centre - st.half_u - st.half_v, st.centre + st.half_u - st.half_v,
+                           st.centre + st.half_u + st.half_v, st.centre - st.half_u + st.half_v};
+  for (const Vec3& q : corners)
+    m.vertices.push_back({q.x, q.y, q.z});
+  const Vec3 n = cross(st.half_u, st.half_v) / norm(cross(st.half_u, st.half_v));
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  m.normals = {{n.x, n.y, n.z}, {n.x, n.y, n.z}};
+  m.flags.resize(2);
+  return m;
+}
+
+double max_radius(const std::vector<SizeClass>& sizes) {
+  double r = 0.0;
+  for (const SizeClass& c : sizes)
+    r = std::max(r, c.radius);
+  return r;
+}
+
+/// Steps in `interval` seconds, at least 1.
+std::uint64_t steps_in(double interval, double dt) {
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
+}
+
+} // namespace
+
+LiggghtsModel liggghts_model(const ContactModelSpec& spec, const ContactOptions& options,
+                             bool wall) {
+  LiggghtsModel m;
+  m.models = spec.normal == NormalModel::eepa ? "model edinburgh" : "model hertz";
+  m.models += " tangential history";
+  const char* cohesion = nullptr;
+  switch (spec.cohesion) {
+  case CohesionModel::none:
+    break;
+  case CohesionModel::sjkr:
+    cohesion = "sjkr";
+    break;
+  case CohesionModel::sjkr2:
+    cohesion = "sjkr2";
+    break;
+  case CohesionModel::easo:
+    cohesion = wall ? nullptr : "easo/capillary/viscous";
+    break;
+  case CohesionModel::sjkr_easo:
+    // One cohesion model per style in LIGGGHTS (dem-models.md §2.5): the nearest is SJKR.
+    cohesion = "sjkr";
+    m.exact = false;
+    break;
+  }
+  if (cohesion != nullptr)
+    m.models += fmt::format(" cohesion {}", cohesion);
+  if (spec.rolling == RollingModel::cdt)
+    m.models += " rolling_friction cdt";
+  else if (spec.rolling == RollingModel::epsd2)
+    m.models += " rolling_friction epsd2";
+  m.keywords =
+      fmt::format("limitForce {} tangential_damping {}", options.limit_force ? "on" : "off",
+                  options.tangential_damping ? "on" : "off");
+  if (cohesion != nullptr)
+    m.keywords += fmt::format(" tangential_reduce {}", options.tangential_reduce ? "on" : "off");
+  return m;
+}
+
+LiggghtsExport write_liggghts_case(const SimulationSetup& s, const fs::path& dir) {
+  validate(s);
+  const ContactProperties& p = s.properties;
+  const std::size_t n_types = p.species_count();
+  const auto type_of = [](std::uint32_t species) { return species + 1; };
+
+  LiggghtsExport out;
+  std::vector<std::string>& warnings = out.warnings;
+  const auto warn = [&](std::string w) { warnings.push_back(std::move(w)); };
+
+  // --- time step, skin, run length -------------------------------------------------------------
+  double smallest_radius = std::numeric_limits<double>::infinity();
+  double rayleigh = std::numeric_limits<double>::infinity();
+  const auto visit_sizes = [&](std::uint32_t species, const std::vector<SizeClass>& sizes) {
+    for (const SizeClass& c : sizes) {
+      smallest_radius = std::min(smallest_radius, c.radius);
+      rayleigh = std::min(rayleigh, rayleigh_time(p.species[species], c.radius));
+    }
+  };
+  for (const PackInsertion& pk : s.packs)
+    visit_sizes(pk.species, pk.sizes);
+  for (const StreamInsertion& st : s.streams)
+    visit_sizes(st.species, st.sizes);
+  const bool inserts = !s.packs.empty() || !s.streams.empty();
+  if (!inserts)
+    warn("the case inserts no particles; the LIGGGHTS run has nothing to move");
+
+  double dt = s.time_step;
+  std::string dt_note = "dem.time_step";
+  if (!(dt > 0.0)) {
+    if (!inserts)
+      throw InputError("dem.time_step", "is needed when the case inserts no particles (no "
+                                        "rayleigh time to derive it from)");
+    dt = s.rayleigh_fraction * rayleigh;
+    dt_note = fmt::format("{} x the Rayleigh time {:.6g} s of the finest particles "
+                          "(dem-models.md §7.1)",
+                          s.rayleigh_fraction, rayleigh);
+  }
+  const double skin = s.skin > 0.0 ? s.skin : (inserts ? 0.4 * smallest_radius : 1e-3);
+  const auto steps = static_cast<std::uint64_t>(std::ceil(s.end_time / dt - 1e-9));
+  out.time_step = dt;
+  out.steps = steps;
+
+  // --- folders and meshes ----------------------------------------------------------------------
+  try {
+    fs::create_directories(dir / "meshes");
+    if (s.output.vtk_interval > 0.0)
+      fs::create_directories(dir / "post");
+  } catch (const fs::filesystem_error& e) {
+    throw InputError("output", fmt::format("cannot create the export folder '{}': {}", dir.string(),
+                                           e.code().message()));
+  }
+  out.script = dir / "in.chute";
+  out.files.push_back(out.script);
+
+  const LiggghtsModel pair = liggghts_model(s.model, p.options, false);
+  const LiggghtsModel wall = liggghts_model(s.model, p.options, true);
+  if (!pair.exact)
+    warn("cohesion SJKR + Easo has no LIGGGHTS equivalent (one cohesion model per pair style, "
+         "dem-models.md §2.5); exported as SJKR alone, the liquid bridge is left out");
+  if (s.model.cohesion == CohesionModel::easo && (!s.meshes.empty() || !s.planes.empty()))
+    warn("easo/capillary/viscous acts between particles only in LIGGGHTS (dry walls); the walls "
+         "get no liquid bridge");
+
+  std::set<std::string> taken_ids{"domain", "walls", "integr", "gravi", "dmp", "ts"};
+  std::string walls_text;
+  std::vector<std::string> mesh_ids;
+  std::set<std::string> taken_files;
+  const auto write_mesh = [&](const geometry::TriMesh& m, const std::string& wanted) {
+    const std::string stem = unique(wanted, taken_files);
+    const fs::path rel = fs::path("meshes") / (stem + ".stl");
+    write_stl_ascii(dir / rel, m, stem);
+    out.files.push_back(dir / rel);
+    return rel.generic_string();
+  };
+
+  const double tol = 1e-9 * norm(s.domain.hi - s.domain.lo);
+  for (std::size_t k = 0; k < s.meshes.size(); ++k) {
+    const MeshWall& w = s.meshes[k];
+    const std::string id =
+        unique("mesh_" + identifier(w.mesh.part, fmt::format("{}", k)), taken_ids);
+    const std::string file = write_mesh(w.mesh, id.substr(5));
+    for (const auto& v : w.mesh.vertices)
+      if (!inside(s.domain, {v[0], v[1], v[2]}, tol)) {
+        warn(fmt::format("mesh '{}' reaches outside dem.domain; LIGGGHTS warns about nodes "
+                         "outside the box and loses particles there",
+                         w.mesh.part));
+        break;
+      }
+    std::string motion;
+    if (w.mesh.surface_velocity) {
+      const auto& sv = *w.mesh.surface_velocity;
+      const Vec3 lin{sv.linear[0], sv.linear[1], sv.linear[2]};
+      const Vec3 ang{sv.angular[0], sv.angular[1], sv.angular[2]};
+      const Vec3 axis{sv.axis_point[0], sv.axis_point[1], sv.axis_point[2]};
+      const double wn = norm(ang);
+      if (wn == 0.0) {
+        if (norm(lin) > 0.0)
+          motion = " surface_vel " + vec(lin);
+      } else {
+        // v = v0 + ω x (x − a). The part of v0 normal to ω is a shift of the axis:
+        // v0⊥ = ω x (a − a') with a' = a + (ω x v0)/|ω|² (derived here); a part along ω is a
+        // screw motion, which LIGGGHTS cannot combine with a rotation.
+        const Vec3 along = ang * (dot(lin, ang) / (wn * wn));
+        const Vec3 shifted = axis + cross(ang, lin) / (wn * wn);
+        if (norm(along) > 1e-9 * std::max(norm(lin), 1e-300))
+          warn(fmt::format("mesh '{}': the surface velocity along the rotation axis ({}) m/s "
+                           "cannot be combined with a rotation in LIGGGHTS; it is left out",
+                           w.mesh.part, vec(along)));
+        motion = fmt::format(" surface_ang_vel origin {} axis {} omega {}", vec(shifted),
+                             vec(ang / wn), num(wn));
+      }
+    }
+    walls_text += fmt::format("fix {} all mesh/surface file {} type {}{}\n", id, file,
+                              type_of(w.species), motion);
+    mesh_ids.push_back(id);
+  }
+
+  std::string primitives;
+  for (std::size_t k = 0; k < s.planes.size(); ++k) {
+    const PlaneWall& w = s.planes[k];
+    const Vec3 nrm = w.normal / norm(w.normal);
+    const std::string stem = identifier(w.name, fmt::format("{}", k));
+    constexpr double axis_tol = 1e-12;
+    const char* style = nullptr;
+    double pos = 0.0;
+    if (std::abs(nrm.x) >= 1.0 - axis_tol) {
+      style = "xplane";
+      pos = w.point.x;
+    } else if (std::abs(nrm.y) >= 1.0 - axis_tol) {
+      style = "yplane";
+      pos = w.point.y;
+    } else if (std::abs(nrm.z) >= 1.0 - axis_tol) {
+      style = "zplane";
+      pos = w.point.z;
+    }
+    if (style != nullptr) {
+      const std::string id = unique("plane_" + stem, taken_ids);
+      primitives += fmt::format("fix {} all wall/gran {} primitive type {} {} {} {}\n", id,
+                                wall.models, type_of(w.species), style, num(pos), wall.keywords);
+      continue;
+    }
+    const std::string id = unique("mesh_plane_" + stem, taken_ids);
+    const geometry::TriMesh patch = clipped_plane(w, s.domain, id.substr(5));
+    if (patch.empty()) {
+      warn(fmt::format("plane '{}' does not cut dem.domain; it is left out", w.name));
+      continue;
+    }
+    const std::string file = write_mesh(patch, id.substr(5));
+    walls_text +=
+        fmt::format("fix {} all mesh/surface file {} type {}\n", id, file, type_of(w.species));
+    mesh_ids.push_back(id);
+  }
+  if (!mesh_ids.empty()) {
+    std::string list;
+    for (const std::string& id : mesh_ids)
+      fmt::format_to(std::back_inserter(list), " {}", id);
+    walls_text += fmt::format("fix walls all wall/gran {} mesh n_meshes {} meshes{} {}\n",
+                              wall.models, mesh_ids.size(), list, wall.keywords);
+  }
+  walls_text += primitives;
+
+  // --- insertion -------------------------------------------------------------------------------
+  PrimeSeeds seeds(s.seed);
+  std::string insert_text;
+  const auto distribution = [&](const std::string& tag, std::uint32_t species,
+                                const std::vector<SizeClass>& sizes) {
+    const Material& m = p.species[species];
+    std::string text;
+    std::string list;
+    for (std::size_t c = 0; c < sizes.size(); ++c) {
+      const double R = sizes[c].radius;
+      const double volume = 4.0 / 3.0 * std::numbers::pi * R * R * R;
+      // LIGGGHTS rejects particles below 1e-12 m³ unless told a smaller volume_limit.
+      const std::string limit =
+          volume < 1e-12 ? fmt::format(" volume_limit {}", num(0.1 * volume)) : "";
+      const std::string id = unique(fmt::format("pts_{}_{}", tag, c), taken_ids);
+      text += fmt::format("fix {} all particletemplate/sphere {} atom_type {} density constant "
+                          "{} radius constant {}{}\n",
+                          id, seeds.next(), type_of(species), num(m.density), num(R), limit);
+      list += fmt::format(" {} {}", id, num(sizes[c].mass_fraction));
+    }
+    const std::string pdd = unique("pdd_" + tag, taken_ids);
+    // Weights are mass fractions (fix particledistribution/discrete is mass-based).
+    text += fmt::format("fix {} all particledistribution/discrete {} {}{}\n", pdd, seeds.next(),
+                        sizes.size(), list);
+    return std::pair{text, pdd};
+  };
+
+  for (std::size_t k = 0; k < s.packs.size(); ++k) {
+    const PackInsertion& pk = s.packs[k];
+    const std::string tag = fmt::format("pack{}", k);
+    const auto [text, pdd] = distribution(tag, pk.species, pk.sizes);
+    const std::string region = unique("region_" + tag, taken_ids);
+    if (!inside(s.domain, pk.region.lo, tol) || !inside(s.domain, pk.region.hi, tol))
+      warn(fmt::format("dem.insert[{}].region reaches outside dem.domain", k));
+    insert_text += fmt::format("# dem.insert[{}]: {} particles of {}\n", k, pk.count,
+                               cc::species_name(p, pk.species));
+    insert_text += text;
+    insert_text += fmt::format("region {} block {} {} {} {} {} {} units box\n", region,
+                               num(pk.region.lo.x), num(pk.region.hi.x), num(pk.region.lo.y),
+                               num(pk.region.hi.y), num(pk.region.lo.z), num(pk.region.hi.z));
+    insert_text += fmt::format("fix ins_{} all insert/pack seed {} distributiontemplate {} "
+                               "maxattempt 1000 insert_every once overlapcheck yes all_in yes &\n"
+                               "    vel constant {} region {} particles_in_region {} "
+                               "ntry_mc 100000\n",
+                               tag, seeds.next(), pdd, vec(pk.velocity), region, pk.count);
+  }
+  for (std::size_t k = 0; k < s.streams.size(); ++k) {
+    const StreamInsertion& st = s.streams[k];
+    const std::string key = fmt::format("dem.streams[{}]", k);
+    const double t_end = std::min(st.end_time, s.end_time);
+    if (!(t_end > st.start_time)) {
+      warn(
+          fmt::format("{} starts at {} s, after dem.end_time; it is left out", key, st.start_time));
+      continue;
+    }
+    const std::string tag = fmt::format("stream{}", k);
+    const auto [text, pdd] = distribution(tag, st.species, st.sizes);
+    const std::string face = unique("face_" + tag, taken_ids);
+    const std::string file = write_mesh(insertion_face(st, face), face);
+    const Vec3 n = cross(st.half_u, st.half_v) / norm(cross(st.half_u, st.half_v));
+    const double v_n = std::abs(dot(st.velocity, n));
+    const double area = 4.0 * norm(cross(st.half_u, st.half_v));
+    const double rho = p.species[st.species].density;
+    // The volume fraction of the inserted stream is ṁ/(ρ v_n A) whatever the extrusion length;
+    // above ~0.3 random insertion without overlap falls short (derived here).
+    const double fill = st.mass_flow_rate / (rho * v_n * area);
+    if (fill > 0.3)
+      warn(fmt::format("{}: the stream fills {:.2f} of its insertion volume (m/(rho v_n A)); "
+                       "LIGGGHTS' random insertion falls short above about 0.3",
+                       key, fill));
+    const double extrude = 10.0 * max_radius(st.sizes);
+    // LIGGGHTS extrudes the face along its normal, upstream of the velocity.
+    const Vec3 back = n * (dot(st.velocity, n) > 0.0 ? extrude : -extrude);
+    for (const Vec3& corner :
+         {st.centre - st.half_u - st.half_v, st.centre + st.half_u + st.half_v,
+          st.centre + st.half_u - st.half_v, st.centre - st.half_u + st.half_v})
+      if (!inside(s.domain, corner, tol) || !inside(s.domain, corner - back, tol)) {
+        warn(fmt::format("{}: the insertion volume (the rectangle extruded {} m against the "
+                         "velocity) reaches outside dem.domain",
+                         key, num(extrude)));
+        break;
+      }
+    const double mass = st.mass_flow_rate * (t_end - st.start_time);
+    const std::uint64_t start_step = steps_in(st.start_time, dt);
+    insert_text +=
+        fmt::format("# {}: {} kg/s of {} from {} s to {} s\n", key, num(st.mass_flow_rate),
+                    cc::species_name(p, st.species), num(st.start_time), num(t_end));
+    insert_text += text;
+    insert_text += fmt::format("fix {} all mesh/surface/planar file {} type {}\n", face, file,
+                               type_of(st.species));
+    insert_text += fmt::format(
+        "fix ins_{} all insert/stream seed {} distributiontemplate {} maxattempt 1000 &\n"
+        "    massrate {} mass {} vel constant {} overlapcheck yes all_in yes{} &\n"
+        "    insertion_face {} extrude_length {}\n",
+        tag, seeds.next(), pdd, num(st.mass_flow_rate), num(mass), vec(st.velocity),
+        st.start_time > 0.0 ? fmt::format(" start {}", start_step) : std::string(), face,
+        num(extrude));
+  }
+
+  // --- materials -------------------------------------------------------------------------------
+  std::string materials;
+  std::vector<double> E;
+  std::vector<double> nu;
+  bool soft = false;
+  bool hard = false;
+  for (const Material& m : p.species) {
+    E.push_back(m.youngs_modulus);
+    nu.push_back(m.poisson_ratio);
+    soft = soft || m.youngs_modulus < 5e6;
+    hard = hard || m.youngs_modulus > 1e9;
+  }
+  materials += per_type("m_E", "youngsModulus", E);
+  materials += per_type("m_nu", "poissonsRatio", nu);
+  materials += per_pair("m_e", "coefficientRestitution", p,
+                        [](const Interaction& x) { return x.restitution; });
+  materials +=
+      per_pair("m_mu", "coefficientFriction", p, [](const Interaction& x) { return x.friction; });
+  if (s.model.rolling != RollingModel::none)
+    materials += per_pair("m_mur", "coefficientRollingFriction", p,
+                          [](const Interaction& x) { return x.rolling_friction; });
+  if (uses_sjkr(s.model.cohesion))
+    materials += per_pair("m_ced", "cohesionEnergyDensity", p,
+                          [](const Interaction& x) { return x.cohesion_energy_density; });
+  if (uses_easo(s.model.cohesion)) {
+    double s0 = -1.0;
+    for (const auto& sp : s.packs)
+      if (s0 < 0.0)
+        s0 = p.species[sp.species].liquid_content;
+    for (const auto& st : s.streams)
+      if (s0 < 0.0)
+        s0 = p.species[st.species].liquid_content;
+    s0 = std::max(s0, 0.0);
+    for (const Material& m : p.species)
+      if (!m.is_wall && m.liquid_content != s0) {
+        warn(fmt::format("LIGGGHTS has one initial surface liquid content for all particles; "
+                         "the export uses {} (species '{}' has {})",
+                         num(s0), m.name, num(m.liquid_content)));
+        break;
+      }
+    std::vector<double> theta;
+    for (const Material& m : p.species)
+      theta.push_back(m.contact_angle * 180.0 / std::numbers::pi);
+    const std::string prefix = pair.exact ? "" : "# ";
+    std::string easo;
+    easo += per_type("m_theta", "contactAngle", theta);
+    easo += scalar("m_gamma", "surfaceTension", num(p.liquid.surface_tension));
+    easo += scalar("m_visc", "fluidViscosity", num(p.liquid.viscosity));
+    easo += scalar("m_lmin", "minSeparationDistanceRatio", num(p.liquid.min_separation_ratio));
+    easo += scalar("m_lmax", "maxSeparationDistanceRatio", num(p.liquid.max_separation_ratio));
+    // A volume fraction of the solid volume: LIGGGHTS' code reads it so, its doc says percent
+    // (dem-models.md §3.2).
+    easo += scalar("m_s0", "surfaceLiquidContentInitial", num(s0));
+    if (!pair.exact) {
+      materials += "# Easo liquid bridge (dem-models.md §3.9): not used by the SJKR export above; "
+                   "kept for\n# a switch to cohesion easo/capillary/viscous by hand.\n";
+      std::string commented;
+      for (std::size_t a = 0, b = 0; a < easo.size(); a = b + 1) {
+        b = easo.find('\n', a);
+        commented += prefix + easo.substr(a, b - a + 1);
+      }
+      materials += commented;
+    } else {
+      materials += "# Easo liquid bridge (dem-models.md §3.9), contact angles in degrees\n";
+      materials += easo;
+    }
+  }
+  if (s.model.normal == NormalModel::eepa) {
+    materials += "# EEPA (LIGGGHTS model edinburgh, dem-models.md §4.2); fixKc off, so the "
+                 "adhesion stiffness\n# table is not read but must exist\n";
+    materials += per_pair("m_k2k1", "UnloadingStiffness", p,
+                          [](const Interaction& x) { return x.unloading_stiffness_ratio; });
+    materials += per_pair("m_kadh", "coefficientAdhesionStiffness", p,
+                          [](const Interaction&) { return 0.0; });
+    materials +=
+        per_pair("m_fo", "pullOffForce", p, [](const Interaction& x) { return x.pull_off_force; });
+    materials += per_pair("m_dgamma", "surfaceEnergy", p,
+                          [](const Interaction& x) { return x.surface_energy; });
+    materials += scalar("m_n", "overlapExponent", num(p.eepa.overlap));
+    materials += scalar("m_x", "adhesionExponent", num(p.eepa.adhesion));
+  }
+
+  // --- the script ------------------------------------------------------------------------------
+  std::string t;
+  t += "# LIGGGHTS-PUBLIC 3.8 input written by chute (chute export liggghts).\n"
+       "# Run in this folder: liggghts -in in.chute\n"
+       "# Mapping and limits: docs/dem/output-and-export.md. Units: SI.\n#\n"
+       "# atom types (chute species):\n";
+  for (std::uint32_t a = 0; a < n_types; ++a) {
+    const Material& m = p.species[a];
+    t += m.is_wall
+             ? fmt::format("#   {} = {} (wall material)\n", type_of(a), cc::species_name(p, a))
+             : fmt::format("#   {} = {} (particles, density {} kg/m^3)\n", type_of(a),
+                           cc::species_name(p, a), num(m.density));
+  }
+  for (const std::string& w : warnings)
+    t += "# WARNING: " + w + "\n";
+  t += "\n"
+       "units           si\n"
+       "atom_style      granular\n"
+       "atom_modify     map array\n"
+       "boundary        f f f\n"
+       "newton          off\n"
+       "communicate     single vel yes\n";
+  if (soft)
+    t += "soft_particles  yes  # a Young's modulus below LIGGGHTS' 5e6 Pa check\n";
+  if (hard)
+    t += "hard_particles  yes  # a Young's modulus above LIGGGHTS' 1e9 Pa check\n";
+  t += fmt::format("\nregion          domain block {} {} {} {} {} {} units box\n"
+                   "create_box      {} domain\n\n",
+                   num(s.domain.lo.x), num(s.domain.hi.x), num(s.domain.lo.y), num(s.domain.hi.y),
+                   num(s.domain.lo.z), num(s.domain.hi.z), n_types);
+  t += fmt::format("neighbor        {} bin\nneigh_modify    delay 0\n\n", num(skin));
+  t += "# materials: per type, then per type pair (rows and columns in type order)\n";
+  t += materials;
+  t += fmt::format("\npair_style      gran {} {}\npair_coeff      * *\n\n", pair.models,
+                   pair.keywords);
+  t += fmt::format("# time step: {}\ntimestep        {}\n", dt_note, num(dt));
+  const double g = norm(s.gravity);
+  if (g > 0.0)
+    t +=
+        fmt::format("fix             gravi all gravity {} vector {}\n", num(g), vec(s.gravity / g));
+  else
+    t += "# no gravity\n";
+  if (!walls_text.empty())
+    t += "\n# walls: the same contact model as the particle pairs\n" + walls_text;
+  if (!insert_text.empty())
+    t += "\n# insertion (particledistribution weights are mass fractions)\n" + insert_text;
+  t += "\nfix             integr all nve/sphere\n\n";
+  const std::uint64_t thermo =
+      s.output.series_interval > 0.0 ? steps_in(s.output.series_interval, dt) : 100;
+  t += fmt::format("compute         rke all erotate/sphere\n"
+                   "thermo_style    custom step atoms ke c_rke cpu\n"
+                   "thermo          {}\n"
+                   "# particles leaving the domain are lost (chute counts them as mass out)\n"
+                   "thermo_modify   lost ignore norm no\n",
+                   thermo);
+  if (s.output.vtk_interval > 0.0)
+    t += fmt::format("dump            dmp all custom {} post/dump*.liggghts id type x y z vx vy vz "
+                     "fx fy fz omegax omegay omegaz radius\n",
+                     steps_in(s.output.vtk_interval, dt));
+  else
+    t += "# no particle dumps (dem.output.vtk_interval = 0)\n";
+  t += fmt::format("\n# dem.end_time = {} s\nrun             {}\n", num(s.end_time), steps);
+
+  io_detail::OutputFile f(out.script);
+  f.write(t);
+  f.commit();
+  return out;
+}
+
+} // namespace chute::dem

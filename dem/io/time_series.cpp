@@ -1,0 +1,58 @@
+#include "dem/io/time_series.h"
+
+#include "core/errors.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace chute::dem {
+
+namespace {
+
+bool csv_safe(const std::string& s) {
+  return s.find_first_of(",\"\r\n") == std::string::npos;
+}
+
+[[noreturn]] void cannot_write(const std::filesystem::path& file, int error) {
+  throw InputError("output",
+                   fmt::format("cannot write '{}': {}", file.string(), std::strerror(error)));
+}
+
+} // namespace
+
+TimeSeriesCsv::TimeSeriesCsv(const std::filesystem::path& file, std::vector<Column> columns)
+    : file_(file), columns_(std::move(columns)) {
+  CHUTE_REQUIRE(!columns_.empty(), "a time series has at least one column");
+  std::string header;
+  for (std::size_t k = 0; k < columns_.size(); ++k) {
+    const Column& c = columns_[k];
+    CHUTE_REQUIRE(!c.name.empty() && csv_safe(c.name) && csv_safe(c.unit),
+                  "column names and units are plain CSV fields");
+    if (k > 0)
+      header += ',';
+    header += c.unit.empty() ? c.name : fmt::format("{} [{}]", c.name, c.unit);
+  }
+  header += '\n';
+  out_.reset(std::fopen(file_.c_str(), "w"));
+  if (!out_)
+    cannot_write(file_, errno);
+  if (std::fputs(header.c_str(), out_.get()) < 0 || std::fflush(out_.get()) != 0)
+    cannot_write(file_, errno);
+}
+
+void TimeSeriesCsv::row(std::span<const double> values) {
+  CHUTE_REQUIRE(values.size() == columns_.size(), "a time-series row has one value per column");
+  line_.clear();
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (k > 0)
+      line_ += ',';
+    fmt::format_to(std::back_inserter(line_), "{:.10g}", values[k]);
+  }
+  line_ += '\n';
+  if (std::fputs(line_.c_str(), out_.get()) < 0 || std::fflush(out_.get()) != 0)
+    cannot_write(file_, errno);
+}
+
+} // namespace chute::dem

@@ -1,0 +1,45 @@
+#pragma once
+// A CSV time series (docs/dem/output-and-export.md): one header line "name [unit],...", then one
+// row per call, each flushed at once so a running or killed simulation leaves a readable file.
+// Values are written with 10 significant digits (%.10g).
+
+#include <cstddef>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace chute::dem {
+
+/// One CSV column: its name and unit ("-" for a count or a ratio). An empty unit writes the name
+/// alone.
+struct Column {
+  std::string name;
+  std::string unit;
+};
+
+class TimeSeriesCsv {
+public:
+  /// Creates (truncates) `file` and writes the header. Throws InputError("output", ...) if it
+  /// cannot be written. Names and units must not contain commas, quotes or line breaks.
+  TimeSeriesCsv(const std::filesystem::path& file, std::vector<Column> columns);
+
+  /// Writes one row; `values` has one entry per column.
+  void row(std::span<const double> values);
+
+  const std::vector<Column>& columns() const { return columns_; }
+  const std::filesystem::path& path() const { return file_; }
+
+private:
+  struct Closer {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::filesystem::path file_;
+  std::vector<Column> columns_;
+  std::unique_ptr<std::FILE, Closer> out_;
+  std::string line_;
+};
+
+} // namespace chute::dem
