@@ -1,1 +1,8 @@
-# dem/wall: see dem/CMakeLists.txt. Filled in by its own change.
+# dem/wall: particle-wall contact on triangle-mesh and plane walls (docs/dem/mesh-walls.md,
+# dem-models.md §1.7). WallSet holds the walls with precomputed triangle data and the rules that
+# count every geometric face, edge or corner once; WallContacts the candidate lists and history.
+add_library(chute_dem_wall STATIC
+  wall_set.cpp
+  wall_contacts.cpp)
+target_link_libraries(chute_dem_wall PUBLIC chute_dem_types)
+chute_target_defaults(chute_dem_wall)

@@ -1,0 +1,256 @@
+#pragma once
+// Particle-wall candidate lists and contact history (docs/dem/mesh-walls.md; dem-models.md §1.7).
+//
+// build() bins the triangles in a uniform grid and lists, per owned particle, every triangle within
+// f_c R_i + skin and every plane wall within that distance, so between rebuilds (relative motion of
+// particle and wall below the skin) no contact is missed. Each candidate (particle, triangle or
+// plane) holds history_size doubles of contact history and an active flag; at a rebuild the
+// history of active contacts is carried by (particle global id, feature). for_each_contact()
+// resolves, per step and without allocating, which candidates touch: one contact per geometric
+// face, edge or corner (WallSet::classify / accepts), one per plane, and one where two faces of a
+// part meet in a shallow concave crease (WallSet::crease_merge_cos). When a particle slides from
+// one triangle to an adjacent, nearly coplanar one of the same part, its history moves along.
+
+#include "core/errors.h"
+#include "dem/contact/geometry.h"
+#include "dem/particles.h"
+#include "dem/vec3.h"
+#include "dem/wall/wall_set.h"
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace chute::dem {
+
+/// Where a reported wall contact lies (diagnostics, per-part loads, tests).
+struct WallHit {
+  WallFeature feature = WallFeature::none; ///< face, edge, corner (mesh) or plane
+  std::uint32_t index = 0;                 ///< triangle index, or plane index
+  std::uint32_t part = 0;                  ///< mesh part of the triangle, or the plane index
+  Vec3 point;                              ///< contact point on the wall [m]
+};
+
+class WallContacts {
+public:
+  /// `history_size` doubles of contact history per contact (may be 0).
+  explicit WallContacts(std::size_t history_size) : history_size_(history_size) {}
+
+  /// Rebuilds the candidate lists for the owned particles [0, n_local): triangles at distance
+  /// <= f_c R_i + skin, planes at signed distance <= f_c R_i + skin. Requires f_c >= 1 and a finite
+  /// skin >= 0 (chute::InternalError otherwise). History of contacts that were active is carried by
+  /// (particle id, triangle or plane).
+  void build(const ParticleStore& p, const WallSet& walls, double contact_distance_factor,
+             double skin);
+
+  /// True before the first build, when the owned count changed, or when the largest particle
+  /// displacement since the build plus the walls' travel since then exceeds the skin (the
+  /// relative motion a candidate list covers). The pair list's skin/2 trigger is stricter, so a
+  /// caller that rebuilds both together only needs this for moving walls.
+  bool needs_rebuild(const ParticleStore& p, const WallSet& walls) const;
+
+  /// For every owned particle and every wall contact within d <= f_c R_i (after de-duplication)
+  /// fills a ContactGeometry and calls `bool f(particle, geometry, wall_species, history)`, which
+  /// returns whether the contact holds state. Contacts no longer reported lose their history.
+  template <class F>
+  void for_each_contact(const ParticleStore& p, const WallSet& walls, double dt,
+                        double contact_distance_factor, F&& f) {
+    for_each_hit(p, walls, dt, contact_distance_factor,
+                 [&f](std::size_t i, const ContactGeometry& g, std::uint32_t species,
+                      double* history, const WallHit&) { return f(i, g, species, history); });
+  }
+
+  /// As for_each_contact, and tells f where the contact is:
+  /// `bool f(particle, geometry, wall_species, history, const WallHit&)`.
+  template <class F>
+  void for_each_hit(const ParticleStore& p, const WallSet& walls, double dt,
+                    double contact_distance_factor, F&& f);
+
+  /// Contacts that held state after the last pass.
+  std::size_t active_count() const { return active_count_; }
+  /// Candidates in the lists (all particles).
+  std::size_t candidate_count() const { return feature_.size(); }
+  /// Candidates of owned particle i.
+  std::size_t candidate_count(std::size_t i) const { return begin_[i + 1] - begin_[i]; }
+  std::size_t history_size() const { return history_size_; }
+  /// Builds so far, and the grid cell edge of the last one [m].
+  std::size_t build_count() const { return builds_; }
+  double cell_size() const { return cell_; }
+
+private:
+  struct Carried {
+    ParticleId id;
+    std::uint32_t feature;
+    std::uint32_t slot;
+  };
+
+  void build_grid(const WallSet& walls, double reach);
+  void hand_over(const WallSet& walls, std::uint32_t b, std::uint32_t e);
+  void merge_shallow_creases(const WallSet& walls, std::uint32_t b, std::uint32_t e, const Vec3& x);
+  double* history(std::size_t c) { return history_.data() + c * history_size_; }
+  void clear(std::size_t c) {
+    double* h = history(c);
+    for (std::size_t k = 0; k < history_size_; ++k)
+      h[k] = 0.0;
+  }
+
+  std::size_t history_size_;
+  bool built_ = false;
+  std::size_t builds_ = 0;
+  std::size_t n_built_ = 0;
+  double skin_ = 0.0;
+  double travel_built_ = 0.0;
+  std::vector<Vec3> x_built_;
+  std::vector<ParticleId> id_built_;
+
+  // Candidates, grouped by particle: particle i owns [begin_[i], begin_[i+1]).
+  std::vector<std::uint32_t> begin_{0};
+  std::vector<std::uint32_t> feature_; ///< triangle t, or triangle_count + plane index
+  std::vector<double> history_;
+  std::vector<std::uint8_t> active_;
+  std::size_t active_count_ = 0;
+  // Per-step scratch, one entry per candidate (sized at build, so the pass does not allocate).
+  std::vector<std::uint8_t> hit_; ///< WallFeature of this step's contact, none = no contact
+  std::vector<Vec3> point_;
+  std::vector<double> distance_;
+
+  // Triangle grid: sorted (cell key, triangle) entries over the triangles' bounding box.
+  bool grid_built_ = false;
+  std::uint64_t grid_version_ = 0;
+  std::size_t grid_triangles_ = 0;
+  double cell_ = 0.0;
+  Vec3 grid_lo_;
+  Vec3 grid_hi_;
+  std::array<std::uint64_t, 3> dims_{1, 1, 1};
+  std::vector<std::uint64_t> cell_key_;
+  std::vector<std::uint32_t> cell_tri_;
+  std::vector<std::uint64_t> stamp_;
+  std::uint64_t stamp_now_ = 0;
+
+  // Rebuild scratch.
+  std::vector<Carried> carried_;
+  std::vector<double> old_history_;
+};
+
+template <class F>
+void WallContacts::for_each_hit(const ParticleStore& p, const WallSet& walls, double dt,
+                                double contact_distance_factor, F&& f) {
+  CHUTE_REQUIRE(built_ && p.n_local == n_built_,
+                "wall contacts used before build() or after the owned particles changed");
+  const std::size_t n_tri = walls.triangle_count();
+  for (std::size_t i = 0; i < n_built_; ++i) {
+    const std::uint32_t b = begin_[i], e = begin_[i + 1];
+    if (b == e)
+      continue;
+    const Vec3 x = p.position[i];
+    const double R = p.radius[i];
+    const double range = contact_distance_factor * R;
+    const double range2 = range * range;
+    std::uint32_t faces = 0;
+    for (std::uint32_t c = b; c < e; ++c) {
+      const std::uint32_t feature = feature_[c];
+      WallFeature kind = WallFeature::none;
+      if (feature < n_tri) {
+        // Farther from the triangle's plane than the reach: no contact (the cheap, common case).
+        const double s = dot(x - walls.tri_corner[feature][0], walls.tri_normal[feature]);
+        if (s > range || s < -range) {
+          hit_[c] = 0;
+          continue;
+        }
+        const TriangleHit h = walls.classify(feature, x);
+        if (h.feature != WallFeature::none && h.distance2 <= range2 &&
+            walls.accepts(feature, h, x)) {
+          kind = h.feature;
+          point_[c] = h.point;
+          distance_[c] = std::sqrt(h.distance2);
+        }
+      } else {
+        const std::size_t k = feature - n_tri;
+        const double s = dot(x - walls.plane_point[k], walls.plane_normal[k]);
+        if (s <= range) {
+          kind = WallFeature::plane;
+          point_[c] = x - s * walls.plane_normal[k];
+          distance_[c] = s;
+        }
+      }
+      hit_[c] = static_cast<std::uint8_t>(kind);
+      faces += kind == WallFeature::face ? 1U : 0U;
+    }
+    if (faces >= 2)
+      merge_shallow_creases(walls, b, e, x);
+    bool gained = false, lost = false;
+    for (std::uint32_t c = b; c < e; ++c) {
+      gained = gained || (hit_[c] != 0 && active_[c] == 0);
+      lost = lost || (hit_[c] == 0 && active_[c] != 0);
+    }
+    if (gained && lost)
+      hand_over(walls, b, e);
+
+    const Vec3 v = p.velocity[i];
+    const Vec3 w = p.angular_velocity[i];
+    for (std::uint32_t c = b; c < e; ++c) {
+      const auto kind = static_cast<WallFeature>(hit_[c]);
+      if (kind == WallFeature::none) {
+        if (active_[c] != 0) { // separated: the contact and its history end here
+          clear(c);
+          active_[c] = 0;
+          --active_count_;
+        }
+        continue;
+      }
+      const std::uint32_t feature = feature_[c];
+      WallHit hit;
+      hit.feature = kind;
+      hit.point = point_[c];
+      ContactGeometry g;
+      Vec3 v_wall;
+      std::uint32_t species = 0;
+      const double d = distance_[c];
+      if (kind == WallFeature::plane) {
+        const std::size_t k = feature - n_tri;
+        hit.index = static_cast<std::uint32_t>(k);
+        hit.part = hit.index;
+        g.n = walls.plane_normal[k];
+        species = walls.plane_species[k];
+      } else {
+        hit.index = feature;
+        hit.part = walls.tri_part[feature];
+        const Vec3 to_x = x - point_[c];
+        if (d > 1e-12 * R) {
+          g.n = to_x / d;
+        } else { // centre on the surface: the face normal, on x's side
+          const Vec3& nt = walls.tri_normal[feature];
+          g.n = dot(to_x, nt) < 0.0 ? -nt : nt;
+        }
+        v_wall = walls.wall_velocity(hit.part, point_[c], g.n);
+        species = walls.part_species[hit.part];
+      }
+      g.r = d;
+      g.R_i = R;
+      g.R_star = R;
+      g.delta_n = R - d;
+      g.m_i = p.mass[i];
+      g.m_star = g.m_i;
+      // Lever arm R − δ_n/2 as for pairs (LIGGGHTS); never negative for a plane crossed by the
+      // centre.
+      g.c_i = d > -R ? 0.5 * (R + d) : 0.0;
+      const Vec3 v_rel = v - v_wall;
+      g.v_n = dot(v_rel, g.n);
+      g.v_t = v_rel - g.v_n * g.n - cross(g.c_i * w, g.n);
+      g.omega_rel = w;
+      g.liquid_i = p.liquid[i];
+      g.dt = dt;
+      g.is_wall = true;
+      const bool keep = f(i, static_cast<const ContactGeometry&>(g), species, history(c),
+                          static_cast<const WallHit&>(hit));
+      if (keep != (active_[c] != 0)) {
+        active_[c] = keep ? 1 : 0;
+        active_count_ = keep ? active_count_ + 1 : active_count_ - 1;
+      }
+    }
+  }
+}
+
+} // namespace chute::dem
