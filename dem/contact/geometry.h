@@ -18,7 +18,7 @@ struct ContactGeometry {
   double m_i = 0.0;      ///< mass of i [kg]
   double m_j = 0.0;      ///< mass of j; 0 for a wall [kg]
   double m_star = 0.0;   ///< m* = m_i m_j/(m_i + m_j); wall: m_i [kg]
-  double c_i = 0.0;      ///< lever arm of i: R_i − δ_n/2 (wall: R_i − δ_n) [m]
+  double c_i = 0.0;      ///< lever arm of i: R_i − δ_n/2, walls too (as LIGGGHTS) [m]
   double c_j = 0.0;      ///< lever arm of j: R_j − δ_n/2; 0 for a wall [m]
   double v_n = 0.0;      ///< (v_i − v_j)·n, negative while approaching [m/s]
   Vec3 v_t;              ///< tangential slip velocity of i's surface over j's at the contact [m/s]

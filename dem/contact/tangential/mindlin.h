@@ -4,7 +4,7 @@
 //   ξ ← ξ + v_t Δt;  ξ ← ξ − (ξ·n) n   (projection, not magnitude preserving)
 //   F_el = −k_t ξ;  F_c = μ |F_n|
 //   k_t|ξ| > F_c:  F_t = F_el F_c/(k_t|ξ|), ξ ← −F_t/k_t   (slip, no dashpot)
-//   otherwise:     F_t = −k_t ξ − γ_t v_t                  (stick; γ_t = 0 without damping)
+//   otherwise:     F_t = −k_t ξ − γ_t v_t, capped at F_c    (stick; the cap is ours, see force())
 // F_n is the normal-model force, plus the cohesion force with tangential_reduce (§2.4).
 
 #include "dem/contact/checks.h"
@@ -32,21 +32,27 @@ struct Mindlin {
   }
 
   /// Touching contacts only. `normal` carries k_t and γ_t, `coulomb_normal` the F_n of the limit.
+  /// As LIGGGHTS, a spring beyond μ|F_n| slips (truncated, no dashpot). Unlike LIGGGHTS, a spring
+  /// below the limit plus its dashpot is capped at μ|F_n| too: LIGGGHTS lets the dashpot push the
+  /// force past the limit while a fast contact loads, which breaks the rigid-body sliding results
+  /// (Chung & Ooi tests 6 and 8); capping the sum and rebasing the spring (LAMMPS) instead leaves
+  /// the spring pointing against the slip and the friction falls below μ|F_n| as the slip slows.
   static Vec3 force(const Params& p, const ContactGeometry& g, const NormalResult& normal,
                     double coulomb_normal, double* h) {
     Vec3 xi{h[0] + g.v_t.x * g.dt, h[1] + g.v_t.y * g.dt, h[2] + g.v_t.z * g.dt};
     xi -= dot(xi, g.n) * g.n;
     const double k_t = normal.k_t;
-    const Vec3 elastic = -k_t * xi;
     const double limit = p.friction * std::abs(coulomb_normal);
-    const double spring = std::sqrt(norm2(elastic));
-    Vec3 f;
+    Vec3 f = -k_t * xi;
+    const double spring = std::sqrt(norm2(f));
     if (spring > limit) {
-      f = elastic * (limit / spring);
+      f *= limit / spring;
       xi = f * (-1.0 / k_t);
-    } else {
-      const double gamma_t = p.damping ? normal.gamma_t : 0.0;
-      f = elastic - gamma_t * g.v_t;
+    } else if (p.damping) {
+      f -= normal.gamma_t * g.v_t;
+      const double total = std::sqrt(norm2(f));
+      if (total > limit)
+        f *= limit / total;
     }
     h[0] = xi.x;
     h[1] = xi.y;
