@@ -6,6 +6,8 @@ add_library(chute_app
   commands/design.cpp
   commands/design_input.cpp
   commands/mesh.cpp
+  commands/simulate.cpp
+  dem_section.cpp
   commands/output.cpp
   report/quantity_table.cpp
   report/material_report.cpp
@@ -14,7 +16,7 @@ add_library(chute_app
   report/dxf.cpp
   report/html_page.cpp
   report/svg_plot.cpp)
-target_link_libraries(chute_app PUBLIC chute_design chute_core
+target_link_libraries(chute_app PUBLIC chute_design chute_core chute_dem
   PRIVATE chute_geometry yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
 chute_target_defaults(chute_app)
 

@@ -1,5 +1,6 @@
 #include "app/case_file.h"
 
+#include "app/dem_section.h"
 #include "core/errors.h"
 
 #include <fmt/format.h>
@@ -357,7 +358,7 @@ MeshSection mesh_section(const YamlNode& node, const std::string& case_file) {
 CaseFile read_case_file(const std::string& file, SourceMap& source) {
   const YamlNode root = load_case_file(file, source);
   root.allow_only({"case", "ore", "ores", "liners", "liner_angle", "conveyor", "receiving_belt",
-                   "design", "mesh"});
+                   "design", "mesh", "dem"});
   CaseFile c;
   if (const auto meta = root.optional("case")) {
     meta->allow_only({"name", "description"});
@@ -376,11 +377,14 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
       c.residual_mass.emplace_back();
       c.material.ores.push_back(ore(item, c.residual_mass.back()));
     }
-  } else
+  } else if (!root.has("dem"))
     throw InputError("ore", "is missing (required: one ore, or a list under ores)");
-  for (const auto& item : root.required("liners").items(1))
-    c.material.liners.push_back(liner(item, c));
-  design::validate(c.material);
+  // A pure DEM case (a dem section and no ore) needs no shear data; commands that do say so.
+  if (!c.material.ores.empty() || !root.has("dem")) {
+    for (const auto& item : root.required("liners").items(1))
+      c.material.liners.push_back(liner(item, c));
+    design::validate(c.material);
+  }
   if (const auto belt = root.optional("conveyor"))
     c.conveyor = conveyor(*belt, c);
   if (const auto la = root.optional("liner_angle")) {
@@ -404,7 +408,15 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
             fmt::format("= '{}' is not in the liners section", c.mesh->imports[i].liner));
     }
   }
+  if (const auto d = root.optional("dem"))
+    c.dem = read_dem_section(*d, file);
   return c;
+}
+
+void require_material(const CaseFile& c) {
+  if (c.material.ores.empty())
+    throw InputError("ore", "is missing (required: one ore, or a list under ores; this case has "
+                            "only a dem section)");
 }
 
 } // namespace chute::app

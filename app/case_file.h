@@ -3,6 +3,7 @@
 // know YAML; the modules receive plain structs in SI units.
 
 #include "app/yaml_reader.h"
+#include "dem/setup.h"
 #include "design/adhesion/liner_angle_study.h"
 #include "design/head_chute/head_chute.h"
 #include "design/material/characterisation.h"
@@ -52,7 +53,12 @@ struct CaseFile {
   std::optional<design::ReceivingBelt> receiving; ///< `receiving_belt`
   std::optional<DesignSection> design;            ///< `design`
   std::optional<MeshSection> mesh;                ///< `mesh`
+  std::optional<dem::SimulationSetup> dem;        ///< `dem` (for `chute simulate`)
 };
+
+/// Throws the "ore is missing" InputError for commands that need ore data when the case (a pure
+/// DEM case) has none.
+void require_material(const CaseFile& c);
 
 /// Reads and validates the whole case. Throws InputError naming the key path; `source` maps key
 /// paths to lines for the message.

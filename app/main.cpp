@@ -39,6 +39,14 @@ int main(int argc, char** argv) {
   auto* mesh = cli.add_subcommand(
       "mesh", "triangle meshes of the designed (or an imported) chute for DEM and CAD: -o DIR");
   add_common(*mesh, options);
+  auto* simulate = cli.add_subcommand(
+      "simulate", "run the case's dem section: DEM of the stream, VTK and CSV output with -o DIR");
+  add_common(*simulate, options);
+  auto* export_cmd = cli.add_subcommand("export", "write the case in another tool's format");
+  export_cmd->require_subcommand(1);
+  auto* export_liggghts =
+      export_cmd->add_subcommand("liggghts", "the dem section as a LIGGGHTS 3.8 input and STLs");
+  add_common(*export_liggghts, options);
 
   try {
     cli.parse(argc, argv);
@@ -58,6 +66,10 @@ int main(int argc, char** argv) {
       return chute::app::run_trajectory(options, source);
     if (mesh->parsed())
       return chute::app::run_mesh(options, source);
+    if (simulate->parsed())
+      return chute::app::run_simulate(options, source);
+    if (export_liggghts->parsed())
+      return chute::app::run_export_liggghts(options, source);
     return 2;
   } catch (const chute::InputError& e) {
     std::cerr << "error: " << source.locate(e.key(), e.what()) << "\n";

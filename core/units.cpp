@@ -31,6 +31,11 @@ constexpr std::array force_units{Unit{"N", 1.0}, Unit{"kN", 1e3}, Unit{"mN", 1e-
 constexpr std::array mass_flow_units{Unit{"kg/s", 1.0}, Unit{"t/h", 1e3 / 3600.0}};
 constexpr std::array angle_units{Unit{"deg", deg}, Unit{"rad", 1.0}};
 constexpr std::array fraction_units{Unit{"%", 0.01}, Unit{"-", 1.0}};
+constexpr std::array surface_energy_units{Unit{"N/m", 1.0}, Unit{"mN/m", 1e-3}, Unit{"J/m^2", 1.0},
+                                          Unit{"mJ/m^2", 1e-3}};
+constexpr std::array viscosity_units{Unit{"Pa s", 1.0}, Unit{"mPa s", 1e-3}};
+constexpr std::array angular_velocity_units{Unit{"rad/s", 1.0},
+                                            Unit{"rpm", 2.0 * std::numbers::pi / 60.0}};
 
 struct Entry {
   Dimension dimension;
@@ -52,6 +57,9 @@ const std::array table{
     Entry{Dimension::mass_flow, "mass flow", "kg/s", mass_flow_units},
     Entry{Dimension::angle, "angle", "rad", angle_units},
     Entry{Dimension::fraction, "fraction", "-", fraction_units},
+    Entry{Dimension::surface_energy, "surface energy", "N/m", surface_energy_units},
+    Entry{Dimension::viscosity, "viscosity", "Pa s", viscosity_units},
+    Entry{Dimension::angular_velocity, "angular velocity", "rad/s", angular_velocity_units},
 };
 
 const Entry& entry(Dimension dimension) {

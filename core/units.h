@@ -21,7 +21,10 @@ enum class Dimension {
   force,
   mass_flow,
   angle,
-  fraction, ///< moisture content and other ratios; stored as a plain fraction (0.08 for 8 %)
+  fraction,       ///< moisture content and other ratios; stored as a plain fraction (0.08 for 8 %)
+  surface_energy, ///< surface tension and surface energy, N/m = J/m^2
+  viscosity,      ///< dynamic viscosity, Pa s
+  angular_velocity, ///< rad/s
 };
 
 struct Unit {

@@ -13,3 +13,10 @@ add_subdirectory(contact)
 add_subdirectory(neighbour)
 add_subdirectory(wall)
 add_subdirectory(io)
+add_subdirectory(insertion)
+
+add_library(chute_dem simulation.cpp run.cpp)
+target_link_libraries(chute_dem
+  PUBLIC chute_dem_types chute_dem_contact chute_dem_io
+  PRIVATE chute_dem_neighbour chute_dem_wall chute_dem_insertion fmt::fmt)
+chute_target_defaults(chute_dem)

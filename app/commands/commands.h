@@ -19,5 +19,7 @@ int run_liner_angle(const CommonOptions& options, SourceMap& source);
 int run_design(const CommonOptions& options, SourceMap& source);
 int run_trajectory(const CommonOptions& options, SourceMap& source);
 int run_mesh(const CommonOptions& options, SourceMap& source);
+int run_simulate(const CommonOptions& options, SourceMap& source);
+int run_export_liggghts(const CommonOptions& options, SourceMap& source);
 
 } // namespace chute::app

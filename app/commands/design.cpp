@@ -8,6 +8,7 @@ namespace chute::app {
 
 int run_design(const CommonOptions& options, SourceMap& source) {
   const CaseFile c = read_case_file(options.case_file, source);
+  require_material(c);
   const DesignContext ctx = design_context(c);
   const design::HeadChuteDesign d = design::design_head_chute(ctx.input);
   std::optional<design::RockBoxDesign> box;
@@ -23,6 +24,7 @@ int run_design(const CommonOptions& options, SourceMap& source) {
 
 int run_trajectory(const CommonOptions& options, SourceMap& source) {
   const CaseFile c = read_case_file(options.case_file, source);
+  require_material(c);
   const DesignContext ctx = design_context(c);
   const design::PulleyDischarge dis =
       design::head_pulley_discharge(ctx.input.load, ctx.input.pulley, ctx.input.g);

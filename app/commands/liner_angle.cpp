@@ -8,6 +8,7 @@ namespace chute::app {
 
 int run_liner_angle(const CommonOptions& options, SourceMap& source) {
   CaseFile c = read_case_file(options.case_file, source);
+  require_material(c);
   if (!c.liner_angle)
     throw InputError("liner_angle", "is missing; chute liner-angle needs the liner_angle section "
                                     "(at least impact_velocity)");

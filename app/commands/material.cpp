@@ -6,6 +6,7 @@ namespace chute::app {
 
 int run_material(const CommonOptions& options, SourceMap& source) {
   const CaseFile c = read_case_file(options.case_file, source);
+  require_material(c);
   std::vector<design::MaterialResult> results;
   for (const auto& ore : c.material.ores)
     results.push_back(design::characterise(ore, c.material.liners));

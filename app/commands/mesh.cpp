@@ -77,6 +77,7 @@ int run_mesh(const CommonOptions& options, SourceMap& source) {
   const CaseFile c = read_case_file(options.case_file, source);
   if (c.mesh && !c.mesh->imports.empty())
     return run_mesh_import(c, options);
+  require_material(c);
   const DesignContext ctx = design_context(c);
   const design::HeadChuteDesign d = design::design_head_chute(ctx.input);
   if (d.status == design::HeadChuteDesign::Status::no_discharge)

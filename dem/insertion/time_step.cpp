@@ -111,7 +111,7 @@ TimeStepReport choose_time_step(const SimulationSetup& setup, double expected_ma
                   fmt::format("dem.streams[{}]", i));
   if (classes.empty())
     throw InputError("dem.insert", "and dem.streams are both empty (expected at least one "
-                                  "insertion; the time step is sized from the particles)");
+                                   "insertion; the time step is sized from the particles)");
 
   std::vector<std::uint32_t> walls;
   const auto add_wall = [&](std::uint32_t species, const std::string& key) {

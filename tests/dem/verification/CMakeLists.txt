@@ -1,1 +1,3 @@
-# tests/dem/verification: see tests/dem/CMakeLists.txt.
+# The verification suite: the whole solver against analytic answers (docs/models.md §6.7).
+set(CHUTE_TEST_LIBS chute_dem)
+chute_add_test_executable(test_dem_verification test_chung_ooi.cpp test_closed_forms.cpp)

@@ -1,0 +1,100 @@
+#include "app/case_file.h"
+#include "app/commands/commands.h"
+#include "app/commands/output.h"
+#include "app/report/quantity_table.h"
+#include "core/errors.h"
+#include "dem/io/liggghts_export.h"
+#include "dem/run.h"
+#include "dem/simulation.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+
+namespace chute::app {
+namespace {
+
+const dem::SimulationSetup& dem_setup(const CaseFile& c) {
+  if (!c.dem)
+    throw InputError("dem", "is missing (chute simulate runs the case's dem section)");
+  return *c.dem;
+}
+
+Report run_report(const dem::Simulation& sim, const dem::RunSummary& run) {
+  using units::Dimension;
+  const dem::Diagnostics& d = run.final;
+  Table setup("setup", "DEM set-up",
+              {Column("contact_law", "contact law"),
+               Column("time_step", "dt", Dimension::time, "s", Provenance::standard),
+               Column("rayleigh_time", "t_R", Dimension::time, "s", Provenance::standard),
+               Column("steps", "steps", std::nullopt, "", Provenance::standard, 9)});
+  setup.add_row({sim.contact_law_name(), sim.time_step(),
+                 sim.rayleigh_time() > 0.0 ? Cell(sim.rayleigh_time()) : Cell(std::monostate{}),
+                 static_cast<double>(d.step)});
+  Table end(
+      "final", "State at the end time",
+      {Column("time", "t", Dimension::time, "s", Provenance::standard),
+       Column("particles", "particles", std::nullopt, "", Provenance::standard, 9),
+       Column("mass_in_domain", "mass in domain", Dimension::mass, "kg", Provenance::standard),
+       Column("mass_inserted", "inserted", Dimension::mass, "kg", Provenance::standard),
+       Column("mass_out", "out", Dimension::mass, "kg", Provenance::standard),
+       Column("kinetic_energy", "E_kin [J]", std::nullopt, "", Provenance::standard),
+       Column("pair_contacts", "pair contacts", std::nullopt, "", Provenance::standard, 9),
+       Column("wall_contacts", "wall contacts", std::nullopt, "", Provenance::standard, 9)});
+  end.add_row({d.time, static_cast<double>(d.particles), d.mass_in_domain, d.mass_inserted,
+               d.mass_out, d.kinetic_energy + d.rotational_energy,
+               static_cast<double>(d.pair_contacts), static_cast<double>(d.wall_contacts)});
+  Table speed("performance", "Performance (this machine)",
+              {Column("wall_time", "wall time", Dimension::time, "s", Provenance::standard),
+               Column("steps_per_second", "steps/s", std::nullopt, "", Provenance::standard),
+               Column("particle_steps_per_second", "particle-steps/s", std::nullopt, "",
+                      Provenance::standard)});
+  speed.add_row({run.wall_seconds, run.steps_per_second, run.particle_steps_per_second});
+  Report rep;
+  rep.tables = {setup, end, speed};
+  rep.warnings = sim.warnings();
+  return rep;
+}
+
+} // namespace
+
+int run_simulate(const CommonOptions& options, SourceMap& source) {
+  const CaseFile c = read_case_file(options.case_file, source);
+  dem::Simulation sim(dem_setup(c));
+  if (!options.output_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.output_dir, ec);
+    if (ec || !std::filesystem::is_directory(options.output_dir))
+      throw InputError("-o",
+                       fmt::format("= '{}': cannot create this output folder", options.output_dir));
+  }
+  std::cerr << fmt::format("dem: {} particles, {}, dt = {:.4g} s, end time {:.4g} s ({} steps)\n",
+                           sim.particles().n_local, sim.contact_law_name(), sim.time_step(),
+                           sim.setup().end_time,
+                           static_cast<std::uint64_t>(sim.setup().end_time / sim.time_step()));
+  const dem::RunSummary run = dem::run_with_output(sim, options.output_dir, &std::cerr);
+  Report rep = run_report(sim, run);
+  emit(rep, "simulate", options,
+       {{"command", "simulate"}, {"case_file", options.case_file}, {"case_name", c.name}});
+  return 0;
+}
+
+int run_export_liggghts(const CommonOptions& options, SourceMap& source) {
+  if (options.output_dir.empty())
+    throw InputError("-o", "is missing; chute export liggghts writes its files into a folder");
+  const CaseFile c = read_case_file(options.case_file, source);
+  // The same checks as a run, so an exported case is one chute would accept.
+  const dem::Simulation checked(dem_setup(c));
+  // The solver's own time step (the Rayleigh and Hertz bounds), so both tools step alike.
+  dem::SimulationSetup setup = *c.dem;
+  setup.time_step = checked.time_step();
+  const dem::LiggghtsExport exported = dem::write_liggghts_case(setup, options.output_dir);
+  for (const auto& w : exported.warnings)
+    std::cerr << "warning: " << w << "\n";
+  std::cout << fmt::format("wrote the LIGGGHTS 3.8 input {}/in.chute and its meshes\n",
+                           options.output_dir);
+  return 0;
+}
+
+} // namespace chute::app

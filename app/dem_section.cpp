@@ -1,0 +1,349 @@
+#include "app/dem_section.h"
+
+#include "core/errors.h"
+#include "dem/contact/registry.h"
+#include "geometry/mesh_io.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+namespace chute::app {
+namespace {
+
+using units::Dimension;
+
+dem::Vec3 vec3(const YamlNode& node, Dimension dimension) {
+  const auto items = node.items();
+  if (items.size() != 3)
+    throw InputError(node.path(), fmt::format("has {} value(s); expected [x, y, z] with units, "
+                                              "e.g. [0 m, 0.5 m, 0 m]",
+                                              items.size()));
+  return {items[0].quantity(dimension), items[1].quantity(dimension), items[2].quantity(dimension)};
+}
+
+/// A direction: three plain numbers, normalised.
+dem::Vec3 direction(const YamlNode& node) {
+  const auto items = node.items();
+  if (items.size() != 3)
+    throw InputError(node.path(), fmt::format("has {} value(s); expected a direction [x, y, z] "
+                                              "of plain numbers, e.g. [0, 1, 0]",
+                                              items.size()));
+  const dem::Vec3 d{items[0].number(), items[1].number(), items[2].number()};
+  const double n = dem::norm(d);
+  if (!(n > 0.0))
+    throw InputError(node.path(), "is the zero vector; a direction needs a length");
+  return d / n;
+}
+
+dem::Box box(const YamlNode& node) {
+  node.allow_only({"min", "max"});
+  return {vec3(node.required("min"), Dimension::length),
+          vec3(node.required("max"), Dimension::length)};
+}
+
+double fraction(const YamlNode& node, const char* key, double fallback) {
+  const auto v = node.optional_quantity(key, Dimension::fraction);
+  return v ? *v : fallback;
+}
+
+bool flag(const YamlNode& node, const char* key, bool fallback) {
+  if (const auto v = node.optional(key))
+    return v->choice({"true", "false"}) == "true";
+  return fallback;
+}
+
+class SpeciesNames {
+public:
+  void add(const std::string& name, const std::string& key) {
+    if (!index_.emplace(name, index_.size()).second)
+      throw InputError(key,
+                       fmt::format("= '{}' is given twice; species names must be unique", name));
+    names_ += (names_.empty() ? "" : ", ") + name;
+  }
+  std::uint32_t find(const YamlNode& node) const {
+    const std::string name = node.text();
+    const auto it = index_.find(name);
+    if (it == index_.end())
+      throw InputError(node.path(),
+                       fmt::format("= '{}' is not a species of dem.species ({})", name, names_));
+    return static_cast<std::uint32_t>(it->second);
+  }
+
+private:
+  std::map<std::string, std::size_t> index_;
+  std::string names_;
+};
+
+std::vector<dem::SizeClass> sizes(const YamlNode& node) {
+  std::vector<dem::SizeClass> out;
+  for (const auto& item : node.items(1)) {
+    item.allow_only({"radius", "diameter", "mass_fraction"});
+    dem::SizeClass c;
+    if (item.has("radius") && item.has("diameter"))
+      throw InputError(item.path(), "gives both radius and diameter; give one");
+    if (const auto d = item.optional_quantity("diameter", Dimension::length))
+      c.radius = 0.5 * *d;
+    else
+      c.radius = item.required("radius").quantity(Dimension::length);
+    c.mass_fraction = fraction(item, "mass_fraction", 1.0);
+    out.push_back(c);
+  }
+  return out;
+}
+
+dem::Material material(const YamlNode& node) {
+  node.allow_only({"name", "wall", "youngs_modulus", "poisson_ratio", "density", "contact_angle",
+                   "liquid_content"});
+  dem::Material m;
+  m.name = node.required("name").text();
+  m.is_wall = flag(node, "wall", false);
+  m.youngs_modulus = node.required("youngs_modulus").quantity(Dimension::stress);
+  m.poisson_ratio = node.required("poisson_ratio").quantity(Dimension::fraction);
+  if (m.is_wall) {
+    if (node.has("density"))
+      throw InputError(node.path() + ".density", "is given for a wall material; walls are rigid "
+                                                 "and need no density");
+  } else {
+    m.density = node.required("density").quantity(Dimension::density);
+  }
+  if (const auto a = node.optional_quantity("contact_angle", Dimension::angle))
+    m.contact_angle = *a;
+  m.liquid_content = fraction(node, "liquid_content", 0.0);
+  return m;
+}
+
+void contact_section(const YamlNode& node, dem::SimulationSetup& s) {
+  node.allow_only(
+      {"normal", "cohesion", "rolling", "limit_force", "tangential_damping", "tangential_reduce"});
+  const auto word = [&](const char* key, const char* fallback) {
+    const auto v = node.optional(key);
+    return v ? v->text() : std::string(fallback);
+  };
+  s.model = dem::parse_contact_model(word("normal", "hertz"), word("cohesion", "none"),
+                                     word("rolling", "none"), node.path());
+  s.properties.options.limit_force =
+      flag(node, "limit_force", s.model.normal == dem::NormalModel::eepa);
+  s.properties.options.tangential_damping = flag(node, "tangential_damping", true);
+  s.properties.options.tangential_reduce = flag(node, "tangential_reduce", false);
+}
+
+void interactions(const YamlNode& node, const SpeciesNames& names, dem::SimulationSetup& s) {
+  const std::size_t n = s.properties.species.size();
+  s.properties.interactions.assign(n * n, dem::Interaction{});
+  std::vector<bool> given(n * n, false);
+  for (const auto& item : node.items(1)) {
+    item.allow_only({"between", "restitution", "friction", "rolling_friction",
+                     "cohesion_energy_density", "unloading_stiffness_ratio", "pull_off_force",
+                     "surface_energy"});
+    const auto pair = item.required("between").items();
+    if (pair.size() != 2)
+      throw InputError(
+          item.path() + ".between",
+          fmt::format("has {} name(s); expected two species, e.g. [ore, steel]", pair.size()));
+    const std::uint32_t a = names.find(pair[0]);
+    const std::uint32_t b = names.find(pair[1]);
+    if (s.properties.species[a].is_wall && s.properties.species[b].is_wall)
+      throw InputError(item.path() + ".between", "names two wall materials; walls never touch "
+                                                 "each other in the DEM");
+    if (given[a * n + b])
+      throw InputError(item.path() + ".between",
+                       fmt::format("[{}, {}] is given twice", s.properties.species[a].name,
+                                   s.properties.species[b].name));
+    dem::Interaction in;
+    in.restitution = item.required("restitution").quantity(Dimension::fraction);
+    in.friction = item.required("friction").quantity(Dimension::fraction);
+    in.rolling_friction = fraction(item, "rolling_friction", 0.0);
+    if (const auto k = item.optional_quantity("cohesion_energy_density", Dimension::stress))
+      in.cohesion_energy_density = *k;
+    in.unloading_stiffness_ratio = fraction(item, "unloading_stiffness_ratio", 1.0);
+    if (const auto f = item.optional_quantity("pull_off_force", Dimension::force))
+      in.pull_off_force = *f;
+    if (const auto g = item.optional_quantity("surface_energy", Dimension::surface_energy))
+      in.surface_energy = *g;
+    s.properties.interaction(a, b) = in;
+    s.properties.interaction(b, a) = in;
+    given[a * n + b] = given[b * n + a] = true;
+  }
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a; b < n; ++b) {
+      const bool walls = s.properties.species[a].is_wall && s.properties.species[b].is_wall;
+      if (!walls && !given[a * n + b])
+        throw InputError(node.path(),
+                         fmt::format("has no entry between [{}, {}]; every pair of "
+                                     "species that can touch needs one",
+                                     s.properties.species[a].name, s.properties.species[b].name));
+    }
+}
+
+void walls(const YamlNode& node, const SpeciesNames& names, const std::string& case_file,
+           dem::SimulationSetup& s) {
+  node.allow_only({"box", "planes", "meshes"});
+  const auto wall_species = [&](const YamlNode& n) {
+    const std::uint32_t k = names.find(n);
+    if (!s.properties.species[k].is_wall)
+      throw InputError(n.path(), fmt::format("= '{}' is a particle species; a wall needs a wall "
+                                             "material (wall: true)",
+                                             s.properties.species[k].name));
+    return k;
+  };
+  if (const auto b = node.optional("box")) {
+    b->allow_only({"min", "max", "species"});
+    const dem::Box bx{vec3(b->required("min"), Dimension::length),
+                      vec3(b->required("max"), Dimension::length)};
+    const std::uint32_t sp = wall_species(b->required("species"));
+    const char* names6[] = {"box_x_min", "box_x_max", "box_y_min",
+                            "box_y_max", "box_z_min", "box_z_max"};
+    const dem::Vec3 normals[] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                 {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    const dem::Vec3 points[] = {bx.lo, bx.hi, bx.lo, bx.hi, bx.lo, bx.hi};
+    for (int k = 0; k < 6; ++k)
+      s.planes.push_back({names6[k], sp, points[k], normals[k]});
+  }
+  if (const auto list = node.optional("planes"))
+    for (const auto& item : list->items(1)) {
+      item.allow_only({"name", "species", "point", "normal"});
+      dem::PlaneWall p;
+      p.name = item.optional("name") ? item.required("name").text() : item.path();
+      p.species = wall_species(item.required("species"));
+      p.point = vec3(item.required("point"), Dimension::length);
+      p.normal = direction(item.required("normal"));
+      s.planes.push_back(p);
+    }
+  if (const auto list = node.optional("meshes")) {
+    const std::filesystem::path base = std::filesystem::path(case_file).parent_path();
+    for (const auto& item : list->items(1)) {
+      item.allow_only({"file", "part", "species", "belt_velocity", "rotation"});
+      const std::filesystem::path f(item.required("file").text());
+      geometry::ImportOptions io;
+      io.part = item.optional("part") ? item.required("part").text() : f.stem().string();
+      const std::uint32_t sp = wall_species(item.required("species"));
+      io.liner = s.properties.species[sp].name;
+      dem::MeshWall w{geometry::import_mesh(f.is_absolute() ? f : base / f, io).mesh, sp};
+      if (const auto v = item.optional("belt_velocity")) {
+        const dem::Vec3 u = vec3(*v, Dimension::velocity);
+        w.mesh.surface_velocity = geometry::SurfaceVelocity{{u.x, u.y, u.z}, {0, 0, 0}, {0, 0, 0}};
+      }
+      if (const auto r = item.optional("rotation")) {
+        r->allow_only({"axis_point", "axis", "angular_velocity"});
+        const dem::Vec3 p = vec3(r->required("axis_point"), Dimension::length);
+        const dem::Vec3 axis = direction(r->required("axis"));
+        const double w_rate = r->required("angular_velocity").quantity(Dimension::angular_velocity);
+        geometry::SurfaceVelocity sv =
+            w.mesh.surface_velocity.value_or(geometry::SurfaceVelocity{});
+        sv.angular = {w_rate * axis.x, w_rate * axis.y, w_rate * axis.z};
+        sv.axis_point = {p.x, p.y, p.z};
+        w.mesh.surface_velocity = sv;
+      }
+      s.meshes.push_back(std::move(w));
+    }
+  }
+}
+
+} // namespace
+
+dem::SimulationSetup read_dem_section(const YamlNode& node, const std::string& case_file) {
+  node.allow_only({"end_time", "time_step", "rayleigh_fraction", "skin", "gravity", "seed",
+                   "domain", "contact", "species", "interactions", "liquid_bridge", "eepa",
+                   "insert", "streams", "walls", "output"});
+  dem::SimulationSetup s;
+  s.end_time = node.required("end_time").quantity(Dimension::time);
+  if (const auto dt = node.optional_quantity("time_step", Dimension::time))
+    s.time_step = *dt;
+  s.rayleigh_fraction = fraction(node, "rayleigh_fraction", 0.2);
+  if (const auto k = node.optional_quantity("skin", Dimension::length))
+    s.skin = *k;
+  if (const auto g = node.optional("gravity"))
+    s.gravity = vec3(*g, Dimension::acceleration);
+  if (const auto seed = node.optional("seed")) {
+    const double v = seed->number();
+    if (!(v >= 0.0 && v < 9.0e15 && std::floor(v) == v))
+      throw InputError(seed->path(), fmt::format("= {} is not a whole number >= 0", v));
+    s.seed = static_cast<std::uint64_t>(v);
+  }
+  s.domain = box(node.required("domain"));
+
+  SpeciesNames names;
+  for (const auto& item : node.required("species").items(1)) {
+    s.properties.species.push_back(material(item));
+    names.add(s.properties.species.back().name, item.path() + ".name");
+  }
+  if (const auto c = node.optional("contact"))
+    contact_section(*c, s);
+  interactions(node.required("interactions"), names, s);
+  if (const auto l = node.optional("liquid_bridge")) {
+    l->allow_only({"surface_tension", "viscosity", "min_separation_ratio", "max_separation_ratio"});
+    if (const auto v = l->optional_quantity("surface_tension", Dimension::surface_energy))
+      s.properties.liquid.surface_tension = *v;
+    if (const auto v = l->optional_quantity("viscosity", Dimension::viscosity))
+      s.properties.liquid.viscosity = *v;
+    s.properties.liquid.min_separation_ratio =
+        fraction(*l, "min_separation_ratio", s.properties.liquid.min_separation_ratio);
+    s.properties.liquid.max_separation_ratio =
+        fraction(*l, "max_separation_ratio", s.properties.liquid.max_separation_ratio);
+  }
+  if (const auto e = node.optional("eepa")) {
+    e->allow_only({"overlap_exponent", "adhesion_exponent"});
+    s.properties.eepa.overlap = fraction(*e, "overlap_exponent", s.properties.eepa.overlap);
+    s.properties.eepa.adhesion = fraction(*e, "adhesion_exponent", s.properties.eepa.adhesion);
+  }
+  const auto particle_species = [&](const YamlNode& n) {
+    const std::uint32_t k = names.find(n);
+    if (s.properties.species[k].is_wall)
+      throw InputError(n.path(), fmt::format("= '{}' is a wall material; insert a particle "
+                                             "species",
+                                             s.properties.species[k].name));
+    return k;
+  };
+  if (const auto list = node.optional("insert"))
+    for (const auto& item : list->items(1)) {
+      item.allow_only({"species", "sizes", "region", "count", "velocity"});
+      dem::PackInsertion p;
+      p.species = particle_species(item.required("species"));
+      p.sizes = sizes(item.required("sizes"));
+      p.region = box(item.required("region"));
+      const double count = item.required("count").number();
+      if (!(count >= 1.0 && count <= 1e9 && std::floor(count) == count))
+        throw InputError(
+            item.path() + ".count",
+            fmt::format("= {} is out of range (expected a whole number 1 ... 1e9)", count));
+      p.count = static_cast<std::uint64_t>(count);
+      if (const auto v = item.optional("velocity"))
+        p.velocity = vec3(*v, Dimension::velocity);
+      s.packs.push_back(p);
+    }
+  if (const auto list = node.optional("streams"))
+    for (const auto& item : list->items(1)) {
+      item.allow_only({"species", "sizes", "centre", "half_u", "half_v", "mass_flow_rate",
+                       "velocity", "start_time", "end_time"});
+      dem::StreamInsertion st;
+      st.species = particle_species(item.required("species"));
+      st.sizes = sizes(item.required("sizes"));
+      st.centre = vec3(item.required("centre"), Dimension::length);
+      st.half_u = vec3(item.required("half_u"), Dimension::length);
+      st.half_v = vec3(item.required("half_v"), Dimension::length);
+      st.mass_flow_rate = item.required("mass_flow_rate").quantity(Dimension::mass_flow);
+      st.velocity = vec3(item.required("velocity"), Dimension::velocity);
+      if (const auto t = item.optional_quantity("start_time", Dimension::time))
+        st.start_time = *t;
+      if (const auto t = item.optional_quantity("end_time", Dimension::time))
+        st.end_time = *t;
+      s.streams.push_back(st);
+    }
+  if (const auto w = node.optional("walls"))
+    walls(*w, names, case_file, s);
+  if (const auto o = node.optional("output")) {
+    o->allow_only({"vtk_interval", "series_interval", "progress_interval"});
+    if (const auto v = o->optional_quantity("vtk_interval", Dimension::time))
+      s.output.vtk_interval = *v;
+    if (const auto v = o->optional_quantity("series_interval", Dimension::time))
+      s.output.series_interval = *v;
+    if (const auto v = o->optional_quantity("progress_interval", Dimension::time))
+      s.output.progress_interval = *v;
+  }
+  return s;
+}
+
+} // namespace chute::app

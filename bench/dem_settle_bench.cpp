@@ -1,0 +1,113 @@
+// The peer benchmark's settle case (../shared/bench/liggghts/settle.in) in chute: N cohesive
+// spheres (R = 5 mm, Hertz + Mindlin history + SJKR + EPSD2) poured as a loose pack into a
+// W x W x 0.46 m box and settled; two timed phases, collapse and dense. Prints particle-timesteps
+// per second per phase and the peak memory, for bench/dem_vs_liggghts.sh to compare.
+//
+//   bench_dem_settle [N=10000] [NCOLL=25000] [NDENSE=10000]
+
+#include "dem/simulation.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+namespace {
+
+using namespace chute::dem;
+using Clock = std::chrono::steady_clock;
+
+SimulationSetup settle_case(std::uint64_t n) {
+  SimulationSetup s;
+  Material ore;
+  ore.name = "ore";
+  ore.youngs_modulus = 5.0e6;
+  ore.poisson_ratio = 0.3;
+  ore.density = 2500.0;
+  Material wall = ore; // settle.in gives the walls atom type 1: the particles' own material
+  wall.name = "wall";
+  wall.is_wall = true;
+  wall.density = 0.0;
+  s.properties.species = {ore, wall};
+  Interaction in;
+  in.restitution = 0.3;
+  in.friction = 0.5;
+  in.rolling_friction = 0.3;
+  in.cohesion_energy_density = 5.0e4;
+  s.properties.interactions.assign(4, in);
+  s.model.normal = NormalModel::hertz;
+  s.model.cohesion = CohesionModel::sjkr;
+  s.model.rolling = RollingModel::epsd2;
+  const double W = 0.2 * std::sqrt(static_cast<double>(n) / 10000.0);
+  const double H = 0.46;
+  s.gravity = {0.0, 0.0, -9.81};
+  s.domain = {{-0.01, -0.01, -0.01}, {W + 0.01, W + 0.01, H + 0.01}};
+  s.time_step = 1e-5;
+  s.skin = 0.002;
+  s.end_time = 1.0;
+  const Vec3 lo{0, 0, 0};
+  const Vec3 hi{W, W, H};
+  s.planes = {{"x0", 1, lo, {1, 0, 0}},  {"x1", 1, hi, {-1, 0, 0}}, {"y0", 1, lo, {0, 1, 0}},
+              {"y1", 1, hi, {0, -1, 0}}, {"z0", 1, lo, {0, 0, 1}},  {"z1", 1, hi, {0, 0, -1}}};
+  PackInsertion pack;
+  pack.species = 0;
+  pack.sizes = {{0.005, 1.0}};
+  pack.region = {lo, {W, W, 0.44}};
+  pack.count = n;
+  s.packs = {pack};
+  return s;
+}
+
+double peak_memory_mib() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0)
+      return std::atof(line.c_str() + 6) / 1024.0;
+  return 0.0;
+}
+
+double timed_phase(Simulation& sim, std::uint64_t steps) {
+  const auto t0 = Clock::now();
+  for (std::uint64_t k = 0; k < steps; ++k)
+    sim.step();
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  const std::uint64_t n = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 10000;
+  const std::uint64_t n_collapse = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 25000;
+  const std::uint64_t n_dense = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 10000;
+
+  const auto t0 = Clock::now();
+  Simulation sim(settle_case(n));
+  sim.step(); // the set-up step (lists, first forces), untimed as LIGGGHTS' "run 1"
+  const double t_setup = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double N = static_cast<double>(sim.particles().n_local);
+
+  const double t_collapse = timed_phase(sim, n_collapse);
+  const Diagnostics after_collapse = sim.diagnostics();
+  const double t_dense = timed_phase(sim, n_dense);
+  const Diagnostics d = sim.diagnostics();
+  double z_max = 0.0;
+  for (std::size_t i = 0; i < sim.particles().n_local; ++i)
+    z_max = std::max(z_max, sim.particles().position[i].z + sim.particles().radius[i]);
+
+  fmt::print("chute settle: {} particles, {}, dt = {:g} s, setup {:.2f} s\n", N,
+             sim.contact_law_name(), sim.time_step(), t_setup);
+  fmt::print("PHASE collapse steps={} seconds={:.3f} particle_steps_per_second={:.4g} "
+             "contacts={}\n",
+             n_collapse, t_collapse, N * static_cast<double>(n_collapse) / t_collapse,
+             after_collapse.pair_contacts);
+  fmt::print("PHASE dense steps={} seconds={:.3f} particle_steps_per_second={:.4g} contacts={} "
+             "wall_contacts={} zmax={:.4f} list_builds={}\n",
+             n_dense, t_dense, N * static_cast<double>(n_dense) / t_dense, d.pair_contacts,
+             d.wall_contacts, z_max, d.list_builds);
+  fmt::print("MEMORY peak_MiB={:.1f}\n", peak_memory_mib());
+  return 0;
+}

@@ -1,0 +1,45 @@
+#pragma once
+// Velocity Verlet for translation and rotation of the owned particles (dem-models.md §1.9): a half
+// kick with the old forces, a drift, new forces, a half kick. Spheres: I = (2/5) m R².
+
+#include "dem/particles.h"
+
+#include <cstddef>
+
+namespace chute::dem {
+
+/// v += Δt/2 F/m and ω += Δt/2 T/I for every owned particle.
+inline void half_kick(ParticleStore& p, double dt) {
+  const double h = 0.5 * dt;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    const double inv_m = 1.0 / p.mass[i];
+    const double inv_I = inv_m / (0.4 * p.radius[i] * p.radius[i]);
+    p.velocity[i] += (h * inv_m) * p.force[i];
+    p.angular_velocity[i] += (h * inv_I) * p.torque[i];
+  }
+}
+
+/// x += Δt v for every owned particle.
+inline void drift(ParticleStore& p, double dt) {
+  for (std::size_t i = 0; i < p.n_local; ++i)
+    p.position[i] += dt * p.velocity[i];
+}
+
+/// Starts a force pass: F = m g, T = 0, no liquid flux.
+inline void reset_forces(ParticleStore& p, const Vec3& gravity) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.force[i] = p.mass[i] * gravity;
+    p.torque[i] = {};
+    p.liquid_flux[i] = 0.0;
+  }
+}
+
+/// s += Δt ds/dt (explicit, as LIGGGHTS' transport equation), never below zero by round-off.
+inline void update_liquid(ParticleStore& p, double dt) {
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    const double s = p.liquid[i] + dt * p.liquid_flux[i];
+    p.liquid[i] = s > 0.0 ? s : 0.0;
+  }
+}
+
+} // namespace chute::dem

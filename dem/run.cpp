@@ -1,0 +1,137 @@
+#include "dem/run.h"
+
+#include "dem/io/time_series.h"
+#include "dem/io/vtk.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <chrono>
+#include <optional>
+
+namespace chute::dem {
+namespace {
+
+std::vector<Column> series_columns() {
+  return {{"time", "s"},
+          {"particles", "-"},
+          {"mass_in_domain", "kg"},
+          {"mass_inserted", "kg"},
+          {"mass_out", "kg"},
+          {"kinetic_energy", "J"},
+          {"rotational_energy", "J"},
+          {"potential_energy", "J"},
+          {"liquid_volume", "m^3"},
+          {"pair_contacts", "-"},
+          {"wall_contacts", "-"},
+          {"max_speed", "m/s"}};
+}
+
+std::array<double, 12> series_row(const Diagnostics& d) {
+  return {d.time,
+          static_cast<double>(d.particles),
+          d.mass_in_domain,
+          d.mass_inserted,
+          d.mass_out,
+          d.kinetic_energy,
+          d.rotational_energy,
+          d.potential_energy,
+          d.liquid_volume,
+          static_cast<double>(d.pair_contacts),
+          static_cast<double>(d.wall_contacts),
+          d.max_speed};
+}
+
+std::string duration(double seconds) {
+  if (seconds < 120.0)
+    return fmt::format("{:.0f} s", seconds);
+  if (seconds < 7200.0)
+    return fmt::format("{:.0f} min", seconds / 60.0);
+  return fmt::format("{:.1f} h", seconds / 3600.0);
+}
+
+} // namespace
+
+RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir,
+                           std::ostream* progress) {
+  using clock = std::chrono::steady_clock;
+  const SimulationSetup& setup = sim.setup();
+  const double end = setup.end_time;
+  const double dt = sim.time_step();
+  RunSummary summary;
+
+  std::optional<TimeSeriesCsv> series;
+  std::optional<PvdSeries> pvd;
+  if (!out_dir.empty()) {
+    std::filesystem::create_directories(out_dir / "particles");
+    series.emplace(out_dir / "series.csv", series_columns());
+    summary.files.emplace_back("series.csv");
+    if (!setup.meshes.empty()) {
+      write_walls_vtp(out_dir / "walls.vtp", setup.meshes);
+      summary.files.emplace_back("walls.vtp");
+    }
+    if (setup.output.vtk_interval > 0.0) {
+      pvd.emplace(out_dir / "particles.pvd");
+      summary.files.emplace_back("particles.pvd");
+    }
+  }
+  const double series_every =
+      setup.output.series_interval > 0.0 ? setup.output.series_interval : 100.0 * dt;
+  double next_series = 0.0;
+  double next_vtk = 0.0;
+  std::size_t snapshot = 0;
+
+  const auto write_due = [&] {
+    const double t = sim.time();
+    if (series && t + 0.5 * dt >= next_series) {
+      const auto row = series_row(sim.diagnostics());
+      series->row(row);
+      next_series += series_every;
+    }
+    if (pvd && t + 0.5 * dt >= next_vtk) {
+      const std::filesystem::path file =
+          std::filesystem::path("particles") / fmt::format("particles_{:05d}.vtu", snapshot++);
+      write_particles_vtu(out_dir / file, sim.particles(), t);
+      pvd->add(t, file);
+      next_vtk += setup.output.vtk_interval;
+    }
+  };
+
+  const auto start = clock::now();
+  auto last_report = start;
+  const std::uint64_t first_step = sim.steps();
+  double particle_steps = 0.0;
+  write_due();
+  while (sim.time() + 0.5 * dt < end) {
+    sim.step();
+    particle_steps += static_cast<double>(sim.particles().n_local);
+    write_due();
+    const auto now = clock::now();
+    if (progress != nullptr && std::chrono::duration<double>(now - last_report).count() >=
+                                   setup.output.progress_interval) {
+      last_report = now;
+      const double elapsed = std::chrono::duration<double>(now - start).count();
+      const double rate = static_cast<double>(sim.steps() - first_step) / elapsed;
+      const double left = (end - sim.time()) / dt / rate;
+      *progress << fmt::format("dem: t = {:.4g} / {:.4g} s ({:.0f} %), step {}, {:.3g} steps/s, "
+                               "{} particles, {:.3g} particle-steps/s, about {} left\n",
+                               sim.time(), end, 100.0 * sim.time() / end, sim.steps(), rate,
+                               sim.particles().n_local, particle_steps / elapsed, duration(left));
+      progress->flush();
+    }
+  }
+  summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+  summary.final = sim.diagnostics();
+  const double steps = static_cast<double>(sim.steps() - first_step);
+  if (summary.wall_seconds > 0.0) {
+    summary.steps_per_second = steps / summary.wall_seconds;
+    summary.particle_steps_per_second = particle_steps / summary.wall_seconds;
+  }
+  if (pvd)
+    for (std::size_t k = 0; k < snapshot; ++k)
+      summary.files.push_back(std::filesystem::path("particles") /
+                              fmt::format("particles_{:05d}.vtu", k));
+  return summary;
+}
+
+} // namespace chute::dem

@@ -1,0 +1,27 @@
+#pragma once
+// Runs a Simulation to its end time with the output a user watches: a progress line, particle
+// snapshots (.vtu + .pvd) and walls (.vtp) for ParaView, and a CSV time series.
+
+#include "dem/simulation.h"
+
+#include <filesystem>
+#include <ostream>
+#include <vector>
+
+namespace chute::dem {
+
+struct RunSummary {
+  Diagnostics final;
+  double wall_seconds = 0.0;
+  double steps_per_second = 0.0;
+  double particle_steps_per_second = 0.0;
+  std::vector<std::filesystem::path> files; ///< written, relative to the output folder
+};
+
+/// Steps `sim` to setup().end_time. With a non-empty `out_dir` writes series.csv, walls.vtp and,
+/// every output.vtk_interval, particles/particles_<n>.vtu listed in particles.pvd. Progress lines
+/// go to `progress` (if not null) every output.progress_interval seconds of wall-clock time.
+RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir,
+                           std::ostream* progress);
+
+} // namespace chute::dem

@@ -1,0 +1,117 @@
+#pragma once
+// Small set-ups for the verification suite: one or two particle species, optional wall species,
+// no insertion (tests place particles themselves), a fixed time step and no gravity unless given.
+
+#include "dem/setup.h"
+#include "dem/simulation.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace chute::dem::verification {
+
+struct Elastic {
+  double E;   ///< Young's modulus [Pa]
+  double nu;  ///< Poisson ratio [-]
+  double rho; ///< density [kg/m³]
+};
+
+inline Material particle_material(const std::string& name, const Elastic& m) {
+  Material mat;
+  mat.name = name;
+  mat.youngs_modulus = m.E;
+  mat.poisson_ratio = m.nu;
+  mat.density = m.rho;
+  return mat;
+}
+
+inline Material wall_material(const std::string& name, double E, double nu) {
+  Material mat;
+  mat.name = name;
+  mat.youngs_modulus = E;
+  mat.poisson_ratio = nu;
+  mat.is_wall = true;
+  return mat;
+}
+
+/// A set-up with the given species and one interaction for every pair; a large domain.
+inline SimulationSetup make_setup(std::vector<Material> species, const Interaction& every_pair,
+                                  double dt, double end_time = 1.0) {
+  SimulationSetup s;
+  const std::size_t n = species.size();
+  s.properties.species = std::move(species);
+  s.properties.interactions.assign(n * n, every_pair);
+  s.gravity = {0.0, 0.0, 0.0};
+  s.domain = {{-10.0, -10.0, -10.0}, {10.0, 10.0, 10.0}};
+  s.time_step = dt;
+  s.end_time = end_time;
+  s.skin = 1e-3;
+  return s;
+}
+
+/// A horizontal plane wall y = 0 facing +y.
+inline PlaneWall floor_plane(std::uint32_t species) {
+  return PlaneWall{"floor", species, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}};
+}
+
+inline double sphere_mass(double rho, double R) {
+  return rho * 4.0 / 3.0 * std::numbers::pi * R * R * R;
+}
+
+/// Hertz impact of two bodies at approach speed v0 (dem-models.md §5.1).
+struct HertzImpact {
+  double delta_max, force_max, contact_time;
+};
+inline HertzImpact hertz_impact(double m_star, double R_star, double E_star, double v0) {
+  const double d = std::pow(15.0 * m_star * v0 * v0 / (16.0 * E_star * std::sqrt(R_star)), 0.4);
+  return {d, 4.0 / 3.0 * E_star * std::sqrt(R_star) * std::pow(d, 1.5), 2.943 * d / v0};
+}
+
+inline double effective_modulus(double E1, double nu1, double E2, double nu2) {
+  return 1.0 / ((1.0 - nu1 * nu1) / E1 + (1.0 - nu2 * nu2) / E2);
+}
+
+} // namespace chute::dem::verification
+
+namespace chute::dem::verification {
+
+/// A flat square plate |x|, |z| <= half in the plane y = 0, normal +y, made of n x n squares of two
+/// triangles each, with the active flags geometry/ computes for a flat plate: only border edges and
+/// the vertices on them are active.
+inline geometry::TriMesh meshed_plate(double half, int n) {
+  geometry::TriMesh m;
+  m.part = "plate";
+  m.liner = "liner";
+  const double h = 2.0 * half / n;
+  const auto vid = [n](int i, int k) { return static_cast<std::uint32_t>(i * (n + 1) + k); };
+  for (int i = 0; i <= n; ++i)
+    for (int k = 0; k <= n; ++k)
+      m.vertices.push_back({-half + i * h, 0.0, -half + k * h});
+  const auto on_border = [n](int i, int k) { return i == 0 || k == 0 || i == n || k == n; };
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < n; ++k) {
+      // Counter-clockwise seen from +y: (x, z) -> (x, z+h) -> (x+h, z) has normal +y.
+      const std::array<std::array<int, 2>, 3> t1{{{i, k}, {i, k + 1}, {i + 1, k}}};
+      const std::array<std::array<int, 2>, 3> t2{{{i + 1, k}, {i, k + 1}, {i + 1, k + 1}}};
+      for (const auto& t : {t1, t2}) {
+        m.triangles.push_back(
+            {vid(t[0][0], t[0][1]), vid(t[1][0], t[1][1]), vid(t[2][0], t[2][1])});
+        m.normals.push_back({0.0, 1.0, 0.0});
+        geometry::TriangleFlags f{{false, false, false}, {false, false, false}};
+        for (std::size_t e = 0; e < 3; ++e) {
+          const auto& a = t[e];
+          const auto& b = t[(e + 1) % 3];
+          // An edge lies on the border when both ends lie on the same border line.
+          const bool border = (a[0] == b[0] && (a[0] == 0 || a[0] == n)) ||
+                              (a[1] == b[1] && (a[1] == 0 || a[1] == n));
+          f.edge[e] = border;
+          f.corner[e] = on_border(a[0], a[1]);
+        }
+        m.flags.push_back(f);
+      }
+    }
+  return m;
+}
+
+} // namespace chute::dem::verification
