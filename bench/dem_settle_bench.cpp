@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   const Diagnostics d = sim.diagnostics();
   double z_max = 0.0;
   for (std::size_t i = 0; i < sim.particles().n_local; ++i)
-    z_max = std::max(z_max, sim.particles().position[i].z + sim.particles().radius[i]);
+    z_max = std::max(z_max, sim.particles().position[i].z); // centres, as bound(all,zmax)
 
   fmt::print("chute settle: {} particles, {}, dt = {:g} s, setup {:.2f} s\n", N,
              sim.contact_law_name(), sim.time_step(), t_setup);

@@ -23,18 +23,22 @@ struct ContactCounts {
 };
 
 /// Kinematics of the pair (i, j) at centre distance r along d = x_i − x_j (dem-models.md §0, §1.3).
-inline ContactGeometry pair_geometry(const ParticleStore& p, std::size_t i, std::size_t j,
-                                     const Vec3& d, double r, double dt) {
+CHUTE_DEM_HOT ContactGeometry pair_geometry(const ParticleStore& p, std::size_t i, std::size_t j,
+                                            const Vec3& d, double r, double dt) {
   ContactGeometry g;
-  g.n = d / r;
+  g.n = d * (1.0 / r);
   g.r = r;
   g.R_i = p.radius[i];
   g.R_j = p.radius[j];
   g.delta_n = g.R_i + g.R_j - r;
-  g.R_star = g.R_i * g.R_j / (g.R_i + g.R_j);
   g.m_i = p.mass[i];
   g.m_j = p.mass[j];
-  g.m_star = g.m_i * g.m_j / (g.m_i + g.m_j);
+  // R* and m* from one division (the pair loop's divisions are a visible share of its time).
+  const double R_sum = g.R_i + g.R_j;
+  const double m_sum = g.m_i + g.m_j;
+  const double inv = 1.0 / (R_sum * m_sum);
+  g.R_star = g.R_i * g.R_j * m_sum * inv;
+  g.m_star = g.m_i * g.m_j * R_sum * inv;
   g.c_i = g.R_i - 0.5 * g.delta_n;
   g.c_j = g.R_j - 0.5 * g.delta_n;
   const Vec3 v_rel = p.velocity[i] - p.velocity[j];

@@ -12,8 +12,11 @@ namespace chute::dem {
 inline void half_kick(ParticleStore& p, double dt) {
   const double h = 0.5 * dt;
   for (std::size_t i = 0; i < p.n_local; ++i) {
-    const double inv_m = 1.0 / p.mass[i];
-    const double inv_I = inv_m / (0.4 * p.radius[i] * p.radius[i]);
+    // One division: 1/(m R²) gives both 1/m and 1/I = 2.5/(m R²).
+    const double R2 = p.radius[i] * p.radius[i];
+    const double inv_mR2 = 1.0 / (p.mass[i] * R2);
+    const double inv_m = inv_mR2 * R2;
+    const double inv_I = 2.5 * inv_mR2;
     p.velocity[i] += (h * inv_m) * p.force[i];
     p.angular_velocity[i] += (h * inv_I) * p.torque[i];
   }

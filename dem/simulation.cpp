@@ -143,6 +143,8 @@ struct Simulation::State {
   std::uint64_t step = 0;
   std::uint64_t builds = 0;
   bool changed = true;
+  bool walls_move = false; ///< some wall part has a rigid motion
+  bool has_liquid = false; ///< the law moves surface liquid (Easo)
   double mass_out = 0.0;
   double mass_inserted = 0.0;
   std::size_t pair_contacts = 0;
@@ -179,10 +181,12 @@ struct Simulation::State {
   }
 
   bool needs_rebuild() const {
+    // The pair list's skin/2 trigger is the stricter one for still walls; moving walls add
+    // their travel (WallContacts::needs_rebuild).
     return changed || std::visit(
                           [&](const auto& e) {
                             return e.pairs.needs_rebuild(particles) ||
-                                   e.walls.needs_rebuild(particles, walls);
+                                   (walls_move && e.walls.needs_rebuild(particles, walls));
                           },
                           engine);
   }
@@ -237,6 +241,10 @@ Simulation::Simulation(SimulationSetup setup) {
   if (!(s.skin < 1e29))
     s.skin = 1e-3; // no insertion given: particles come from the caller (tests)
   s.walls = WallSet::build(cfg.meshes, cfg.planes);
+  for (const auto moving : s.walls.part_moving)
+    s.walls_move = s.walls_move || moving != 0;
+  s.has_liquid =
+      cfg.model.cohesion == CohesionModel::easo || cfg.model.cohesion == CohesionModel::sjkr_easo;
   for (std::size_t k = 0; k < cfg.streams.size(); ++k) {
     const auto& st = cfg.streams[k];
     s.streams.emplace_back(st, cfg.properties.species[st.species].density,
@@ -285,7 +293,8 @@ void Simulation::step() {
     s.rebuild();
   s.compute_forces();
   half_kick(s.particles, s.dt);
-  update_liquid(s.particles, s.dt);
+  if (s.has_liquid)
+    update_liquid(s.particles, s.dt);
 }
 
 void Simulation::run_until(double t) {

@@ -64,3 +64,7 @@ inline double norm(const Vec3& a) {
 }
 
 } // namespace chute::dem
+
+/// Forces inlining of the small functions of the per-contact path (geometry, slot models): GCC's
+/// heuristics otherwise keep several of them as calls inside the pair loop.
+#define CHUTE_DEM_HOT [[gnu::always_inline]] inline

@@ -86,7 +86,8 @@ template <NormalSlot N, CohesionSlot C = NoCohesion, RollingSlot R = NoRolling> 
     return C::contact_distance_factor(props);
   }
 
-  static ContactForce evaluate(const Params& p, const ContactGeometry& g, double* history) {
+  CHUTE_DEM_HOT static ContactForce evaluate(const Params& p, const ContactGeometry& g,
+                                             double* history) {
     double* h_n = history + normal_offset;
     double* h_t = history + tangential_offset;
     double* h_c = history + cohesion_offset;

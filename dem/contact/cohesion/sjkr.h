@@ -52,7 +52,7 @@ template <SjkrArea Area> struct SjkrCohesion {
     }
   }
 
-  static CohesionResult touching(const Params& p, const ContactGeometry& g, double*) {
+  CHUTE_DEM_HOT static CohesionResult touching(const Params& p, const ContactGeometry& g, double*) {
     CohesionResult r;
     r.normal = -p.k * area(g);
     return r;

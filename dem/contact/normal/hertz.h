@@ -19,6 +19,7 @@ struct Hertz {
     double G_star = 0.0; ///< G* [Pa]
     double beta = 0.0;   ///< ln e/√(ln²e + π²) [-]
     bool limit_force = false;
+    double gamma_ratio = 0.0; ///< γ_t/γ_n = √(k_t/S_n) = √(4G*/E*), set by mix [-]
   };
   static constexpr std::size_t history_size = 0;
   static constexpr const char* name = "hertz";
@@ -33,12 +34,15 @@ struct Hertz {
                                 contact_checks::pair_key(props, a, b, "restitution"));
     const Material& ma = props.species[a];
     const Material& mb = props.species[b];
-    return {mixing::effective_youngs_modulus(ma, mb), mixing::effective_shear_modulus(ma, mb),
-            mixing::damping_beta(in.restitution), props.options.limit_force};
+    Params p{mixing::effective_youngs_modulus(ma, mb), mixing::effective_shear_modulus(ma, mb),
+             mixing::damping_beta(in.restitution), props.options.limit_force};
+    p.gamma_ratio = std::sqrt(4.0 * p.G_star / p.E_star);
+    return p;
   }
 
   /// Touching contacts only (g.delta_n > 0).
-  static NormalResult force(const Params& p, const ContactGeometry& g, double* /*history*/) {
+  CHUTE_DEM_HOT static NormalResult force(const Params& p, const ContactGeometry& g,
+                                          double* /*history*/) {
     constexpr double c = 1.8257418583505538; // 2√(5/6)
     const double root = std::sqrt(g.R_star * g.delta_n);
     const double S_n = 2.0 * p.E_star * root;
@@ -50,7 +54,8 @@ struct Hertz {
     if (p.limit_force && r.force < 0.0)
       r.force = 0.0;
     r.k_t = 8.0 * p.G_star * root;
-    r.gamma_t = -c * p.beta * std::sqrt(r.k_t * g.m_star);
+    r.gamma_t = gamma_n * p.gamma_ratio; // −2√(5/6) β √(k_t m*) without a second root
+
     return r;
   }
 

@@ -23,7 +23,8 @@ struct NoRolling {
   static constexpr RollingModel kind = RollingModel::none;
 
   static Params mix(const ContactProperties&, std::uint32_t, std::uint32_t) { return {}; }
-  static Vec3 torque(const Params&, const ContactGeometry&, const NormalResult&, double, double*) {
+  CHUTE_DEM_HOT static Vec3 torque(const Params&, const ContactGeometry&, const NormalResult&,
+                                   double, double*) {
     return {};
   }
 };
@@ -48,8 +49,8 @@ struct Cdt {
   static Params mix(const ContactProperties& props, std::uint32_t a, std::uint32_t b) {
     return {detail::rolling_friction(props, a, b)};
   }
-  static Vec3 torque(const Params& p, const ContactGeometry& g, const NormalResult& normal, double,
-                     double*) {
+  CHUTE_DEM_HOT static Vec3 torque(const Params& p, const ContactGeometry& g,
+                                   const NormalResult& normal, double, double*) {
     const double w = norm(g.omega_rel);
     if (!(w > 0.0))
       return {};
@@ -70,8 +71,8 @@ struct Epsd2 {
   static Params mix(const ContactProperties& props, std::uint32_t a, std::uint32_t b) {
     return {detail::rolling_friction(props, a, b)};
   }
-  static Vec3 torque(const Params& p, const ContactGeometry& g, const NormalResult& normal,
-                     double coulomb_normal, double* h) {
+  CHUTE_DEM_HOT static Vec3 torque(const Params& p, const ContactGeometry& g,
+                                   const NormalResult& normal, double coulomb_normal, double* h) {
     const Vec3 w_t = g.omega_rel - dot(g.omega_rel, g.n) * g.n;
     const double k_r = normal.k_t * g.R_star * g.R_star;
     Vec3 m{h[0], h[1], h[2]};

@@ -37,8 +37,8 @@ struct Mindlin {
   /// force past the limit while a fast contact loads, which breaks the rigid-body sliding results
   /// (Chung & Ooi tests 6 and 8); capping the sum and rebasing the spring (LAMMPS) instead leaves
   /// the spring pointing against the slip and the friction falls below μ|F_n| as the slip slows.
-  static Vec3 force(const Params& p, const ContactGeometry& g, const NormalResult& normal,
-                    double coulomb_normal, double* h) {
+  CHUTE_DEM_HOT static Vec3 force(const Params& p, const ContactGeometry& g,
+                                  const NormalResult& normal, double coulomb_normal, double* h) {
     Vec3 xi{h[0] + g.v_t.x * g.dt, h[1] + g.v_t.y * g.dt, h[2] + g.v_t.z * g.dt};
     xi -= dot(xi, g.n) * g.n;
     const double k_t = normal.k_t;
