@@ -215,7 +215,7 @@ void walls(const YamlNode& node, const SpeciesNames& names, const std::string& c
   if (const auto list = node.optional("meshes")) {
     const std::filesystem::path base = std::filesystem::path(case_file).parent_path();
     for (const auto& item : list->items(1)) {
-      item.allow_only({"file", "part", "species", "belt_velocity", "rotation"});
+      item.allow_only({"file", "part", "species", "belt_velocity", "rotation", "motion"});
       const std::filesystem::path f(item.required("file").text());
       geometry::ImportOptions io;
       io.part = item.optional("part") ? item.required("part").text() : f.stem().string();
@@ -236,6 +236,17 @@ void walls(const YamlNode& node, const SpeciesNames& names, const std::string& c
         sv.angular = {w_rate * axis.x, w_rate * axis.y, w_rate * axis.z};
         sv.axis_point = {p.x, p.y, p.z};
         w.mesh.surface_velocity = sv;
+      }
+      if (const auto m = item.optional("motion")) {
+        m->allow_only({"velocity", "angular_velocity", "centre"});
+        dem::MeshMotion motion;
+        if (const auto v = m->optional("velocity"))
+          motion.velocity = vec3(*v, Dimension::velocity);
+        if (const auto a = m->optional("angular_velocity"))
+          motion.angular_velocity = vec3(*a, Dimension::angular_velocity);
+        if (const auto c = m->optional("centre"))
+          motion.centre = vec3(*c, Dimension::length);
+        w.motion = motion;
       }
       s.meshes.push_back(std::move(w));
     }

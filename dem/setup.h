@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace chute::dem {
@@ -60,10 +61,22 @@ struct PlaneWall {
   Vec3 normal; ///< unit
 };
 
+/// A rigid motion of a whole mesh: the vertices move (unlike a surface velocity, which only
+/// drags particles along a still surface).
+struct MeshMotion {
+  Vec3 velocity;         ///< [m/s]
+  Vec3 angular_velocity; ///< [rad/s]
+  Vec3 centre;           ///< a point on the rotation axis at t = 0 [m]
+};
+
 /// A triangle-mesh wall: the mesh and the species its liner maps to.
 struct MeshWall {
+  MeshWall() = default;
+  MeshWall(geometry::TriMesh m, std::uint32_t s, std::optional<MeshMotion> moving = {})
+      : mesh(std::move(m)), species(s), motion(moving) {}
   geometry::TriMesh mesh;
   std::uint32_t species = 0;
+  std::optional<MeshMotion> motion;
 };
 
 struct OutputSettings {

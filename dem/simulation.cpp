@@ -241,8 +241,11 @@ Simulation::Simulation(SimulationSetup setup) {
   if (!(s.skin < 1e29))
     s.skin = 1e-3; // no insertion given: particles come from the caller (tests)
   s.walls = WallSet::build(cfg.meshes, cfg.planes);
-  for (const auto moving : s.walls.part_moving)
-    s.walls_move = s.walls_move || moving != 0;
+  for (std::size_t k = 0; k < cfg.meshes.size(); ++k)
+    if (const auto& m = cfg.meshes[k].motion) {
+      s.walls.set_motion(k, RigidMotion{m->velocity, m->angular_velocity, m->centre});
+      s.walls_move = true;
+    }
   s.has_liquid =
       cfg.model.cohesion == CohesionModel::easo || cfg.model.cohesion == CohesionModel::sjkr_easo;
   for (std::size_t k = 0; k < cfg.streams.size(); ++k) {
@@ -285,6 +288,8 @@ void Simulation::step() {
   }
   half_kick(s.particles, s.dt);
   drift(s.particles, s.dt);
+  if (s.walls_move)
+    s.walls.move(s.dt);
   s.time += s.dt;
   ++s.step;
   s.remove_escaped();

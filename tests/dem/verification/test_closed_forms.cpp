@@ -260,3 +260,22 @@ TEST_CASE("a cohesive sphere sticks on a meshed liner below its critical angle, 
       CHECK(moved > 0.01);
   }
 }
+
+TEST_CASE(
+    "a moving mesh wall hits a resting sphere elastically: the sphere leaves at twice its speed") {
+  // A plate translating at u towards a free sphere (e = 1, μ = 0, no gravity): in the wall's
+  // frame the sphere arrives at −u and leaves at +u, so in the lab it leaves at 2u.
+  Interaction in;
+  in.restitution = 1.0;
+  in.friction = 0.0;
+  SimulationSetup s =
+      make_setup({particle_material("ore", ore), wall_material("liner", 1.0e7, 0.3)}, in, 1e-5);
+  const double u = 0.4;
+  s.meshes.push_back({meshed_plate(0.1, 4), 1, MeshMotion{{0.0, u, 0.0}, {}, {}}});
+  Simulation sim(s);
+  sim.add_particle(0, R, {0.013, 0.02, -0.021});
+  sim.run_until(0.2);
+  CHECK(sim.particles().velocity[0].y == doctest::Approx(2.0 * u).epsilon(1e-3));
+  CHECK(std::abs(sim.particles().velocity[0].x) < 1e-9);
+  CHECK(std::abs(sim.particles().angular_velocity[0].z) < 1e-9);
+}
