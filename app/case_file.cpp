@@ -358,7 +358,7 @@ MeshSection mesh_section(const YamlNode& node, const std::string& case_file) {
 CaseFile read_case_file(const std::string& file, SourceMap& source) {
   const YamlNode root = load_case_file(file, source);
   root.allow_only({"case", "ore", "ores", "liners", "liner_angle", "conveyor", "receiving_belt",
-                   "design", "mesh", "dem"});
+                   "design", "mesh", "dem", "verify"});
   CaseFile c;
   if (const auto meta = root.optional("case")) {
     meta->allow_only({"name", "description"});
@@ -410,6 +410,33 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
   }
   if (const auto d = root.optional("dem"))
     c.dem = read_dem_section(*d, file);
+  if (const auto v = root.optional("verify")) {
+    v->allow_only({"species", "sizes", "end_time", "quick_end_time", "sample_interval",
+                   "mesh_edge_length", "feed_belt_length", "rest_speed"});
+    VerifySection vs;
+    vs.species = v->required("species").text();
+    vs.sizes = read_size_classes(v->required("sizes"));
+    const auto positive_time = [&](const char* key, double& out) {
+      if (const auto t = v->optional_quantity(key, units::Dimension::time)) {
+        if (!(*t > 0.0))
+          throw InputError(v->path() + "." + key,
+                           fmt::format("= {} s is out of range (expected > 0 s)", *t));
+        out = *t;
+      }
+    };
+    positive_time("end_time", vs.end_time);
+    positive_time("quick_end_time", vs.quick_end_time);
+    positive_time("sample_interval", vs.sample_interval);
+    vs.mesh_edge_length = v->optional_quantity("mesh_edge_length", units::Dimension::length);
+    if (const auto f = v->optional_quantity("feed_belt_length", units::Dimension::length))
+      vs.feed_belt_length = *f;
+    if (const auto r = v->optional_quantity("rest_speed", units::Dimension::velocity))
+      vs.rest_speed = *r;
+    if (!c.dem)
+      throw InputError("dem", "is missing; chute verify takes the particle and liner materials "
+                              "and the contact law from the dem section");
+    c.verify = vs;
+  }
   return c;
 }
 

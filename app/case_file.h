@@ -40,6 +40,18 @@ struct MeshSection {
   std::vector<MeshImport> imports;
 };
 
+/// The `verify` section (for `chute verify`): the DEM stream that checks the design.
+struct VerifySection {
+  std::string species;                    ///< the particle species in dem.species
+  std::vector<dem::SizeClass> sizes;      ///< the DEM particle sizes (often coarser than the ore)
+  double end_time = 4.0;                  ///< simulated time [s]
+  double quick_end_time = 1.0;            ///< with --quick [s]
+  double sample_interval = 0.02;          ///< between probe samples [s]
+  std::optional<double> mesh_edge_length; ///< default 2 d_max of the DEM particles, 50-150 mm
+  double feed_belt_length = 2.0;          ///< flat feed belt behind the pulley [m]
+  double rest_speed = 0.1; ///< below this a particle on a liner counts as retained [m/s]
+};
+
 struct CaseFile {
   std::string name;
   std::string description;
@@ -54,6 +66,7 @@ struct CaseFile {
   std::optional<DesignSection> design;            ///< `design`
   std::optional<MeshSection> mesh;                ///< `mesh`
   std::optional<dem::SimulationSetup> dem;        ///< `dem` (for `chute simulate`)
+  std::optional<VerifySection> verify;            ///< `verify` (for `chute verify`)
 };
 
 /// Throws the "ore is missing" InputError for commands that need ore data when the case (a pure

@@ -255,12 +255,18 @@ void walls(const YamlNode& node, const SpeciesNames& names, const std::string& c
 
 } // namespace
 
+std::vector<dem::SizeClass> read_size_classes(const YamlNode& node) {
+  return sizes(node);
+}
+
 dem::SimulationSetup read_dem_section(const YamlNode& node, const std::string& case_file) {
   node.allow_only({"end_time", "time_step", "rayleigh_fraction", "skin", "gravity", "seed",
                    "domain", "contact", "species", "interactions", "liquid_bridge", "eepa",
                    "insert", "streams", "walls", "output"});
   dem::SimulationSetup s;
-  s.end_time = node.required("end_time").quantity(Dimension::time);
+  // end_time and domain are required by `chute simulate`; `chute verify` sets both itself.
+  if (const auto t = node.optional_quantity("end_time", Dimension::time))
+    s.end_time = *t;
   if (const auto dt = node.optional_quantity("time_step", Dimension::time))
     s.time_step = *dt;
   s.rayleigh_fraction = fraction(node, "rayleigh_fraction", 0.2);
@@ -274,7 +280,8 @@ dem::SimulationSetup read_dem_section(const YamlNode& node, const std::string& c
       throw InputError(seed->path(), fmt::format("= {} is not a whole number >= 0", v));
     s.seed = static_cast<std::uint64_t>(v);
   }
-  s.domain = box(node.required("domain"));
+  if (const auto d = node.optional("domain"))
+    s.domain = box(*d);
 
   SpeciesNames names;
   for (const auto& item : node.required("species").items(1)) {

@@ -13,4 +13,7 @@ namespace chute::app {
 /// are checked by dem::Simulation (InputErrors with the same key paths).
 dem::SimulationSetup read_dem_section(const YamlNode& node, const std::string& case_file);
 
+/// A list of size classes (`radius` or `diameter`, `mass_fraction`).
+std::vector<dem::SizeClass> read_size_classes(const YamlNode& node);
+
 } // namespace chute::app

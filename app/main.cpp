@@ -42,6 +42,11 @@ int main(int argc, char** argv) {
   auto* simulate = cli.add_subcommand(
       "simulate", "run the case's dem section: DEM of the stream, VTK and CSV output with -o DIR");
   add_common(*simulate, options);
+  bool quick = false;
+  auto* verify = cli.add_subcommand(
+      "verify", "design, mesh and DEM of the head chute: prediction against simulation, verdicts");
+  add_common(*verify, options);
+  verify->add_flag("--quick", quick, "a short run (verify.quick_end_time) for a first look");
   auto* export_cmd = cli.add_subcommand("export", "write the case in another tool's format");
   export_cmd->require_subcommand(1);
   auto* export_liggghts =
@@ -68,6 +73,8 @@ int main(int argc, char** argv) {
       return chute::app::run_mesh(options, source);
     if (simulate->parsed())
       return chute::app::run_simulate(options, source);
+    if (verify->parsed())
+      return chute::app::run_verify(options, quick, source);
     if (export_liggghts->parsed())
       return chute::app::run_export_liggghts(options, source);
     return 2;

@@ -53,7 +53,7 @@ std::string duration(double seconds) {
 } // namespace
 
 RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir,
-                           std::ostream* progress) {
+                           std::ostream* progress, const RunObserver& observer) {
   using clock = std::chrono::steady_clock;
   const SimulationSetup& setup = sim.setup();
   const double end = setup.end_time;
@@ -79,10 +79,15 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
       setup.output.series_interval > 0.0 ? setup.output.series_interval : 100.0 * dt;
   double next_series = 0.0;
   double next_vtk = 0.0;
+  double next_sample = 0.0;
   std::size_t snapshot = 0;
 
   const auto write_due = [&] {
     const double t = sim.time();
+    if (observer.sample && observer.interval > 0.0 && t + 0.5 * dt >= next_sample) {
+      observer.sample(sim);
+      next_sample += observer.interval;
+    }
     if (series && t + 0.5 * dt >= next_series) {
       const auto row = series_row(sim.diagnostics());
       series->row(row);

@@ -5,6 +5,7 @@
 #include "dem/simulation.h"
 
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <vector>
 
@@ -18,10 +19,16 @@ struct RunSummary {
   std::vector<std::filesystem::path> files; ///< written, relative to the output folder
 };
 
+/// Something that samples the run as it goes (a probe), every `interval` of simulated time.
+struct RunObserver {
+  double interval = 0.0;
+  std::function<void(const Simulation&)> sample;
+};
+
 /// Steps `sim` to setup().end_time. With a non-empty `out_dir` writes series.csv, walls.vtp and,
 /// every output.vtk_interval, particles/particles_<n>.vtu listed in particles.pvd. Progress lines
 /// go to `progress` (if not null) every output.progress_interval seconds of wall-clock time.
 RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir,
-                           std::ostream* progress);
+                           std::ostream* progress, const RunObserver& observer = {});
 
 } // namespace chute::dem

@@ -263,10 +263,21 @@ Simulation::Simulation(SimulationSetup setup) {
     s.wet(before);
   }
   if (!cfg.packs.empty() || !cfg.streams.empty()) {
-    const TimeStepReport ts = choose_time_step(cfg, expected_max_speed(cfg));
+    const double v_max = expected_max_speed(cfg);
+    const TimeStepReport ts = choose_time_step(cfg, v_max);
     s.dt = ts.time_step;
     s.rayleigh = ts.rayleigh_time;
     s.warnings = ts.warnings;
+    if (!(cfg.skin > 0.0)) {
+      // Default skin: at least 0.4 R_min, and wide enough that the fastest particle needs ten
+      // steps to cross it (fast dilute streams would otherwise rebuild every step), at most R_min.
+      const double r_min = smallest_radius(cfg);
+      s.skin = std::clamp(10.0 * v_max * s.dt, 0.4 * r_min, r_min);
+      if (10.0 * v_max * s.dt <= r_min)
+        std::erase_if(s.warnings, [](const std::string& w) {
+          return w.find("Verlet skin") != std::string::npos;
+        });
+    }
   } else {
     s.dt = cfg.time_step;
   }

@@ -21,5 +21,7 @@ int run_trajectory(const CommonOptions& options, SourceMap& source);
 int run_mesh(const CommonOptions& options, SourceMap& source);
 int run_simulate(const CommonOptions& options, SourceMap& source);
 int run_export_liggghts(const CommonOptions& options, SourceMap& source);
+/// `chute verify`: design, mesh, DEM and the comparison; `quick` uses verify.quick_end_time.
+int run_verify(const CommonOptions& options, bool quick, SourceMap& source);
 
 } // namespace chute::app

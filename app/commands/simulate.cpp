@@ -18,6 +18,12 @@ namespace {
 const dem::SimulationSetup& dem_setup(const CaseFile& c) {
   if (!c.dem)
     throw InputError("dem", "is missing (chute simulate runs the case's dem section)");
+  if (!(c.dem->end_time > 0.0))
+    throw InputError("dem.end_time", "is missing (the simulated time, e.g. 1 s)");
+  const dem::Box& b = c.dem->domain;
+  if (b.lo == dem::Vec3{} && b.hi == dem::Vec3{})
+    throw InputError("dem.domain", "is missing (min and max corners of the simulated box; "
+                                   "particles leaving it count as mass out)");
   return *c.dem;
 }
 

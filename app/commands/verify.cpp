@@ -1,0 +1,220 @@
+#include "app/case_file.h"
+#include "app/commands/commands.h"
+#include "app/commands/design_input.h"
+#include "app/commands/output.h"
+#include "app/report/quantity_table.h"
+#include "app/report/svg_plot.h"
+#include "app/verify/verification.h"
+#include "core/errors.h"
+#include "dem/run.h"
+#include "dem/simulation.h"
+#include "geometry/head_chute_mesh.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace chute::app {
+namespace {
+
+Cell number_or_empty(const std::optional<double>& v) {
+  return v ? Cell(*v) : Cell(std::monostate{});
+}
+
+std::string history_csv(const VerificationResult& r, const std::vector<PartVerdict>& parts) {
+  std::ostringstream out;
+  out << "time [s],mass_inserted [kg],mass_out [kg],mass_in_domain [kg]";
+  for (const auto& p : parts)
+    out << ",retained_" << p.part << " [kg]";
+  out << "\n";
+  for (const auto& h : r.history) {
+    out << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}", h.t, h.mass_inserted, h.mass_out,
+                       h.mass_in_domain);
+    for (const double m : h.retained)
+      out << fmt::format(",{:.6g}", m);
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string profile_svg(const design::HeadChuteDesign& d, const VerificationResult& r) {
+  SvgPlot plot("Designed chute, predicted stream and DEM particles", "x [m]", "y [m]");
+  plot.equal_aspect();
+  std::vector<double> px, py;
+  for (const auto& [x, y] : r.snapshot) {
+    px.push_back(x);
+    py.push_back(y);
+  }
+  if (!px.empty())
+    plot.markers("DEM particles (last sample)", px, py, 3);
+  const auto arc = [&](const design::ChuteArc& a, const std::string& name, int colour) {
+    std::vector<double> x, y;
+    for (const auto& p : a.points(0.02)) {
+      x.push_back(p.x);
+      y.push_back(p.y);
+    }
+    plot.line(name, x, y, colour);
+  };
+  arc(d.hood, "hood", 0);
+  arc(d.spoon, "spoon", 0);
+  const auto traj = [&](const std::optional<design::Trajectory>& t, const std::string& name) {
+    if (!t)
+      return;
+    std::vector<double> x, y;
+    for (const auto& s : t->stations) {
+      if (s.x > d.hood.x_end + 0.5)
+        break;
+      x.push_back(s.x);
+      y.push_back(s.y);
+    }
+    plot.line(name, x, y, 1, true);
+  };
+  traj(d.envelopes.lower, "predicted envelope");
+  traj(d.envelopes.upper, "");
+  std::vector<double> sx, lo, hi;
+  for (const auto& st : r.stations)
+    if (st.sim_low && st.sim_high) {
+      sx.push_back(st.x);
+      lo.push_back(*st.sim_low);
+      hi.push_back(*st.sim_high);
+    }
+  if (!sx.empty()) {
+    plot.markers("DEM envelope 5 %", sx, lo, 2);
+    plot.markers("DEM envelope 95 %", sx, hi, 2);
+  }
+  return plot.render(900, 700);
+}
+
+std::string mass_svg(const VerificationResult& r) {
+  SvgPlot plot("Mass inserted, out and held in the chute", "t [s]", "mass [kg]");
+  std::vector<double> t, in, out, held;
+  for (const auto& h : r.history) {
+    t.push_back(h.t);
+    in.push_back(h.mass_inserted);
+    out.push_back(h.mass_out);
+    held.push_back(h.mass_in_domain);
+  }
+  plot.line("inserted", t, in, 0);
+  plot.line("out", t, out, 1);
+  plot.line("in the domain", t, held, 2);
+  for (std::size_t k = 0; k < r.parts.size(); ++k) {
+    std::vector<double> m;
+    for (const auto& h : r.history)
+      m.push_back(h.retained[k]);
+    plot.line("retained on " + r.parts[k].part, t, m, static_cast<int>(3 + k), true);
+  }
+  plot.x_from_zero();
+  plot.y_from_zero();
+  return plot.render();
+}
+
+} // namespace
+
+int run_verify(const CommonOptions& options, bool quick, SourceMap& source) {
+  const CaseFile c = read_case_file(options.case_file, source);
+  require_material(c);
+  if (!c.verify)
+    throw InputError("verify", "is missing (chute verify needs the DEM particle species and sizes "
+                               "of the stream: verify.species, verify.sizes)");
+  if (!options.output_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.output_dir, ec);
+    if (ec || !std::filesystem::is_directory(options.output_dir))
+      throw InputError("-o",
+                       fmt::format("= '{}': cannot create this output folder", options.output_dir));
+  }
+  const VerifySection& v = *c.verify;
+  const DesignContext ctx = design_context(c);
+  const design::HeadChuteDesign d = design::design_head_chute(ctx.input);
+  if (d.status == design::HeadChuteDesign::Status::no_discharge)
+    throw NoSolution("the burden is carried back at the head pulley: there is no chute to verify");
+
+  double R_max = 0.0;
+  for (const auto& s : v.sizes)
+    R_max = std::max(R_max, s.radius);
+  geometry::HeadChuteMeshOptions mo;
+  mo.target_edge_length =
+      v.mesh_edge_length ? *v.mesh_edge_length : std::clamp(4.0 * R_max, 0.05, 0.15);
+  mo.feed_belt_length = v.feed_belt_length;
+  if (c.conveyor && !c.conveyor->belt_liner.empty())
+    mo.belt_liner = c.conveyor->belt_liner;
+  std::cerr << fmt::format("verify: design {} ({}), meshing at {:.0f} mm\n",
+                           design::name_of(d.status), ctx.liner, 1e3 * mo.target_edge_length);
+  const geometry::MeshAssembly chute = geometry::mesh_head_chute(d, ctx.input, mo);
+
+  const double end_time = quick ? v.quick_end_time : v.end_time;
+  dem::Simulation sim(verification_setup(c, d, ctx.input, chute, end_time));
+  // The stream needs the feed-belt run, the flight and the chute to reach the belt: the second
+  // half of the run is taken as the steady period.
+  VerificationProbes probes(d, ctx.input, chute, v.rest_speed, 0.5 * end_time, end_time);
+  std::cerr << fmt::format("verify: DEM of {:.0f} kg/s over {:.3g} s, {}, dt = {:.3g} s\n",
+                           ctx.input.load.mdot, end_time, sim.contact_law_name(), sim.time_step());
+  const dem::RunSummary run = dem::run_with_output(
+      sim, options.output_dir, &std::cerr,
+      {v.sample_interval, [&](const dem::Simulation& s) { probes.sample(s); }});
+  const VerificationResult r = probes.evaluate(
+      ctx.carry_back ? std::optional<double>(ctx.carry_back->carry_back_rate) : std::nullopt);
+
+  Table compare("comparison", "Design prediction against the DEM",
+                {Column("quantity", "quantity"), Column("unit", "unit"),
+                 Column("predicted", "predicted", std::nullopt, "", Provenance::derived),
+                 Column("simulated", "DEM", std::nullopt, "", Provenance::derived),
+                 Column("note", "how measured")});
+  for (const auto& q : r.comparisons)
+    compare.add_row(
+        {q.quantity, q.unit, number_or_empty(q.predicted), number_or_empty(q.simulated), q.note});
+  Table parts(
+      "parts", "Build-up per liner part (DEM)",
+      {Column("part", "part"),
+       Column("retained_mass", "retained", units::Dimension::mass, "kg", Provenance::derived),
+       Column("thickness", "deposit", units::Dimension::length, "mm", Provenance::derived),
+       Column("growth_rate", "growth [kg/s]", std::nullopt, "", Provenance::derived),
+       Column("verdict", "verdict")});
+  for (const auto& p : r.parts)
+    parts.add_row({p.part, p.retained_mass, p.thickness, p.growth_rate, p.verdict});
+  Table stations(
+      "envelope", "Stream envelope in free flight: height y at x",
+      {Column("x", "x", units::Dimension::length, "m", Provenance::standard),
+       Column("lower", "design lower", units::Dimension::length, "m", Provenance::standard),
+       Column("sim_low", "DEM 5 %", units::Dimension::length, "m", Provenance::derived),
+       Column("centroid", "design centroid", units::Dimension::length, "m", Provenance::standard),
+       Column("sim_mean", "DEM mean", units::Dimension::length, "m", Provenance::derived),
+       Column("upper", "design upper", units::Dimension::length, "m", Provenance::standard),
+       Column("sim_high", "DEM 95 %", units::Dimension::length, "m", Provenance::derived)});
+  for (const auto& st : r.stations)
+    stations.add_row({st.x, number_or_empty(st.lower), number_or_empty(st.sim_low),
+                      number_or_empty(st.centroid), number_or_empty(st.sim_mean),
+                      number_or_empty(st.upper), number_or_empty(st.sim_high)});
+  Report rep;
+  rep.tables = {compare, parts, stations};
+  rep.warnings = sim.warnings();
+  if (r.blocked)
+    rep.warnings.push_back(fmt::format("the chute blocks: from t = {:.2f} s the outflow stays "
+                                       "below half the inflow while the hold-up grows; most "
+                                       "retained mass on the {}",
+                                       *r.blockage_time, r.blockage_place));
+  if (quick)
+    rep.warnings.push_back("--quick: a short run; the steady period may not have been reached");
+  rep.files = {{"verify_profile.svg", profile_svg(d, r)},
+               {"verify_mass.svg", mass_svg(r)},
+               {"verify_history.csv", history_csv(r, r.parts)}};
+  nlohmann::json verdicts = nlohmann::json::object();
+  for (const auto& p : r.parts)
+    verdicts[p.part] = p.verdict;
+  rep.extra_json = {{"verdicts", verdicts},
+                    {"blocked", r.blocked},
+                    {"performance",
+                     {{"wall_seconds", run.wall_seconds},
+                      {"particle_steps_per_second", run.particle_steps_per_second}}}};
+  emit(rep, "verify", options,
+       {{"command", "verify"},
+        {"case_file", options.case_file},
+        {"case_name", c.name},
+        {"design_status", design::name_of(d.status)}});
+  return 0;
+}
+
+} // namespace chute::app
