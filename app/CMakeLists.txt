@@ -1,13 +1,27 @@
-add_library(chute_app case_file.cpp yaml_reader.cpp commands / material.cpp commands /
-            liner_angle.cpp commands / design.cpp commands / design_input.cpp commands /
-            mesh.cpp commands / simulate.cpp commands / verify.cpp verify /
-            verification.cpp dem_section.cpp commands / output.cpp report /
-            quantity_table.cpp report / material_report.cpp report / liner_angle_report.cpp report /
-            design_report.cpp report / dxf.cpp report / html_page.cpp report / svg_plot.cpp)
-    target_link_libraries(
-        chute_app PUBLIC chute_design chute_core chute_dem PRIVATE chute_geometry yaml -
-        cpp nlohmann_json::nlohmann_json CLI11::CLI11) chute_target_defaults(chute_app)
+add_library(chute_app
+  case_file.cpp
+  yaml_reader.cpp
+  commands/material.cpp
+  commands/liner_angle.cpp
+  commands/design.cpp
+  commands/design_input.cpp
+  commands/mesh.cpp
+  commands/simulate.cpp
+  commands/verify.cpp
+  verify/verification.cpp
+  dem_section.cpp
+  commands/output.cpp
+  report/quantity_table.cpp
+  report/material_report.cpp
+  report/liner_angle_report.cpp
+  report/design_report.cpp
+  report/dxf.cpp
+  report/html_page.cpp
+  report/svg_plot.cpp)
+target_link_libraries(chute_app PUBLIC chute_design chute_core chute_dem
+  PRIVATE chute_geometry yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
+chute_target_defaults(chute_app)
 
-        add_executable(chute main.cpp)
-            target_link_libraries(chute PRIVATE chute_app chute_geometry CLI11::CLI11 fmt::fmt)
-                chute_target_defaults(chute)
+add_executable(chute main.cpp)
+target_link_libraries(chute PRIVATE chute_app chute_geometry CLI11::CLI11 fmt::fmt)
+chute_target_defaults(chute)
