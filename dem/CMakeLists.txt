@@ -14,6 +14,7 @@ add_subdirectory(neighbour)
 add_subdirectory(wall)
 add_subdirectory(io)
 add_subdirectory(insertion)
+add_subdirectory(parallel)
 
 add_library(chute_dem simulation.cpp run.cpp)
 target_link_libraries(chute_dem
