@@ -641,3 +641,21 @@ receiving_belt:
   loading_zone: [0.5 m, 4.5 m]
   lip_clearance: 100 mm
 design: {ore: LCID, liner: ceramic, chute_width: 1.6 m}
+# DEM verification (chute verify): illustrative, uncalibrated DEM properties. The particles are
+# coarse-grained (80 mm for an ore of 2.5 mm d50) so that 4000 t/h is a few thousand spheres.
+dem:
+  contact: {normal: hertz, cohesion: sjkr, rolling: epsd2}
+  species:
+  - {name: LCID, youngs_modulus: 100 MPa, poisson_ratio: 0.3 -, density: 3500 kg/m^3}
+  - {name: ceramic, wall: true, youngs_modulus: 1000 MPa, poisson_ratio: 0.25 -}
+  - {name: belt_rubber, wall: true, youngs_modulus: 100 MPa, poisson_ratio: 0.45 -}
+  interactions:
+  - {between: [LCID, LCID], restitution: 0.3 -, friction: 0.6 -, rolling_friction: 0.3 -, cohesion_energy_density: 20 kJ/m^3}
+  - {between: [LCID, ceramic], restitution: 0.3 -, friction: 0.45 -, rolling_friction: 0.3 -, cohesion_energy_density: 20 kJ/m^3}
+  - {between: [LCID, belt_rubber], restitution: 0.3 -, friction: 0.8 -, rolling_friction: 0.3 -, cohesion_energy_density: 20 kJ/m^3}
+  output: {vtk_interval: 50 ms}
+verify:
+  species: LCID
+  sizes: [{diameter: 80 mm, mass_fraction: 100 %}]
+  end_time: 4 s
+  quick_end_time: 1.5 s
