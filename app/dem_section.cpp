@@ -221,7 +221,11 @@ void walls(const YamlNode& node, const SpeciesNames& names, const std::string& c
       io.part = item.optional("part") ? item.required("part").text() : f.stem().string();
       const std::uint32_t sp = wall_species(item.required("species"));
       io.liner = s.properties.species[sp].name;
-      dem::MeshWall w{geometry::import_mesh(f.is_absolute() ? f : base / f, io).mesh, sp};
+      const std::filesystem::path file = f.is_absolute() ? f : base / f;
+      if (!std::filesystem::is_regular_file(file))
+        throw InputError(item.path() + ".file", fmt::format("= '{}' does not exist (looked for {})",
+                                                            f.string(), file.string()));
+      dem::MeshWall w{geometry::import_mesh(file, io).mesh, sp};
       if (const auto v = item.optional("belt_velocity")) {
         const dem::Vec3 u = vec3(*v, Dimension::velocity);
         w.mesh.surface_velocity = geometry::SurfaceVelocity{{u.x, u.y, u.z}, {0, 0, 0}, {0, 0, 0}};
@@ -265,8 +269,12 @@ dem::SimulationSetup read_dem_section(const YamlNode& node, const std::string& c
                    "insert", "streams", "walls", "output"});
   dem::SimulationSetup s;
   // end_time and domain are required by `chute simulate`; `chute verify` sets both itself.
-  if (const auto t = node.optional_quantity("end_time", Dimension::time))
+  if (const auto t = node.optional_quantity("end_time", Dimension::time)) {
+    if (!(*t > 0.0))
+      throw InputError(node.path() + ".end_time",
+                       fmt::format("= {} s is out of range (expected > 0 s)", *t));
     s.end_time = *t;
+  }
   if (const auto dt = node.optional_quantity("time_step", Dimension::time))
     s.time_step = *dt;
   s.rayleigh_fraction = fraction(node, "rayleigh_fraction", 0.2);

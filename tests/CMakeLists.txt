@@ -55,6 +55,54 @@ foreach(case ${malformed_design_cases})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
   set_tests_properties(malformed_design:${case_name} PROPERTIES LABELS "unit;cli")
 endforeach()
+# ---- chute simulate / export liggghts (the case file's dem section) ----
+# The malformed dem corpus: each file is tests/cases/dem/malformed_dem_base.yaml with one defect;
+# `chute simulate` must reject it with exit code 2 and the first line's "# expect:" text.
+file(GLOB malformed_dem_cases CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/cases/malformed_dem/*.yaml)
+foreach(case ${malformed_dem_cases})
+  get_filename_component(case_name ${case} NAME_WE)
+  add_test(NAME malformed_dem:${case_name}
+           COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCASE=${case} -DCOMMAND=simulate
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
+  set_tests_properties(malformed_dem:${case_name} PROPERTIES LABELS "unit;cli")
+endforeach()
+# Valid dem cases run through the CLI (tests/cases/dem/check_outputs.cmake checks the outputs).
+set(dem_cases ${CMAKE_CURRENT_SOURCE_DIR}/cases/dem)
+set(dem_check -P ${dem_cases}/check_outputs.cmake)
+add_test(NAME cli:dem_base_valid
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                 -DCASE=${dem_cases}/malformed_dem_base.yaml ${dem_check})
+# 250 spheres of R = 5 mm, 2500 kg/m^3: 0.32725 kg, all kept by the box, at rest at the end.
+add_test(NAME cli:dem_settle_box
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCASE=${dem_cases}/settle_box.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/dem_settle_box
+                 "-DFILES=series.csv;particles.pvd;particles/particles_00000.vtu;simulate.json"
+                 ${dem_check})
+add_test(NAME cli:dem_settle_box_json
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCASE=${dem_cases}/settle_box.yaml
+                 -DJSON=ON
+                 "-DCHECKS=final.particles=250:250;final.mass_in_domain=0.3272492:0.3272493;final.mass_out=0:0;final.kinetic_energy=0:1e-3"
+                 ${dem_check})
+add_test(NAME cli:dem_export_liggghts
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCOMMAND=export\;liggghts
+                 -DCASE=${dem_cases}/settle_box.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/dem_export_liggghts -DFILES=in.chute
+                 ${dem_check})
+# 0.5 kg/s for 0.4 s: 0.2 kg inserted (to within one 8 mm sphere, 0.8 g); part of it has slid off
+# the plate and left the domain.
+add_test(NAME cli:dem_wet_stream_plate
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                 -DCASE=${dem_cases}/wet_stream_plate.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/dem_wet_stream_plate
+                 "-DFILES=series.csv;particles.pvd;particles/particles_00000.vtu;simulate.json;walls.vtp"
+                 -DJSON=ON
+                 "-DCHECKS=final.mass_inserted=0.1991:0.2009;final.mass_out=1e-3:0.2;final.wall_contacts=1:1e9"
+                 ${dem_check})
+set_tests_properties(cli:dem_base_valid cli:dem_settle_box cli:dem_settle_box_json
+                     cli:dem_export_liggghts cli:dem_wet_stream_plate PROPERTIES LABELS "unit;cli")
+# ---- end of the dem CLI block ----
+
 # The base those cases were cut from is valid.
 add_test(NAME cli:liner_angle_base COMMAND chute liner-angle
          ${CMAKE_CURRENT_SOURCE_DIR}/cases/liner_angle_base.yaml --json)

@@ -1,13 +1,26 @@
-# Runs an example case with --json and -o through every command it carries (material always;
-# liner-angle when the case has a liner_angle section) and checks the outputs are complete and
-# hold no non-finite number.
+# Runs an example case with --json and -o through every command it carries (material when the case
+# has an ore; liner-angle when it has a liner_angle section; design and trajectory with a design
+# section; simulate for a pure DEM case, a dem section and no ore: a dem section beside an ore
+# serves chute verify, which sets its own end time and domain) and checks the outputs are complete
+# and hold no non-finite number.
 file(READ ${CASE} case_text)
-set(commands material)
+set(commands)
+set(has_ore OFF)
+if(case_text MATCHES "(^|\n)ores?:")
+  set(has_ore ON)
+  list(APPEND commands material)
+endif()
 if(case_text MATCHES "\nliner_angle:")
   list(APPEND commands liner-angle)
 endif()
 if(case_text MATCHES "\ndesign:")
   list(APPEND commands design trajectory)
+endif()
+if(case_text MATCHES "(^|\n)dem:" AND NOT has_ore)
+  list(APPEND commands simulate)
+endif()
+if(NOT commands)
+  message(FATAL_ERROR "${CASE} has neither an ore nor a dem section: nothing to run")
 endif()
 foreach(command ${commands})
   string(REPLACE "-" "_" stem ${command})
@@ -18,14 +31,18 @@ foreach(command ${commands})
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${command}: exit code ${rc}\n${err}")
   endif()
-  foreach(f ${stem}.json ${stem}.txt)
+  set(files ${stem}.json ${stem}.txt)
+  if(command STREQUAL "simulate")
+    list(APPEND files series.csv) # a DEM run writes its time series and VTK files, no plots
+  endif()
+  foreach(f ${files})
     if(NOT EXISTS ${out_dir}/${f})
       message(FATAL_ERROR "${command}: missing output ${out_dir}/${f}")
     endif()
   endforeach()
   file(GLOB svgs ${out_dir}/*.svg)
   list(LENGTH svgs svg_count)
-  if(svg_count LESS 1)
+  if(svg_count LESS 1 AND NOT command STREQUAL "simulate")
     message(FATAL_ERROR "${command}: expected SVG plots in ${out_dir}, found ${svg_count}")
   endif()
   string(JSON table_count ERROR_VARIABLE json_err LENGTH "${out}" tables)

@@ -76,6 +76,10 @@ struct Epsd2 {
     const Vec3 w_t = g.omega_rel - dot(g.omega_rel, g.n) * g.n;
     const double k_r = normal.k_t * g.R_star * g.R_star;
     Vec3 m{h[0], h[1], h[2]};
+    // Keep the stored moment in the current tangent plane. LIGGGHTS leaves it as it was, so when
+    // the normal turns (a sphere rolling from a face onto an edge) part of it becomes an undamped
+    // torque about the normal that spins a resting, adhesive sphere up without limit.
+    m -= dot(m, g.n) * g.n;
     m += (k_r * g.dt) * w_t;
     const double limit = p.mu_r * g.R_star * std::abs(coulomb_normal);
     const double mag = norm(m);
