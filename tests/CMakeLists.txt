@@ -163,3 +163,13 @@ set(CHUTE_TEST_LIBS chute_geometry)
 chute_add_test_executable(test_geometry geometry/test_geometry.cpp)
 
 add_subdirectory(dem)
+
+# chute verify on the shipped head chute (example 05), short: the pipeline design -> mesh -> DEM
+# -> report runs and gives a verdict per liner part. Release only (label verify): the DEM of a
+# 4000 t/h stream is too slow for the sanitizer build.
+add_test(NAME cli:verify_head_chute_quick
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                 -DCASE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_head_chute
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_verify.cmake)
+set_tests_properties(cli:verify_head_chute_quick PROPERTIES LABELS "verify" TIMEOUT 600)

@@ -1,0 +1,27 @@
+# Runs `chute verify CASE --quick --json -o OUT` and checks the report: exit 0, the files, a
+# verdict for each liner part, and the free-flight envelope measured at its stations.
+execute_process(COMMAND ${CHUTE} verify ${CASE} --quick --json -o ${OUT}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "chute verify: exit code ${rc}\n${err}")
+endif()
+foreach(f verify.json verify.txt verify_profile.svg verify_mass.svg verify_history.csv series.csv)
+  if(NOT EXISTS ${OUT}/${f})
+    message(FATAL_ERROR "missing output ${OUT}/${f}")
+  endif()
+endforeach()
+file(READ ${OUT}/verify.json json)
+foreach(part hood spoon side_wall_left side_wall_right)
+  string(JSON verdict ERROR_VARIABLE e GET "${json}" verdicts ${part})
+  if(e OR NOT verdict MATCHES "^(clean|coats|builds up|blocks)$")
+    message(FATAL_ERROR "no verdict for ${part}: '${verdict}' ${e}")
+  endif()
+endforeach()
+string(JSON rows ERROR_VARIABLE e LENGTH "${json}" tables envelope rows)
+if(e OR rows LESS 3)
+  message(FATAL_ERROR "the envelope table has fewer than 3 stations: ${rows} ${e}")
+endif()
+# A NaN or infinity as a JSON value (nlohmann writes them as null; this guards the writer).
+if("${json}" MATCHES "[:,\\[] *-?([Nn]a[Nn]|[Ii]nf)")
+  message(FATAL_ERROR "non-finite number in verify.json")
+endif()
