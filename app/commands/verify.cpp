@@ -59,16 +59,26 @@ std::string profile_svg(const design::HeadChuteDesign& d, const VerificationResu
     plot.line(name, x, y, colour);
   };
   arc(d.hood, "hood", 0);
-  arc(d.spoon, "spoon", 0);
+  arc(d.spoon, "spoon", 4);
+  plot.line("spoon lead-in", {d.spoon_lead_in_start.x, d.spoon_lead_in_end.x},
+            {d.spoon_lead_in_start.y, d.spoon_lead_in_end.y}, 4);
+  // The envelopes are flown freely: drawn only up to where they meet the hood.
+  const auto hood_points = d.hood.points(0.02);
+  const auto below_hood = [&](double x, double y) {
+    for (std::size_t k = 1; k < hood_points.size(); ++k)
+      if ((hood_points[k - 1].x - x) * (hood_points[k].x - x) <= 0.0)
+        return y < std::max(hood_points[k - 1].y, hood_points[k].y) && x >= d.hood.x_start;
+    return false;
+  };
   const auto traj = [&](const std::optional<design::Trajectory>& t, const std::string& name) {
     if (!t)
       return;
     std::vector<double> x, y;
     for (const auto& s : t->stations) {
-      if (s.x > d.hood.x_end + 0.5)
-        break;
       x.push_back(s.x);
       y.push_back(s.y);
+      if (s.x > d.hood.x_end || below_hood(s.x, s.y))
+        break;
     }
     plot.line(name, x, y, 1, true);
   };
