@@ -19,9 +19,10 @@ add_library(chute_app
   report/html_page.cpp
   report/svg_plot.cpp)
 target_link_libraries(chute_app PUBLIC chute_design chute_core chute_dem
-  PRIVATE chute_geometry yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
+  PRIVATE chute_dem_parallel chute_geometry yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
 chute_target_defaults(chute_app)
 
 add_executable(chute main.cpp)
-target_link_libraries(chute PRIVATE chute_app chute_geometry CLI11::CLI11 fmt::fmt)
+target_link_libraries(chute PRIVATE chute_app chute_dem_parallel chute_geometry CLI11::CLI11
+  fmt::fmt)
 chute_target_defaults(chute)

@@ -3,12 +3,15 @@
 
 #include "app/commands/commands.h"
 #include "core/errors.h"
+#include "dem/parallel/communicator.h"
 #include "geometry/tri_mesh.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 
 namespace {
 
@@ -16,6 +19,14 @@ void add_common(CLI::App& sub, chute::app::CommonOptions& o) {
   sub.add_option("CASE", o.case_file, "YAML case file")->required();
   sub.add_flag("--json", o.json, "print the result as JSON on stdout instead of the table");
   sub.add_option("-o,--output", o.output_dir, "write the report files into this folder");
+}
+
+/// True when a launcher (mpirun / mpiexec of Open MPI, MPICH or a PMIx-based one) started us.
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
+    if (std::getenv(v) != nullptr)
+      return true;
+  return false;
 }
 
 } // namespace
@@ -58,6 +69,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
+
+  // MPI for `chute simulate` under mpirun (docs/dem/parallel.md §6); a plain run stays serial and
+  // never touches MPI.
+  std::optional<chute::dem::parallel::MpiEnvironment> mpi;
+  if (simulate->parsed() && launched_by_mpi())
+    mpi.emplace(argc, argv);
 
   chute::app::SourceMap source;
   try {

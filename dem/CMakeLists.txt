@@ -19,5 +19,5 @@ add_subdirectory(parallel)
 add_library(chute_dem simulation.cpp run.cpp)
 target_link_libraries(chute_dem
   PUBLIC chute_dem_types chute_dem_contact chute_dem_io
-  PRIVATE chute_dem_neighbour chute_dem_wall chute_dem_insertion fmt::fmt)
+  PRIVATE chute_dem_neighbour chute_dem_wall chute_dem_insertion chute_dem_parallel fmt::fmt)
 chute_target_defaults(chute_dem)

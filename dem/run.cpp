@@ -62,7 +62,10 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
 
   std::optional<TimeSeriesCsv> series;
   std::optional<PvdSeries> pvd;
-  if (!out_dir.empty()) {
+  const bool root = sim.is_root();
+  const bool write_series = !out_dir.empty();
+  const bool write_vtk = !out_dir.empty() && setup.output.vtk_interval > 0.0;
+  if (!out_dir.empty() && root) {
     std::filesystem::create_directories(out_dir / "particles");
     series.emplace(out_dir / "series.csv", series_columns());
     summary.files.emplace_back("series.csv");
@@ -88,16 +91,24 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
       observer.sample(sim);
       next_sample += observer.interval;
     }
-    if (series && t + 0.5 * dt >= next_series) {
-      const auto row = series_row(sim.diagnostics());
-      series->row(row);
+    if (write_series && t + 0.5 * dt >= next_series) {
+      const auto row = series_row(sim.diagnostics()); // collective in a parallel run
+      if (series)
+        series->row(row);
       next_series += series_every;
     }
-    if (pvd && t + 0.5 * dt >= next_vtk) {
+    if (write_vtk && t + 0.5 * dt >= next_vtk) {
       const std::filesystem::path file =
           std::filesystem::path("particles") / fmt::format("particles_{:05d}.vtu", snapshot++);
-      write_particles_vtu(out_dir / file, sim.particles(), t);
-      pvd->add(t, file);
+      if (sim.communicator() == nullptr) {
+        write_particles_vtu(out_dir / file, sim.particles(), t);
+      } else {
+        const ParticleStore all = sim.gather_particles(); // collective
+        if (root)
+          write_particles_vtu(out_dir / file, all, t);
+      }
+      if (pvd)
+        pvd->add(t, file);
       next_vtk += setup.output.vtk_interval;
     }
   };
@@ -109,7 +120,7 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
   write_due();
   while (sim.time() + 0.5 * dt < end) {
     sim.step();
-    particle_steps += static_cast<double>(sim.particles().n_local);
+    particle_steps += static_cast<double>(sim.particle_count());
     write_due();
     const auto now = clock::now();
     if (progress != nullptr && std::chrono::duration<double>(now - last_report).count() >=
@@ -121,7 +132,7 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
       *progress << fmt::format("dem: t = {:.4g} / {:.4g} s ({:.0f} %), step {}, {:.3g} steps/s, "
                                "{} particles, {:.3g} particle-steps/s, about {} left\n",
                                sim.time(), end, 100.0 * sim.time() / end, sim.steps(), rate,
-                               sim.particles().n_local, particle_steps / elapsed, duration(left));
+                               sim.particle_count(), particle_steps / elapsed, duration(left));
       progress->flush();
     }
   }
@@ -132,7 +143,7 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
     summary.steps_per_second = steps / summary.wall_seconds;
     summary.particle_steps_per_second = particle_steps / summary.wall_seconds;
   }
-  if (pvd)
+  if (write_vtk)
     for (std::size_t k = 0; k < snapshot; ++k)
       summary.files.push_back(std::filesystem::path("particles") /
                               fmt::format("particles_{:05d}.vtu", k));

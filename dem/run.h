@@ -28,6 +28,8 @@ struct RunObserver {
 /// Steps `sim` to setup().end_time. With a non-empty `out_dir` writes series.csv, walls.vtp and,
 /// every output.vtk_interval, particles/particles_<n>.vtu listed in particles.pvd. Progress lines
 /// go to `progress` (if not null) every output.progress_interval seconds of wall-clock time.
+/// Parallel runs: collective; rank 0 writes every file (the .vtu from the particles gathered to
+/// it) and the other ranks should pass a null `progress`; the summary holds global totals.
 RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir,
                            std::ostream* progress, const RunObserver& observer = {});
 

@@ -9,15 +9,22 @@
 #include "dem/integrator.h"
 #include "dem/neighbour/linked_cells.h"
 #include "dem/neighbour/pair_list.h"
+#include "dem/parallel/buffer.h"
+#include "dem/parallel/communicator.h"
+#include "dem/parallel/decomposition.h"
+#include "dem/parallel/halo.h"
+#include "dem/parallel/migration.h"
 #include "dem/wall/wall_contacts.h"
 #include "dem/wall/wall_set.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <span>
 #include <type_traits>
 #include <variant>
 
@@ -151,9 +158,27 @@ struct Simulation::State {
   std::size_t wall_contacts = 0;
   std::vector<std::string> warnings;
 
+  // Parallel runs only (comm != null; docs/dem/parallel.md §6).
+  const parallel::Communicator* comm = nullptr;
+  parallel::Decomposition decomposition;
+  parallel::Halo halo;
+  bool decomposed = false;
+  std::uint64_t global_count = 0; ///< particles over all ranks at the last build
+  double global_radius = 0.0;     ///< largest radius over all ranks at the last build
+  double imbalance = 1.0;
+  std::uint64_t rebalances = 0;
+  parallel::HistoryRecords pair_records;
+  parallel::HistoryRecords wall_records;
+  ParticleStore scratch; ///< stream insertion: the particles near the slab, from every rank
+
   State(SimulationSetup s)
       : setup(std::move(s)), law(make_contact_law(setup.model)),
         engine(make_engine(law, setup.properties)), rng(setup.seed) {}
+
+  bool owns(const Vec3& x) const {
+    return comm == nullptr ||
+           (decomposed ? decomposition.owner(x) == comm->rank() : comm->rank() == 0);
+  }
 
   double largest_radius() const {
     double r = 0.0;
@@ -229,9 +254,187 @@ struct Simulation::State {
     for (std::size_t i = first; i < particles.n_local; ++i)
       particles.liquid[i] = setup.properties.species[particles.species[i]].liquid_content;
   }
+
+  // ---- parallel runs (docs/dem/parallel.md §4.4, §6) ----
+
+  /// Collective rebuild: ghosts dropped, a new RCB on the first build or past the imbalance
+  /// threshold, owned particles and their contact history migrated, halo and lists rebuilt.
+  void rebuild_parallel() {
+    const parallel::Communicator& c = *comm;
+    particles.clear_ghosts();
+    imbalance = parallel::imbalance(c, static_cast<double>(particles.n_local));
+    // Re-cut past the threshold, at most every rebalance_interval builds (RCB costs a few
+    // dozen reductions; a stream entering an empty box would otherwise re-cut at every build).
+    if (!decomposed ||
+        (imbalance > rebalance_threshold && builds >= last_rebalance + rebalance_interval)) {
+      last_rebalance = builds;
+      decomposition = parallel::Decomposition::rcb(
+          c, setup.domain, std::span<const Vec3>(particles.position.data(), particles.n_local));
+      decomposed = true;
+      ++rebalances;
+    }
+    const parallel::MigrationPlan plan = parallel::plan_migration(c, decomposition, particles);
+    std::visit(
+        [&](auto& e) {
+          parallel::export_pair_history(e.pairs, plan, pair_records);
+          parallel::export_wall_history(e.walls, plan, wall_records);
+        },
+        engine);
+    parallel::migrate(c, plan, particles, {&pair_records, &wall_records});
+    std::visit(
+        [&](auto& e) {
+          parallel::import_pair_history(e.pairs, pair_records);
+          parallel::import_wall_history(e.walls, wall_records);
+        },
+        engine);
+    global_radius = c.max(largest_radius());
+    global_count = c.sum(static_cast<std::uint64_t>(particles.n_local));
+    std::visit(
+        [&](auto& e) {
+          if (builds % 10 == 0 && particles.n_local >= sort_threshold) {
+            const double cell = 2.0 * e.contact_distance_factor * largest_radius() + skin;
+            particles.permute_local(cell_order(particles, cell));
+          }
+          const double cutoff = 2.0 * e.contact_distance_factor * global_radius + skin;
+          halo.build(c, decomposition, cutoff, particles);
+          e.pairs.build(particles, e.contact_distance_factor, skin);
+          e.walls.build(particles, walls, e.contact_distance_factor, skin);
+        },
+        engine);
+    ++builds;
+    changed = false;
+  }
+
+  /// Streams in a parallel run: every rank inserts every sphere with the same random stream into
+  /// a scratch store holding all ranks' particles near the slab (so placement sees what the
+  /// serial run sees), then keeps the spheres its brick owns.
+  void insert_streams_parallel() {
+    const parallel::Communicator& c = *comm;
+    for (std::size_t k = 0; k < streams.size(); ++k) {
+      const StreamInsertion& st = setup.streams[k];
+      if (time >= st.end_time || time + dt <= st.start_time)
+        continue; // nothing due (same on every rank)
+      StreamInserter& ins = streams[k];
+      double r_s = 0.0;
+      for (const auto& sc : st.sizes)
+        r_s = std::max(r_s, sc.radius);
+      const Vec3 n = ins.flow_normal();
+      const double depth = std::max(std::abs(dot(st.velocity, n)) * dt, 4.0 * r_s) + 2.0 * r_s;
+      const double margin = r_s + std::max(global_radius, r_s) + 1e-9;
+      Box near{st.centre, st.centre};
+      for (int a = -1; a <= 1; a += 2)
+        for (int b = -1; b <= 1; b += 2)
+          for (int behind = 0; behind <= 1; ++behind) {
+            const Vec3 q = st.centre + static_cast<double>(a) * st.half_u +
+                           static_cast<double>(b) * st.half_v -
+                           static_cast<double>(behind) * depth * n;
+            near.lo = {std::min(near.lo.x, q.x), std::min(near.lo.y, q.y),
+                       std::min(near.lo.z, q.z)};
+            near.hi = {std::max(near.hi.x, q.x), std::max(near.hi.y, q.y),
+                       std::max(near.hi.z, q.z)};
+          }
+      near.lo = near.lo - Vec3{margin, margin, margin};
+      near.hi = near.hi + Vec3{margin, margin, margin};
+      parallel::Bytes mine;
+      parallel::Packer out(mine);
+      for (std::size_t i = 0; i < particles.n_local; ++i)
+        if (inside(near, particles.position[i])) {
+          out.put(particles.id[i]);
+          out.put(particles.species[i]);
+          out.put(particles.radius[i]);
+          out.put(particles.mass[i]);
+          out.put(particles.position[i]);
+        }
+      struct Near {
+        ParticleId id;
+        std::uint32_t species;
+        double radius;
+        double mass;
+        Vec3 x;
+      };
+      std::vector<Near> all;
+      for (const parallel::Bytes& bytes : c.allgather(mine)) {
+        parallel::Unpacker in(bytes);
+        while (!in.done()) {
+          Near q{};
+          q.id = in.get<ParticleId>();
+          q.species = in.get<std::uint32_t>();
+          q.radius = in.get<double>();
+          q.mass = in.get<double>();
+          q.x = in.get<Vec3>();
+          all.push_back(q);
+        }
+      }
+      std::sort(all.begin(), all.end(), [](const Near& a, const Near& b) { return a.id < b.id; });
+      scratch = ParticleStore{};
+      for (const Near& q : all)
+        scratch.add_local(q.id, q.species, q.radius, q.mass, q.x);
+      const std::size_t first = scratch.n_local;
+      const double before = ins.inserted_mass();
+      if (ins.insert(scratch, time, dt, next_id, rng) > 0) {
+        changed = true; // on every rank: the global count changed
+        for (std::size_t i = first; i < scratch.n_local; ++i) {
+          if (!owns(scratch.position[i]))
+            continue;
+          particles.clear_ghosts(); // a rebuild follows (changed)
+          particles.add_local(scratch.id[i], scratch.species[i], scratch.radius[i], scratch.mass[i],
+                              scratch.position[i], scratch.velocity[i], scratch.angular_velocity[i],
+                              setup.properties.species[scratch.species[i]].liquid_content);
+        }
+      }
+      mass_inserted += ins.inserted_mass() - before;
+    }
+  }
+
+  void step_parallel() {
+    const parallel::Communicator& c = *comm;
+    if (step == 0) {
+      rebuild_parallel();
+      compute_forces();
+    }
+    half_kick(particles, dt);
+    drift(particles, dt);
+    if (walls_move)
+      walls.move(dt);
+    time += dt;
+    ++step;
+    remove_escaped(); // remove_local drops the ghosts; `changed` makes the rebuild follow
+    insert_streams_parallel();
+    if (c.any(needs_rebuild()))
+      rebuild_parallel();
+    else
+      halo.forward(c, particles);
+    compute_forces();
+    half_kick(particles, dt);
+    if (has_liquid)
+      update_liquid(particles, dt);
+  }
+
+  static constexpr double rebalance_threshold = 1.2;
+  static constexpr std::uint64_t rebalance_interval = 10;
+  std::uint64_t last_rebalance = 0;
 };
 
-Simulation::Simulation(SimulationSetup setup) {
+Simulation::Simulation(SimulationSetup setup) : Simulation(std::move(setup), nullptr) {}
+
+Simulation::Simulation(SimulationSetup setup, const parallel::Communicator& comm)
+    : Simulation(std::move(setup), &comm) {}
+
+Simulation::Simulation(SimulationSetup setup, const parallel::Communicator* comm) {
+  if (comm == nullptr) {
+    init(std::move(setup));
+    return;
+  }
+  // Set-up is local work on every rank (the same on all): its input errors are collective.
+  comm->collective([&] { init(std::move(setup)); });
+  State& s = *state_;
+  s.comm = comm;
+  if (comm->rank() != 0)
+    s.particles = ParticleStore{}; // rank 0 holds the packs until the first step distributes them
+  s.global_count = comm->sum(static_cast<std::uint64_t>(s.particles.n_local));
+}
+
+void Simulation::init(SimulationSetup setup) {
   validate(setup.properties, setup.model);
   validate_domain(setup);
   state_ = std::make_unique<State>(std::move(setup));
@@ -292,6 +495,10 @@ Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 void Simulation::step() {
   State& s = *state_;
+  if (s.comm != nullptr) {
+    s.step_parallel();
+    return;
+  }
   if (s.step == 0) {
     // Forces at t = 0 for the first half kick.
     s.rebuild();
@@ -361,6 +568,14 @@ std::size_t Simulation::add_particle(std::uint32_t species, double R, const Vec3
   const double m = rho * (4.0 / 3.0) * std::numbers::pi * R * R * R;
   s.mass_inserted += m;
   s.changed = true;
+  if (s.comm != nullptr) {
+    const ParticleId pid = s.next_id++;
+    if (!s.owns(x))
+      return npos;
+    s.particles.clear_ghosts(); // a rebuild follows (changed)
+    return s.particles.add_local(pid, species, R, m, x, v, w,
+                                 s.setup.properties.species[species].liquid_content);
+  }
   return s.particles.add_local(s.next_id++, species, R, m, x, v, w,
                                s.setup.properties.species[species].liquid_content);
 }
@@ -388,7 +603,100 @@ Diagnostics Simulation::diagnostics() const {
   d.wall_contacts = s.wall_contacts;
   d.neighbour_pairs = std::visit([](const auto& e) { return e.pairs.size(); }, s.engine);
   d.list_builds = s.builds;
+  if (s.comm == nullptr)
+    return d;
+
+  // Parallel: a pair with a ghost is listed on both ranks; count it where its smaller-id side
+  // (first) is owned. The force pass left the flags, and positions have not moved since.
+  std::visit(
+      [&](const auto& e) {
+        std::size_t touching = 0, listed = 0;
+        for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+          const std::size_t i = e.pairs.first(k), j = e.pairs.second(k);
+          if (i >= p.n_local)
+            continue;
+          ++listed;
+          const double reach = p.radius[i] + p.radius[j];
+          touching += e.pairs.is_active(k) && norm2(p.position[i] - p.position[j]) < reach * reach
+                          ? 1U
+                          : 0U;
+        }
+        d.pair_contacts = touching;
+        d.neighbour_pairs = listed;
+      },
+      s.engine);
+  std::array<double, 6> sums{d.mass_in_domain,    d.mass_out,         d.kinetic_energy,
+                             d.rotational_energy, d.potential_energy, d.liquid_volume};
+  s.comm->sum(std::span<double>(sums));
+  d.mass_in_domain = sums[0];
+  d.mass_out = sums[1];
+  d.kinetic_energy = sums[2];
+  d.rotational_energy = sums[3];
+  d.potential_energy = sums[4];
+  d.liquid_volume = sums[5];
+  std::array<std::uint64_t, 4> counts{d.particles, d.pair_contacts, d.wall_contacts,
+                                      d.neighbour_pairs};
+  s.comm->sum(std::span<std::uint64_t>(counts));
+  d.particles = static_cast<std::size_t>(counts[0]);
+  d.pair_contacts = static_cast<std::size_t>(counts[1]);
+  d.wall_contacts = static_cast<std::size_t>(counts[2]);
+  d.neighbour_pairs = static_cast<std::size_t>(counts[3]);
+  d.max_speed = s.comm->max(d.max_speed);
+  d.load_imbalance = s.imbalance;
+  d.rebalances = s.rebalances;
   return d;
+}
+
+std::uint64_t Simulation::particle_count() const {
+  return state_->comm == nullptr ? state_->particles.n_local : state_->global_count;
+}
+
+const parallel::Communicator* Simulation::communicator() const {
+  return state_->comm;
+}
+
+bool Simulation::is_root() const {
+  return state_->comm == nullptr || state_->comm->rank() == 0;
+}
+
+ParticleStore Simulation::gather_particles() const {
+  const State& s = *state_;
+  const ParticleStore& p = s.particles;
+  if (s.comm == nullptr) {
+    ParticleStore copy = p;
+    copy.clear_ghosts();
+    return copy;
+  }
+  const parallel::Communicator& c = *s.comm;
+  struct Record {
+    ParticleId id;
+    std::uint32_t species;
+    double radius, mass, liquid;
+    Vec3 x, v, w, f;
+  };
+  std::vector<parallel::Bytes> send(static_cast<std::size_t>(c.size()));
+  parallel::Packer out(send[0]);
+  for (std::size_t i = 0; i < p.n_local; ++i)
+    out.put(Record{p.id[i], p.species[i], p.radius[i], p.mass[i], p.liquid[i], p.position[i],
+                   p.velocity[i], p.angular_velocity[i], p.force[i]});
+  const std::vector<parallel::Bytes> recv = c.alltoall(send);
+  ParticleStore all;
+  if (c.rank() != 0)
+    return all;
+  std::vector<Record> records;
+  for (const parallel::Bytes& bytes : recv) {
+    parallel::Unpacker in(bytes);
+    while (!in.done())
+      records.push_back(in.get<Record>());
+  }
+  std::sort(records.begin(), records.end(),
+            [](const Record& a, const Record& b) { return a.id < b.id; });
+  all.reserve(records.size());
+  for (const Record& r : records) {
+    const std::size_t i = all.add_local(r.id, r.species, r.radius, r.mass, r.x, r.v, r.w, r.liquid);
+    all.force[i] = r.f;
+  }
+  return all;
 }
 
 } // namespace chute::dem

@@ -1,6 +1,8 @@
 #pragma once
 // One DEM run: particles, walls, contact law, insertion and the velocity-Verlet step. Built from a
-// SimulationSetup; knows nothing about files or MPI (run.h writes output; issue 7 adds ranks).
+// SimulationSetup; knows nothing about files (run.h writes output). Serial by default; with a
+// parallel::Communicator it runs domain-decomposed over the ranks (docs/dem/parallel.md §6), all
+// communication going through dem/parallel/.
 
 #include "dem/particles.h"
 #include "dem/setup.h"
@@ -11,6 +13,10 @@
 #include <vector>
 
 namespace chute::dem {
+
+namespace parallel {
+class Communicator;
+}
 
 /// Totals over the owned particles at the current step (SI).
 struct Diagnostics {
@@ -29,6 +35,8 @@ struct Diagnostics {
   std::size_t neighbour_pairs = 0; ///< pairs in the Verlet list
   std::uint64_t list_builds = 0;   ///< neighbour-list rebuilds so far
   double max_speed = 0.0;          ///< [m/s]
+  double load_imbalance = 1.0;     ///< max / mean owned particles per rank at the last build [-]
+  std::uint64_t rebalances = 0;    ///< RCB decompositions so far (parallel runs)
 };
 
 class Simulation {
@@ -36,6 +44,13 @@ public:
   /// Validates the setup (InputError naming the key), mixes the contact parameters, chooses the
   /// time step, builds the walls and inserts the packs.
   explicit Simulation(SimulationSetup setup);
+  /// As above, domain-decomposed over `comm`'s ranks (collective; every rank passes the same
+  /// setup, and `comm` must outlive the Simulation). Input errors are collective: every rank
+  /// throws the same InputError. Packs are inserted identically on every rank (same random
+  /// stream) and distributed by a weighted RCB at the first step, so the result does not depend
+  /// on the rank count beyond round-off. step(), diagnostics() and gather_particles() are then
+  /// collective too.
+  Simulation(SimulationSetup setup, const parallel::Communicator& comm);
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
@@ -55,12 +70,26 @@ public:
   /// more re-sort the store by cell now and then; smaller ones keep the insertion order.
   ParticleStore& particles();
   void particles_changed();
-  /// Adds an owned particle of `species` with radius R at x (mass from the species' density).
   /// Changes gravity from now on (a tilted liner, a chute test rig).
   void set_gravity(const Vec3& g);
+  /// Adds an owned particle of `species` with radius R at x (mass from the species' density) and
+  /// returns its store index. Parallel runs: call it on every rank with the same arguments; the
+  /// rank that owns x keeps it (rank 0 before the first step), the others return `npos`.
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
   std::size_t add_particle(std::uint32_t species, double R, const Vec3& x, const Vec3& v = {},
                            const Vec3& w = {});
+  /// Totals over all ranks (collective in a parallel run).
   Diagnostics diagnostics() const;
+  /// Particles in the domain over all ranks (not collective: as of the last list build, which
+  /// follows every insertion and removal; the owned count in a serial run).
+  std::uint64_t particle_count() const;
+  /// Collective. Every rank's owned particles, sorted by id, on rank 0 (an empty store on the
+  /// other ranks); a copy of particles() in a serial run.
+  ParticleStore gather_particles() const;
+  /// The communicator of a parallel run, or null.
+  const parallel::Communicator* communicator() const;
+  /// True on rank 0 of a parallel run and in a serial run: the rank that writes files.
+  bool is_root() const;
   /// Messages from set-up (time-step and skin checks) a report should show.
   const std::vector<std::string>& warnings() const;
   /// The law's name, e.g. "hertz + mindlin + sjkr + epsd2".
@@ -69,6 +98,8 @@ public:
   double rayleigh_time() const;
 
 private:
+  Simulation(SimulationSetup setup, const parallel::Communicator* comm);
+  void init(SimulationSetup setup);
   struct State;
   std::unique_ptr<State> state_;
 };

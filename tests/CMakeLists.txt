@@ -173,3 +173,4 @@ add_test(NAME cli:verify_head_chute_quick
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_head_chute
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_verify.cmake)
 set_tests_properties(cli:verify_head_chute_quick PROPERTIES LABELS "verify" TIMEOUT 600)
+add_subdirectory(verification)

@@ -4,6 +4,7 @@
 #include "app/report/quantity_table.h"
 #include "core/errors.h"
 #include "dem/io/liggghts_export.h"
+#include "dem/parallel/communicator.h"
 #include "dem/run.h"
 #include "dem/simulation.h"
 
@@ -11,6 +12,8 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 namespace chute::app {
 namespace {
@@ -65,25 +68,65 @@ Report run_report(const dem::Simulation& sim, const dem::RunSummary& run) {
 
 } // namespace
 
-int run_simulate(const CommonOptions& options, SourceMap& source) {
-  const CaseFile c = read_case_file(options.case_file, source);
-  dem::Simulation sim(dem_setup(c));
-  if (!options.output_dir.empty()) {
+/// `chute simulate`, serial (comm null) or on every rank of `comm`: input errors are collective
+/// (every rank throws the same one, so each exits 2 with the same message), an error during the
+/// run aborts the job naming the rank, and only rank 0 prints and writes files.
+int run_simulate_on(const CommonOptions& options, SourceMap& source,
+                    const dem::parallel::Communicator* comm) {
+  std::optional<CaseFile> read;
+  const auto read_case = [&] { read.emplace(read_case_file(options.case_file, source)); };
+  const auto make_folder = [&] {
+    if (options.output_dir.empty() || (comm != nullptr && comm->rank() != 0))
+      return;
     std::error_code ec;
     std::filesystem::create_directories(options.output_dir, ec);
     if (ec || !std::filesystem::is_directory(options.output_dir))
       throw InputError("-o",
                        fmt::format("= '{}': cannot create this output folder", options.output_dir));
+  };
+  std::unique_ptr<dem::Simulation> made;
+  if (comm == nullptr) {
+    read_case();
+    made = std::make_unique<dem::Simulation>(dem_setup(*read));
+    make_folder();
+  } else {
+    comm->collective(read_case);
+    const dem::SimulationSetup* setup = nullptr;
+    comm->collective([&] { setup = &dem_setup(*read); });
+    made = std::make_unique<dem::Simulation>(*setup, *comm); // collective errors inside
+    comm->collective(make_folder);
   }
-  std::cerr << fmt::format("dem: {} particles, {}, dt = {:.4g} s, end time {:.4g} s ({} steps)\n",
-                           sim.particles().n_local, sim.contact_law_name(), sim.time_step(),
-                           sim.setup().end_time,
-                           static_cast<std::uint64_t>(sim.setup().end_time / sim.time_step()));
-  const dem::RunSummary run = dem::run_with_output(sim, options.output_dir, &std::cerr);
+  const CaseFile& c = *read;
+  dem::Simulation& sim = *made;
+  const bool root = sim.is_root();
+  if (root)
+    std::cerr << fmt::format("dem: {} particles, {}, dt = {:.4g} s, end time {:.4g} s ({} steps)\n",
+                             sim.particle_count(), sim.contact_law_name(), sim.time_step(),
+                             sim.setup().end_time,
+                             static_cast<std::uint64_t>(sim.setup().end_time / sim.time_step()));
+  dem::RunSummary run;
+  if (comm == nullptr)
+    run = dem::run_with_output(sim, options.output_dir, &std::cerr);
+  else
+    comm->abort_on_error(
+        [&] { run = dem::run_with_output(sim, options.output_dir, root ? &std::cerr : nullptr); });
+  if (!root)
+    return 0;
+  if (comm != nullptr)
+    std::cerr << fmt::format("dem: {} ranks, load imbalance {:.3g} at the last list build, {} "
+                             "decompositions\n",
+                             comm->size(), run.final.load_imbalance, run.final.rebalances);
   Report rep = run_report(sim, run);
   emit(rep, "simulate", options,
        {{"command", "simulate"}, {"case_file", options.case_file}, {"case_name", c.name}});
   return 0;
+}
+
+int run_simulate(const CommonOptions& options, SourceMap& source) {
+  if (!dem::parallel::MpiEnvironment::running())
+    return run_simulate_on(options, source, nullptr);
+  const dem::parallel::Communicator world = dem::parallel::Communicator::world();
+  return run_simulate_on(options, source, &world);
 }
 
 int run_export_liggghts(const CommonOptions& options, SourceMap& source) {

@@ -19,6 +19,9 @@ void PairList::build(const ParticleStore& p, double contact_distance_factor, dou
   collect_carried(p);
   find_pairs(p, contact_distance_factor, skin);
   attach_history(p, contact_distance_factor);
+  import_first_.clear();
+  import_second_.clear();
+  import_history_.clear();
 
   built_ = true;
   skin_ = skin;
@@ -70,12 +73,13 @@ void PairList::collect_carried(const ParticleStore& p) {
   carried_.clear();
   carried_index_.clear();
   grouped_.clear();
-  if (active_count_ == 0)
+  const std::size_t imported = import_first_.size();
+  if (active_count_ == 0 && imported == 0)
     return;
 
   const bool same_store =
       ids_built_.size() == n && std::equal(ids_built_.begin(), ids_built_.end(), p.id.begin());
-  if (!same_store) {
+  if (!same_store || imported > 0) {
     const std::size_t T = std::bit_ceil(2 * n); // load factor <= 1/2
     slot_shift_ = 64U - static_cast<unsigned>(std::countr_zero(T));
     slot_used_.assign(T, 0);
@@ -102,6 +106,20 @@ void PairList::collect_carried(const ParticleStore& p) {
     if (i == no_index)
       continue; // the particle is gone
     carried_.push_back({id_first_[k], id_second_[k], static_cast<std::uint32_t>(k)});
+    carried_index_.push_back(i);
+    ++carried_begin_[std::size_t{i} + 1];
+  }
+  // Imported records act as further active entries of the old list, after its pairs_ entries.
+  if (imported > 0) {
+    old_history_.resize(pairs_ * history_size_);
+    old_history_.insert(old_history_.end(), import_history_.begin(), import_history_.end());
+  }
+  for (std::size_t q = 0; q < imported; ++q) {
+    const std::uint32_t i = index_of(import_first_[q]);
+    if (i == no_index)
+      continue;
+    carried_.push_back(
+        {import_first_[q], import_second_[q], static_cast<std::uint32_t>(pairs_ + q)});
     carried_index_.push_back(i);
     ++carried_begin_[std::size_t{i} + 1];
   }
@@ -285,6 +303,15 @@ void PairList::attach_history(const ParticleStore& p, double fc) {
       break;
     }
   }
+}
+
+void PairList::import_history(ParticleId first_id, ParticleId second_id,
+                              std::span<const double> history) {
+  CHUTE_REQUIRE(first_id < second_id, "imported pair history must have first_id < second_id");
+  CHUTE_REQUIRE(history.size() == history_size_, "imported pair history of the wrong length");
+  import_first_.push_back(first_id);
+  import_second_.push_back(second_id);
+  import_history_.insert(import_history_.end(), history.begin(), history.end());
 }
 
 } // namespace chute::dem

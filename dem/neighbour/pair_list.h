@@ -61,6 +61,15 @@ public:
   }
   std::size_t active_count() const { return active_count_; }
 
+  /// Queues a history record for the next build(), for pairs of particles that arrived by
+  /// migration (docs/dem/parallel.md §4.3); first_id < second_id, history.size() ==
+  /// history_size(). At the next build a listed pair (first_id, second_id) within interaction
+  /// range, r < f_c (R_i + R_j), that got no history from the old list takes these values and
+  /// starts active; records whose pair is not listed are dropped. build() empties the queue.
+  void import_history(ParticleId first_id, ParticleId second_id, std::span<const double> history);
+  /// Records queued by import_history() since the last build.
+  std::size_t imported_count() const { return import_first_.size(); }
+
   /// Parameters of the last build.
   double skin() const { return skin_; }
   double contact_distance_factor() const { return contact_distance_factor_; }
@@ -111,6 +120,10 @@ private:
   std::vector<std::uint32_t> carried_fill_;
   std::vector<Carried> grouped_;
   std::vector<double> old_history_;
+  // Records queued by import_history() for the next build.
+  std::vector<ParticleId> import_first_;
+  std::vector<ParticleId> import_second_;
+  std::vector<double> import_history_;
   // id -> store index table (open addressing, linear probing), used when the store changed.
   std::vector<ParticleId> slot_id_;
   std::vector<std::uint32_t> slot_index_;

@@ -110,10 +110,21 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
       for (std::uint32_t c = begin_[i]; c < begin_[i + 1]; ++c)
         if (active_[c] != 0)
           carried_.push_back({id_built_[i], feature_[c], c});
+  old_history_.swap(history_);
+  // Imported records (migration) act as further active candidates of the old lists.
+  if (!import_id_.empty()) {
+    const std::size_t old = built_ ? feature_.size() : 0;
+    old_history_.resize(old * hs);
+    old_history_.insert(old_history_.end(), import_history_.begin(), import_history_.end());
+    for (std::size_t q = 0; q < import_id_.size(); ++q)
+      carried_.push_back({import_id_[q], import_feature_[q], static_cast<std::uint32_t>(old + q)});
+    import_id_.clear();
+    import_feature_.clear();
+    import_history_.clear();
+  }
   std::sort(carried_.begin(), carried_.end(), [](const Carried& a, const Carried& b) {
     return std::tie(a.id, a.feature) < std::tie(b.id, b.feature);
   });
-  old_history_.swap(history_);
 
   double reach_max = 0.0;
   for (std::size_t i = 0; i < n; ++i)
@@ -202,6 +213,14 @@ bool WallContacts::needs_rebuild(const ParticleStore& p, const WallSet& walls) c
   for (std::size_t i = 0; i < n_built_; ++i)
     d2 = std::max(d2, norm2(p.position[i] - x_built_[i]));
   return std::sqrt(d2) + (walls.travel - travel_built_) > skin_;
+}
+
+void WallContacts::import_history(ParticleId id, std::uint32_t feature,
+                                  std::span<const double> history) {
+  CHUTE_REQUIRE(history.size() == history_size_, "imported wall history of the wrong length");
+  import_id_.push_back(id);
+  import_feature_.push_back(feature);
+  import_history_.insert(import_history_.end(), history.begin(), history.end());
 }
 
 void WallContacts::hand_over(const WallSet& walls, std::uint32_t b, std::uint32_t e) {

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace chute::dem {
@@ -67,6 +68,20 @@ public:
   template <class F>
   void for_each_hit(const ParticleStore& p, const WallSet& walls, double dt,
                     double contact_distance_factor, F&& f);
+
+  /// Calls f(ParticleId id, std::uint32_t feature, std::span<const double> history) for every
+  /// active candidate of the last build (docs/dem/parallel.md §4.3: history export for migration).
+  template <class F> void for_each_active_history(F&& f) const {
+    for (std::size_t i = 0; i < n_built_; ++i)
+      for (std::uint32_t c = begin_[i]; c < begin_[i + 1]; ++c)
+        if (active_[c] != 0)
+          f(id_built_[i], feature_[c],
+            std::span<const double>(history_.data() + std::size_t{c} * history_size_,
+                                    history_size_));
+  }
+  /// Queues a history record for the next build(): the candidate (id, feature) of the new lists
+  /// takes these values and starts active, if it exists. build() empties the queue.
+  void import_history(ParticleId id, std::uint32_t feature, std::span<const double> history);
 
   /// Contacts that held state after the last pass.
   std::size_t active_count() const { return active_count_; }
@@ -132,6 +147,10 @@ private:
   // Rebuild scratch.
   std::vector<Carried> carried_;
   std::vector<double> old_history_;
+  // Records queued by import_history() for the next build.
+  std::vector<ParticleId> import_id_;
+  std::vector<std::uint32_t> import_feature_;
+  std::vector<double> import_history_;
 };
 
 template <class F>

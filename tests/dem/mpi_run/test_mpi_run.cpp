@@ -1,0 +1,261 @@
+// The DEM loop over MPI ranks (docs/dem/parallel.md §6): each case runs the same set-up serially
+// (no communicator, on every rank) and domain-decomposed over all ranks, and compares the totals
+// and every particle against the serial run and against closed-form values.
+
+#define DOCTEST_CONFIG_IMPLEMENT
+#include "dem/parallel/communicator.h"
+#include "dem/simulation.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+namespace {
+
+using namespace chute::dem;
+std::unique_ptr<parallel::Communicator> world;
+const parallel::Communicator& comm() {
+  return *world;
+}
+
+constexpr double R = 0.005;
+constexpr double rho = 2500.0;
+const double sphere_mass = rho * (4.0 / 3.0) * std::numbers::pi * R * R * R;
+
+SimulationSetup base_setup(double friction, double restitution) {
+  SimulationSetup s;
+  Material ore;
+  ore.name = "ore";
+  ore.youngs_modulus = 5.0e6;
+  ore.poisson_ratio = 0.3;
+  ore.density = rho;
+  Material wall = ore;
+  wall.name = "wall";
+  wall.is_wall = true;
+  wall.density = 0.0;
+  s.properties.species = {ore, wall};
+  Interaction in;
+  in.restitution = restitution;
+  in.friction = friction;
+  s.properties.interactions.assign(4, in);
+  s.model.normal = NormalModel::hertz;
+  s.time_step = 1e-5;
+  s.skin = 0.002;
+  return s;
+}
+
+/// |a − b| <= tol · scale, componentwise.
+void check_close(const Vec3& a, const Vec3& b, double tol, double scale) {
+  CHECK(std::abs(a.x - b.x) <= tol * scale);
+  CHECK(std::abs(a.y - b.y) <= tol * scale);
+  CHECK(std::abs(a.z - b.z) <= tol * scale);
+}
+
+/// Every particle of the parallel run (gathered, by id) against the serial run (sorted by id).
+void compare_particles(const Simulation& serial, const Simulation& par, double tol, double x_scale,
+                       double v_scale) {
+  const ParticleStore all = par.gather_particles();
+  if (comm().rank() != 0)
+    return;
+  const ParticleStore ref = serial.gather_particles();
+  REQUIRE(all.n_local == ref.n_local);
+  std::vector<std::size_t> order(ref.n_local);
+  for (std::size_t k = 0; k < order.size(); ++k)
+    order[k] = k;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return ref.id[a] < ref.id[b]; });
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t i = order[k];
+    REQUIRE(all.id[k] == ref.id[i]);
+    check_close(all.position[k], ref.position[i], tol, x_scale);
+    check_close(all.velocity[k], ref.velocity[i], tol, v_scale);
+    check_close(all.angular_velocity[k], ref.angular_velocity[i], tol, v_scale / R);
+  }
+}
+
+Vec3 momentum(const Simulation& sim) {
+  const ParticleStore& p = sim.particles();
+  std::array<double, 3> m{};
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    m[0] += p.mass[i] * p.velocity[i].x;
+    m[1] += p.mass[i] * p.velocity[i].y;
+    m[2] += p.mass[i] * p.velocity[i].z;
+  }
+  if (sim.communicator() != nullptr)
+    sim.communicator()->sum(std::span<double>(m));
+  return {m[0], m[1], m[2]};
+}
+
+} // namespace
+
+TEST_CASE("an oblique two-sphere collision across a rank boundary matches the serial run") {
+  // Hertz + Mindlin, e = 0.5, μ = 0.5, no gravity: the spheres meet off-centre (impact parameter
+  // 4 mm of 2R = 10 mm), so the tangential history matters. RCB cuts between them (x is the
+  // longest edge of their bounding box), so the contact is owned-ghost on two ranks.
+  SimulationSetup s = base_setup(0.5, 0.5);
+  s.gravity = {0.0, 0.0, 0.0};
+  s.domain = {{-0.1, -0.1, -0.1}, {0.1, 0.1, 0.1}};
+  s.end_time = 0.008;
+  const auto place = [](Simulation& sim) {
+    sim.add_particle(0, R, {-0.008, 0.002, 0.0}, {1.0, 0.0, 0.0});
+    sim.add_particle(0, R, {0.008, -0.002, 0.0}, {-0.5, 0.0, 0.0});
+  };
+  Simulation serial(s);
+  place(serial);
+  Simulation par(s, comm());
+  place(par);
+  par.step();
+  if (comm().size() > 1) // one sphere per rank: the contact will cross a rank boundary
+    CHECK(comm().max(static_cast<std::uint64_t>(par.particles().n_local)) == 1U);
+  serial.run_until(s.end_time);
+  par.run_until(s.end_time);
+
+  const Diagnostics ds = serial.diagnostics();
+  const Diagnostics dp = par.diagnostics();
+  CHECK(dp.particles == 2U);
+  CHECK(dp.mass_in_domain == doctest::Approx(2.0 * sphere_mass).epsilon(1e-14));
+  // They have collided and separated: kinetic energy was lost (e = 0.5), momentum was not.
+  const double ke0 = 0.5 * sphere_mass * (1.0 + 0.25);
+  CHECK(ds.kinetic_energy < 0.9 * ke0);
+  CHECK(dp.pair_contacts == 0U);
+  const Vec3 p = momentum(par);
+  const double p0 = sphere_mass * 0.5;
+  check_close(p, {p0, 0.0, 0.0}, 1e-12, p0);
+  CHECK(std::abs(dp.kinetic_energy - ds.kinetic_energy) <= 1e-9 * ds.kinetic_energy);
+  CHECK(std::abs(dp.rotational_energy - ds.rotational_energy) <= 1e-9 * ds.rotational_energy);
+  CHECK(ds.rotational_energy > 1e-3 * ke0); // friction spun them up
+  compare_particles(serial, par, 1e-9, 0.01, 1.0);
+}
+
+TEST_CASE("spheres sliding across rank boundaries decelerate at mu g and roll at 5/7 v0") {
+  // Six spheres in a row on a floor, v0 = 1 m/s along the row, no spin, μ = 0.5: they slide at
+  // a = μ g until t* = 2 v0 / (7 μ g) = 58 ms, then roll at 5/7 v0 (Coulomb friction on a
+  // uniform sphere). The row moves 7 cm, more than the 3 cm spacing, so every sphere crosses the
+  // cuts with its wall-contact (Mindlin) history.
+  SimulationSetup s = base_setup(0.5, 0.5);
+  const double g = 9.81, mu = 0.5, v0 = 1.0;
+  s.gravity = {0.0, 0.0, -g};
+  s.domain = {{-0.05, -0.05, -0.01}, {0.4, 0.05, 0.1}};
+  s.planes = {{"floor", 1, {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}}};
+  s.end_time = 0.1;
+  const auto place = [&](Simulation& sim) {
+    for (int k = 0; k < 6; ++k)
+      sim.add_particle(0, R, {0.03 * k, 0.0, R}, {v0, 0.0, 0.0});
+  };
+  Simulation serial(s);
+  place(serial);
+  Simulation par(s, comm());
+  place(par);
+
+  const double t1 = 0.03; // sliding
+  serial.run_until(t1);
+  par.run_until(t1);
+  const Vec3 p1 = momentum(par);
+  const double M = 6.0 * sphere_mass;
+  CHECK(p1.x / M == doctest::Approx(v0 - mu * g * t1).epsilon(5e-3));
+  check_close(p1, momentum(serial), 1e-9, M * v0);
+  compare_particles(serial, par, 1e-9, 0.1, v0);
+
+  serial.run_until(s.end_time); // rolling
+  par.run_until(s.end_time);
+  const Vec3 p2 = momentum(par);
+  CHECK(p2.x / M == doctest::Approx(5.0 / 7.0 * v0).epsilon(1e-2));
+  check_close(p2, momentum(serial), 1e-9, M * v0);
+  compare_particles(serial, par, 1e-9, 0.1, v0);
+  const Diagnostics dp = par.diagnostics();
+  CHECK(dp.wall_contacts == 6U);
+  if (comm().size() > 1)
+    CHECK(dp.rebalances > 1U); // spheres crossed cuts: the load moved and was re-cut
+}
+
+TEST_CASE("a stream inserts the same spheres whatever the rank count") {
+  // 0.5 kg/s of R = 4 mm spheres for 20 ms into an empty box: placement must see every rank's
+  // spheres near the slab, so ids, positions and the inserted mass equal the serial run's.
+  SimulationSetup s = base_setup(0.5, 0.5);
+  s.time_step = 0.0;
+  s.domain = {{-0.1, -0.1, -0.1}, {0.1, 0.1, 0.1}};
+  StreamInsertion st;
+  st.species = 0;
+  st.sizes = {{0.004, 1.0}};
+  st.centre = {0.0, 0.05, 0.0};
+  st.half_u = {0.02, 0.0, 0.0};
+  st.half_v = {0.0, 0.0, 0.02};
+  st.mass_flow_rate = 0.5;
+  st.velocity = {0.0, -1.0, 0.0};
+  s.streams = {st};
+  s.end_time = 0.02;
+  Simulation serial(s);
+  Simulation par(s, comm());
+  serial.run_until(s.end_time);
+  par.run_until(s.end_time);
+  const Diagnostics ds = serial.diagnostics();
+  const Diagnostics dp = par.diagnostics();
+  const double m4 = rho * (4.0 / 3.0) * std::numbers::pi * 0.004 * 0.004 * 0.004;
+  CHECK(std::abs(ds.mass_inserted - 0.5 * s.end_time) <= 0.5 * m4); // |M - inserted| <= m/2
+  CHECK(dp.particles == ds.particles);
+  CHECK(dp.mass_inserted == ds.mass_inserted);
+  CHECK(std::abs(dp.kinetic_energy - ds.kinetic_energy) <= 1e-9 * ds.kinetic_energy);
+  compare_particles(serial, par, 1e-9, 0.1, 1.0);
+}
+
+TEST_CASE("a cohesive settle of 500 spheres agrees with the serial run") {
+  // Hertz + Mindlin + SJKR + EPSD2, a loose pack of 500 spheres dropped in a box for 50 ms.
+  // Chaotic: totals agree within a few percent; count and mass exactly (no sphere leaves).
+  SimulationSetup s = base_setup(0.5, 0.3);
+  for (auto& in : s.properties.interactions) {
+    in.rolling_friction = 0.3;
+    in.cohesion_energy_density = 5.0e4;
+  }
+  s.model.cohesion = CohesionModel::sjkr;
+  s.model.rolling = RollingModel::epsd2;
+  s.gravity = {0.0, 0.0, -9.81};
+  const double W = 0.1, H = 0.16;
+  s.domain = {{-0.01, -0.01, -0.01}, {W + 0.01, W + 0.01, H + 0.01}};
+  const Vec3 lo{0, 0, 0}, hi{W, W, H};
+  s.planes = {{"x0", 1, lo, {1, 0, 0}},  {"x1", 1, hi, {-1, 0, 0}}, {"y0", 1, lo, {0, 1, 0}},
+              {"y1", 1, hi, {0, -1, 0}}, {"z0", 1, lo, {0, 0, 1}},  {"z1", 1, hi, {0, 0, -1}}};
+  PackInsertion pack;
+  pack.species = 0;
+  pack.sizes = {{R, 1.0}};
+  pack.region = {lo, {W, W, 0.15}};
+  pack.count = 500;
+  s.packs = {pack};
+  s.end_time = 0.05;
+  Simulation serial(s);
+  Simulation par(s, comm());
+  serial.run_until(s.end_time);
+  par.run_until(s.end_time);
+  const Diagnostics ds = serial.diagnostics();
+  const Diagnostics dp = par.diagnostics();
+  CHECK(dp.particles == 500U);
+  CHECK(ds.particles == 500U);
+  CHECK(dp.mass_in_domain == doctest::Approx(500.0 * sphere_mass).epsilon(1e-12));
+  CHECK(dp.mass_in_domain == doctest::Approx(ds.mass_in_domain).epsilon(1e-12));
+  CHECK(dp.mass_out == 0.0);
+  CHECK(dp.kinetic_energy == doctest::Approx(ds.kinetic_energy).epsilon(0.03));
+  CHECK(dp.potential_energy == doctest::Approx(ds.potential_energy).epsilon(1e-3));
+  // Most of the pack is still falling freely: E_kin is of order M (g t)^2 / 2.
+  const double free_fall = 0.5 * 500.0 * sphere_mass * std::pow(9.81 * s.end_time, 2);
+  CHECK(dp.kinetic_energy > 0.3 * free_fall);
+  CHECK(dp.kinetic_energy < 1.01 * free_fall);
+  CHECK(static_cast<double>(dp.pair_contacts) ==
+        doctest::Approx(static_cast<double>(ds.pair_contacts)).epsilon(0.1));
+  CHECK(dp.load_imbalance < 1.3);
+}
+
+int main(int argc, char** argv) {
+  parallel::MpiEnvironment mpi(argc, argv);
+  world = std::make_unique<parallel::Communicator>(parallel::Communicator::world());
+  doctest::Context context(argc, argv);
+  if (world->rank() != 0) {
+    context.setOption("minimal", true);
+    context.setOption("no-colors", true);
+  }
+  const int result = context.run();
+  const bool failed = world->any(result != 0);
+  world.reset();
+  return failed ? 1 : 0;
+}
