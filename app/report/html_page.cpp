@@ -1,30 +1,13 @@
 #include "app/report/html_page.h"
 
+#include "core/xml_escape.h"
+
 #include <fmt/format.h>
 
 namespace chute::app {
 
 std::string html_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-    case '&':
-      out += "&amp;";
-      break;
-    case '<':
-      out += "&lt;";
-      break;
-    case '>':
-      out += "&gt;";
-      break;
-    case '"':
-      out += "&quot;";
-      break;
-    default:
-      out += c;
-    }
-  }
-  return out;
+  return xml_escape(s);
 }
 
 std::string HtmlPage::str() const {

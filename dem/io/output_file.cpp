@@ -1,6 +1,7 @@
 #include "dem/io/output_file.h"
 
 #include "core/errors.h"
+#include "core/xml_escape.h"
 
 #include <fmt/format.h>
 
@@ -79,30 +80,7 @@ void OutputFile::commit() {
 }
 
 std::string xml_escape(std::string_view s) {
-  std::string out;
-  out.reserve(s.size());
-  for (const char c : s) {
-    switch (c) {
-    case '&':
-      out += "&amp;";
-      break;
-    case '<':
-      out += "&lt;";
-      break;
-    case '>':
-      out += "&gt;";
-      break;
-    case '"':
-      out += "&quot;";
-      break;
-    case '\'':
-      out += "&apos;";
-      break;
-    default:
-      out += c;
-    }
-  }
-  return out;
+  return chute::xml_escape(s);
 }
 
 } // namespace chute::dem::io_detail
