@@ -262,7 +262,7 @@ DesignSection design_section(const YamlNode& node) {
                    "impingement_angle", "hood_entry", "hood_radius", "hood_exit_angle",
                    "spoon_radius", "spoon_exit_margin", "spoon_exit_max", "spoon_lead_in",
                    "hood_extension", "side_wall_pressure_ratio", "search_grid", "air_drag",
-                   "rock_box"});
+                   "rock_box", "impact_plate"});
   DesignSection d;
   if (const auto o = node.optional("ore"))
     d.ore = o->text();
@@ -298,6 +298,24 @@ DesignSection design_section(const YamlNode& node) {
                                               "from 2 to 15)",
                                               n));
     l.grid = static_cast<int>(n);
+  }
+  if (const auto ip = node.optional("impact_plate")) {
+    // The plate replaces the hood: the hood's own parameters would be silently unused.
+    for (const char* hood_only : {"hood_entry", "hood_radius", "hood_exit_angle"})
+      if (const auto h = node.optional(hood_only))
+        throw InputError(h->path(),
+                         "applies to the curved hood only; with design.impact_plate set the "
+                         "plate's ranges with design.impact_plate.entry and .slope");
+    ip->allow_only({"entry", "slope", "max_impact_angle", "run_out"});
+    design::ImpactPlateLimits& p = d.impact_plate.emplace();
+    if (const auto r = ip->optional("entry"))
+      std::tie(p.entry_min, p.entry_max) = length_range(*r);
+    if (const auto r = ip->optional("slope"))
+      std::tie(p.slope_min, p.slope_max) = angle_range(*r);
+    if (const auto v = ip->optional_quantity("max_impact_angle", Dimension::angle))
+      p.max_impact_angle = *v;
+    if (const auto v = ip->optional_quantity("run_out", Dimension::length))
+      p.run_out = *v;
   }
   if (const auto rb = node.optional("rock_box")) {
     d.rock_box = true;

@@ -21,6 +21,8 @@ struct DesignSection {
   double chute_width = 0.0;
   std::optional<double> stream_density;
   design::HeadChuteLimits limits;
+  /// `impact_plate`: a flat impact plate instead of the hood (docs/models.md §4.8a).
+  std::optional<design::ImpactPlateLimits> impact_plate;
   double K_v = 0.4;
   design::AirDrag drag;
   bool rock_box = false; ///< a `rock_box` section is present: the user wants the alternative

@@ -135,8 +135,9 @@ std::vector<Point2> side_wall_outline(const design::HeadChuteDesign& d,
   const Point2 top{up.x + c * n_up.x, up.y + c * n_up.y};
   out.push_back(top);
   const std::vector<Point2> hood = hood_polyline(d, step);
-  const Point2 entry{d.hood.x_start, d.hood.y_start};
-  const Point2 th{std::cos(d.hood.psi_start), -std::sin(d.hood.psi_start)}; // downstream
+  const Point2 entry = d.deflector_entry();
+  const Point2 th{std::cos(d.deflector_entry_slope()),
+                  -std::sin(d.deflector_entry_slope())}; // downstream
   // top + a du = entry - b th, a > 0 and b > 0; the corner is needed when it lies beyond the
   // extension plate's upstream end (b larger than the plate), else the top edge meets the plate's
   // end directly (which then lies above the raised launch tangent).
@@ -231,13 +232,14 @@ MeshAssembly mesh_head_chute(const design::HeadChuteDesign& d, const design::Hea
                                   "closing edges) is not a simple polygon",
                                   outline.size()));
 
-  // Hood and spoon: the stream side faces each arc's centre.
+  // Hood (or impact plate) and spoon: the stream side faces each arc's centre (below the plate).
   const std::vector<Point2> hood = hood_polyline(d, step);
   CHUTE_REQUIRE(hood.size() >= 2, "the hood arc has fewer than two points");
+  const design::Point2 stream_side = d.deflector_stream_side();
   a.parts.push_back(internal::finish(
       extrude_polyline(hood, z0, z1,
-                       left_towards(hood, hood.size() - 2, d.hood.centre_x, d.hood.centre_y),
-                       "hood", liner, nz),
+                       left_towards(hood, hood.size() - 2, stream_side.x, stream_side.y),
+                       d.deflector_part(), liner, nz),
       o));
 
   const std::vector<Point2> spoon = spoon_polyline(d, step);

@@ -136,8 +136,13 @@ add_test(NAME cli:mesh_head_chute_rock_box
                  -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/head_chute_rock_box.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mesh_head_chute_rock_box
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/check_rock_box.cmake)
+add_test(NAME cli:head_chute_impact_plate
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                 -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/head_chute_impact_plate.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/head_chute_impact_plate
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/check_impact_plate.cmake)
 set_tests_properties(cli:mesh_head_chute cli:mesh_import_plate cli:mesh_head_chute_rock_box
-                     PROPERTIES LABELS "unit;cli")
+                     cli:head_chute_impact_plate PROPERTIES LABELS "unit;cli")
 add_test(NAME cli:mesh_import_broken COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
          -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/import_broken.yaml -DCOMMAND=mesh
          -DEXTRA_ARGS=-o\;${CMAKE_CURRENT_BINARY_DIR}/mesh_import_broken -DNO_FILE_CHECK=ON

@@ -166,6 +166,7 @@ DesignContext design_context(const CaseFile& c) {
   in.chute_width = ds.chute_width;
   in.rho_s = ds.stream_density.value_or(rho);
   in.limits = ds.limits;
+  in.impact_plate = ds.impact_plate;
   ctx.ore = ore.name;
   ctx.liner = ds.liner;
   ctx.moisture_content = ore.samples[s].moisture_content;

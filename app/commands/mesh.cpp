@@ -134,16 +134,17 @@ int run_mesh(const CommonOptions& options, SourceMap& source) {
   // the stream leaves from and lands on).
   geometry::MeshAssembly liners;
   for (const auto& part : assembly.parts)
-    if (part.part == "hood" || part.part == "side_wall_left" || part.part == "side_wall_right")
+    if (part.part == d.deflector_part() || part.part == "side_wall_left" ||
+        part.part == "side_wall_right")
       liners.parts.push_back(part);
   const geometry::MeshDistance distance(liners);
-  // The stream's free flight up to the hood, across the burden width.
+  // The stream's free flight up to the hood (or impact plate), across the burden width.
   std::vector<geometry::Vec3> stream_points;
   const double half = 0.5 * d.discharge.burden.b_w;
   for (const auto* t : {&d.envelopes.lower, &d.envelopes.centroid, &d.envelopes.upper})
     if (*t)
       for (const auto& st : (*t)->stations) {
-        if (st.x >= d.hood.x_start)
+        if (st.x >= d.deflector_entry().x)
           break;
         for (int k = 0; k <= 4; ++k)
           stream_points.push_back({st.x, st.y, -half + half * k / 2.0});

@@ -64,14 +64,15 @@ std::string profile_svg(const design::HeadChuteDesign& d, const VerificationResu
     }
     plot.line(name, x, y, colour);
   };
-  outline(d.hood_outline(), "hood (with its extension)", 0);
+  outline(d.hood_outline(),
+          d.impact_plate ? "impact plate (with its extension)" : "hood (with its extension)", 0);
   outline(d.spoon_outline(), "spoon (with its lead-in)", 4);
   // The envelopes are flown freely: drawn only up to where they meet the hood.
-  const auto hood_points = d.hood.points(0.02);
+  const auto hood_points = d.hood_outline(0.02);
   const auto below_hood = [&](double x, double y) {
     for (std::size_t k = 1; k < hood_points.size(); ++k)
       if ((hood_points[k - 1].x - x) * (hood_points[k].x - x) <= 0.0)
-        return y < std::max(hood_points[k - 1].y, hood_points[k].y) && x >= d.hood.x_start;
+        return y < std::max(hood_points[k - 1].y, hood_points[k].y) && x >= d.deflector_entry().x;
     return false;
   };
   const auto traj = [&](const std::optional<design::Trajectory>& t, const std::string& name) {
@@ -81,7 +82,7 @@ std::string profile_svg(const design::HeadChuteDesign& d, const VerificationResu
     for (const auto& s : t->stations) {
       x.push_back(s.x);
       y.push_back(s.y);
-      if (s.x > d.hood.x_end || below_hood(s.x, s.y))
+      if (s.x > hood_points.back().x || below_hood(s.x, s.y))
         break;
     }
     plot.line(name, x, y, 1, true);
@@ -319,7 +320,7 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
         p_max = std::max(p_max, stress.pressure[t]);
         s_max = std::max(s_max, stress.shear[t]);
       }
-      const bool liner = w.mesh.part == "hood" || w.mesh.part == "spoon";
+      const bool liner = w.mesh.part == d.deflector_part() || w.mesh.part == "spoon";
       liner_loads.add_row({w.mesh.part, area > 0.0 ? Cell(sum / area) : Cell(std::monostate{}),
                            p_max, s_max, liner ? Cell(d.max_pressure) : Cell(std::monostate{})});
     }

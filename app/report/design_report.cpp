@@ -74,6 +74,23 @@ std::vector<design::TrajectoryStation> clip(const std::vector<design::Trajectory
   return out;
 }
 
+/// A freely flown path up to where it meets a chute outline (the deflector it is designed to
+/// strike), ending on the crossing point; clipped at x_max and y_min when it does not meet it.
+std::vector<design::TrajectoryStation> up_to(const design::Trajectory& t,
+                                             const std::vector<design::Point2>& outline,
+                                             double x_max, double y_min) {
+  const auto hit = design::first_crossing(t, outline);
+  if (!hit)
+    return clip(t.stations, x_max, y_min);
+  std::vector<design::TrajectoryStation> out(
+      t.stations.begin(), t.stations.begin() + static_cast<std::ptrdiff_t>(hit->station));
+  design::TrajectoryStation end = t.stations[hit->station];
+  end.x = hit->at.x;
+  end.y = hit->at.y;
+  out.push_back(end);
+  return out;
+}
+
 void draw_conveyor(SvgPlot& p, const DesignContext& ctx, const design::PulleyDischarge& dis) {
   const double R_h = ctx.input.pulley.R_h, R_s = dis.R_s;
   std::vector<double> cx, cy;
@@ -131,13 +148,31 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
       "mm", STD);
   put("critical liner angle (design constraint)", "beta_crit", in.liner.critical_angle,
       Dimension::angle, "deg", DER);
-  put("hood radius", "R_1", d.hood.radius, Dimension::length, "m", DER);
-  put("hood entry, ahead of the pulley centre", "x_1", d.hood.x_start, Dimension::length, "m", DER);
-  put("hood entry slope", "psi_1", d.hood.psi_start, Dimension::angle, "deg", DER);
-  put("hood lip slope", "psi_2", d.hood.psi_end, Dimension::angle, "deg", DER);
-  put("stream speed entering the hood", "v_1", d.hood_entry_speed, Dimension::velocity, "m/s",
-      PUBR);
-  put("stream speed at the hood lip", "v_2", d.hood_exit_speed, Dimension::velocity, "m/s", PUBR);
+  if (const auto& ip = d.impact_plate) {
+    put("impact plate slope", "psi_p", ip->slope, Dimension::angle, "deg", DER);
+    put("impact plate entry (upper boundary), ahead of the pulley centre", "x_1", ip->entry.x,
+        Dimension::length, "m", DER);
+    put("impact point (centroid), ahead of the pulley centre", "x_P", ip->impact.x,
+        Dimension::length, "m", STD);
+    put("impact point height", "y_P", ip->impact.y, Dimension::length, "m", STD);
+    put("stream slope at the impact", "alpha_p", ip->stream_slope, Dimension::angle, "deg", STD);
+    put("impact angle", "phi_imp", ip->phi_imp, Dimension::angle, "deg", STD);
+    put("stream speed at the impact", "v_in", ip->v_in, Dimension::velocity, "m/s", STD);
+    put("stream speed leaving the plate", "v_out", ip->v_out, Dimension::velocity, "m/s", PUBR);
+    put("impact pressure on the plate", "p_imp", ip->pressure, Dimension::stress, "kPa", PUBR);
+    put("impact plate lip, ahead of the pulley centre", "x_2", ip->lip.x, Dimension::length, "m",
+        DER);
+    put("impact plate lip height", "y_2", ip->lip.y, Dimension::length, "m", DER);
+  } else {
+    put("hood radius", "R_1", d.hood.radius, Dimension::length, "m", DER);
+    put("hood entry, ahead of the pulley centre", "x_1", d.hood.x_start, Dimension::length, "m",
+        DER);
+    put("hood entry slope", "psi_1", d.hood.psi_start, Dimension::angle, "deg", DER);
+    put("hood lip slope", "psi_2", d.hood.psi_end, Dimension::angle, "deg", DER);
+    put("stream speed entering the hood", "v_1", d.hood_entry_speed, Dimension::velocity, "m/s",
+        PUBR);
+    put("stream speed at the hood lip", "v_2", d.hood_exit_speed, Dimension::velocity, "m/s", PUBR);
+  }
   put("spoon radius", "R_2", d.spoon.radius, Dimension::length, "m", DER);
   put("spoon entry slope", "psi_3", d.spoon.psi_start, Dimension::angle, "deg", DER);
   put("spoon lip slope", "beta_exit", d.exit_angle, Dimension::angle, "deg", DER);
@@ -159,8 +194,9 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
       Dimension::velocity, "m/s", PUBR);
   put("receiving belt speed", "V_b2", in.receiving.speed, Dimension::velocity, "m/s", IN);
   put("exit stream thickness", "h_exit", d.exit_thickness, Dimension::length, "mm", STD);
-  put("largest normal pressure on hood and spoon", "p_max", d.max_pressure, Dimension::stress,
-      "kPa", PUBR);
+  put(d.impact_plate ? "largest normal pressure on impact plate and spoon"
+                     : "largest normal pressure on hood and spoon",
+      "p_max", d.max_pressure, Dimension::stress, "kPa", PUBR);
   if (d.spoon_build_up) {
     put("build-up height where the stream lands on the spoon", "H_b", d.spoon_build_up->H_b,
         Dimension::length, "mm", DER);
@@ -217,12 +253,12 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
   draw.equal_aspect();
   draw_conveyor(draw, ctx, d.discharge);
   const double y_floor = in.receiving.surface_y;
-  const double x_reach = std::max(d.hood.x_start, d.spoon.x_end) + 1.0;
   const char* names[] = {"stream lower boundary", "stream centroid", "stream upper boundary"};
+  const design::Point2 entry = d.deflector_entry();
   int k = 0;
   for (const auto* t : {&d.envelopes.lower, &d.envelopes.centroid, &d.envelopes.upper}) {
     if (*t) {
-      const auto st = clip((*t)->stations, d.hood.x_start + 0.3, d.hood.y_start - 0.5);
+      const auto st = up_to(**t, d.hood_outline(), entry.x + 0.3, entry.y - 0.5);
       draw.line(names[k], xs(st), ys(st), 0, k != 1);
     }
     ++k;
@@ -230,29 +266,38 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
   std::vector<double> hx, hy, sx, sy;
   for (const auto& p : d.hood_outline())
     hx.push_back(p.x), hy.push_back(p.y);
-  draw.line("hood", hx, hy, 1);
+  draw.line(d.impact_plate ? "impact plate" : "hood", hx, hy, 1);
   for (const auto& p : d.spoon_outline())
     sx.push_back(p.x), sy.push_back(p.y);
   draw.line("spoon", sx, sy, 2);
   if (!d.fall.stations.empty())
-    draw.line("stream, hood lip to spoon", xs(d.fall.stations), ys(d.fall.stations), 0, true);
+    draw.line(d.impact_plate ? "stream, impact plate to spoon" : "stream, hood lip to spoon",
+              xs(d.fall.stations), ys(d.fall.stations), 0, true);
   draw.line("receiving belt", {in.receiving.x_min - 0.5, in.receiving.x_max + 0.5},
             {y_floor, y_floor}, 3);
-  draw.note(d.hood.centre_x, d.hood.centre_y, fmt::format("hood R {:.2f} m", d.hood.radius));
+  if (const auto& ip = d.impact_plate)
+    draw.note(ip->impact.x + 0.15, ip->impact.y,
+              fmt::format("impact plate {:.1f} deg, impact {:.1f} deg", ip->slope / deg,
+                          ip->phi_imp / deg));
+  else
+    draw.note(d.hood.centre_x, d.hood.centre_y, fmt::format("hood R {:.2f} m", d.hood.radius));
   draw.note(d.spoon.x_end + 0.1, d.spoon.y_end + 0.15,
             fmt::format("spoon R {:.2f} m, lip {:.1f} deg", d.spoon.radius, d.exit_angle / deg));
   draw.note(0.2, y_floor + 0.2, fmt::format("drop {:.2f} m to the receiving belt", -y_floor));
   draw.note(d.spoon.x_end, y_floor - 0.25, fmt::format("lip at x = {:.2f} m", d.spoon.x_end));
-  (void)x_reach;
   const std::string drawing = draw.render(900, 720);
   rep.files.emplace_back("design.svg", drawing);
 
   auto along = [&](const std::string& title, const std::string& ylabel,
                    const std::vector<double>& yh, const std::vector<double>& ysp) {
-    SvgPlot p(title, "distance along the chute s [m] (hood, then spoon from its entry)", ylabel);
+    SvgPlot p(title,
+              d.impact_plate ? "distance along the spoon s [m] from its entry"
+                             : "distance along the chute s [m] (hood, then spoon from its entry)",
+              ylabel);
     p.x_from_zero();
     p.y_from_zero();
-    p.line("hood", s_h, yh, 1);
+    if (!s_h.empty()) // an impact plate carries no flow (§4.8a)
+      p.line("hood", s_h, yh, 1);
     p.line("spoon", s_s, ysp, 2);
     return p.render();
   };
@@ -301,7 +346,8 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
   dxf.polyline("SPOON", to_pairs(d.spoon_outline()));
   if (d.envelopes.centroid) {
     std::vector<std::pair<double, double>> st;
-    for (const auto& s : clip(d.envelopes.centroid->stations, d.hood.x_start + 0.3, y_floor))
+    for (const auto& s :
+         up_to(*d.envelopes.centroid, d.hood_outline(), d.deflector_entry().x + 0.3, y_floor))
       st.emplace_back(s.x, s.y);
     if (st.size() >= 2)
       dxf.polyline("STREAM", st);
@@ -317,17 +363,24 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
     auto at = [](double v, double bound) {
       return std::abs(v - bound) <= 1e-9 * std::max(1.0, std::abs(bound));
     };
-    std::vector<std::string> on;
-    if (at(d.hood.radius, l.hood_radius_min) || at(d.hood.radius, l.hood_radius_max))
-      on.push_back(fmt::format("hood radius {:.2f} m", d.hood.radius));
-    if (at(d.hood.psi_end, l.hood_exit_min) || at(d.hood.psi_end, l.hood_exit_max))
-      on.push_back(fmt::format("hood lip slope {:.1f} deg", d.hood.psi_end / deg));
+    std::vector<std::pair<std::string, std::string>> on;
+    if (const auto& ip = in.impact_plate) {
+      const double psi_p = d.impact_plate ? d.impact_plate->slope : 0.0;
+      if (d.impact_plate && (at(psi_p, ip->slope_min) || at(psi_p, ip->slope_max)))
+        on.emplace_back(fmt::format("impact plate slope {:.1f} deg", psi_p / deg),
+                        "design.impact_plate.slope");
+    } else {
+      if (at(d.hood.radius, l.hood_radius_min) || at(d.hood.radius, l.hood_radius_max))
+        on.emplace_back(fmt::format("hood radius {:.2f} m", d.hood.radius), "design.hood_radius");
+      if (at(d.hood.psi_end, l.hood_exit_min) || at(d.hood.psi_end, l.hood_exit_max))
+        on.emplace_back(fmt::format("hood lip slope {:.1f} deg", d.hood.psi_end / deg),
+                        "design.hood_exit_angle");
+    }
     if (at(d.spoon.radius, l.spoon_radius_min) || at(d.spoon.radius, l.spoon_radius_max))
-      on.push_back(fmt::format("spoon radius {:.2f} m", d.spoon.radius));
-    for (const auto& what : on)
-      rep.warnings.push_back(what + " is on a bound of its search range (design.hood_radius, "
-                                    "design.hood_exit_angle, design.spoon_radius): a wider range "
-                                    "may do better");
+      on.emplace_back(fmt::format("spoon radius {:.2f} m", d.spoon.radius), "design.spoon_radius");
+    for (const auto& [what, key] : on)
+      rep.warnings.push_back(fmt::format(
+          "{} is on a bound of its search range ({}): a wider range may do better", what, key));
   }
   if (d.discharge.slip_angle)
     rep.warnings.push_back(
@@ -381,11 +434,17 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
                                      "the belt (belt {:.2f} m/s)",
                                      design::name_of(d.status), d.exit_speed, d.exit_angle / deg,
                                      d.exit_speed_along_belt, in.receiving.speed));
-  page.summary.push_back(fmt::format("hood R {:.2f} m from {:.1f} to {:.1f} deg; spoon R {:.2f} m "
-                                     "from {:.1f} to {:.1f} deg; {} candidates searched",
-                                     d.hood.radius, d.hood.psi_start / deg, d.hood.psi_end / deg,
-                                     d.spoon.radius, d.spoon.psi_start / deg, d.exit_angle / deg,
-                                     d.candidates));
+  const std::string deflector =
+      d.impact_plate
+          ? fmt::format("impact plate at {:.1f} deg struck at {:.1f} deg ({:.2f} to {:.2f} m/s)",
+                        d.impact_plate->slope / deg, d.impact_plate->phi_imp / deg,
+                        d.impact_plate->v_in, d.impact_plate->v_out)
+          : fmt::format("hood R {:.2f} m from {:.1f} to {:.1f} deg", d.hood.radius,
+                        d.hood.psi_start / deg, d.hood.psi_end / deg);
+  page.summary.push_back(fmt::format("{}; spoon R {:.2f} m from {:.1f} to {:.1f} deg; {} "
+                                     "candidates searched",
+                                     deflector, d.spoon.radius, d.spoon.psi_start / deg,
+                                     d.exit_angle / deg, d.candidates));
   if (!page_rock_box.empty())
     page.summary.push_back(page_rock_box);
   page.figures = {{"The head chute to scale", drawing},

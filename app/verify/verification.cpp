@@ -192,7 +192,7 @@ struct VerificationProbes::State {
       : d(d_), in(in_), tree(chute) {
     for (const auto& p : chute.parts)
       part_names.push_back(p.part);
-    hood = part_index(chute, "hood");
+    hood = part_index(chute, d.deflector_part());
     spoon = part_index(chute, "spoon");
     left = part_index(chute, "side_wall_left");
     right = part_index(chute, "side_wall_right");
@@ -218,8 +218,8 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   s.end_time = end_time;
   // Stations in the free flight between the discharge and the hood.
   const double x0 = std::max(d.discharge.upper.launch.x, d.discharge.lower.launch.x) + 0.05;
-  double x1 = d.hood.x_start - 0.1;
-  if (const auto hit = first_crossing(d.envelopes.upper, d.hood.points(0.02)))
+  double x1 = d.deflector_entry().x - 0.1;
+  if (const auto hit = first_crossing(d.envelopes.upper, d.hood_outline(0.02)))
     x1 = std::min(x1, *hit - 0.1);
   const int n = 6;
   if (x1 > x0)
@@ -373,7 +373,8 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
   }
 
   // Per liner part: retained mass, thickness and growth over the second half.
-  const std::vector<std::string> names = {"hood", "spoon", "side_wall_left", "side_wall_right"};
+  const std::vector<std::string> names = {d.deflector_part(), "spoon", "side_wall_left",
+                                          "side_wall_right"};
   std::size_t most = 0;
   for (std::size_t k = 0; k < s.liners.size(); ++k) {
     PartVerdict pv;
@@ -411,9 +412,11 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
   add("mass flow through the chute", "kg/s", r.inflow_rate,
       t.size() >= 2 ? std::optional<double>(r.outflow_rate) : std::nullopt,
       "design throughput against the outflow over the second half");
-  add("first impact on the hood (x)", "m", first_crossing(d.envelopes.upper, d.hood.points(0.02)),
-      quantile(s.hood_contact_x, 0.05),
-      "upper envelope meets the hood; simulated: 5 % of hood contacts lie upstream");
+  const std::string deflector = d.impact_plate ? "impact plate" : "hood";
+  add(fmt::format("first impact on the {} (x)", deflector), "m",
+      first_crossing(d.envelopes.upper, d.hood_outline(0.02)), quantile(s.hood_contact_x, 0.05),
+      fmt::format("upper envelope meets the {0}; simulated: 5 % of {0} contacts lie upstream",
+                  deflector));
   const auto lip_speed = mean(s.lip_speed);
   add("exit speed at the spoon lip", "m/s", d.exit_speed, lip_speed,
       "moving particles on the spoon within 0.3 m of the lip");

@@ -2,6 +2,7 @@
 
 #include "core/errors.h"
 #include "design/checks.h"
+#include "design/impact/impact_plate.h"
 
 #include <fmt/format.h>
 
@@ -14,24 +15,24 @@
 namespace chute::design {
 namespace {
 
-/// The hood extension's upstream end: `length` back along the hood's entry tangent (rising
-/// upstream), halved until the upper envelope passes below the plate over its whole span, so the
-/// plate never cuts into the predicted stream.
-Point2 hood_extension_start(const ChuteArc& hood, const Trajectory& upper, double length) {
-  const double c = std::cos(hood.psi_start), s = std::sin(hood.psi_start);
+/// The extension's upstream end: `length` back along the deflector's entry tangent (slope `psi`
+/// below horizontal at `entry`, rising upstream), halved until the upper envelope passes below the
+/// plate over its whole span, so the plate never cuts into the predicted stream.
+Point2 extension_start(const Point2& entry, double psi, const Trajectory& upper, double length) {
+  const double c = std::cos(psi), s = std::sin(psi);
   for (double L = length; L >= 0.02; L *= 0.5) {
-    const Point2 start{hood.x_start - L * c, hood.y_start + L * s};
+    const Point2 start{entry.x - L * c, entry.y + L * s};
     bool clear = true;
     for (const TrajectoryStation& st : upper.stations)
-      if (st.x > start.x && st.x < hood.x_start) {
+      if (st.x > start.x && st.x < entry.x) {
         // Height of the plate above x, on the line through the entry with slope -tan(psi).
-        const double y_plate = hood.y_start + (hood.x_start - st.x) * s / c;
+        const double y_plate = entry.y + (entry.x - st.x) * s / c;
         clear = clear && st.y < y_plate;
       }
     if (clear)
       return start;
   }
-  return {hood.x_start, hood.y_start};
+  return entry;
 }
 
 constexpr double deg = std::numbers::pi / 180.0;
@@ -78,6 +79,13 @@ struct Candidate {
   double x2 = 0, y2 = 0, x_lip = 0;
   double zone = -inf; ///< margin of the lip inside the loading zone [m]
   bool spoon_stalls = false;
+  /// Where and how the stream leaves the deflector (hood lip, or the impact point on the plate).
+  PathPoint lip;
+  // Impact plate only (§4.8a): the impact point, its angle and the smallest of the plate's margins
+  // (meets the plate, impact angle, no stall, slope above the critical angle) [rad].
+  PathPoint impact;
+  double phi_imp = 0.0;
+  double plate_margin = inf;
 };
 
 // The hood part of a candidate: it depends on the entry point, R_1 and psi_2 only, so it is
@@ -105,6 +113,56 @@ Candidate evaluate_hood(const HeadChuteInput& in, const PathPoint& entry, double
     }
   }
   c.v_hood_out = std::sqrt(hood_v2(c.v_hood_in, c.psi_a, psi_b, mu, R1, g));
+  // Hood lip: the arc's centre is on the stream side (below-behind the surface).
+  const double cx = entry.x - R1 * std::sin(c.psi_a), cy = entry.y - R1 * std::cos(c.psi_a);
+  c.lip = {cx + R1 * std::sin(psi_b), cy + R1 * std::cos(psi_b), c.v_hood_out * std::cos(psi_b),
+           -c.v_hood_out * std::sin(psi_b)};
+  return c;
+}
+
+// The line of a flat plate through `entry` at slope psi below horizontal, long enough to cross
+// every boundary of the stream it deflects.
+std::vector<Point2> plate_line(const Point2& entry, double psi) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  return {{entry.x - 2.0 * c, entry.y + 2.0 * s}, {entry.x + 20.0 * c, entry.y - 20.0 * s}};
+}
+
+// Position and velocity where a flown trajectory crosses a line, interpolated in the crossing
+// segment.
+std::optional<PathPoint> crossing(const Trajectory& t, const std::vector<Point2>& line) {
+  const auto hit = first_crossing(t, line);
+  if (!hit)
+    return std::nullopt;
+  const TrajectoryStation &a = t.stations[hit->station - 1], &b = t.stations[hit->station];
+  const double span = std::hypot(b.x - a.x, b.y - a.y);
+  const double f = span > 0.0 ? std::hypot(hit->at.x - a.x, hit->at.y - a.y) / span : 0.0;
+  return PathPoint{hit->at.x, hit->at.y, a.u + f * (b.u - a.u), a.w + f * (b.w - a.w)};
+}
+
+// The impact-plate part of a candidate (§4.8a): the plate through the upper boundary's point
+// `entry` at slope psi_p, the centroid's impact on its underside, and the stream leaving along it.
+Candidate evaluate_plate(const HeadChuteInput& in, const Trajectory& centroid,
+                         const PathPoint& entry, double psi_p, double psi_lo) {
+  const ImpactPlateLimits& pl = *in.impact_plate;
+  Candidate c;
+  c.entry_x = entry.x;
+  c.entry = entry;
+  c.psi_a = c.psi_b = psi_p;
+  c.hood_contact = 0.0; // nothing holds the stream on a flat plate's underside; not a constraint
+  c.plate_margin = psi_p - psi_lo;
+  const auto p = crossing(centroid, plate_line({entry.x, entry.y}, psi_p));
+  c.phi_imp = p ? psi_p - p->slope() : psi_p - entry.slope();
+  c.plate_margin = std::min({c.plate_margin, c.phi_imp, pl.max_impact_angle - c.phi_imp});
+  if (!p || c.phi_imp <= 0.0)
+    return c; // the plate is not steeper than the stream: it misses
+  c.impact = *p;
+  c.v_hood_in = p->speed();
+  const ImpactExit out = impact_exit(c.v_hood_in, c.phi_imp, in.liner.mu_w);
+  c.plate_margin = std::min(c.plate_margin, 90.0 * deg - c.phi_imp - out.phi_prime);
+  if (out.status == ImpactExitStatus::stalls)
+    return c;
+  c.v_hood_out = out.v_out;
+  c.lip = {p->x, p->y, out.v_out * std::cos(psi_p), -out.v_out * std::sin(psi_p)};
   return c;
 }
 
@@ -115,11 +173,7 @@ Candidate evaluate_spoon(const HeadChuteInput& in, Candidate c, double R2, doubl
   c.beta = beta;
   if (c.v_hood_out <= 0.0)
     return c;
-  // Hood lip: the arc's centre is on the stream side (below-behind the surface).
-  const double R1 = c.R1, psi_b = c.psi_b;
-  const double cx = c.entry.x - R1 * std::sin(c.psi_a), cy = c.entry.y - R1 * std::cos(c.psi_a);
-  const double xb = cx + R1 * std::sin(psi_b), yb = cy + R1 * std::cos(psi_b);
-  const double ub = c.v_hood_out * std::cos(psi_b), wb = -c.v_hood_out * std::sin(psi_b);
+  const double xb = c.lip.x, yb = c.lip.y, ub = c.lip.u, wb = c.lip.w;
   // Free fall, then the spoon entry time t2 that puts the spoon lip at the target height. The
   // spoon's entry slope is the stream's less phi; cos(psi_f - phi) from the velocity, no atan2.
   const double y_lip = in.receiving.surface_y + in.receiving.clearance;
@@ -157,7 +211,7 @@ Candidate evaluate_spoon(const HeadChuteInput& in, Candidate c, double R2, doubl
   if (c.spoon_stalls)
     return c;
   c.v_exit = std::sqrt(std::max(0.0, concave_v2(c.v_spoon_in, th0, th1, mu, R2, g)));
-  c.feasible = c.hood_contact >= 0.0 && c.zone >= 0.0;
+  c.feasible = c.hood_contact >= 0.0 && c.zone >= 0.0 && c.plate_margin >= 0.0;
   const double V = in.receiving.speed;
   const double along = c.v_exit * cos_beta, normal = c.v_exit * std::sin(beta);
   // Match the belt speed along the belt; soften the landing normal to it.
@@ -214,9 +268,32 @@ std::vector<Point2> ChuteArc::points(double step) const {
 
 std::vector<Point2> HeadChuteDesign::hood_outline(double step) const {
   std::vector<Point2> out{hood_extension_start};
-  for (const Point2& p : hood.points(step))
+  for (const Point2& p : deflector_surface(step))
     out.push_back(p);
   return out;
+}
+
+std::vector<Point2> HeadChuteDesign::deflector_surface(double step) const {
+  if (impact_plate)
+    return {impact_plate->entry, impact_plate->lip};
+  return hood.points(step);
+}
+
+Point2 HeadChuteDesign::deflector_entry() const {
+  return impact_plate ? impact_plate->entry : Point2{hood.x_start, hood.y_start};
+}
+
+double HeadChuteDesign::deflector_entry_slope() const {
+  return impact_plate ? impact_plate->slope : hood.psi_start;
+}
+
+Point2 HeadChuteDesign::deflector_stream_side() const {
+  if (!impact_plate)
+    return {hood.centre_x, hood.centre_y};
+  // The stream runs below the plate: 1 m from its middle along the downward normal.
+  const FlatImpactPlate& p = *impact_plate;
+  return {0.5 * (p.entry.x + p.lip.x) - std::sin(p.slope),
+          0.5 * (p.entry.y + p.lip.y) - std::cos(p.slope)};
 }
 
 std::vector<Point2> HeadChuteDesign::spoon_outline(double step) const {
@@ -273,6 +350,19 @@ void validate(const HeadChuteInput& in) {
           metres(l.spoon_lead_in), "0 ... 3 m");
   require(l.hood_extension >= 0.0 && l.hood_extension <= 3.0, "design.hood_extension",
           metres(l.hood_extension), "0 ... 3 m");
+  if (const auto& p = in.impact_plate) {
+    require(p->entry_min >= 0.0 && p->entry_max > p->entry_min, "design.impact_plate.entry",
+            fmt::format("[{}, {}]", metres(p->entry_min), metres(p->entry_max)), "0 <= min < max");
+    require(p->slope_min > 0.0 && p->slope_max >= p->slope_min && p->slope_max < 90 * deg,
+            "design.impact_plate.slope",
+            fmt::format("[{}, {}]", degrees(p->slope_min), degrees(p->slope_max)),
+            "0 deg < min <= max < 90 deg");
+    require(p->max_impact_angle > 0.0 && p->max_impact_angle < 90 * deg,
+            "design.impact_plate.max_impact_angle", degrees(p->max_impact_angle),
+            "0 deg < angle < 90 deg");
+    require(p->run_out >= 0.0 && p->run_out <= 3.0, "design.impact_plate.run_out",
+            metres(p->run_out), "0 ... 3 m");
+  }
 }
 
 HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
@@ -292,91 +382,159 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
   d.envelopes = stream_trajectories(d.discharge, in.drag, std::nullopt, topt, in.rho_s);
   const Trajectory& upper = *d.envelopes.upper;
 
-  // The search: the hood meets the stream's upper boundary; the spoon lip sits on the receiving
-  // belt's loading zone at the lip clearance. Lip slopes start at the critical angle plus margin.
+  // The search: the deflector (hood or impact plate) meets the stream's upper boundary; the spoon
+  // lip sits on the receiving belt's loading zone at the lip clearance. Lip slopes start at the
+  // critical angle plus margin; so does a flat plate's slope.
   const auto& l = in.limits;
+  const std::optional<ImpactPlateLimits>& plate = in.impact_plate;
+  const Trajectory& centroid = *d.envelopes.centroid;
   const double face = d.discharge.R_s + d.discharge.burden.h_top;
   const double beta_lo = in.liner.critical_angle + l.spoon_exit_margin;
   const double beta_hi = std::max(beta_lo, l.spoon_exit_max);
+  const double psi_p_lo = plate ? std::max(plate->slope_min, beta_lo) : 0.0;
   // Feasible candidates rank by the objective; infeasible ones by how far they miss.
   const auto rank = [](const Candidate& k) {
     if (k.feasible)
       return k.objective;
-    const double miss = std::max(0.0, -k.hood_contact) / 9.81 + std::max(0.0, -k.zone) +
-                        std::max(0.0, -k.spoon_height) + (k.spoon_stalls ? 10.0 : 0.0);
-    return 1e3 + (std::isfinite(miss) ? miss : 1e6);
+    // A margin left unevaluated (-inf: the stream stalled before it) counts as a large miss,
+    // so that candidates still rank by the margins they have.
+    const auto shortfall = [](double margin) {
+      return std::isfinite(margin) ? std::max(0.0, -margin) : 10.0;
+    };
+    const double miss = shortfall(k.hood_contact) / 9.81 + shortfall(k.zone) +
+                        shortfall(k.spoon_height) + shortfall(k.plate_margin) +
+                        (k.spoon_stalls ? 10.0 : 0.0);
+    return 1e3 + miss;
   };
+  // The free parameters: entry distance, the deflector's (R_1 and psi_2 for the hood, psi_p for
+  // the plate), then R_2 and beta_exit of the spoon.
+  struct Param {
+    double lo, hi, step;
+  };
+  std::vector<Param> params{{plate ? plate->entry_min : l.hood_entry_min,
+                             plate ? plate->entry_max : l.hood_entry_max, 0.0}};
+  if (plate) {
+    params.push_back({std::min(psi_p_lo, plate->slope_max), plate->slope_max, 0.0});
+  } else {
+    params.push_back({l.hood_radius_min, l.hood_radius_max, 0.0});
+    params.push_back({l.hood_exit_min, l.hood_exit_max, 0.0});
+  }
+  params.push_back({l.spoon_radius_min, l.spoon_radius_max, 0.0});
+  params.push_back({beta_lo, beta_hi, 0.0});
+  const std::size_t n_deflector = params.size() - 3;
+  const auto deflector = [&](const PathPoint& entry, const std::vector<double>& x) {
+    return plate ? evaluate_plate(in, centroid, entry, x[1], psi_p_lo)
+                 : evaluate_hood(in, entry, x[1], x[2]);
+  };
+  const auto with_spoon = [&](const Candidate& c, const std::vector<double>& x) {
+    return evaluate_spoon(in, c, x[n_deflector + 1], x[n_deflector + 2]);
+  };
+
+  // The grid: each deflector is evaluated once for every spoon tried after it.
   Candidate best;
-  double best_dx = l.hood_entry_min;
-  for (const double dx : grid(l.hood_entry_min, l.hood_entry_max, l.grid)) {
-    const auto entry = at_x(upper, face + dx);
+  std::vector<double> best_x(params.size());
+  for (std::size_t k = 0; k < params.size(); ++k)
+    best_x[k] = params[k].lo;
+  std::vector<double> x(params.size());
+  std::vector<std::vector<double>> axes;
+  for (const Param& q : params)
+    axes.push_back(grid(q.lo, q.hi, l.grid));
+  std::vector<std::size_t> at(params.size(), 0);
+  const auto next = [&](std::size_t from, std::size_t to) { // odometer over axes [from, to)
+    for (std::size_t k = to; k-- > from;) {
+      if (++at[k] < axes[k].size())
+        return true;
+      at[k] = 0;
+    }
+    return false;
+  };
+  do {
+    x[0] = axes[0][at[0]];
+    const auto entry = at_x(upper, face + x[0]);
     if (!entry)
       continue;
-    for (const double R1 : grid(l.hood_radius_min, l.hood_radius_max, l.grid))
-      for (const double psi_b : grid(l.hood_exit_min, l.hood_exit_max, l.grid)) {
-        const Candidate hood = evaluate_hood(in, *entry, R1, psi_b);
-        for (const double R2 : grid(l.spoon_radius_min, l.spoon_radius_max, l.grid))
-          for (const double beta : grid(beta_lo, beta_hi, l.grid)) {
-            ++d.candidates;
-            const Candidate c = evaluate_spoon(in, hood, R2, beta);
-            if (rank(c) < rank(best)) {
-              best = c;
-              best_dx = dx;
-            }
-          }
-      }
-  }
+    do {
+      for (std::size_t k = 1; k <= n_deflector; ++k)
+        x[k] = axes[k][at[k]];
+      const Candidate c_deflector = deflector(*entry, x);
+      do {
+        for (std::size_t k = n_deflector + 1; k < params.size(); ++k)
+          x[k] = axes[k][at[k]];
+        ++d.candidates;
+        const Candidate c = with_spoon(c_deflector, x);
+        if (rank(c) < rank(best)) {
+          best = c;
+          best_x = x;
+        }
+      } while (next(n_deflector + 1, params.size()));
+    } while (next(1, n_deflector + 1));
+  } while (next(0, 1));
 
-  // Local refinement of a feasible grid optimum: a compass search on the five parameters, each
-  // step half the grid spacing, halved four times, every trial kept inside the bounds.
+  // Local refinement of a feasible grid optimum: a compass search on the parameters, each step
+  // half the grid spacing, halved four times, every trial kept inside the bounds.
   if (best.feasible) {
-    struct Param {
-      double lo, hi, step;
-    };
     const double n = l.grid - 1;
-    std::array<Param, 5> p{Param{l.hood_entry_min, l.hood_entry_max, 0.0},
-                           Param{l.hood_radius_min, l.hood_radius_max, 0.0},
-                           Param{l.hood_exit_min, l.hood_exit_max, 0.0},
-                           Param{l.spoon_radius_min, l.spoon_radius_max, 0.0},
-                           Param{beta_lo, beta_hi, 0.0}};
-    for (auto& q : p)
+    for (auto& q : params)
       q.step = 0.5 * (q.hi - q.lo) / n;
-    std::array<double, 5> x{best_dx, best.R1, best.psi_b, best.R2, best.beta};
     for (int round = 0; round < 4; ++round) {
-      for (std::size_t k = 0; k < x.size(); ++k)
+      for (std::size_t k = 0; k < params.size(); ++k)
         for (const double sign : {-1.0, 1.0}) {
-          std::array<double, 5> trial = x;
-          trial[k] = std::clamp(x[k] + sign * p[k].step, p[k].lo, p[k].hi);
-          if (trial[k] == x[k])
+          std::vector<double> trial = best_x;
+          trial[k] = std::clamp(best_x[k] + sign * params[k].step, params[k].lo, params[k].hi);
+          if (trial[k] == best_x[k])
             continue;
           const auto entry = at_x(upper, face + trial[0]);
           if (!entry)
             continue;
           ++d.candidates;
-          const Candidate c =
-              evaluate_spoon(in, evaluate_hood(in, *entry, trial[1], trial[2]), trial[3], trial[4]);
+          const Candidate c = with_spoon(deflector(*entry, trial), trial);
           if (c.feasible && c.objective < best.objective) {
             best = c;
-            x = trial;
+            best_x = trial;
           }
         }
-      for (auto& q : p)
+      for (auto& q : params)
         q.step *= 0.5;
     }
   }
 
   // The chosen geometry.
   d.hood_entry_x = best.entry_x;
-  d.hood.radius = best.R1;
-  d.hood.underside = true;
-  d.hood.psi_start = best.psi_a;
-  d.hood.psi_end = best.psi_b;
-  d.hood.x_start = best.entry.x;
-  d.hood.y_start = best.entry.y;
-  d.hood.centre_x = best.entry.x - best.R1 * std::sin(best.psi_a);
-  d.hood.centre_y = best.entry.y - best.R1 * std::cos(best.psi_a);
-  d.hood.x_end = d.hood.centre_x + best.R1 * std::sin(best.psi_b);
-  d.hood.y_end = d.hood.centre_y + best.R1 * std::cos(best.psi_b);
+  if (plate) {
+    FlatImpactPlate fp;
+    fp.entry = {best.entry.x, best.entry.y};
+    fp.slope = best.psi_a;
+    fp.impact = {best.impact.x, best.impact.y};
+    fp.stream_slope = best.impact.slope();
+    fp.phi_imp = best.phi_imp;
+    fp.v_in = best.v_hood_in;
+    fp.v_out = best.v_hood_out;
+    fp.pressure = in.rho_s * std::pow(fp.v_in * std::sin(fp.phi_imp), 2);
+    // The plate reaches run_out beyond the farther of the centroid's and the lower boundary's
+    // impacts, measured along it from the entry.
+    const std::vector<Point2> line = plate_line(fp.entry, fp.slope);
+    const double c = std::cos(fp.slope), sn = std::sin(fp.slope);
+    const auto along = [&](const Point2& q) {
+      return (q.x - fp.entry.x) * c - (q.y - fp.entry.y) * sn;
+    };
+    double reach = std::max(0.0, along(fp.impact));
+    if (const auto low = crossing(*d.envelopes.lower, line))
+      reach = std::max(reach, along({low->x, low->y}));
+    reach += plate->run_out;
+    fp.lip = {fp.entry.x + reach * c, fp.entry.y - reach * sn};
+    d.impact_plate = fp;
+  } else {
+    d.hood.radius = best.R1;
+    d.hood.underside = true;
+    d.hood.psi_start = best.psi_a;
+    d.hood.psi_end = best.psi_b;
+    d.hood.x_start = best.entry.x;
+    d.hood.y_start = best.entry.y;
+    d.hood.centre_x = best.entry.x - best.R1 * std::sin(best.psi_a);
+    d.hood.centre_y = best.entry.y - best.R1 * std::cos(best.psi_a);
+    d.hood.x_end = d.hood.centre_x + best.R1 * std::sin(best.psi_b);
+    d.hood.y_end = d.hood.centre_y + best.R1 * std::cos(best.psi_b);
+  }
   d.spoon.radius = best.R2;
   d.spoon.psi_start = best.psi_c;
   d.spoon.psi_end = best.beta;
@@ -389,7 +547,8 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
   d.spoon_lead_in_end = {best.x2, best.y2};
   d.spoon_lead_in_start = {best.x2 - l.spoon_lead_in * std::cos(best.psi_c),
                            best.y2 + l.spoon_lead_in * std::sin(best.psi_c)};
-  d.hood_extension_start = hood_extension_start(d.hood, upper, l.hood_extension);
+  d.hood_extension_start =
+      extension_start({best.entry.x, best.entry.y}, best.psi_a, upper, l.hood_extension);
   d.exit_angle = best.beta;
   d.hood_entry_speed = best.v_hood_in;
   d.objective = best.objective;
@@ -397,22 +556,29 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
   // Verification with CVODE: side walls and adhesion drag, the real fall onto the spoon.
   const ChuteFriction friction{"chute.liner", in.liner.mu_w, in.liner.K_v, 1.0, in.liner.tau_wa};
   const double b_w = in.chute_width;
-  bool verified = best.v_hood_in > 0.0 && best.psi_b > best.psi_a;
-  if (verified) {
-    ChuteProfile hood{"chute.hood",
-                      best.psi_a,
-                      best.entry.x,
-                      best.entry.y,
-                      {ChuteSegment::concave(best.R1, best.psi_b - best.psi_a)},
-                      true};
-    d.hood_flow = chute_flow(hood, {"chute.hood", in.load.mdot, in.rho_s, b_w, best.v_hood_in},
-                             friction, {in.g, 1e-3, 40, 1e-8, 1e-10});
-    verified = d.hood_flow.status == FlowStatus::exits;
+  // The stream leaving the deflector: the CVODE hood flow's lip, or the impact point on the plate
+  // (§4.8a: nothing holds it on a flat plate's underside, so it flies from there).
+  bool verified = best.v_hood_in > 0.0 && best.v_hood_out > 0.0;
+  LaunchState leaving{best.lip.x, best.lip.y, best.lip.u, best.lip.w};
+  if (verified && !plate) {
+    verified = best.psi_b > best.psi_a;
+    if (verified) {
+      ChuteProfile hood{"chute.hood",
+                        best.psi_a,
+                        best.entry.x,
+                        best.entry.y,
+                        {ChuteSegment::concave(best.R1, best.psi_b - best.psi_a)},
+                        true};
+      d.hood_flow = chute_flow(hood, {"chute.hood", in.load.mdot, in.rho_s, b_w, best.v_hood_in},
+                               friction, {in.g, 1e-3, 40, 1e-8, 1e-10});
+      verified = d.hood_flow.status == FlowStatus::exits;
+      leaving = d.hood_flow.launch();
+    }
   }
   if (verified) {
-    d.hood_exit_speed = d.hood_flow.end.v;
+    d.hood_exit_speed = std::hypot(leaving.u, leaving.w);
     const std::vector<Point2> spoon_points = d.spoon_outline(0.01);
-    d.fall = fly(d.hood_flow.launch(), {in.load.mdot, in.rho_s, b_w}, in.drag,
+    d.fall = fly(leaving, {in.load.mdot, in.rho_s, b_w}, in.drag,
                  Target{"chute.spoon", spoon_points}, topt);
     verified = d.fall.status == TrajectoryStatus::hits;
     if (verified) {
@@ -433,8 +599,8 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
         BuildUpInput bu;
         bu.key = "design.build_up";
         bu.mdot = in.load.mdot;
-        bu.v_0 = d.hood_flow.end.v;
-        bu.h_o = std::max(1e-3, d.hood_flow.end.y - hit.at.y);
+        bu.v_0 = d.hood_exit_speed;
+        bu.h_o = std::max(1e-3, leaving.y - hit.at.y);
         bu.beta_p = std::clamp(psi_hit, 0.0, 89.0 * deg);
         bu.alpha_p = std::clamp(std::atan2(-hit.at.w, hit.at.u), bu.beta_p, 90.0 * deg);
         bu.facing = PlateFacing::sloping_away;
@@ -469,6 +635,8 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
       d.max_pressure = std::max(d.max_pressure, st.p);
     for (const auto& st : d.spoon_flow.stations)
       d.max_pressure = std::max(d.max_pressure, st.p);
+    if (d.impact_plate)
+      d.max_pressure = std::max(d.max_pressure, d.impact_plate->pressure);
   } else {
     d.exit_speed = best.v_exit;
   }
@@ -479,12 +647,26 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
       {"spoon lip steeper than the critical liner angle + margin", (best.beta - beta_lo) / deg,
        "deg"},
       {"spoon lip no steeper than the allowed maximum", (l.spoon_exit_max - beta_lo) / deg, "deg"},
-      {"stream stays on the hood (v^2/R - g cos psi >= 0)", best.hood_contact, "m/s^2"},
       {"room for the spoon above the receiving belt", best.spoon_height, "m"},
       {"spoon lip over the receiving belt's loading zone", best.zone, "m"},
       {"stream does not stall on the spoon", best.spoon_stalls ? -1.0 : 1.0, "-"},
       {"verification (CVODE with side walls and adhesion) completes", verified ? 1.0 : -1.0, "-"},
   };
+  const auto add = [&](const std::string& name, double margin, const char* unit) {
+    d.constraints.insert(d.constraints.begin() + 2, DesignConstraint{name, margin, unit});
+  };
+  if (plate) {
+    const double phi_prime = std::atan(in.liner.mu_w);
+    add("stream does not stall at the impact plate (phi_imp + atan mu_w < 90 deg)",
+        (90.0 * deg - best.phi_imp - phi_prime) / deg, "deg");
+    add("impact angle no larger than the allowed maximum",
+        (plate->max_impact_angle - best.phi_imp) / deg, "deg");
+    add("impact plate steeper than the stream (the stream meets it)", best.phi_imp / deg, "deg");
+    add("impact plate steeper than the critical liner angle + margin", (best.psi_a - beta_lo) / deg,
+        "deg");
+  } else {
+    add("stream stays on the hood (v^2/R - g cos psi >= 0)", best.hood_contact, "m/s^2");
+  }
   const bool ok = std::all_of(d.constraints.begin(), d.constraints.end(),
                               [](const DesignConstraint& c) { return c.satisfied(); });
   d.status = ok ? HeadChuteDesign::Status::designed : HeadChuteDesign::Status::constrained;

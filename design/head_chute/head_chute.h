@@ -57,6 +57,19 @@ struct HeadChuteLimits {
   double hood_extension = 0.5;
 };
 
+/// The flat impact plate that replaces the hood (docs/models.md §4.8a): its free parameters' bounds
+/// and fixed choices; defaults are typical practice.
+struct ImpactPlateLimits {
+  /// Where the stream's upper boundary meets the plate, beyond the pulley's face [m].
+  double entry_min = 0.3, entry_max = 2.0;
+  /// psi_p, the plate's slope below horizontal [rad].
+  double slope_min = 55.0 * 3.141592653589793 / 180.0, slope_max = 85.0 * 3.141592653589793 / 180.0;
+  /// Largest impact angle phi_imp accepted: bounds the wear and the speed lost [rad].
+  double max_impact_angle = 30.0 * 3.141592653589793 / 180.0;
+  /// Plate beyond the lower boundary's impact [m].
+  double run_out = 0.3;
+};
+
 /// What the build-up check at the spoon impact needs (§4.6): the ore's wall and bulk strengths.
 struct BuildUpProperties {
   double tau_wa0 = 0.0;   ///< tau_wa at sigma_1c = 0 [Pa]
@@ -79,6 +92,8 @@ struct HeadChuteInput {
   double chute_width = 0.0; ///< b_w between the side walls [m]
   double rho_s = 0.0;       ///< stream density [kg/m^3]
   HeadChuteLimits limits;
+  /// A flat impact plate instead of the curved hood (§4.8a); the hood's limits then do not apply.
+  std::optional<ImpactPlateLimits> impact_plate;
   std::optional<BuildUpProperties> build_up; ///< enables the build-up check at the spoon impact
   double g = 9.81;
 };
@@ -105,6 +120,19 @@ struct ChuteArc {
   std::vector<Point2> points(double step = 0.02) const;
 };
 
+/// The flat impact plate as designed (§4.8a), in the x-y plane.
+struct FlatImpactPlate {
+  Point2 entry;              ///< where the stream's upper boundary meets it [m]
+  Point2 impact;             ///< P: where the centroid path meets it, the design's impact point [m]
+  Point2 lip;                ///< its lower end, run_out beyond the lower boundary's impact [m]
+  double slope = 0.0;        ///< psi_p below horizontal [rad]
+  double stream_slope = 0.0; ///< alpha_p of the centroid path at P [rad]
+  double phi_imp = 0.0;      ///< psi_p - alpha_p [rad]
+  double v_in = 0.0;         ///< centroid speed at P [m/s]
+  double v_out = 0.0;        ///< v_in (cos phi_imp - mu_w sin phi_imp), §4.4 [m/s]
+  double pressure = 0.0;     ///< p_imp = rho_s v_in^2 sin^2 phi_imp [Pa]
+};
+
 struct HeadChuteDesign {
   enum class Status {
     designed,     ///< every constraint met
@@ -122,24 +150,40 @@ struct HeadChuteDesign {
   /// y_start). Shortened so the stream's upper envelope stays below it; at the entry when the
   /// limit is 0 [m].
   Point2 hood_extension_start;
-  /// The hood as built: the extension plate, then the arc, every `step` [m] along the arc.
+  /// Set when the design uses a flat impact plate (§4.8a) instead of the hood; `hood` and
+  /// `hood_flow` are then empty.
+  std::optional<FlatImpactPlate> impact_plate;
+  /// The hood (or the impact plate) as built: the extension plate, then the arc, every `step` [m]
+  /// along the arc (or the plate down to its lip).
   std::vector<Point2> hood_outline(double step = 0.02) const;
+  /// The surface the stream is designed to meet, without the extension: the hood arc, or the
+  /// impact plate from its entry to its lip.
+  std::vector<Point2> deflector_surface(double step = 0.02) const;
+  /// Where the stream's upper boundary meets the deflector, and the deflector's slope there.
+  Point2 deflector_entry() const;
+  double deflector_entry_slope() const;
+  /// A point on the stream side of the deflector (the hood's centre, or 1 m below the plate's
+  /// middle along its normal): its liner faces this way.
+  Point2 deflector_stream_side() const;
+  /// The mesh part name of the deflector: "hood" or "impact_plate".
+  const char* deflector_part() const { return impact_plate ? "impact_plate" : "hood"; }
   /// The spoon as built: the lead-in back plate, then the arc.
   std::vector<Point2> spoon_outline(double step = 0.02) const;
   // Free parameters chosen.
   double hood_entry_x = 0.0; ///< [m]
   // Predictions (closed forms in the search, CVODE in the verification).
-  double hood_entry_speed = 0.0, hood_exit_speed = 0.0; ///< [m/s]
-  double spoon_entry_speed = 0.0, exit_speed = 0.0;     ///< [m/s]
-  double exit_angle = 0.0;                              ///< spoon lip slope [rad]
-  double exit_speed_along_belt = 0.0;                   ///< v cos(psi) at the lip [m/s]
-  double exit_thickness = 0.0;                          ///< stream thickness at the lip [m]
-  double max_pressure = 0.0;                            ///< on hood and spoon [Pa]
+  /// Stream speed meeting and leaving the deflector (the hood, or the impact plate) [m/s].
+  double hood_entry_speed = 0.0, hood_exit_speed = 0.0;
+  double spoon_entry_speed = 0.0, exit_speed = 0.0; ///< [m/s]
+  double exit_angle = 0.0;                          ///< spoon lip slope [rad]
+  double exit_speed_along_belt = 0.0;               ///< v cos(psi) at the lip [m/s]
+  double exit_thickness = 0.0;                      ///< stream thickness at the lip [m]
+  double max_pressure = 0.0;                        ///< on hood and spoon [Pa]
   double objective = 0.0;
   ChuteFlowResult hood_flow, spoon_flow; ///< CVODE verification
   /// Build-up growth where the stream lands on the spoon (§4.6), with the hood lip as reference.
   std::optional<BuildUpResult> spoon_build_up;
-  Trajectory fall; ///< hood lip to spoon
+  Trajectory fall; ///< hood lip (or the impact point on the plate) to spoon
   std::vector<DesignConstraint> constraints;
   int candidates = 0; ///< evaluated in the search
 };

@@ -217,3 +217,163 @@ TEST_SUITE("design.head_chute") {
     }
   }
 }
+
+namespace {
+// The free parabola of a drag-free launch: where it first crosses the line through `on` at slope
+// psi below horizontal (X from the launch along x), its height, slope and speed there.
+struct ParabolaCrossing {
+  double x = 0, y = 0, slope = 0, speed = 0;
+};
+ParabolaCrossing parabola_meets_line(const LaunchState& l, const Point2& on, double psi,
+                                     double g = 9.81) {
+  const double a = l.w / l.u, b = g / (2.0 * l.u * l.u), T = std::tan(psi);
+  // y0 + aX - bX^2 = y_on - T (x0 + X - x_on)  ->  -b X^2 + (a + T) X + c0 = 0
+  const double c0 = l.y - on.y + T * (l.x - on.x);
+  // The launch lies below the line (c0 < 0): both roots are ahead, the first is the nearer.
+  const double X = ((a + T) - std::sqrt((a + T) * (a + T) + 4.0 * b * c0)) / (2.0 * b);
+  const double t = X / l.u, w = l.w - g * t;
+  return {l.x + X, l.y + a * X - b * X * X, std::atan2(-w, l.u), std::hypot(l.u, w)};
+}
+
+HeadChuteInput with_plate() {
+  HeadChuteInput in = typical();
+  in.impact_plate = ImpactPlateLimits{};
+  return in;
+}
+} // namespace
+
+TEST_SUITE("design.head_chute.impact_plate") {
+  TEST_CASE("the plate meets the stream at psi_p - alpha_p and the stream leaves it at the 4.4 "
+            "exit speed") {
+    const HeadChuteInput in = with_plate();
+    REQUIRE(in.drag.model == DragModel::none);
+    const HeadChuteDesign d = design_head_chute(in);
+    REQUIRE(d.status == HeadChuteDesign::Status::designed);
+    REQUIRE(d.impact_plate);
+    const FlatImpactPlate& p = *d.impact_plate;
+    CHECK(std::string(d.deflector_part()) == "impact_plate");
+    CHECK(d.hood_flow.stations.empty());
+    CHECK(p.slope >= in.impact_plate->slope_min - 1e-12);
+    CHECK(p.slope <= in.impact_plate->slope_max + 1e-12);
+    CHECK(p.slope >= in.liner.critical_angle + in.limits.spoon_exit_margin - 1e-12);
+
+    // The entry lies on the upper boundary: the drag-free parabola from its launch (stations
+    // every 10 ms, linearly interpolated: g dt^2 / 8 ~ 1e-4 m).
+    const LaunchState& up = d.discharge.upper.launch;
+    const double X = p.entry.x - up.x;
+    CHECK(
+        p.entry.y ==
+        doctest::Approx(up.y + up.w / up.u * X - 9.81 * X * X / (2.0 * up.u * up.u)).epsilon(3e-4));
+
+    // The centroid's impact, found here in closed form: the parabola against the plate's line.
+    const ParabolaCrossing P = parabola_meets_line(d.discharge.centroid.launch, p.entry, p.slope);
+    CHECK(p.impact.x == doctest::Approx(P.x).epsilon(1e-3));
+    CHECK(p.impact.y == doctest::Approx(P.y).epsilon(1e-3));
+    CHECK(p.stream_slope == doctest::Approx(P.slope).epsilon(2e-3));
+    CHECK(p.phi_imp == doctest::Approx(p.slope - P.slope).epsilon(5e-3));
+    CHECK(p.phi_imp == doctest::Approx(p.slope - p.stream_slope).epsilon(1e-12));
+    CHECK(p.phi_imp > 0.0);
+    CHECK(p.phi_imp <= in.impact_plate->max_impact_angle + 1e-12);
+    CHECK(p.v_in == doctest::Approx(P.speed).epsilon(1e-3));
+    const double mu = in.liner.mu_w;
+    CHECK(
+        p.v_out ==
+        doctest::Approx(p.v_in * (std::cos(p.phi_imp) - mu * std::sin(p.phi_imp))).epsilon(1e-12));
+    CHECK(p.pressure ==
+          doctest::Approx(in.rho_s * std::pow(p.v_in * std::sin(p.phi_imp), 2)).epsilon(1e-12));
+    CHECK(d.hood_entry_speed == doctest::Approx(p.v_in).epsilon(1e-12));
+    CHECK(d.hood_exit_speed == doctest::Approx(p.v_out).epsilon(1e-12));
+    CHECK(d.max_pressure >= p.pressure);
+
+    // The plate covers the stream: from above the upper boundary's crossing to run_out past the
+    // centroid's (and the lower boundary's) impact, all on one line.
+    const double c = std::cos(p.slope), s = std::sin(p.slope);
+    const auto along = [&](const Point2& q) {
+      return (q.x - p.entry.x) * c - (q.y - p.entry.y) * s;
+    };
+    const auto off = [&](const Point2& q) { return (q.x - p.entry.x) * s + (q.y - p.entry.y) * c; };
+    CHECK(along(p.lip) >= along(p.impact) + in.impact_plate->run_out - 1e-12);
+    CHECK(std::abs(off(p.lip)) < 1e-12);
+    CHECK(std::abs(off(p.impact)) < 1e-6);
+    const ParabolaCrossing L = parabola_meets_line(d.discharge.lower.launch, p.entry, p.slope);
+    CHECK(along(p.lip) >= along({L.x, L.y}) + in.impact_plate->run_out - 1e-3);
+    const auto outline = d.hood_outline();
+    REQUIRE(outline.size() == 3);
+    CHECK(outline.front().x == d.hood_extension_start.x);
+    CHECK(std::abs(off(outline.front())) < 1e-12);
+    CHECK(along(outline.front()) < 0.0);
+    for (const auto& st : d.envelopes.upper->stations) // the extension clears the upper boundary
+      if (st.x > d.hood_extension_start.x && st.x < p.entry.x)
+        CHECK(off({st.x, st.y}) < 0.0);
+
+    // The fall from the plate, drag-free: the parabola from P along the plate at v_out, which
+    // stays below the plate's line (the stream cannot touch the plate again).
+    REQUIRE(d.fall.stations.size() > 10);
+    const double u0 = p.v_out * c, w0 = -p.v_out * s;
+    for (const auto& st : d.fall.stations) {
+      CHECK(st.x == doctest::Approx(p.impact.x + u0 * st.t).epsilon(1e-6));
+      CHECK(st.y ==
+            doctest::Approx(p.impact.y + w0 * st.t - 0.5 * 9.81 * st.t * st.t).epsilon(1e-6));
+      if (st.t > 0.0)
+        CHECK(off({st.x, st.y}) < 0.0);
+    }
+    REQUIRE(d.fall.hit);
+    for (const auto& k : d.constraints) {
+      CAPTURE(k.name);
+      CHECK(k.satisfied());
+    }
+  }
+
+  TEST_CASE("an impact angle beyond the allowed maximum and a stalling impact are reported by "
+            "constraint") {
+    const auto margin = [](const HeadChuteDesign& d, const std::string& name) {
+      for (const auto& k : d.constraints)
+        if (k.name.rfind(name, 0) == 0)
+          return k.margin;
+      FAIL("no constraint " << name);
+      return 0.0;
+    };
+    // Every plate in [55, 85] deg meets a stream sloping at 30-60 deg at well over 1 deg.
+    HeadChuteInput narrow = with_plate();
+    narrow.impact_plate->max_impact_angle = 1.0 * deg;
+    const HeadChuteDesign dn = design_head_chute(narrow);
+    CHECK(dn.status == HeadChuteDesign::Status::constrained);
+    CHECK(margin(dn, "impact angle no larger than the allowed maximum") < 0.0);
+
+    // A near-vertical plate close to the pulley meets the stream at about 55 deg; with
+    // mu_w = tan 45 deg, phi_imp + phi' > 90 deg: the stream stalls on the plate.
+    HeadChuteInput sticky = with_plate();
+    sticky.liner.mu_w = 1.0;
+    sticky.impact_plate->slope_min = 84.0 * deg;
+    sticky.impact_plate->slope_max = 85.0 * deg;
+    sticky.impact_plate->entry_max = 0.4;
+    sticky.impact_plate->max_impact_angle = 89.0 * deg;
+    const HeadChuteDesign ds = design_head_chute(sticky);
+    CHECK(ds.status == HeadChuteDesign::Status::constrained);
+    CHECK(margin(ds, "stream does not stall at the impact plate") < 0.0);
+  }
+
+  TEST_CASE("impossible impact-plate limits are input errors naming the key") {
+    const auto key_of = [](const HeadChuteInput& in) {
+      try {
+        design_head_chute(in);
+      } catch (const chute::InputError& e) {
+        return e.key();
+      }
+      return std::string("no error");
+    };
+    HeadChuteInput a = with_plate();
+    a.impact_plate->entry_min = 1.0;
+    a.impact_plate->entry_max = 0.5;
+    CHECK(key_of(a) == "design.impact_plate.entry");
+    HeadChuteInput b = with_plate();
+    b.impact_plate->slope_max = 90.0 * deg;
+    CHECK(key_of(b) == "design.impact_plate.slope");
+    HeadChuteInput c = with_plate();
+    c.impact_plate->max_impact_angle = 0.0;
+    CHECK(key_of(c) == "design.impact_plate.max_impact_angle");
+    HeadChuteInput e = with_plate();
+    e.impact_plate->run_out = -0.1;
+    CHECK(key_of(e) == "design.impact_plate.run_out");
+  }
+}

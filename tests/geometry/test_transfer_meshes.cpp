@@ -443,3 +443,57 @@ TEST_SUITE("geometry") {
     CHECK(area(part_of(a, "rock_box_floor")) == doctest::Approx(box.width * in.chute_width));
   }
 }
+
+TEST_SUITE("geometry.head_chute.impact_plate") {
+  TEST_CASE("a flat impact plate is meshed flat, facing the stream, inside the section") {
+    using chute::design::HeadChuteDesign;
+    chute::design::HeadChuteInput in = chute::testing::typical_head_chute();
+    in.impact_plate = chute::design::ImpactPlateLimits{};
+    const HeadChuteDesign d = chute::design::design_head_chute(in);
+    REQUIRE(d.status == HeadChuteDesign::Status::designed);
+    REQUIRE(d.impact_plate);
+    const auto& p = *d.impact_plate;
+    HeadChuteMeshOptions o;
+    o.target_edge_length = 0.1;
+    const MeshAssembly a = mesh_head_chute(d, in, o);
+    REQUIRE(a.find("hood") == nullptr);
+    const TriMesh* plate = a.find("impact_plate");
+    REQUIRE(plate != nullptr);
+    CHECK(a.parts.front().part == "impact_plate");
+    CHECK(plate->liner == "ceramic");
+    CHECK_NOTHROW(check(*plate, {false, o.max_edge_factor * o.target_edge_length}));
+    // From the extension's upstream end to the lip, across the chute: a rectangle.
+    const double length =
+        std::hypot(p.lip.x - d.hood_extension_start.x, p.lip.y - d.hood_extension_start.y);
+    CHECK(area(*plate) == doctest::Approx(length * in.chute_width).epsilon(1e-9));
+    // One plane: no active inner edge, so a sphere sliding on it feels one face.
+    const PartReport r = report(*plate);
+    CHECK(r.border_edges > 0);
+    CHECK(r.active_edges == r.border_edges);
+    // Every normal faces the stream, below the plate: (-sin psi_p, -cos psi_p, 0).
+    const double nx = -std::sin(p.slope), ny = -std::cos(p.slope);
+    for (const auto& n : plate->normals)
+      CHECK(n[0] * nx + n[1] * ny == doctest::Approx(1.0).epsilon(1e-9));
+
+    // The section contains the stream's free flight up to the plate and its fall to the spoon.
+    const std::vector<Point2> outline = side_wall_outline(d, in, o, o.target_edge_length);
+    REQUIRE(is_simple_polygon(outline));
+    std::vector<Point2> stream;
+    // The plate as one segment: the upper boundary meets it at the entry, a vertex of the outline.
+    const std::vector<Point2> built{d.hood_outline().front(), d.hood_outline().back()};
+    for (const auto* t : {&d.envelopes.lower, &d.envelopes.centroid, &d.envelopes.upper}) {
+      REQUIRE(t->has_value());
+      const std::size_t end = station_after_crossing(**t, built);
+      CHECK(end < (*t)->stations.size()); // each boundary reaches the plate
+      for (std::size_t k = 0; k < end; ++k)
+        stream.push_back({(*t)->stations[k].x, (*t)->stations[k].y});
+    }
+    for (const auto& s : d.fall.stations)
+      stream.push_back({s.x, s.y});
+    std::size_t outside = 0;
+    for (const Point2& q : stream)
+      if (!contains(outline, q))
+        ++outside;
+    CHECK(outside == 0);
+  }
+}

@@ -1,0 +1,30 @@
+# Runs `chute design` and `chute mesh` on a case with design.impact_plate: the design meets every
+# constraint and reports the plate's impact angle within its allowed maximum (30 deg); the mesh
+# has an impact_plate part (STL, VTP, OFF) and no hood.
+execute_process(COMMAND ${CHUTE} design ${CASE} -o ${OUT}/design --json RESULT_VARIABLE rc
+                OUTPUT_VARIABLE json ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "chute design: exit code ${rc}\n${err}")
+endif()
+string(JSON phi ERROR_VARIABLE e GET "${json}" design "impact angle" value)
+if(e OR NOT phi GREATER 0.0 OR phi GREATER 0.5236)
+  message(FATAL_ERROR "impact angle ${phi} rad is not in (0, 30 deg]: ${e}")
+endif()
+execute_process(COMMAND ${CHUTE} mesh ${CASE} -o ${OUT}/mesh --json RESULT_VARIABLE rc
+                OUTPUT_VARIABLE json ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "chute mesh: exit code ${rc}\n${err}")
+endif()
+string(JSON first ERROR_VARIABLE e GET "${json}" tables mesh rows 0 part)
+if(e OR NOT first STREQUAL "impact_plate")
+  message(FATAL_ERROR "the first meshed part is '${first}', not impact_plate: ${e}")
+endif()
+foreach(format stl vtp off)
+  if(NOT EXISTS ${OUT}/mesh/${format}/impact_plate.${format})
+    message(FATAL_ERROR "missing ${OUT}/mesh/${format}/impact_plate.${format}")
+  endif()
+  if(EXISTS ${OUT}/mesh/${format}/hood.${format})
+    message(FATAL_ERROR "a hood was meshed with design.impact_plate set")
+  endif()
+endforeach()
+message(STATUS "impact plate designed (phi_imp ${phi} rad) and meshed")
