@@ -589,9 +589,10 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
           hit.at.speed *
           std::max(0.0, std::cos(hit.impingement) - in.liner.mu_w * std::sin(hit.impingement));
       ChuteProfile spoon{"chute.spoon", psi_hit, hit.at.x, hit.at.y, {}, false};
-      if (hit.segment == 0) // on the back plate: the rest of it, then the arc
-        spoon.segments.push_back(
-            ChuteSegment::straight(std::max(1e-6, l.spoon_lead_in - hit.along)));
+      // On the back plate: the rest of it, then the arc. A rest under 1 mm (the stream lands at
+      // the arc's start) is no segment: its output would be rows of one point.
+      if (hit.segment == 0 && l.spoon_lead_in - hit.along > 1e-3)
+        spoon.segments.push_back(ChuteSegment::straight(l.spoon_lead_in - hit.along));
       spoon.segments.push_back(ChuteSegment::concave(
           best.R2, std::max(1e-6, (hit.segment == 0 ? best.psi_c : psi_hit) - best.beta)));
       if (in.build_up && d.spoon_entry_speed > 0.0) {
