@@ -49,18 +49,27 @@ int main(int argc, char** argv) {
     fmt::print("{}\n", name_of(design_head_chute(input(4.5, 0.10)).status));
     return 0;
   }
-  std::vector<double> ms;
-  HeadChuteDesign d;
-  for (int run = 0; run < 21; ++run) {
-    const auto t0 = std::chrono::steady_clock::now();
-    d = design_head_chute(input(4.5, 0.10));
-    if (run > 0)
-      ms.push_back(ms_since(t0));
-  }
-  std::sort(ms.begin(), ms.end());
-  fmt::print("one design: median {:.2f} ms (min {:.2f}, max {:.2f}, {} runs, {} candidates) - {}\n",
-             ms[ms.size() / 2], ms.front(), ms.back(), ms.size(), d.candidates, name_of(d.status));
-  fmt::print("  target < 20 ms: {}\n", ms[ms.size() / 2] < 20.0 ? "met" : "NOT met");
+  // One design, median of 20 timed runs after a warm-up: the hood, then the impact plate (§4.8a).
+  const auto one_design = [](const char* what, const HeadChuteInput& in) {
+    std::vector<double> ms;
+    HeadChuteDesign d;
+    for (int run = 0; run < 21; ++run) {
+      const auto t0 = std::chrono::steady_clock::now();
+      d = design_head_chute(in);
+      if (run > 0)
+        ms.push_back(ms_since(t0));
+    }
+    std::sort(ms.begin(), ms.end());
+    fmt::print("one design ({}): median {:.2f} ms (min {:.2f}, max {:.2f}, {} runs, {} "
+               "candidates) - {}\n",
+               what, ms[ms.size() / 2], ms.front(), ms.back(), ms.size(), d.candidates,
+               name_of(d.status));
+    fmt::print("  target < 20 ms: {}\n", ms[ms.size() / 2] < 20.0 ? "met" : "NOT met");
+  };
+  one_design("hood", input(4.5, 0.10));
+  HeadChuteInput plate = input(4.5, 0.10);
+  plate.impact_plate = ImpactPlateLimits{};
+  one_design("impact plate", plate);
 
   int designed = 0;
   const auto t0 = std::chrono::steady_clock::now();
