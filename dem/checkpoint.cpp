@@ -330,7 +330,7 @@ void Simulation::write_checkpoint(const std::filesystem::path& path,
       out.put(node.upper);
     }
     out.put(s.rebalances);
-    out.put(s.last_rebalance);
+    out.put(s.last_rebalance_step);
     out.put(s.global_count);
     out.put(s.global_radius);
     out.put(static_cast<std::uint64_t>(blocks.size()));
@@ -344,9 +344,11 @@ void Simulation::write_checkpoint(const std::filesystem::path& path,
     write();
   else
     s.comm->collective(write);
-  // Rebuild the lists at the next step, as the restarted run will: from here both runs do the
-  // same arithmetic in the same order.
+  // Rebuild the lists at the next step, as the restarted run will, on the same bricks (a restart
+  // has no lists to weigh a re-cut by): from here both runs do the same arithmetic in the same
+  // order.
   s.changed = true;
+  s.hold_decomposition = true;
 }
 
 void Simulation::load_checkpoint(const std::filesystem::path& checkpoint,
@@ -413,7 +415,7 @@ void Simulation::load_checkpoint(const std::filesystem::path& checkpoint,
         node.upper = in.get<std::int32_t>();
       }
       s.rebalances = in.get<std::uint64_t>();
-      s.last_rebalance = in.get<std::uint64_t>();
+      s.last_rebalance_step = in.get<std::uint64_t>();
       s.global_count = in.get<std::uint64_t>();
       s.global_radius = in.get<double>();
       std::vector<RankBlock> blocks(static_cast<std::size_t>(in.get<std::uint64_t>()));
@@ -465,6 +467,7 @@ void Simulation::load_checkpoint(const std::filesystem::path& checkpoint,
         s.has_restored = true;
       }
       s.changed = true;
+      s.hold_decomposition = true;
     } catch (const InternalError& e) {
       // The checksum matched, so the bytes are as written: by a chute whose layout differs.
       throw InputError(key, fmt::format("'{}' does not fit this chute's checkpoint layout ({})",

@@ -210,22 +210,25 @@ struct Simulation::State {
   void rebuild_parallel() {
     const parallel::Communicator& c = *comm;
     particles.clear_ghosts();
-    // A rank's work is its particles, its listed pairs and above all its touching contacts (a
-    // settled bed has several per particle, a falling stream almost none), so the imbalance and
-    // the cuts weigh all three (cost model in docs/dem/parallel.md §2).
+    // A rank's work is its particles, its listed pairs and above all its touching contacts with
+    // particles and walls (a settled bed has several per particle, a falling stream almost
+    // none), so the imbalance and the cuts weigh all of them (cost model in
+    // docs/dem/parallel.md §6).
     const double cost = std::visit(
         [&](const auto& e) {
           return static_cast<double>(particles.n_local) +
                  listed_pair_cost * static_cast<double>(e.pairs.size()) +
-                 active_pair_cost * static_cast<double>(e.pairs.active_count());
+                 active_pair_cost * static_cast<double>(e.pairs.active_count()) +
+                 active_wall_cost * static_cast<double>(e.walls.active_count());
         },
         engine);
     imbalance = parallel::imbalance(c, cost);
-    // Re-cut past the threshold, at most every rebalance_interval builds (RCB costs a few
-    // dozen reductions; a stream entering an empty box would otherwise re-cut at every build).
-    if (!decomposed ||
-        (imbalance > rebalance_threshold && builds >= last_rebalance + rebalance_interval)) {
-      last_rebalance = builds;
+    // Re-cut past the threshold, at most every rebalance_min_steps steps (a re-cut costs about
+    // two steps; a stream entering an empty box would otherwise re-cut at every build). The
+    // build after a checkpoint keeps the bricks: a restart has no lists yet to weigh.
+    if (!decomposed || (!hold_decomposition && imbalance > rebalance_threshold &&
+                        step >= last_rebalance_step + rebalance_min_steps)) {
+      last_rebalance_step = step;
       const std::vector<double> weight = particle_costs();
       decomposition = parallel::Decomposition::rcb(
           c, setup.domain, std::span<const Vec3>(particles.position.data(), particles.n_local),
@@ -233,6 +236,7 @@ struct Simulation::State {
       decomposed = true;
       ++rebalances;
     }
+    hold_decomposition = false;
     const parallel::MigrationPlan plan = parallel::plan_migration(c, decomposition, particles);
     std::visit(
         [&](auto& e) {
@@ -273,14 +277,16 @@ struct Simulation::State {
     changed = false;
   }
 
-  /// Work of one particle update, relative to which a listed pair and a touching (active) pair
-  /// cost this much (docs/dem/parallel.md §2).
-  static constexpr double listed_pair_cost = 0.5;
-  static constexpr double active_pair_cost = 2.0;
+  /// Work of one particle update (integration, skin check, wall search), relative to which a
+  /// listed pair's distance test and a touching pair's or wall contact's law evaluation cost
+  /// this much: CPU time shares of the serial settle benchmark (docs/dem/parallel.md §6).
+  static constexpr double listed_pair_cost = 0.15;
+  static constexpr double active_pair_cost = 3.0;
+  static constexpr double active_wall_cost = 3.0;
 
   /// Each owned particle's cost for the cuts: 1, plus half of each pair of the last list it is
-  /// in (a pair's cost is shared by its two particles), found by id (store indices may have
-  /// moved since that list was built).
+  /// in (a pair's cost is shared by its two particles), plus its touching wall contacts, found
+  /// by id (store indices may have moved since the lists were built).
   std::vector<double> particle_costs() const {
     std::vector<std::pair<ParticleId, double>> ends;
     std::visit(
@@ -292,6 +298,10 @@ struct Simulation::State {
             ends.emplace_back(e.pairs.first_id(k), w);
             ends.emplace_back(e.pairs.second_id(k), w);
           }
+          e.walls.for_each_active_history(
+              [&](ParticleId id, std::uint32_t, std::span<const double>) {
+                ends.emplace_back(id, active_wall_cost);
+              });
         },
         engine);
     std::sort(ends.begin(), ends.end(),
@@ -456,11 +466,23 @@ struct Simulation::State {
     half_kick(particles, dt);
     if (has_liquid)
       update_liquid(particles, dt);
+    {  // TEMPORARY PROFILING
+      static double acc[5] = {};
+      std::visit([&](const auto& e) {
+        acc[0] += 1; acc[1] += double(particles.n_local); acc[2] += double(e.pairs.size());
+        acc[3] += double(e.pairs.active_count()); acc[4] += double(e.walls.active_count());
+      }, engine);
+      if (step == 10001 || step == 15001) {
+        fmt::print(stderr, "ACC rank {} step {} steps {} n {:.1f} L {:.1f} A {:.1f} W {:.1f} ghosts {}\n", c.rank(), step, acc[0], acc[1]/acc[0], acc[2]/acc[0], acc[3]/acc[0], acc[4]/acc[0], particles.ghost_count());
+        for (double& a : acc) a = 0;
+      }
+    }
   }
 
-  static constexpr double rebalance_threshold = 1.2;
-  static constexpr std::uint64_t rebalance_interval = 10;
-  std::uint64_t last_rebalance = 0;
+  static constexpr double rebalance_threshold = 1.05;
+  static constexpr std::uint64_t rebalance_min_steps = 100;
+  std::uint64_t last_rebalance_step = 0; ///< the step of the last re-cut
+  bool hold_decomposition = false;       ///< the next build keeps the bricks (after a checkpoint)
 };
 
 } // namespace chute::dem
