@@ -1,6 +1,7 @@
 #include "design/head_chute/head_chute.h"
 
 #include "core/errors.h"
+#include "design/adhesion/critical_angle.h"
 #include "design/checks.h"
 #include "design/impact/impact_plate.h"
 
@@ -86,6 +87,9 @@ struct Candidate {
   PathPoint impact;
   double phi_imp = 0.0;
   double plate_margin = inf;
+  /// Distance of phi_imp inside the dynamic self-cleaning window at the impact (§2.6B), -90 deg
+  /// when there is no window; unset without the ore's strengths [rad].
+  std::optional<double> self_cleaning;
 };
 
 // The hood part of a candidate: it depends on the entry point, R_1 and psi_2 only, so it is
@@ -163,6 +167,15 @@ Candidate evaluate_plate(const HeadChuteInput& in, const Trajectory& centroid,
     return c;
   c.v_hood_out = out.v_out;
   c.lip = {p->x, p->y, out.v_out * std::cos(psi_p), -out.v_out * std::sin(psi_p)};
+  // The impact strips the plate where its tractions beat the wall adhesion (§2.6B): phi_imp must
+  // lie inside the window, or every impact leaves a bonded layer that builds up.
+  if (const auto& b = in.build_up) {
+    const DynamicWindow w =
+        dynamic_window(in.rho_s, c.v_hood_in, b->phi_w, b->tau_wa0, b->mu_int, b->k_wa);
+    c.self_cleaning =
+        w.edges ? std::min(c.phi_imp - w.edges->phi_lo, w.edges->phi_hi - c.phi_imp) : -90.0 * deg;
+    c.plate_margin = std::min(c.plate_margin, *c.self_cleaning);
+  }
   return c;
 }
 
@@ -663,6 +676,9 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
     add("impact angle no larger than the allowed maximum",
         (plate->max_impact_angle - best.phi_imp) / deg, "deg");
     add("impact plate steeper than the stream (the stream meets it)", best.phi_imp / deg, "deg");
+    if (best.self_cleaning)
+      add("impact angle inside the dynamic self-cleaning window (§2.6B)", *best.self_cleaning / deg,
+          "deg");
     add("impact plate steeper than the critical liner angle + margin", (best.psi_a - beta_lo) / deg,
         "deg");
   } else {

@@ -1,6 +1,7 @@
 #include "tests/support/typical_head_chute.h"
 
 #include "core/errors.h"
+#include "design/adhesion/critical_angle.h"
 #include "design/head_chute/head_chute.h"
 #include "design/rock_box/rock_box_design.h"
 
@@ -351,6 +352,48 @@ TEST_SUITE("design.head_chute.impact_plate") {
     const HeadChuteDesign ds = design_head_chute(sticky);
     CHECK(ds.status == HeadChuteDesign::Status::constrained);
     CHECK(margin(ds, "stream does not stall at the impact plate") < 0.0);
+  }
+
+  TEST_CASE("the plate is struck inside the dynamic self-cleaning window, or the design says not") {
+    HeadChuteInput in = with_plate();
+    BuildUpProperties b;
+    b.tau_wa0 = 150.0;
+    b.phi_w = 25 * deg;
+    b.C_h = 800.0;
+    b.phi_t = 35 * deg;
+    b.mu_int = std::tan(35 * deg);
+    b.t_min = 4e-3;
+    b.rho_bulk = 2200.0;
+    in.build_up = b;
+    const auto find = [](const HeadChuteDesign& d) -> const DesignConstraint* {
+      for (const auto& k : d.constraints)
+        if (k.name.rfind("impact angle inside the dynamic self-cleaning window", 0) == 0)
+          return &k;
+      return nullptr;
+    };
+    const HeadChuteDesign d = design_head_chute(in);
+    REQUIRE(d.impact_plate);
+    const DesignConstraint* k = find(d);
+    REQUIRE(k != nullptr);
+    // The window at the plate's own impact speed, computed here: the margin is the distance of
+    // phi_imp inside it.
+    const FlatImpactPlate& p = *d.impact_plate;
+    const DynamicWindow w = dynamic_window(in.rho_s, p.v_in, b.phi_w, b.tau_wa0, b.mu_int);
+    REQUIRE(w.edges);
+    CHECK(k->margin ==
+          doctest::Approx(std::min(p.phi_imp - w.edges->phi_lo, w.edges->phi_hi - p.phi_imp) / deg)
+              .epsilon(1e-12));
+    CHECK(d.status == HeadChuteDesign::Status::designed);
+    // Adhesion of the order of the stream's momentum flux (Q = tau_wa / (rho_s v^2) near 1): no
+    // impact angle strips the plate.
+    in.build_up->tau_wa0 = 1e5;
+    const HeadChuteDesign sticky = design_head_chute(in);
+    const DesignConstraint* ks = find(sticky);
+    REQUIRE(ks != nullptr);
+    CHECK(ks->margin == doctest::Approx(-90.0));
+    CHECK(sticky.status == HeadChuteDesign::Status::constrained);
+    // Without the ore's strengths there is nothing to check.
+    CHECK(find(design_head_chute(with_plate())) == nullptr);
   }
 
   TEST_CASE("impossible impact-plate limits are input errors naming the key") {
