@@ -280,9 +280,9 @@ struct Simulation::State {
   /// Work of one particle update (integration, skin check, wall search), relative to which a
   /// listed pair's distance test and a touching pair's or wall contact's law evaluation cost
   /// this much: CPU time shares of the serial settle benchmark (docs/dem/parallel.md §6).
-  static constexpr double listed_pair_cost = 0.15;
-  static constexpr double active_pair_cost = 3.0;
-  static constexpr double active_wall_cost = 3.0;
+  static constexpr double listed_pair_cost = 0.5;
+  static constexpr double active_pair_cost = 2.0;
+  static constexpr double active_wall_cost = 2.0;
 
   /// Each owned particle's cost for the cuts: 1, plus half of each pair of the last list it is
   /// in (a pair's cost is shared by its two particles), plus its touching wall contacts, found
