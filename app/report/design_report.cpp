@@ -158,7 +158,10 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
     put("stream slope at the impact", "alpha_p", ip->stream_slope, Dimension::angle, "deg", STD);
     put("impact angle", "phi_imp", ip->phi_imp, Dimension::angle, "deg", STD);
     put("stream speed at the impact", "v_in", ip->v_in, Dimension::velocity, "m/s", STD);
-    put("stream speed leaving the plate", "v_out", ip->v_out, Dimension::velocity, "m/s", PUBR);
+    put("stream speed leaving the plate (impact model, used)", "v_out", ip->v_out,
+        Dimension::velocity, "m/s", PUBR);
+    put("stream speed leaving the plate (flow-round model, gravity-free)", "v_a",
+        ip->v_out_flow_round, Dimension::velocity, "m/s", DER);
     put("impact pressure on the plate", "p_imp", ip->pressure, Dimension::stress, "kPa", PUBR);
     put("impact plate lip, ahead of the pulley centre", "x_2", ip->lip.x, Dimension::length, "m",
         DER);

@@ -3,6 +3,7 @@
 #include "core/errors.h"
 #include "design/adhesion/critical_angle.h"
 #include "design/checks.h"
+#include "design/impact/flow_round.h"
 #include "design/impact/impact_plate.h"
 
 #include <fmt/format.h>
@@ -522,6 +523,7 @@ HeadChuteDesign design_head_chute(const HeadChuteInput& in) {
     fp.phi_imp = best.phi_imp;
     fp.v_in = best.v_hood_in;
     fp.v_out = best.v_hood_out;
+    fp.v_out_flow_round = flow_round_gravity_free_v_a(fp.v_in, in.liner.mu_w, fp.phi_imp);
     fp.pressure = in.rho_s * std::pow(fp.v_in * std::sin(fp.phi_imp), 2);
     // The plate reaches run_out beyond the farther of the centroid's and the lower boundary's
     // impacts, measured along it from the entry.

@@ -130,7 +130,10 @@ struct FlatImpactPlate {
   double phi_imp = 0.0;      ///< psi_p - alpha_p [rad]
   double v_in = 0.0;         ///< centroid speed at P [m/s]
   double v_out = 0.0;        ///< v_in (cos phi_imp - mu_w sin phi_imp), §4.4 [m/s]
-  double pressure = 0.0;     ///< p_imp = rho_s v_in^2 sin^2 phi_imp [Pa]
+  /// The §4.5 flow-round alternative, gravity-free (v_in^2 >> g h): v_in exp(-mu_w phi_imp), the
+  /// higher exit speed of a coherent stream; reported beside v_out, which the design uses [m/s].
+  double v_out_flow_round = 0.0;
+  double pressure = 0.0; ///< p_imp = rho_s v_in^2 sin^2 phi_imp [Pa]
 };
 
 struct HeadChuteDesign {

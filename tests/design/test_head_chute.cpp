@@ -280,6 +280,9 @@ TEST_SUITE("design.head_chute.impact_plate") {
     CHECK(
         p.v_out ==
         doctest::Approx(p.v_in * (std::cos(p.phi_imp) - mu * std::sin(p.phi_imp))).epsilon(1e-12));
+    // The flow-round alternative (§4.5, gravity-free) gives the higher exit speed.
+    CHECK(p.v_out_flow_round == doctest::Approx(p.v_in * std::exp(-mu * p.phi_imp)).epsilon(1e-12));
+    CHECK(p.v_out_flow_round > p.v_out);
     CHECK(p.pressure ==
           doctest::Approx(in.rho_s * std::pow(p.v_in * std::sin(p.phi_imp), 2)).epsilon(1e-12));
     CHECK(d.hood_entry_speed == doctest::Approx(p.v_in).epsilon(1e-12));
