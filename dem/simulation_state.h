@@ -280,9 +280,9 @@ struct Simulation::State {
   /// Work of one particle update (integration, skin check, wall search), relative to which a
   /// listed pair's distance test and a touching pair's or wall contact's law evaluation cost
   /// this much: CPU time shares of the serial settle benchmark (docs/dem/parallel.md §6).
-  static constexpr double listed_pair_cost = 0.5;
-  static constexpr double active_pair_cost = 2.0;
-  static constexpr double active_wall_cost = 2.0;
+  static constexpr double listed_pair_cost = 0.15;
+  static constexpr double active_pair_cost = 3.0;
+  static constexpr double active_wall_cost = 3.0;
 
   /// Each owned particle's cost for the cuts: 1, plus half of each pair of the last list it is
   /// in (a pair's cost is shared by its two particles), plus its touching wall contacts, found
@@ -466,17 +466,6 @@ struct Simulation::State {
     half_kick(particles, dt);
     if (has_liquid)
       update_liquid(particles, dt);
-    {  // TEMPORARY PROFILING
-      static double acc[5] = {};
-      std::visit([&](const auto& e) {
-        acc[0] += 1; acc[1] += double(particles.n_local); acc[2] += double(e.pairs.size());
-        acc[3] += double(e.pairs.active_count()); acc[4] += double(e.walls.active_count());
-      }, engine);
-      if (step == 10001 || step == 15001) {
-        fmt::print(stderr, "ACC rank {} step {} steps {} n {:.1f} L {:.1f} A {:.1f} W {:.1f} ghosts {}\n", c.rank(), step, acc[0], acc[1]/acc[0], acc[2]/acc[0], acc[3]/acc[0], acc[4]/acc[0], particles.ghost_count());
-        for (double& a : acc) a = 0;
-      }
-    }
   }
 
   static constexpr double rebalance_threshold = 1.05;

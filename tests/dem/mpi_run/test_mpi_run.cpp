@@ -381,6 +381,36 @@ TEST_CASE("checkpoints restart on the same rank count bit for bit and on another
   }
 }
 
+TEST_CASE("a restart is bit for bit wherever the checkpoint falls between re-cuts") {
+  // A restart has no contact lists yet to weigh the ranks' work by, so its first build must keep
+  // the bricks as the uninterrupted run does. Checkpoints spread over a settle that re-cuts often
+  // (docs/dem/parallel.md §6) land both where a re-cut is due and where it is not (without that
+  // rule, 0.056 s and 0.08 s diverge at 2 ranks, 0.05 s and 0.066 s at 4).
+  SimulationSetup s = cohesive_box(0.16, false);
+  s.time_step = 0.0;
+  s.packs = {{0, {{R, 1.0}}, {{0, 0, 0}, {box_width, box_width, 0.1}}, 400, {}}};
+  const double t_end = 0.09;
+  s.end_time = t_end;
+  const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                     fmt_name("chute_mpi_recut_np", comm().size(), ".bin");
+  std::uint64_t rebalances = 0;
+  for (const double t_checkpoint : {0.05, 0.056, 0.066, 0.08}) {
+    CAPTURE(t_checkpoint);
+    Simulation par(s, comm());
+    par.run_until(t_checkpoint);
+    par.write_checkpoint(file);
+    par.run_until(t_end);
+    rebalances = par.diagnostics().rebalances;
+    Simulation again = Simulation::restart(s, comm(), file);
+    again.run_until(t_end);
+    CHECK(again.steps() == par.steps());
+    require_identical(par, again);
+  }
+  // Re-cuts after the first decomposition happened, or the case tests nothing at P > 1.
+  if (comm().size() > 1)
+    CHECK(rebalances > 2);
+}
+
 TEST_CASE("a long settle agrees with the serial run as a bed: height, coordination, rest") {
   // 500 cohesive spheres settle into a bed over 0.6 s (about 5000 steps at the Rayleigh step).
   // Over long runs trajectories may diverge from round-off on, so the runs are compared as a bed,
