@@ -23,11 +23,14 @@ const Elastic mg_alloy{4.0e10, 0.35, 1800.0};
 const Elastic al_oxide{3.8e11, 0.23, 4000.0};
 const Elastic cast_iron{1.0e11, 0.25, 7000.0};
 
-Interaction frictionless(double e) {
+Interaction with_friction(double e, double mu) {
   Interaction in;
   in.restitution = e;
-  in.friction = 0.0;
+  in.friction = mu;
   return in;
+}
+Interaction frictionless(double e) {
+  return with_friction(e, 0.0);
 }
 
 struct ImpactRecord {
@@ -57,6 +60,16 @@ ImpactRecord record_impact(Simulation& sim, Overlap overlap, Force force, int ma
   return r;
 }
 
+/// record_impact for particles 0 and 1, touching when their centres are closer than `reach` (the
+/// sum of their radii); the force is particle 0's.
+ImpactRecord record_pair_impact(Simulation& sim, double reach, int max_steps) {
+  const auto overlap = [reach](const Simulation& q) {
+    return reach - norm(q.particles().position[0] - q.particles().position[1]);
+  };
+  const auto force = [](const Simulation& q) { return norm(q.particles().force[0]); };
+  return record_impact(sim, overlap, force, max_steps);
+}
+
 // Test 1: elastic normal impact of two identical spheres at 10 m/s each.
 void two_sphere_impact(const Elastic& m, double delta_um, double force_kN, double time_us) {
   const double R = 0.010;
@@ -65,12 +78,7 @@ void two_sphere_impact(const Elastic& m, double delta_um, double force_kN, doubl
   Simulation sim(s);
   sim.add_particle(0, R, {-R - 1e-5, 0, 0}, {v, 0, 0});
   sim.add_particle(0, R, {R + 1e-5, 0, 0}, {-v, 0, 0});
-  const auto overlap = [&](const Simulation& q) {
-    const auto& p = q.particles();
-    return 2.0 * R - norm(p.position[0] - p.position[1]);
-  };
-  const auto force = [](const Simulation& q) { return norm(q.particles().force[0]); };
-  const ImpactRecord r = record_impact(sim, overlap, force, 100000);
+  const ImpactRecord r = record_pair_impact(sim, 2.0 * R, 100000);
   const double m_i = sphere_mass(m.rho, R);
   const HertzImpact h =
       hertz_impact(0.5 * m_i, 0.5 * R, effective_modulus(m.E, m.nu, m.E, m.nu), 2.0 * v);
@@ -159,9 +167,7 @@ TEST_CASE("Chung & Ooi test 4: oblique impact of an Al oxide sphere at constant 
   const double V = 3.9;
   const double mu = 0.092;
   const double e = 0.98;
-  Interaction in;
-  in.restitution = e;
-  in.friction = mu;
+  const Interaction in = with_friction(e, mu);
   struct Case {
     double theta_deg, e_t;
   };
@@ -190,9 +196,7 @@ TEST_CASE("Chung & Ooi test 5: oblique impact, gross sliding gives Psi_2 = Psi_1
   const double R = 1e-5;
   const double Vn = 5.0;
   const double mu = 0.3;
-  Interaction in;
-  in.restitution = 1.0;
-  in.friction = mu;
+  const Interaction in = with_friction(1.0, mu);
   for (const double psi1 : {8.0, 10.0, 14.0}) {
     CAPTURE(psi1);
     PlaneImpact p = plane_impact(steel, R, {psi1 * mu * Vn, -Vn, 0}, {}, in, 2e-10);
@@ -213,9 +217,7 @@ TEST_CASE("Chung & Ooi test 6: spinning sphere on a plane, sliding regime beta =
   const double Vn = 0.2;
   const double mu = 0.4;
   const double e = 0.5;
-  Interaction in;
-  in.restitution = e;
-  in.friction = mu;
+  const Interaction in = with_friction(e, mu);
   // The rigid-body relations need a friction impulse of μ (1+e) m V_n, i.e. friction μ F_n with
   // F_n >= 0 all through the contact. With the tensile end force allowed (limit_force off) the
   // Coulomb limit μ|F_n| keeps acting while the dashpot pulls, and β comes out lower (about
@@ -244,9 +246,7 @@ TEST_CASE("Chung & Ooi test 7: identical spheres with mirror spins keep their sp
   const Elastic copper{1.2e11, 0.35, 8900.0};
   const double R = 0.1;
   const double v = 0.2;
-  Interaction in;
-  in.restitution = 0.5;
-  in.friction = 0.4;
+  const Interaction in = with_friction(0.5, 0.4);
   for (const Elastic& m : {al_alloy, copper})
     for (const double w : {0.2, 2.0, 10.0, 22.0}) {
       CAPTURE(w);
@@ -255,11 +255,7 @@ TEST_CASE("Chung & Ooi test 7: identical spheres with mirror spins keep their sp
       // Spins +ω and −ω about the same axis z: the contact surfaces co-move, so no slip.
       sim.add_particle(0, R, {-R - 1e-6, 0, 0}, {v, 0, 0}, {0, 0, w});
       sim.add_particle(0, R, {R + 1e-6, 0, 0}, {-v, 0, 0}, {0, 0, -w});
-      const auto overlap = [&](const Simulation& q) {
-        return 2.0 * R - norm(q.particles().position[0] - q.particles().position[1]);
-      };
-      const auto force = [](const Simulation& q) { return norm(q.particles().force[0]); };
-      record_impact(sim, overlap, force, 1000000);
+      record_pair_impact(sim, 2.0 * R, 1000000);
       const auto& q = sim.particles();
       CHECK(q.angular_velocity[0].z == doctest::Approx(w).epsilon(1e-9));
       CHECK(q.angular_velocity[1].z == doctest::Approx(-w).epsilon(1e-9));
@@ -279,9 +275,7 @@ TEST_CASE("Chung & Ooi test 8: spinning sphere on a large, heavy, stiff sphere (
   const double Vn = 0.2;
   const double mu = 0.4;
   const double e = 0.5;
-  Interaction in;
-  in.restitution = e;
-  in.friction = mu;
+  const Interaction in = with_friction(e, mu);
   for (const double tan_theta : {4.0, 8.0}) {
     CAPTURE(tan_theta);
     const double Vst = Vn * tan_theta;
@@ -291,11 +285,7 @@ TEST_CASE("Chung & Ooi test 8: spinning sphere on a large, heavy, stiff sphere (
     Simulation sim(s);
     sim.add_particle(0, R1, {0, R2 + R1 + 1e-6, 0}, {0, -Vn, 0}, {0, 0, Vst / R1});
     sim.add_particle(1, R2, {0, 0, 0});
-    const auto overlap = [&](const Simulation& q) {
-      return R1 + R2 - norm(q.particles().position[0] - q.particles().position[1]);
-    };
-    const auto force = [](const Simulation& q) { return norm(q.particles().force[0]); };
-    record_impact(sim, overlap, force, 1000000);
+    record_pair_impact(sim, R1 + R2, 1000000);
     const auto& q = sim.particles();
     const double e_r = (q.velocity[0].y - q.velocity[1].y) / Vn;
     const double X = 3.5 * mu * (1.0 + e_r) * Vn / Vst;
