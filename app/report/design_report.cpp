@@ -333,7 +333,8 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
   // DXF for CAD, metres, one layer per part.
   DxfWriter dxf;
   dxf.layer("PULLEY", 7);
-  dxf.layer("HOOD", 1);
+  const char* deflector_layer = d.impact_plate ? "IMPACT_PLATE" : "HOOD";
+  dxf.layer(deflector_layer, 1);
   dxf.layer("SPOON", 3);
   dxf.layer("STREAM", 5);
   dxf.layer("BELT", 4);
@@ -345,7 +346,7 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
       v.emplace_back(p.x, p.y);
     return v;
   };
-  dxf.polyline("HOOD", to_pairs(d.hood_outline()));
+  dxf.polyline(deflector_layer, to_pairs(d.hood_outline()));
   dxf.polyline("SPOON", to_pairs(d.spoon_outline()));
   if (d.envelopes.centroid) {
     std::vector<std::pair<double, double>> st;
