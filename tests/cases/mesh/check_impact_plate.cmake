@@ -1,6 +1,7 @@
 # Runs `chute design` and `chute mesh` on a case with design.impact_plate: the design meets every
-# constraint and reports the plate's impact angle within its allowed maximum (30 deg); the mesh
-# has an impact_plate part (STL, VTP, OFF) and no hood.
+# constraint and reports the plate's impact angle within its allowed maximum (30 deg), and the
+# DXF draws the plate on its own layer; the mesh has an impact_plate part (STL, VTP, OFF) and no
+# hood.
 execute_process(COMMAND ${CHUTE} design ${CASE} -o ${OUT}/design --json RESULT_VARIABLE rc
                 OUTPUT_VARIABLE json ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -9,6 +10,10 @@ endif()
 string(JSON phi ERROR_VARIABLE e GET "${json}" design "impact angle" value)
 if(e OR NOT phi GREATER 0.0 OR phi GREATER 0.5236)
   message(FATAL_ERROR "impact angle ${phi} rad is not in (0, 30 deg]: ${e}")
+endif()
+file(READ ${OUT}/design/chute.dxf dxf)
+if(NOT dxf MATCHES "IMPACT_PLATE" OR dxf MATCHES "HOOD")
+  message(FATAL_ERROR "chute.dxf does not draw the plate on its IMPACT_PLATE layer (or has a hood)")
 endif()
 execute_process(COMMAND ${CHUTE} mesh ${CASE} -o ${OUT}/mesh --json RESULT_VARIABLE rc
                 OUTPUT_VARIABLE json ERROR_VARIABLE err)
