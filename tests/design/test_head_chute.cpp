@@ -18,6 +18,19 @@ constexpr double deg = std::numbers::pi / 180.0;
 HeadChuteInput typical() {
   return chute::testing::typical_head_chute();
 }
+
+/// The build-up strengths of a wet ore on the typical input's ceramic liner (phi_w 25 deg).
+BuildUpProperties ceramic_wet_ore() {
+  BuildUpProperties b;
+  b.tau_wa0 = 150.0;
+  b.phi_w = 25 * deg;
+  b.C_h = 800.0;
+  b.phi_t = 35 * deg;
+  b.mu_int = std::tan(35 * deg);
+  b.t_min = 4e-3;
+  b.rho_bulk = 2200.0;
+  return b;
+}
 } // namespace
 
 TEST_SUITE("design.head_chute") {
@@ -88,15 +101,7 @@ TEST_SUITE("design.head_chute") {
 
   TEST_CASE("the build-up check runs where the stream lands on the spoon") {
     HeadChuteInput in = typical();
-    BuildUpProperties b;
-    b.tau_wa0 = 150.0;
-    b.phi_w = 25 * deg;
-    b.C_h = 800.0;
-    b.phi_t = 35 * deg;
-    b.mu_int = std::tan(35 * deg);
-    b.t_min = 4e-3;
-    b.rho_bulk = 2200.0;
-    in.build_up = b;
+    in.build_up = ceramic_wet_ore();
     const HeadChuteDesign d = design_head_chute(in);
     REQUIRE(d.spoon_build_up);
     // A 5 deg glancing landing at several m/s scours a thin film: no layer thicker than one
@@ -359,14 +364,7 @@ TEST_SUITE("design.head_chute.impact_plate") {
 
   TEST_CASE("the plate is struck inside the dynamic self-cleaning window, or the design says not") {
     HeadChuteInput in = with_plate();
-    BuildUpProperties b;
-    b.tau_wa0 = 150.0;
-    b.phi_w = 25 * deg;
-    b.C_h = 800.0;
-    b.phi_t = 35 * deg;
-    b.mu_int = std::tan(35 * deg);
-    b.t_min = 4e-3;
-    b.rho_bulk = 2200.0;
+    const BuildUpProperties b = ceramic_wet_ore();
     in.build_up = b;
     const auto find = [](const HeadChuteDesign& d) -> const DesignConstraint* {
       for (const auto& k : d.constraints)
