@@ -64,8 +64,7 @@ std::string profile_svg(const design::HeadChuteDesign& d, const VerificationResu
     }
     plot.line(name, x, y, colour);
   };
-  outline(d.hood_outline(),
-          d.impact_plate ? "impact plate (with its extension)" : "hood (with its extension)", 0);
+  outline(d.hood_outline(), fmt::format("{} (with its extension)", d.deflector_name()), 0);
   outline(d.spoon_outline(), "spoon (with its lead-in)", 4);
   // The envelopes are flown freely: drawn only up to where they meet the hood.
   const auto hood_points = d.hood_outline(0.02);

@@ -269,7 +269,7 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
   std::vector<double> hx, hy, sx, sy;
   for (const auto& p : d.hood_outline())
     hx.push_back(p.x), hy.push_back(p.y);
-  draw.line(d.impact_plate ? "impact plate" : "hood", hx, hy, 1);
+  draw.line(d.deflector_name(), hx, hy, 1);
   for (const auto& p : d.spoon_outline())
     sx.push_back(p.x), sy.push_back(p.y);
   draw.line("spoon", sx, sy, 2);

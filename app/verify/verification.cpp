@@ -412,7 +412,7 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
   add("mass flow through the chute", "kg/s", r.inflow_rate,
       t.size() >= 2 ? std::optional<double>(r.outflow_rate) : std::nullopt,
       "design throughput against the outflow over the second half");
-  const std::string deflector = d.impact_plate ? "impact plate" : "hood";
+  const std::string deflector = d.deflector_name();
   add(fmt::format("first impact on the {} (x)", deflector), "m",
       first_crossing(d.envelopes.upper, d.hood_outline(0.02)), quantile(s.hood_contact_x, 0.05),
       fmt::format("upper envelope meets the {0}; simulated: 5 % of {0} contacts lie upstream",

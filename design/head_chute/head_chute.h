@@ -170,6 +170,8 @@ struct HeadChuteDesign {
   Point2 deflector_stream_side() const;
   /// The mesh part name of the deflector: "hood" or "impact_plate".
   const char* deflector_part() const { return impact_plate ? "impact_plate" : "hood"; }
+  /// Its name in reports: "hood" or "impact plate".
+  const char* deflector_name() const { return impact_plate ? "impact plate" : "hood"; }
   /// The spoon as built: the lead-in back plate, then the arc.
   std::vector<Point2> spoon_outline(double step = 0.02) const;
   // Free parameters chosen.
