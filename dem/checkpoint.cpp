@@ -250,7 +250,7 @@ Fingerprint fingerprint_of(const Simulation& sim, const WallSet& walls, double d
     f.species.push_back(sp.name);
   f.time_step = dt;
   f.domain = sim.setup().domain;
-  f.triangles = walls.triangle_count();
+  f.triangles = walls.global_triangle_count();
   f.planes = walls.plane_count();
   f.streams = sim.setup().streams.size();
   f.packs = sim.setup().packs.size();
@@ -305,10 +305,17 @@ void Simulation::write_checkpoint(const std::filesystem::path& path,
     put_string(out, rng.str());
     for (const StreamInserter& st : s.streams)
       out.put(st.state());
-    // Moving walls: their vertices and motions (the derived data is recomputed on restart).
-    out.put(static_cast<std::uint64_t>(s.walls.vertex_count()));
-    put_vector(out, s.walls.vertex, s.walls.vertex_count());
+    // Moving walls: their vertices and motions (the derived data is recomputed on restart). A
+    // moving part is whole on every rank, and moves alike on all; still parts keep their input
+    // vertices, whatever part of them a rank holds.
     out.put(static_cast<std::uint64_t>(s.walls.part_count()));
+    for (std::size_t part = 0; part < s.walls.part_count(); ++part) {
+      const bool moving = s.walls.part_moving[part] != 0;
+      const std::uint32_t v0 = s.walls.part_vertex_begin[part];
+      const std::size_t n = moving ? s.walls.part_vertex_begin[part + 1] - v0 : 0U;
+      out.put(static_cast<std::uint64_t>(n));
+      out.put(std::span<const Vec3>(s.walls.vertex.data() + v0, n));
+    }
     put_vector(out, s.walls.part_motion, s.walls.part_count());
     put_vector(out, s.walls.part_surface_axis, s.walls.part_count());
     put_vector(out, s.walls.part_surface_linear, s.walls.part_count());
@@ -388,9 +395,15 @@ void Simulation::load_checkpoint(const std::filesystem::path& checkpoint,
       for (StreamInserter& st : s.streams)
         st.restore(in.get<StreamInserter::State>());
       WallSet& w = s.walls;
-      CHUTE_REQUIRE(in.get<std::uint64_t>() == w.vertex_count(), "wall vertex count");
-      w.vertex = get_vector<Vec3>(in, w.vertex_count());
       CHUTE_REQUIRE(in.get<std::uint64_t>() == w.part_count(), "wall part count");
+      for (std::size_t part = 0; part < w.part_count(); ++part) {
+        const auto n = static_cast<std::size_t>(in.get<std::uint64_t>());
+        const std::uint32_t v0 = w.part_vertex_begin[part];
+        CHUTE_REQUIRE(n == (w.part_moving[part] != 0 ? w.part_vertex_begin[part + 1] - v0 : 0U),
+                      "moving wall vertex count");
+        const std::vector<Vec3> moved = get_vector<Vec3>(in, n);
+        std::copy(moved.begin(), moved.end(), w.vertex.begin() + v0);
+      }
       w.part_motion = get_vector<RigidMotion>(in, w.part_count());
       w.part_surface_axis = get_vector<Vec3>(in, w.part_count());
       w.part_surface_linear = get_vector<Vec3>(in, w.part_count());

@@ -109,7 +109,9 @@ std::size_t add_pair_forces(ParticleStore& p, PairList& list, const PairTable<La
 
 /// Adds every wall force to the owned particles.
 /// Time integrals of the contact forces each wall triangle takes, for impact pressure and shear
-/// on liners (docs/dem/solver.md): per triangle (WallSet index) the normal impulse (positive
+/// on liners (docs/dem/solver.md): per triangle (whole-mesh number, WallSet::global_triangle:
+/// 16 bytes per triangle, so a rank holding part of the mesh still adds into the same arrays as
+/// every other) the normal impulse (positive
 /// pressing the liner, negative where adhesion pulls it) and the shear impulse magnitude [N s].
 struct WallLoadAccumulator {
   std::vector<double> normal;
@@ -135,8 +137,9 @@ std::size_t add_wall_forces(ParticleStore& p, WallContacts& contacts, const Wall
                             if (loads != nullptr && hit.feature != WallFeature::plane) {
                               // The liner takes -F; its normal points along n towards the particle.
                               const double f_n = dot(c.force, g.n);
-                              loads->normal[hit.index] += f_n * dt;
-                              loads->shear[hit.index] += norm(c.force - f_n * g.n) * dt;
+                              const std::uint32_t t = walls.global_triangle(hit.index);
+                              loads->normal[t] += f_n * dt;
+                              loads->shear[t] += norm(c.force - f_n * g.n) * dt;
                             }
                           }
                           return c.active;

@@ -54,6 +54,13 @@ std::string duration(double seconds) {
 
 } // namespace
 
+std::string decomposition_summary(const Diagnostics& final, int ranks) {
+  return fmt::format("dem: {} ranks, load imbalance {:.3g} at the last list build, {} "
+                     "decompositions; wall triangles held per rank at most {} of {}",
+                     ranks, final.load_imbalance, final.rebalances, final.max_wall_triangles,
+                     final.wall_triangles);
+}
+
 std::filesystem::path checkpoint_file(const std::filesystem::path& out_dir) {
   return out_dir / "checkpoint.bin";
 }

@@ -8,6 +8,7 @@
 #include <functional>
 #include <ostream>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace chute::dem {
@@ -39,6 +40,10 @@ struct RunObserver {
 RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir,
                            std::ostream* progress, const RunObserver& observer = {},
                            std::span<const double> resumed = {});
+
+/// One line on how a parallel run shared its work: ranks, load imbalance, decompositions and the
+/// wall triangles the fullest rank held (docs/dem/parallel.md §5, §6).
+std::string decomposition_summary(const Diagnostics& final, int ranks);
 
 /// Where run_with_output keeps the checkpoint of a run writing to `out_dir`.
 std::filesystem::path checkpoint_file(const std::filesystem::path& out_dir);

@@ -19,6 +19,7 @@ namespace chute::dem {
 struct Box {
   Vec3 lo;
   Vec3 hi;
+  friend constexpr bool operator==(const Box&, const Box&) = default;
 };
 
 /// One size class of a particle size distribution: spheres of radius R make up this fraction of

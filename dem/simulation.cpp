@@ -23,7 +23,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <span>
 #include <type_traits>
@@ -109,11 +111,11 @@ Simulation::Simulation(SimulationSetup setup, const parallel::Communicator& comm
 Simulation::Simulation(SimulationSetup setup, const parallel::Communicator* comm,
                        bool insert_packs) {
   if (comm == nullptr) {
-    init(std::move(setup), insert_packs);
+    init(std::move(setup), insert_packs, false);
     return;
   }
   // Set-up is local work on every rank (the same on all): its input errors are collective.
-  comm->collective([&] { init(std::move(setup), insert_packs); });
+  comm->collective([&] { init(std::move(setup), insert_packs, true); });
   State& s = *state_;
   s.comm = comm;
   if (comm->rank() != 0)
@@ -121,7 +123,7 @@ Simulation::Simulation(SimulationSetup setup, const parallel::Communicator* comm
   s.global_count = comm->sum(static_cast<std::uint64_t>(s.particles.n_local));
 }
 
-void Simulation::init(SimulationSetup setup, bool insert_packs) {
+void Simulation::init(SimulationSetup setup, bool insert_packs, bool distributed) {
   validate(setup.properties, setup.model);
   validate_domain(setup);
   state_ = std::make_unique<State>(std::move(setup));
@@ -130,7 +132,12 @@ void Simulation::init(SimulationSetup setup, bool insert_packs) {
   s.skin = cfg.skin > 0.0 ? cfg.skin : 0.4 * smallest_radius(cfg);
   if (!(s.skin < 1e29))
     s.skin = 1e-3; // no insertion given: particles come from the caller (tests)
-  s.walls = WallSet::build(cfg.meshes, cfg.planes);
+  // A parallel run never holds the whole mesh: until the first build knows the bricks, only the
+  // moving parts (an empty region keeps no still triangle).
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  s.walls = WallSet::build(
+      cfg.meshes, cfg.planes,
+      distributed ? std::optional<Box>(Box{{inf, inf, inf}, {-inf, -inf, -inf}}) : std::nullopt);
   for (std::size_t k = 0; k < cfg.meshes.size(); ++k)
     if (const auto& m = cfg.meshes[k].motion) {
       s.walls.set_motion(k, RigidMotion{m->velocity, m->angular_velocity, m->centre});
@@ -291,6 +298,8 @@ Diagnostics Simulation::diagnostics() const {
   d.wall_contacts = s.wall_contacts;
   d.neighbour_pairs = std::visit([](const auto& e) { return e.pairs.size(); }, s.engine);
   d.list_builds = s.builds;
+  d.wall_triangles = s.walls.global_triangle_count();
+  d.max_wall_triangles = s.walls.triangle_count();
   if (s.comm == nullptr)
     return d;
 
@@ -340,14 +349,16 @@ Diagnostics Simulation::diagnostics() const {
       static_cast<std::size_t>(s.comm->max(static_cast<std::uint64_t>(h.neighbours)));
   d.max_halo_bytes =
       static_cast<std::size_t>(s.comm->max(static_cast<std::uint64_t>(h.bytes_per_forward)));
+  d.max_wall_triangles =
+      static_cast<std::size_t>(s.comm->max(static_cast<std::uint64_t>(d.max_wall_triangles)));
   return d;
 }
 
 void Simulation::track_wall_loads() {
   State& s = *state_;
   s.wall_loads.emplace();
-  s.wall_loads->normal.assign(s.walls.triangle_count(), 0.0);
-  s.wall_loads->shear.assign(s.walls.triangle_count(), 0.0);
+  s.wall_loads->normal.assign(s.walls.global_triangle_count(), 0.0);
+  s.wall_loads->shear.assign(s.walls.global_triangle_count(), 0.0);
   s.wall_loads_since = s.time;
 }
 

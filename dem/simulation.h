@@ -44,6 +44,9 @@ struct Diagnostics {
   std::size_t max_ghosts = 0;          ///< on the rank holding most
   std::size_t max_halo_neighbours = 0; ///< ranks one rank exchanges with (messages per step)
   std::size_t max_halo_bytes = 0;      ///< one rank's bytes sent per step's forward update
+  // Wall mesh held per rank (docs/dem/parallel.md §5): the whole mesh when serial.
+  std::size_t wall_triangles = 0;     ///< triangles of the whole mesh
+  std::size_t max_wall_triangles = 0; ///< triangles on the rank holding most
 };
 
 class Simulation {
@@ -146,7 +149,9 @@ public:
 
 private:
   Simulation(SimulationSetup setup, const parallel::Communicator* comm, bool insert_packs = true);
-  void init(SimulationSetup setup, bool insert_packs);
+  /// `distributed`: the walls start as the moving parts only; each rank's first build adds the
+  /// triangles near its brick (docs/dem/parallel.md §5).
+  void init(SimulationSetup setup, bool insert_packs, bool distributed);
   void load_checkpoint(const std::filesystem::path& checkpoint, std::vector<double>* caller_state);
   struct State;
   std::unique_ptr<State> state_;

@@ -67,6 +67,17 @@ inline bool inside(const Box& b, const Vec3& x) {
          x.z <= b.hi.z;
 }
 
+/// `b` grown by d on every side.
+inline Box grown(const Box& b, double d) {
+  return {b.lo - Vec3{d, d, d}, b.hi + Vec3{d, d, d}};
+}
+
+/// Whether `outer` holds all of `inner`.
+inline bool contains(const Box& outer, const Box& inner) {
+  return outer.lo.x <= inner.lo.x && outer.lo.y <= inner.lo.y && outer.lo.z <= inner.lo.z &&
+         outer.hi.x >= inner.hi.x && outer.hi.y >= inner.hi.y && outer.hi.z >= inner.hi.z;
+}
+
 } // namespace simulation_detail
 
 /// Below this many particles the store is never re-sorted by cell.
@@ -264,12 +275,24 @@ struct Simulation::State {
           const double cutoff = 2.0 * e.contact_distance_factor * global_radius + skin;
           halo.build(c, decomposition, cutoff, particles);
           e.pairs.build(particles, e.contact_distance_factor, skin);
-          // The wall search keeps only the triangles this rank's particles can reach before the
-          // next build: its brick grown by the largest reach (docs/dem/parallel.md §6).
+          // This rank holds and searches only the triangles its particles can reach before the
+          // next build: its brick grown by the largest reach (docs/dem/parallel.md §5, §6). Any
+          // subset covering that region gives the same forces, so it is rebuilt only when the
+          // bricks or the reach have moved by more than a slack; contact history is keyed by
+          // whole-mesh numbers, so it carries over.
           const double reach = e.contact_distance_factor * global_radius + skin;
           const Box& brick = decomposition.brick(c.rank());
-          e.walls.set_region(
-              Box{brick.lo - Vec3{reach, reach, reach}, brick.hi + Vec3{reach, reach, reach}});
+          using simulation_detail::contains, simulation_detail::grown;
+          const Box region = grown(brick, reach);
+          const Vec3 span = region.hi - region.lo;
+          const double slack = wall_slack * std::max({span.x, span.y, span.z});
+          if (!walls.region || !contains(*walls.region, region) ||
+              !contains(grown(region, 2.0 * slack), *walls.region)) {
+            WallSet subset = WallSet::build(setup.meshes, setup.planes, grown(region, slack));
+            subset.take_motion_state(walls);
+            walls = std::move(subset);
+          }
+          e.walls.set_region(region);
           e.walls.build(particles, walls, e.contact_distance_factor, skin);
         },
         engine);
@@ -468,6 +491,11 @@ struct Simulation::State {
       update_liquid(particles, dt);
   }
 
+  /// The wall subset covers the needed region grown by this fraction of its largest extent, and
+  /// is rebuilt once the needed region leaves it or it exceeds the needed region by twice that:
+  /// on the quick chute verification, 7 instead of 41 subset builds per rank at 2 ranks, 11
+  /// instead of 76 at 4, for 20 % more triangles held (docs/dem/parallel.md §5).
+  static constexpr double wall_slack = 0.05;
   static constexpr double rebalance_threshold = 1.05;
   static constexpr std::uint64_t rebalance_min_steps = 100;
   std::uint64_t last_rebalance_step = 0; ///< the step of the last re-cut

@@ -124,9 +124,7 @@ int run_simulate_on(const CommonOptions& options, const std::string& restart, So
   if (!root)
     return 0;
   if (comm != nullptr)
-    std::cerr << fmt::format("dem: {} ranks, load imbalance {:.3g} at the last list build, {} "
-                             "decompositions\n",
-                             comm->size(), run.final.load_imbalance, run.final.rebalances);
+    std::cerr << dem::decomposition_summary(run.final, comm->size()) << '\n';
   Report rep = run_report(sim, run);
   emit(rep, "simulate", options,
        {{"command", "simulate"}, {"case_file", options.case_file}, {"case_name", c.name}});

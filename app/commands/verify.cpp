@@ -261,6 +261,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     comm->abort_on_error(run_dem);
   if (!root)
     return 0;
+  if (comm != nullptr)
+    std::cerr << dem::decomposition_summary(run.final, comm->size()) << '\n';
   const VerificationResult r = probes.evaluate(
       ctx.carry_back ? std::optional<double>(ctx.carry_back->carry_back_rate) : std::nullopt);
   const LinerStress stress = liner_stress(sim.setup().meshes, loads);

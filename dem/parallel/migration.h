@@ -30,7 +30,8 @@ namespace chute::dem::parallel {
 /// (carrier id, partner): for a pair the partner is the other particle's id and the record is
 /// the pair's history in the pair list's canonical orientation (smaller id first, so it needs no
 /// flip on any rank); for a wall contact the partner is the wall feature as WallContacts numbers
-/// it (triangle index, or triangle count + plane index; every rank holds the same WallSet).
+/// it: the whole-mesh number of the triangle, or the whole-mesh triangle count + plane index, the
+/// same on every rank whatever part of the mesh each holds.
 struct HistoryRecords {
   explicit HistoryRecords(std::size_t doubles_per_record = 0) : history_size(doubles_per_record) {}
 

@@ -22,11 +22,7 @@ std::uint64_t axis_cell(double x, double lo, double cell, std::uint64_t n) {
 } // namespace
 
 void WallContacts::set_region(const std::optional<Box>& region) {
-  const auto same = [](const Box& a, const Box& b) {
-    return a.lo.x == b.lo.x && a.lo.y == b.lo.y && a.lo.z == b.lo.z && a.hi.x == b.hi.x &&
-           a.hi.y == b.hi.y && a.hi.z == b.hi.z;
-  };
-  if (region.has_value() == region_.has_value() && (!region || same(*region, *region_)))
+  if (region == region_)
     return;
   region_ = region;
   grid_built_ = false; // rebuilt with the new region at the next build
@@ -135,7 +131,7 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
     for (std::size_t i = 0; i < n_built_; ++i)
       for (std::uint32_t c = begin_[i]; c < begin_[i + 1]; ++c)
         if (active_[c] != 0)
-          carried_.push_back({id_built_[i], feature_[c], c});
+          carried_.push_back({id_built_[i], global_[c], c});
   old_history_.swap(history_);
   // Imported records (migration) act as further active candidates of the old lists.
   if (!import_id_.empty()) {
@@ -201,6 +197,9 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
   }
 
   const std::size_t nc = feature_.size();
+  global_.resize(nc);
+  for (std::size_t c = 0; c < nc; ++c)
+    global_[c] = walls.global_feature(feature_[c]);
   history_.assign(nc * hs, 0.0);
   active_.assign(nc, 0);
   hit_.assign(nc, 0);
@@ -210,7 +209,7 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
   if (!carried_.empty())
     for (std::size_t i = 0; i < n; ++i)
       for (std::uint32_t c = begin_[i]; c < begin_[i + 1]; ++c) {
-        const Carried key{p.id[i], feature_[c], 0};
+        const Carried key{p.id[i], global_[c], 0};
         const auto it = std::lower_bound(
             carried_.begin(), carried_.end(), key, [](const Carried& a, const Carried& b) {
               return std::tie(a.id, a.feature) < std::tie(b.id, b.feature);

@@ -5,7 +5,8 @@
 // f_c R_i + skin and every plane wall within that distance, so between rebuilds (relative motion of
 // particle and wall below the skin) no contact is missed. Each candidate (particle, triangle or
 // plane) holds history_size doubles of contact history and an active flag; at a rebuild the
-// history of active contacts is carried by (particle global id, feature). for_each_contact()
+// history of active contacts is carried by (particle global id, whole-mesh feature number), so it
+// survives a change of the WallSet's subset (docs/dem/parallel.md §5). for_each_contact()
 // resolves, per step and without allocating, which candidates touch: one contact per geometric
 // face, edge or corner (WallSet::classify / accepts), one per plane, and one where two faces of a
 // part meet in a shallow concave crease (WallSet::crease_merge_cos). When a particle slides from
@@ -43,7 +44,8 @@ public:
   /// Rebuilds the candidate lists for the owned particles [0, n_local): triangles at distance
   /// <= f_c R_i + skin, planes at signed distance <= f_c R_i + skin. Requires f_c >= 1 and a finite
   /// skin >= 0 (chute::InternalError otherwise). History of contacts that were active is carried by
-  /// (particle id, triangle or plane).
+  /// (particle id, whole-mesh number of the triangle or plane), also onto another subset of the
+  /// same mesh.
   void build(const ParticleStore& p, const WallSet& walls, double contact_distance_factor,
              double skin);
 
@@ -71,17 +73,19 @@ public:
                     double contact_distance_factor, F&& f);
 
   /// Calls f(ParticleId id, std::uint32_t feature, std::span<const double> history) for every
-  /// active candidate of the last build (docs/dem/parallel.md §4.3: history export for migration).
+  /// active candidate of the last build, the feature by its whole-mesh number
+  /// (WallSet::global_feature; docs/dem/parallel.md §4.3: history export for migration).
   template <class F> void for_each_active_history(F&& f) const {
     for (std::size_t i = 0; i < n_built_; ++i)
       for (std::uint32_t c = begin_[i]; c < begin_[i + 1]; ++c)
         if (active_[c] != 0)
-          f(id_built_[i], feature_[c],
+          f(id_built_[i], global_[c],
             std::span<const double>(history_.data() + std::size_t{c} * history_size_,
                                     history_size_));
   }
-  /// Queues a history record for the next build(): the candidate (id, feature) of the new lists
-  /// takes these values and starts active, if it exists. build() empties the queue.
+  /// Queues a history record for the next build(): the candidate (id, feature) of the new lists,
+  /// the feature by its whole-mesh number, takes these values and starts active, if it exists.
+  /// build() empties the queue.
   void import_history(ParticleId id, std::uint32_t feature, std::span<const double> history);
 
   /// Contacts that held state after the last pass.
@@ -133,6 +137,7 @@ private:
   // Candidates, grouped by particle: particle i owns [begin_[i], begin_[i+1]).
   std::vector<std::uint32_t> begin_{0};
   std::vector<std::uint32_t> feature_; ///< triangle t, or triangle_count + plane index
+  std::vector<std::uint32_t> global_;  ///< the same feature's whole-mesh number
   std::vector<double> history_;
   std::vector<std::uint8_t> active_;
   std::size_t active_count_ = 0;

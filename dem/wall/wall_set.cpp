@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <tuple>
 
@@ -56,41 +57,86 @@ std::vector<PlaneWall> box_planes(const Box& box, std::uint32_t species) {
           {"box_z_max", species, box.hi, {0.0, 0.0, -1.0}}};
 }
 
-WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<PlaneWall>& planes) {
+WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<PlaneWall>& planes,
+                       const std::optional<Box>& region) {
   WallSet w;
+  w.region = region;
   std::vector<std::uint8_t> part_has_flags;
+  std::vector<std::size_t> part_source_begin; // whole-mesh number of each part's first triangle
   w.part_vertex_begin.push_back(0);
   w.part_triangle_begin.push_back(0);
+  std::size_t source_triangles = 0;
   for (std::size_t p = 0; p < meshes.size(); ++p) {
     const geometry::TriMesh& m = meshes[p].mesh;
     const std::string name = m.part.empty() ? "meshes[" + std::to_string(p) + "]" : m.part;
-    const std::size_t vo = w.vertex.size();
-    for (std::size_t v = 0; v < m.vertices.size(); ++v) {
-      const Vec3 x = to_dem(m.vertices[v]);
-      if (!finite(x))
+    for (std::size_t v = 0; v < m.vertices.size(); ++v)
+      if (const Vec3 x = to_dem(m.vertices[v]); !finite(x))
         throw geometry::InvalidMesh(
             name, "finite", "vertex " + std::to_string(v) + " = " + text(x) + " is not finite");
-      w.vertex.push_back(x);
-    }
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-      std::array<std::uint32_t, 3> g{};
-      for (std::size_t k = 0; k < 3; ++k) {
-        const std::uint32_t i = m.triangles[t][k];
+      for (const std::uint32_t i : m.triangles[t])
         if (i >= m.vertices.size())
           throw geometry::InvalidMesh(name, "read",
                                       "triangle " + std::to_string(t) + " uses vertex " +
                                           std::to_string(i) + " of " +
                                           std::to_string(m.vertices.size()));
-        g[k] = u32(vo + i);
-      }
-      const Vec3 a = w.vertex[g[0]], b = w.vertex[g[1]], c = w.vertex[g[2]];
+      const Vec3 a = to_dem(m.vertices[m.triangles[t][0]]);
+      const Vec3 b = to_dem(m.vertices[m.triangles[t][1]]);
+      const Vec3 c = to_dem(m.vertices[m.triangles[t][2]]);
       const double l2 = std::max({norm2(b - a), norm2(c - b), norm2(a - c)});
       if (!(norm(cross(b - a, c - a)) > 1e-12 * l2))
         throw geometry::InvalidMesh(name, "degenerate faces",
                                     "triangle " + std::to_string(t) + " has zero area");
+    }
+    // The triangles this set keeps: all, or the core near the region and its one-ring.
+    const bool whole = !region || meshes[p].motion.has_value();
+    std::vector<std::uint8_t> keep(m.triangles.size(), whole ? 1 : 0);
+    std::vector<std::uint32_t> new_vertex(m.vertices.size(), whole ? 0U : no_index);
+    if (!whole) {
+      std::vector<std::uint8_t> near(m.vertices.size(), 0);
+      for (const auto& tri : m.triangles) {
+        Vec3 lo = to_dem(m.vertices[tri[0]]), hi = lo;
+        for (const std::uint32_t i : tri) {
+          const Vec3 x = to_dem(m.vertices[i]);
+          lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+          hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+        }
+        const Box& r = *region;
+        if (hi.x < r.lo.x || lo.x > r.hi.x || hi.y < r.lo.y || lo.y > r.hi.y || hi.z < r.lo.z ||
+            lo.z > r.hi.z)
+          continue;
+        for (const std::uint32_t i : tri)
+          near[i] = 1;
+      }
+      for (std::size_t t = 0; t < m.triangles.size(); ++t)
+        for (const std::uint32_t i : m.triangles[t])
+          keep[t] = static_cast<std::uint8_t>(keep[t] | near[i]);
+      for (std::size_t t = 0; t < m.triangles.size(); ++t)
+        if (keep[t] != 0)
+          for (const std::uint32_t i : m.triangles[t])
+            new_vertex[i] = 0;
+    }
+    const std::size_t vo = w.vertex.size();
+    for (std::size_t v = 0; v < m.vertices.size(); ++v)
+      if (new_vertex[v] != no_index) {
+        new_vertex[v] = u32(w.vertex.size() - vo);
+        w.vertex.push_back(to_dem(m.vertices[v]));
+      }
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      if (keep[t] == 0)
+        continue;
+      std::array<std::uint32_t, 3> g{};
+      for (std::size_t k = 0; k < 3; ++k)
+        g[k] = u32(vo + new_vertex[m.triangles[t][k]]);
       w.tri_vertex.push_back(g);
       w.tri_part.push_back(u32(p));
+      w.tri_global.push_back(u32(source_triangles + t));
     }
+    part_source_begin.push_back(source_triangles);
+    source_triangles += m.triangles.size();
+    if (source_triangles > no_index / 4)
+      throw geometry::InvalidMesh("walls", "size",
+                                  "too many triangles: " + std::to_string(source_triangles));
     w.part_vertex_begin.push_back(u32(w.vertex.size()));
     w.part_triangle_begin.push_back(u32(w.tri_vertex.size()));
     w.part_name.push_back(name);
@@ -104,10 +150,11 @@ WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<Pl
     w.part_motion.push_back({});
     part_has_flags.push_back(m.flags.size() == m.triangles.size() && !m.triangles.empty() ? 1 : 0);
   }
+  w.global_triangle_count_ = source_triangles;
+  if (!region)
+    w.tri_global.clear(); // the whole mesh: local and global numbers agree
   const std::size_t nt = w.tri_vertex.size();
   const std::size_t nv = w.vertex.size();
-  if (nt > no_index / 4)
-    throw geometry::InvalidMesh("walls", "size", "too many triangles: " + std::to_string(nt));
   w.tri_corner.resize(nt);
   w.tri_edge.resize(nt);
   w.tri_inv_length2.resize(nt);
@@ -130,7 +177,7 @@ WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<Pl
   // The given flags of a triangle's edge k / corner k, where a part has them.
   const auto given = [&](std::size_t t, std::size_t k, bool corner) {
     const std::size_t p = w.tri_part[t];
-    const auto& f = meshes[p].mesh.flags[t - w.part_triangle_begin[p]];
+    const auto& f = meshes[p].mesh.flags[w.global_triangle(t) - part_source_begin[p]];
     return corner ? f.corner[k] : f.edge[k];
   };
 
@@ -331,6 +378,27 @@ void WallSet::refresh_geometry(std::size_t part) {
       tri_zone_normal[t][k] = tri_normal[zone_owner[3 * t + k]];
       tri_zone_radius2[t][k] = zone_radius2[tri_vertex[t][k]];
     }
+}
+
+void WallSet::take_motion_state(const WallSet& from) {
+  CHUTE_REQUIRE(from.part_count() == part_count(), "motion state from another mesh");
+  for (std::size_t p = 0; p < part_count(); ++p) {
+    if (from.part_moving[p] == 0)
+      continue;
+    // A moving part is whole in every set, so its vertices line up one to one.
+    const std::uint32_t v0 = part_vertex_begin[p], n = part_vertex_begin[p + 1] - v0;
+    const std::uint32_t f0 = from.part_vertex_begin[p];
+    CHUTE_REQUIRE(from.part_vertex_begin[p + 1] - f0 == n, "a moving part is not whole");
+    std::copy_n(from.vertex.begin() + f0, n, vertex.begin() + v0);
+    part_moving[p] = 1;
+    part_motion[p] = from.part_motion[p];
+    part_surface_axis[p] = from.part_surface_axis[p];
+    part_surface_linear[p] = from.part_surface_linear[p];
+    part_surface_angular[p] = from.part_surface_angular[p];
+    refresh_geometry(p);
+  }
+  travel = from.travel;
+  version = from.version + 1;
 }
 
 void WallSet::set_motion(std::size_t part, const RigidMotion& motion) {

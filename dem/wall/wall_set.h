@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,19 @@ struct WallSet {
   /// Builds the walls. Throws geometry::InvalidMesh for a non-finite vertex, an index out of range
   /// or a degenerate triangle, and chute::InputError for a plane with a zero or non-finite normal
   /// or point. Meshes without flags get them by the compute_flags rule.
-  static WallSet build(const std::vector<MeshWall>& meshes, const std::vector<PlaneWall>& planes);
+  ///
+  /// With a `region` (a rank's brick grown by the largest reach, docs/dem/parallel.md §5) only
+  /// part of the mesh is kept, in global order: the core (triangles whose bounding box meets the
+  /// region), every triangle sharing a vertex with a core triangle (so each core triangle's edges
+  /// and vertices see all their users, and its derived data equals the whole set's), and every
+  /// triangle of a part with a motion (it sweeps the domain). Every triangle is still validated.
+  static WallSet build(const std::vector<MeshWall>& meshes, const std::vector<PlaneWall>& planes,
+                       const std::optional<Box>& region = std::nullopt);
+
+  /// Takes the moving state of `from` (a set built from the same meshes): the parts' motions,
+  /// surface velocities and moved vertices, `travel`; `version` moves past from's, so contact
+  /// lists built on `from` re-grid.
+  void take_motion_state(const WallSet& from);
 
   /// Gives part `part` a rigid motion (replaces any earlier one).
   void set_motion(std::size_t part, const RigidMotion& motion);
@@ -60,6 +73,20 @@ struct WallSet {
   void move(double dt);
 
   std::size_t triangle_count() const { return tri_vertex.size(); }
+  /// Triangles of the whole mesh (equal to triangle_count() without a region).
+  std::size_t global_triangle_count() const { return global_triangle_count_; }
+  /// The whole mesh's number of triangle t.
+  std::uint32_t global_triangle(std::size_t t) const {
+    return tri_global.empty() ? static_cast<std::uint32_t>(t) : tri_global[t];
+  }
+  /// A contact feature's number in the whole mesh: triangle t, or global_triangle_count + plane k
+  /// for the local feature triangle_count + k. It names the feature wherever it leaves the rank
+  /// (migration, checkpoints, wall loads).
+  std::uint32_t global_feature(std::uint32_t feature) const {
+    const std::size_t n = triangle_count();
+    return feature < n ? global_triangle(feature)
+                       : static_cast<std::uint32_t>(global_triangle_count_ + (feature - n));
+  }
   std::size_t plane_count() const { return plane_normal.size(); }
   std::size_t part_count() const { return part_species.size(); }
   std::size_t vertex_count() const { return vertex.size(); }
@@ -212,15 +239,16 @@ struct WallSet {
   std::vector<std::uint8_t> part_moving;          ///< has a rigid motion
   std::vector<RigidMotion> part_motion;
 
-  // ---- vertices (global index over all parts) ----
+  // ---- vertices (index over all parts of this set) ----
   std::vector<Vec3> vertex;                    ///< [m]
   std::vector<std::uint32_t> vertex_owner;     ///< lowest-index triangle using the vertex
   std::vector<double> zone_radius2;            ///< vertex zone radius² [m²]
   std::vector<std::uint32_t> vertex_use_begin; ///< vertex v: uses [begin[v], begin[v+1])
   std::vector<std::uint32_t> vertex_use;       ///< 3 t + k for every corner k of t at v
 
-  // ---- triangles (global index over all parts) ----
-  std::vector<std::array<std::uint32_t, 3>> tri_vertex; ///< global vertex indices
+  // ---- triangles (index over all parts of this set) ----
+  std::vector<std::array<std::uint32_t, 3>> tri_vertex; ///< vertex indices of this set
+  std::vector<std::uint32_t> tri_global; ///< number in the whole mesh (empty: the whole mesh)
   std::vector<std::uint32_t> tri_part;
   std::vector<std::array<Vec3, 3>> tri_corner;        ///< P_k (copies of the vertices) [m]
   std::vector<std::array<Vec3, 3>> tri_edge;          ///< e_k = P_k+1 - P_k [m]
@@ -257,12 +285,15 @@ struct WallSet {
   double crease_merge_cos = 0.98480775301220806; // cos 10°
 
   double travel = 0.0;       ///< bound on the distance any wall point moved, summed over steps [m]
-  std::uint64_t version = 0; ///< incremented by every move()
+  std::uint64_t version = 0; ///< incremented by every move() and by take_motion_state()
+  std::optional<Box> region; ///< the region the set was built for (none: the whole mesh)
 
   /// Recomputes the derived data of part p's triangles and vertices from `vertex`.
   void refresh_geometry(std::size_t part);
 
 private:
+  std::size_t global_triangle_count_ = 0;
+
   /// Whether x lies within the zone radius of the line through corner k of t along its group's
   /// normal. Every triangle of the group computes exactly the same numbers (copies of the same
   /// vertex, normal and radius).

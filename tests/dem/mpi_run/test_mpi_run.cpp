@@ -80,6 +80,25 @@ void compare_particles(const Simulation& serial, const Simulation& par, double t
   }
 }
 
+/// Bitwise equality of every particle of two parallel runs (gathered by id on rank 0).
+void require_identical(const Simulation& a, const Simulation& b) {
+  const ParticleStore pa = a.gather_particles();
+  const ParticleStore pb = b.gather_particles();
+  if (comm().rank() != 0)
+    return;
+  REQUIRE(pa.n_local == pb.n_local);
+  std::size_t differ = 0;
+  const auto same = [](const Vec3& u, const Vec3& v) {
+    return u.x == v.x && u.y == v.y && u.z == v.z;
+  };
+  for (std::size_t i = 0; i < pa.n_local; ++i)
+    if (pa.id[i] != pb.id[i] || !same(pa.position[i], pb.position[i]) ||
+        !same(pa.velocity[i], pb.velocity[i]) ||
+        !same(pa.angular_velocity[i], pb.angular_velocity[i]))
+      ++differ;
+  CHECK(differ == 0);
+}
+
 /// "<a><n><b>", for per-rank-count file names.
 std::string fmt_name(const std::string& a, int n, const std::string& b) {
   return a + std::to_string(n) + b;
@@ -229,7 +248,58 @@ TEST_CASE("spheres sliding on a meshed liner across rank boundaries match the se
   CHECK(p.x / M == doctest::Approx(5.0 / 7.0 * v0).epsilon(1e-2)); // rolling by then
   check_close(p, momentum(serial), 1e-9, M * v0);
   compare_particles(serial, par, 1e-9, 0.1, v0);
-  CHECK(par.diagnostics().wall_contacts == 6U);
+  const Diagnostics d = par.diagnostics();
+  CHECK(d.wall_contacts == 6U);
+  // Each rank holds only its part of the plate (docs/dem/parallel.md §5).
+  CHECK(d.wall_triangles == 200U);
+  if (comm().size() > 1)
+    CHECK(d.max_wall_triangles < 200U);
+  else
+    CHECK(d.max_wall_triangles == 200U);
+}
+
+TEST_CASE("a moving meshed plate is whole on every rank, and restarts carry its motion") {
+  // Spheres at rest on a plate that translates at V (a rigid mesh motion, as a belt): friction
+  // spins them up until they roll, at 2/7 V (angular momentum about the contact point is
+  // conserved). The plate is a moving part, so every rank holds all of it; a checkpoint taken
+  // while the spheres still slip restarts with the plate where it was.
+  SimulationSetup s = base_setup(0.5, 0.5);
+  const double g = 9.81, V = 0.3;
+  s.gravity = {0.0, -g, 0.0};
+  s.domain = {{-0.5, -0.05, -0.5}, {0.5, 0.1, 0.5}};
+  s.meshes.push_back(MeshWall{chute::dem::verification::meshed_plate(0.4, 10), 1,
+                              MeshMotion{{V, 0.0, 0.0}, {}, {}}});
+  const double t1 = 0.008, t2 = 0.04; // slip ends at V / (3.5 mu g) = 0.0175 s
+  s.end_time = t2;
+  const auto place = [&](Simulation& sim) {
+    for (int k = 0; k < 6; ++k)
+      sim.add_particle(0, R, {-0.3 + 0.1 * k, R, 0.05 * k - 0.1}, {});
+  };
+  const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                     fmt_name("chute_mpi_moving_np", comm().size(), ".bin");
+  Simulation serial(s);
+  place(serial);
+  Simulation par(s, comm());
+  place(par);
+  par.run_until(t1);
+  par.write_checkpoint(file);
+  serial.run_until(t2);
+  par.run_until(t2);
+  const double M = 6.0 * sphere_mass;
+  CHECK(momentum(par).x / M == doctest::Approx(2.0 / 7.0 * V).epsilon(1e-2));
+  compare_particles(serial, par, 1e-9, 0.1, V);
+  const Diagnostics d = par.diagnostics();
+  CHECK(d.wall_contacts == 6U);
+  CHECK(d.max_wall_triangles == 200U); // a moving part is never split
+
+  Simulation again = Simulation::restart(s, comm(), file);
+  again.run_until(t2);
+  require_identical(par, again);
+  Simulation alone = Simulation::restart(s, file);
+  alone.run_until(t2);
+  compare_particles(alone, par, 1e-9, 0.1, V);
+  if (comm().rank() == 0)
+    std::filesystem::remove(file);
 }
 
 TEST_CASE("a stream inserts the same spheres whatever the rank count") {
@@ -293,25 +363,6 @@ TEST_CASE("a cohesive settle of 500 spheres agrees with the serial run") {
   CHECK(static_cast<double>(dp.pair_contacts) ==
         doctest::Approx(static_cast<double>(ds.pair_contacts)).epsilon(0.1));
   CHECK(dp.load_imbalance < 1.3);
-}
-
-/// Bitwise equality of every particle of two parallel runs (gathered by id on rank 0).
-void require_identical(const Simulation& a, const Simulation& b) {
-  const ParticleStore pa = a.gather_particles();
-  const ParticleStore pb = b.gather_particles();
-  if (comm().rank() != 0)
-    return;
-  REQUIRE(pa.n_local == pb.n_local);
-  std::size_t differ = 0;
-  const auto same = [](const Vec3& u, const Vec3& v) {
-    return u.x == v.x && u.y == v.y && u.z == v.z;
-  };
-  for (std::size_t i = 0; i < pa.n_local; ++i)
-    if (pa.id[i] != pb.id[i] || !same(pa.position[i], pb.position[i]) ||
-        !same(pa.velocity[i], pb.velocity[i]) ||
-        !same(pa.angular_velocity[i], pb.angular_velocity[i]))
-      ++differ;
-  CHECK(differ == 0);
 }
 
 TEST_CASE("checkpoints restart on the same rank count bit for bit and on another count alike") {
