@@ -27,7 +27,7 @@ trap 'rm -rf "$work"' EXIT
 "$chute" verify "$case_file" --quick --export-liggghts "$work/liggghts" 2>/dev/null
 sed -i '/^dump/d' "$work/liggghts/in.chute"
 
-declare -A t_chute t_lig atoms
+declare -A t_chute t_lig atoms loop_lig loop_chute
 for np in 1 2; do
   launch=()
   [ "$np" -gt 1 ] && launch=(mpirun -np "$np" --allow-run-as-root)
@@ -35,9 +35,11 @@ for np in 1 2; do
     "${launch[@]}" liggghts -in in.chute -log none >"$work/lig.$np.out")
   t_lig[$np]=$(cat "$work/lig.$np.time")
   atoms[$np]=$(awk '/^Loop time of/ {n = $12} END {print n}' "$work/lig.$np.out")
+  loop_lig[$np]=$(awk '/^Loop time of/ {t += $4} END {print t}' "$work/lig.$np.out")
   /usr/bin/time -f "%e" -o "$work/chute.$np.time" \
     "$chute" verify "$case_file" --quick --np "$np" --json >"$work/chute.$np.json" 2>/dev/null
   t_chute[$np]=$(cat "$work/chute.$np.time")
+  loop_chute[$np]=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["performance"]["wall_seconds"])' "$work/chute.$np.json")
 done
 printf '%-6s %14s %14s %8s   (LIGGGHTS ends with %s / %s atoms at 1 / 2 ranks)\n' ranks \
   "LIGGGHTS [s]" "chute [s]" ratio "${atoms[1]}" "${atoms[2]}"
@@ -47,3 +49,12 @@ for np in 1 2; do
 done
 awk -v l1="${t_lig[1]}" -v l2="${t_lig[2]}" -v c1="${t_chute[1]}" -v c2="${t_chute[2]}" \
   'BEGIN { printf "efficiency at 2 ranks: LIGGGHTS %.0f %%, chute %.0f %%\n", 50 * l1 / l2, 50 * c1 / c2 }'
+# The time-step loops alone (LIGGGHTS' "Loop time", chute's DEM wall-clock time): without the
+# set-up each code runs on every rank (chute's design and meshing, LIGGGHTS' mesh reading).
+printf '%-6s %14s %14s %8s\n' ranks "LIGGGHTS loop" "chute DEM" ratio
+for np in 1 2; do
+  awk -v np="$np" -v l="${loop_lig[$np]}" -v c="${loop_chute[$np]}" \
+    'BEGIN { printf "%-6d %14.2f %14.2f %8.2f\n", np, l, c, l / c }'
+done
+awk -v l1="${loop_lig[1]}" -v l2="${loop_lig[2]}" -v c1="${loop_chute[1]}" -v c2="${loop_chute[2]}" \
+  'BEGIN { printf "loop efficiency at 2 ranks: LIGGGHTS %.0f %%, chute %.0f %%\n", 50 * l1 / l2, 50 * c1 / c2 }'

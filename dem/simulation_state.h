@@ -196,11 +196,22 @@ struct Simulation::State {
       }
   }
 
+  /// The time a stream's call to insert() covers at this step: its batch of k steps at every
+  /// k-th step, nothing otherwise (StreamInserter::steps_per_batch; every new sphere forces a
+  /// list rebuild, so a stream inserting a few spheres at most steps would rebuild at most steps).
+  double stream_batch(const StreamInserter& s) const {
+    const std::uint64_t k = s.steps_per_batch(dt);
+    return step % k == 0 ? static_cast<double>(k) * dt : 0.0;
+  }
+
   void insert_streams() {
     for (auto& s : streams) {
+      const double batch = stream_batch(s);
+      if (batch == 0.0)
+        continue;
       const double before = s.inserted_mass();
       const std::size_t first = particles.n_local;
-      if (s.insert(particles, time, dt, next_id, rng) > 0) {
+      if (s.insert(particles, time, batch, next_id, rng) > 0) {
         changed = true;
         wet(first);
       }
@@ -393,14 +404,15 @@ struct Simulation::State {
     const parallel::Communicator& c = *comm;
     for (std::size_t k = 0; k < streams.size(); ++k) {
       const StreamInsertion& st = setup.streams[k];
-      if (time >= st.end_time || time + dt <= st.start_time)
-        continue; // nothing due (same on every rank)
       StreamInserter& ins = streams[k];
+      const double batch = stream_batch(ins);
+      if (batch == 0.0 || !ins.due(time, batch, rng))
+        continue; // no sphere due this step (the same on every rank): no gather
       double r_s = 0.0;
       for (const auto& sc : st.sizes)
         r_s = std::max(r_s, sc.radius);
       const Vec3 n = ins.flow_normal();
-      const double depth = std::max(std::abs(dot(st.velocity, n)) * dt, 4.0 * r_s) + 2.0 * r_s;
+      const double depth = std::max(std::abs(dot(st.velocity, n)) * batch, 4.0 * r_s) + 2.0 * r_s;
       const double margin = r_s + std::max(global_radius, r_s) + 1e-9;
       Box near{st.centre, st.centre};
       for (int a = -1; a <= 1; a += 2)
@@ -452,7 +464,7 @@ struct Simulation::State {
         scratch.add_local(q.id, q.species, q.radius, q.mass, q.x);
       const std::size_t first = scratch.n_local;
       const double before = ins.inserted_mass();
-      if (ins.insert(scratch, time, dt, next_id, rng) > 0) {
+      if (ins.insert(scratch, time, batch, next_id, rng) > 0) {
         changed = true; // on every rank: the global count changed
         for (std::size_t i = first; i < scratch.n_local; ++i) {
           if (!owns(scratch.position[i]))

@@ -101,18 +101,31 @@ double StreamInserter::mass_due(double t) const {
   return stream_.mass_flow_rate * elapsed;
 }
 
-std::size_t StreamInserter::insert(ParticleStore& store, double time, double dt,
-                                   ParticleId& next_id, std::mt19937_64& rng) {
+std::uint64_t StreamInserter::steps_per_batch(double dt) const {
+  // A dense stream gets shorter batches: a batch lands on the previous one's spheres still in
+  // the slab, and random placement needs room near the 0.3 limit.
+  const double k = 2.0 * sizes_.largest_radius() / (normal_speed_ * dt) *
+                   std::max(0.0, 1.0 - volume_fraction_ / stream_max_volume_fraction);
+  // Capped far above any real case, so the cast stays defined for a crawling stream.
+  return k >= 2.0 ? static_cast<std::uint64_t>(std::min(k, 1e6)) : 1U;
+}
+
+bool StreamInserter::due(double time, double dt, std::mt19937_64& rng) {
   CHUTE_REQUIRE(std::isfinite(time) && std::isfinite(dt) && dt > 0.0, "time and dt > 0 finite");
-  CHUTE_REQUIRE(store.ghost_count() == 0, "insert particles before ghosts are made");
   if (time >= stream_.end_time || time + dt <= stream_.start_time)
-    return 0;
-  const double due = mass_due(time + dt);
-  const auto mass_of = [&](double R) { return density_ * sphere_volume(R); };
+    return false;
   if (pending_radius_ == 0.0)
     pending_radius_ = sizes_.sample(rng);
-  if (inserted_mass_ + 0.5 * mass_of(pending_radius_) > due)
+  return inserted_mass_ + 0.5 * density_ * sphere_volume(pending_radius_) <= mass_due(time + dt);
+}
+
+std::size_t StreamInserter::insert(ParticleStore& store, double time, double dt,
+                                   ParticleId& next_id, std::mt19937_64& rng) {
+  CHUTE_REQUIRE(store.ghost_count() == 0, "insert particles before ghosts are made");
+  if (!due(time, dt, rng))
     return 0;
+  const double mass_due_now = mass_due(time + dt);
+  const auto mass_of = [&](double R) { return density_ * sphere_volume(R); };
 
   // Slab of sphere surfaces [0, H] behind the plane; centres at depth s in [R, R + H].
   const double R_max = sizes_.largest_radius();
@@ -130,7 +143,7 @@ std::size_t StreamInserter::insert(ParticleStore& store, double time, double dt,
   for (std::size_t j = 0; j < store.size(); ++j)
     nearby += near_slab(store.position[j], store.radius[j]) ? 1U : 0U;
   const auto expected_new =
-      static_cast<std::size_t>((due - inserted_mass_) / sizes_.mean_mass(density_)) + 1;
+      static_cast<std::size_t>((mass_due_now - inserted_mass_) / sizes_.mean_mass(density_)) + 1;
 
   insertion_detail::Frame frame;
   frame.e1 = e_u_;
@@ -146,7 +159,7 @@ std::size_t StreamInserter::insert(ParticleStore& store, double time, double dt,
 
   store.reserve(store.size() + expected_new);
   std::size_t added = 0;
-  while (inserted_mass_ + 0.5 * mass_of(pending_radius_) <= due) {
+  while (inserted_mass_ + 0.5 * mass_of(pending_radius_) <= mass_due_now) {
     const double R = pending_radius_;
     bool placed = false;
     for (std::size_t attempt = 0; attempt < attempts_per_sphere && !placed; ++attempt) {
@@ -167,7 +180,7 @@ std::size_t StreamInserter::insert(ParticleStore& store, double time, double dt,
     pending_radius_ = sizes_.sample(rng);
   }
 
-  const double backlog = due - inserted_mass_;
+  const double backlog = mass_due_now - inserted_mass_;
   const double slab_mass = stream_.mass_flow_rate * H / normal_speed_;
   if (backlog > slab_mass + 10.0 * mass_of(R_max))
     throw InputError(

@@ -39,6 +39,20 @@ public:
   std::size_t insert(ParticleStore& store, double time, double dt, ParticleId& next_id,
                      std::mt19937_64& rng);
 
+  /// Whether insert() would add a sphere in the step [time, time + dt]: the queue's next sphere
+  /// is due. Draws the next sphere's radius if none is queued, as insert() would, so calling it
+  /// first leaves the random stream as it was. Parallel runs ask it before gathering the
+  /// particles near the slab, which most steps of a stream do not need.
+  bool due(double time, double dt, std::mt19937_64& rng);
+
+  /// How many steps of dt one insertion should cover: k = max(1, ⌊2 R_max / (|v·n| dt)⌋), the
+  /// steps the stream takes to move 2 R_max. Called every k-th step with k dt, insert() places
+  /// the spheres due over those steps in its slab of depth 4 R_max at half the stream's volume
+  /// fraction, and each lies upstream by a random depth as before; the spheres cross the
+  /// rectangle as a steady stream while the run rebuilds its lists for new spheres k times less
+  /// often (LIGGGHTS' fix insert/stream likewise inserts every so many steps).
+  std::uint64_t steps_per_batch(double dt) const;
+
   /// Total mass inserted so far [kg].
   double inserted_mass() const { return inserted_mass_; }
   /// M(t) [kg].

@@ -35,6 +35,8 @@ void WallContacts::build_grid(const WallSet& walls, double reach) {
   grid_triangles_ = nt;
   cell_key_.clear();
   cell_tri_.clear();
+  cell_start_.clear();
+  tri_box_.resize(nt);
   stamp_.assign(nt, 0);
   stamp_now_ = 0;
   if (nt == 0)
@@ -53,6 +55,7 @@ void WallContacts::build_grid(const WallSet& walls, double reach) {
       lo = {std::min(lo.x, P.x), std::min(lo.y, P.y), std::min(lo.z, P.z)};
       hi = {std::max(hi.x, P.x), std::max(hi.y, P.y), std::max(hi.z, P.z)};
     }
+    tri_box_[t] = {lo, hi};
     if (region_ && (hi.x < region_->lo.x || lo.x > region_->hi.x || hi.y < region_->lo.y ||
                     lo.y > region_->hi.y || hi.z < region_->lo.z || lo.z > region_->hi.z))
       continue;
@@ -113,6 +116,17 @@ void WallContacts::build_grid(const WallSet& walls, double reach) {
   for (std::size_t k = 0; k < entries.size(); ++k) {
     cell_key_[k] = entries[k].first;
     cell_tri_[k] = entries[k].second;
+  }
+  // A dense start table replaces the binary search per queried cell where it costs at most a few
+  // words per entry (a surface mesh in a coarse grid); a fine mesh in a large domain keeps the
+  // search.
+  const std::uint64_t cells = dims_[0] * dims_[1] * dims_[2];
+  if (cells <= 4 * entries.size() + 4096) {
+    cell_start_.assign(cells + 1, 0);
+    for (const std::uint64_t key : cell_key_)
+      ++cell_start_[key + 1];
+    for (std::uint64_t c = 0; c < cells; ++c)
+      cell_start_[c + 1] += cell_start_[c];
   }
 }
 
@@ -176,14 +190,32 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
         for (std::uint64_t iy = y0; iy <= y1; ++iy)
           for (std::uint64_t ix = x0; ix <= x1; ++ix) {
             const std::uint64_t key = (iz * dims_[1] + iy) * dims_[0] + ix;
-            auto it = std::lower_bound(cell_key_.begin(), cell_key_.end(), key);
-            for (auto k = static_cast<std::size_t>(it - cell_key_.begin());
-                 k < cell_key_.size() && cell_key_[k] == key; ++k) {
+            std::size_t k = 0, end = 0;
+            if (!cell_start_.empty()) {
+              k = cell_start_[key];
+              end = cell_start_[key + 1];
+            } else {
+              k = static_cast<std::size_t>(
+                  std::lower_bound(cell_key_.begin(), cell_key_.end(), key) - cell_key_.begin());
+              end = k;
+              while (end < cell_key_.size() && cell_key_[end] == key)
+                ++end;
+            }
+            for (; k < end; ++k) {
               const std::uint32_t t = cell_tri_[k];
               if (stamp_[t] == stamp_now_)
                 continue;
               stamp_[t] = stamp_now_;
+              // Cheap rejections first, each a lower bound on the distance: the bounding box,
+              // then the plane.
+              const auto& [lo, hi] = tri_box_[t];
+              if (x.x + reach < lo.x || x.x - reach > hi.x || x.y + reach < lo.y ||
+                  x.y - reach > hi.y || x.z + reach < lo.z || x.z - reach > hi.z)
+                continue;
               const auto& P = walls.tri_corner[t];
+              const double s = dot(x - P[0], walls.tri_normal[t]);
+              if (s > reach || s < -reach)
+                continue;
               if (norm2(x - closest_point_on_triangle(x, P[0], P[1], P[2]).point) <= reach2)
                 feature_.push_back(t);
             }

@@ -158,6 +158,10 @@ private:
   std::size_t grid_kept_ = 0;
   std::vector<std::uint64_t> cell_key_;
   std::vector<std::uint32_t> cell_tri_;
+  /// Cell c's entries are [cell_start_[c], cell_start_[c+1]) when the grid has few enough cells
+  /// for a dense table (empty otherwise: a binary search over cell_key_ finds them).
+  std::vector<std::uint32_t> cell_start_;
+  std::vector<std::array<Vec3, 2>> tri_box_; ///< bounding box of each searched triangle [m]
   std::vector<std::uint64_t> stamp_;
   std::uint64_t stamp_now_ = 0;
 

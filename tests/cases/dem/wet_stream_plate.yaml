@@ -50,6 +50,7 @@ dem:
       half_v: [0 m, 0 m, 0.02 m]
       mass_flow_rate: 0.5 kg/s
       velocity: [0 m/s, -1 m/s, 0 m/s]
+      end_time: 0.4 s # the run's end: all of the 0.2 kg is in by then, whatever the batches
   walls:
     meshes:
       - file: inclined_plate.stl

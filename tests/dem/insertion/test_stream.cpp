@@ -129,6 +129,84 @@ TEST_SUITE("dem.insertion.stream") {
     CHECK(overlapping_pairs(store) == 0);
   }
 
+  TEST_CASE("in batches of steps_per_batch steps a stream keeps its rate, slab and spacing") {
+    // The run inserts every k-th step with k dt (dem/simulation_state.h): |v.n| = 2 m/s, dt =
+    // 0.1 ms and R_max = 6 mm give 2 R_max / (|v.n| dt) = 60 steps, times 1 - 0.15 / 0.3 at a
+    // volume fraction of 0.15: k = 30.
+    auto st = chute_feed(0.15);
+    st.sizes = {{6e-3, 1.0}};
+    StreamInserter in(st, rho, "dem.streams[0]");
+    const double dt = 1e-4;
+    const std::uint64_t k = in.steps_per_batch(dt);
+    CHECK(k == 30U);
+    // Denser streams get shorter batches, down to one step at the limit; slow ones longer.
+    CHECK(StreamInserter(chute_feed(0.29), rho, "s").steps_per_batch(dt) == 2U);
+    CHECK(StreamInserter(chute_feed(0.01), rho, "s").steps_per_batch(dt) == 58U);
+    const double batch = static_cast<double>(k) * dt;
+    const double m = sphere_mass(6e-3);
+    const Vec3 n = in.flow_normal();
+    std::mt19937_64 rng(7);
+    ParticleStore store;
+    ParticleId next = 0;
+    std::size_t bad_mass = 0, bad_depth = 0;
+    double crossed = 0.0; // mass whose centre crossed the plane in [0.15 s, 0.30 s)
+    std::vector<std::uint8_t> was_upstream;
+    for (std::uint64_t step = 0; step < 4000; ++step) {
+      const double t = static_cast<double>(step) * dt;
+      if (step % k == 0) {
+        const std::size_t before = store.size();
+        in.insert(store, t, batch, next, rng);
+        if (std::abs(in.inserted_mass() - in.mass_due(t + batch)) > 0.5 * m)
+          ++bad_mass;
+        for (std::size_t i = before; i < store.size(); ++i) {
+          const double depth = -dot(store.position[i] - st.centre, n);
+          bad_depth += depth < 6e-3 - 1e-12 || depth > 6e-3 + 4.0 * 6e-3 + 1e-12 ? 1U : 0U;
+        }
+        was_upstream.resize(store.size(), 1);
+      }
+      for (std::size_t i = 0; i < store.size(); ++i) {
+        store.position[i] += dt * store.velocity[i];
+        const bool upstream = dot(store.position[i] - st.centre, n) < 0.0;
+        if (was_upstream[i] != 0 && !upstream) {
+          was_upstream[i] = 0;
+          crossed += t + dt >= 0.15 && t + dt < 0.30 ? store.mass[i] : 0.0;
+        }
+      }
+    }
+    CHECK(bad_mass == 0);
+    CHECK(bad_depth == 0);
+    CHECK(overlapping_pairs(store) == 0);
+    CHECK(std::abs(in.inserted_mass() - in.mass_due(0.4)) <= 0.5 * m); // all in by the end
+    // The spheres cross the rectangle as a steady stream at the rate, batches or not.
+    CHECK(crossed == doctest::Approx(st.mass_flow_rate * 0.15).epsilon(0.03));
+  }
+
+  TEST_CASE("due() is insert()'s own test and leaves the random stream as insert() would") {
+    const auto st = chute_feed(0.15);
+    StreamInserter asked(st, rho, "dem.streams[0]"), plain(st, rho, "dem.streams[0]");
+    std::mt19937_64 rng_a(3), rng_p(3);
+    ParticleStore a, p;
+    ParticleId next_a = 0, next_p = 0;
+    std::size_t mismatched = 0, due_steps = 0;
+    for (int step = 0; step < 2000; ++step) {
+      const double t = 2e-4 * step;
+      const bool due = asked.due(t, 2e-4, rng_a);
+      due_steps += due ? 1U : 0U;
+      const std::size_t added = asked.insert(a, t, 2e-4, next_a, rng_a);
+      mismatched += (added > 0) != due ? 1U : 0U;
+      plain.insert(p, t, 2e-4, next_p, rng_p);
+      for (ParticleStore* q : {&a, &p})
+        for (std::size_t i = 0; i < q->size(); ++i)
+          q->position[i] += 2e-4 * q->velocity[i];
+    }
+    CHECK(mismatched == 0);
+    CHECK(due_steps > 100);
+    CHECK(due_steps < 2000); // steps with nothing due exist (a few spheres per step at most)
+    REQUIRE(a.size() == p.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+      CHECK(a.position[i] == p.position[i]);
+  }
+
   TEST_CASE("a stream keeps clear of particles already near the plane") {
     const auto st = chute_feed(0.15);
     ParticleStore store;

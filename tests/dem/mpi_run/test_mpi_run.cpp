@@ -316,6 +316,7 @@ TEST_CASE("a stream inserts the same spheres whatever the rank count") {
   st.half_v = {0.0, 0.0, 0.02};
   st.mass_flow_rate = 0.5;
   st.velocity = {0.0, -1.0, 0.0};
+  st.end_time = 0.02; // all of it in by the end, whatever the batches
   s.streams = {st};
   s.end_time = 0.02;
   Simulation serial(s);
