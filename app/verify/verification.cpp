@@ -1,6 +1,8 @@
 #include "app/verify/verification.h"
 
 #include "core/errors.h"
+#include "dem/parallel/buffer.h"
+#include "dem/parallel/communicator.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_query.h"
 
@@ -32,6 +34,31 @@ double largest_radius(const std::vector<dem::SizeClass>& sizes) {
   for (const auto& c : sizes)
     r = std::max(r, c.radius);
   return r;
+}
+
+/// A particle's nearest liner surface: its distance and the mesh part.
+struct Nearest {
+  dem::ParticleId id = 0;
+  double distance = 0.0; ///< [m]
+  std::size_t part = 0;
+};
+
+/// Every rank's nearest surfaces on rank 0, sorted by particle id as gather_particles() sorts the
+/// particles (collective; the other ranks get nothing).
+std::vector<Nearest> gather_nearest(const dem::parallel::Communicator& c,
+                                    const std::vector<Nearest>& mine) {
+  std::vector<dem::parallel::Bytes> send(static_cast<std::size_t>(c.size()));
+  dem::parallel::Packer out(send[0]);
+  for (const Nearest& n : mine)
+    out.put(n);
+  std::vector<Nearest> all;
+  for (const dem::parallel::Bytes& bytes : c.alltoall(send)) {
+    dem::parallel::Unpacker in(bytes);
+    while (!in.done())
+      all.push_back(in.get<Nearest>());
+  }
+  std::sort(all.begin(), all.end(), [](const Nearest& a, const Nearest& b) { return a.id < b.id; });
+  return all;
 }
 
 /// The q-quantile (0..1) of v, or nothing for an empty sample.
@@ -243,14 +270,25 @@ VerificationProbes::~VerificationProbes() = default;
 void VerificationProbes::sample(const dem::Simulation& sim) {
   State& s = *state_;
   // Parallel runs: the probes look at every rank's particles, gathered on rank 0 (collective).
+  // The costly part, a tree query for each particle's nearest surface, runs on the rank that
+  // owns the particle; the answers travel to rank 0 with the particles.
   const dem::Diagnostics diag = sim.diagnostics();
+  const dem::ParticleStore& own = sim.particles();
+  std::vector<Nearest> nearest(own.n_local);
+  for (std::size_t i = 0; i < own.n_local; ++i) {
+    const dem::Vec3& x = own.position[i];
+    const geometry::ClosestPoint cp = s.tree.closest({x.x, x.y, x.z});
+    nearest[i] = {own.id[i], cp.distance, cp.part};
+  }
   dem::ParticleStore gathered;
-  if (sim.communicator() != nullptr) {
+  if (const dem::parallel::Communicator* c = sim.communicator()) {
     gathered = sim.gather_particles();
+    nearest = gather_nearest(*c, nearest);
     if (!sim.is_root())
       return;
   }
-  const dem::ParticleStore& p = sim.communicator() != nullptr ? gathered : sim.particles();
+  const dem::ParticleStore& p = sim.communicator() != nullptr ? gathered : own;
+  CHUTE_REQUIRE(nearest.size() == p.n_local, "a nearest surface for every particle");
   const double t = sim.time();
   const bool steady = t >= s.steady_from;
   TimeSample ts;
@@ -267,7 +305,8 @@ void VerificationProbes::sample(const dem::Simulation& sim) {
     const dem::Vec3& v = p.velocity[i];
     const double R = p.radius[i];
     s.particle_diameter = std::max(s.particle_diameter, 2.0 * R);
-    const geometry::ClosestPoint cp = s.tree.closest({x.x, x.y, x.z});
+    const Nearest& cp = nearest[i];
+    CHUTE_REQUIRE(cp.id == p.id[i], "nearest surfaces in particle order");
     const double gap = cp.distance - R;
     const bool touching = gap < 0.1 * R;
     const double speed = dem::norm(v);
