@@ -17,6 +17,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <unistd.h>
 
 namespace {
@@ -32,11 +33,20 @@ std::string read_all(const fs::path& f) {
 }
 
 fs::path scratch(const std::string& name) {
-  // One folder per process: a Release and a sanitizer run may overlap.
-  const fs::path dir =
-      fs::temp_directory_path() / ("chute_test_checkpoint_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
+  // One folder per process (a Release and a sanitizer run may overlap), removed at exit.
+  struct Folder {
+    fs::path dir =
+        fs::temp_directory_path() / ("chute_test_checkpoint_" + std::to_string(::getpid()));
+    Folder() { fs::create_directories(dir); }
+    Folder(const Folder&) = delete;
+    Folder& operator=(const Folder&) = delete;
+    ~Folder() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  };
+  static const Folder folder;
+  return folder.dir / name;
 }
 
 /// Wet cohesive ore: a pack settling on a slowly tilting meshed plate while a stream pours in.

@@ -14,18 +14,35 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace chute::testing {
 
-/// A fresh scratch folder per call.
+/// The scratch folders of this test program, removed when it exits.
+struct ScratchFolders {
+  std::vector<std::filesystem::path> made;
+  ScratchFolders() = default;
+  ScratchFolders(const ScratchFolders&) = delete;
+  ScratchFolders& operator=(const ScratchFolders&) = delete;
+  ~ScratchFolders() {
+    for (const auto& dir : made) {
+      std::error_code ignored;
+      std::filesystem::remove_all(dir, ignored);
+    }
+  }
+};
+
+/// A fresh scratch folder per call (removed at exit).
 inline std::filesystem::path scratch_dir(const std::string& name) {
+  static ScratchFolders folders;
   static int counter = 0;
   const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() /
       ("chute_dem_io_" + name + "_" + std::to_string(stamp) + "_" + std::to_string(++counter));
   std::filesystem::create_directories(dir);
+  folders.made.push_back(dir);
   return dir;
 }
 

@@ -99,6 +99,13 @@ void require_identical(const Simulation& a, const Simulation& b) {
   CHECK(differ == 0);
 }
 
+/// Removes `file` once every rank is done with it (rank 0 removes it).
+void remove_when_done(const std::filesystem::path& file) {
+  comm().barrier();
+  if (comm().rank() == 0)
+    std::filesystem::remove(file);
+}
+
 /// "<a><n><b>", for per-rank-count file names.
 std::string fmt_name(const std::string& a, int n, const std::string& b) {
   return a + std::to_string(n) + b;
@@ -298,8 +305,7 @@ TEST_CASE("a moving meshed plate is whole on every rank, and restarts carry its 
   Simulation alone = Simulation::restart(s, file);
   alone.run_until(t2);
   compare_particles(alone, par, 1e-9, 0.1, V);
-  if (comm().rank() == 0)
-    std::filesystem::remove(file);
+  remove_when_done(file);
 }
 
 TEST_CASE("a stream inserts the same spheres whatever the rank count") {
@@ -430,7 +436,10 @@ TEST_CASE("checkpoints restart on the same rank count bit for bit and on another
     CHECK(dp.mass_inserted == ds.mass_inserted);
     CHECK(dp.kinetic_energy == doctest::Approx(ds.kinetic_energy).epsilon(1e-6));
     compare_particles(serial, spread, 1e-7, 0.1, 1.0);
+    comm().barrier();
+    std::filesystem::remove(mine);
   }
+  remove_when_done(file);
 }
 
 TEST_CASE("a restart is bit for bit wherever the checkpoint falls between re-cuts") {
@@ -461,6 +470,7 @@ TEST_CASE("a restart is bit for bit wherever the checkpoint falls between re-cut
   // Re-cuts after the first decomposition happened, or the case tests nothing at P > 1.
   if (comm().size() > 1)
     CHECK(rebalances > 2);
+  remove_when_done(file);
 }
 
 TEST_CASE("a long settle agrees with the serial run as a bed: height, coordination, rest") {
