@@ -33,6 +33,14 @@ MpiEnvironment::MpiEnvironment(int& argc, char**& argv) {
   int up = 0;
   MPI_Initialized(&up);
   if (up == 0) {
+    // Open MPI's shared-memory transport sends messages up to its eager limit by copying through
+    // shared buffers and larger ones by a kernel-assisted single copy (CMA), whose system calls
+    // cost more than the copy at the tens of kB a halo forward sends each step: 36 kB took
+    // 6.9 us against 4.0 us eager (exchange between 2 ranks on the 2-core build machine,
+    // 2026-12-19), while 0.36-3.6 MB messages kept their single copy either way. Only a default:
+    // the user's own OMPI_MCA_ settings win, and other MPIs ignore these names.
+    setenv("OMPI_MCA_btl_vader_eager_limit", "65536", 0);
+    setenv("OMPI_MCA_btl_vader_max_send_size", "65536", 0);
     check(MPI_Init(&argc, &argv), "MPI_Init");
     owner_ = true;
   }
