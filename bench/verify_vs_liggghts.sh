@@ -7,6 +7,7 @@
 # parallel efficiency.
 #
 #   bash bench/verify_vs_liggghts.sh [CASE=examples/05_head_chute_design/case.yaml]
+#   QUICK=0 bash bench/verify_vs_liggghts.sh    # the full verify.end_time instead of --quick
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 case_file=$(realpath "${1:-$root/examples/05_head_chute_design/case.yaml}")
@@ -24,7 +25,9 @@ chute=$build/app/chute
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-"$chute" verify "$case_file" --quick --export-liggghts "$work/liggghts" 2>/dev/null
+quick=()
+[ "${QUICK:-1}" = 1 ] && quick=(--quick)
+"$chute" verify "$case_file" "${quick[@]}" --export-liggghts "$work/liggghts" 2>/dev/null
 sed -i '/^dump/d' "$work/liggghts/in.chute"
 
 declare -A t_chute t_lig atoms loop_lig loop_chute
@@ -37,7 +40,7 @@ for np in 1 2; do
   atoms[$np]=$(awk '/^Loop time of/ {n = $12} END {print n}' "$work/lig.$np.out")
   loop_lig[$np]=$(awk '/^Loop time of/ {t += $4} END {print t}' "$work/lig.$np.out")
   /usr/bin/time -f "%e" -o "$work/chute.$np.time" \
-    "$chute" verify "$case_file" --quick --np "$np" --json >"$work/chute.$np.json" 2>/dev/null
+    "$chute" verify "$case_file" "${quick[@]}" --np "$np" --json >"$work/chute.$np.json" 2>/dev/null
   t_chute[$np]=$(cat "$work/chute.$np.time")
   loop_chute[$np]=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["performance"]["wall_seconds"])' "$work/chute.$np.json")
 done
