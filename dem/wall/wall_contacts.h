@@ -180,6 +180,8 @@ void WallContacts::for_each_hit(const ParticleStore& p, const WallSet& walls, do
   CHUTE_REQUIRE(built_ && p.n_local == n_built_,
                 "wall contacts used before build() or after the owned particles changed");
   const std::size_t n_tri = walls.triangle_count();
+  // The grid's triangle boxes hold while the walls have not moved since it was built.
+  const bool boxes_current = grid_built_ && grid_version_ == walls.version;
   for (std::size_t i = 0; i < n_built_; ++i) {
     const std::uint32_t b = begin_[i], e = begin_[i + 1];
     if (b == e)
@@ -198,6 +200,16 @@ void WallContacts::for_each_hit(const ParticleStore& p, const WallSet& walls, do
         if (s > range || s < -range) {
           hit_[c] = 0;
           continue;
+        }
+        // Farther from its bounding box than the reach (a coplanar neighbour of the touched
+        // triangle, typically): no contact either, without the feature search.
+        if (boxes_current) {
+          const auto& [lo, hi] = tri_box_[feature];
+          if (x.x + range < lo.x || x.x - range > hi.x || x.y + range < lo.y ||
+              x.y - range > hi.y || x.z + range < lo.z || x.z - range > hi.z) {
+            hit_[c] = 0;
+            continue;
+          }
         }
         const TriangleHit h = walls.classify(feature, x);
         if (h.feature != WallFeature::none && h.distance2 <= range2 &&
