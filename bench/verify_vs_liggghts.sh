@@ -44,20 +44,19 @@ for np in 1 2; do
   t_chute[$np]=$(cat "$work/chute.$np.time")
   loop_chute[$np]=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["performance"]["wall_seconds"])' "$work/chute.$np.json")
 done
-printf '%-6s %14s %14s %8s   (LIGGGHTS ends with %s / %s atoms at 1 / 2 ranks)\n' ranks \
-  "LIGGGHTS [s]" "chute [s]" ratio "${atoms[1]}" "${atoms[2]}"
-for np in 1 2; do
-  awk -v np="$np" -v l="${t_lig[$np]}" -v c="${t_chute[$np]}" \
-    'BEGIN { printf "%-6d %14.1f %14.1f %8.2f\n", np, l, c, l / c }'
-done
-awk -v l1="${t_lig[1]}" -v l2="${t_lig[2]}" -v c1="${t_chute[1]}" -v c2="${t_chute[2]}" \
-  'BEGIN { printf "efficiency at 2 ranks: LIGGGHTS %.0f %%, chute %.0f %%\n", 50 * l1 / l2, 50 * c1 / c2 }'
+# table TITLE_LIG TITLE_CHUTE DECIMALS EFFICIENCY_LABEL LIG_1 LIG_2 CHUTE_1 CHUTE_2 [NOTE]: seconds
+# at 1 and 2 ranks, their ratios and each code's efficiency.
+table() {
+  printf '%-6s %14s %14s %8s%s\n' ranks "$1" "$2" ratio "${9:-}"
+  awk -v d="$3" -v label="$4" -v l1="$5" -v l2="$6" -v c1="$7" -v c2="$8" 'BEGIN {
+    f = "%-6d %14." d "f %14." d "f %8.2f\n"
+    printf f, 1, l1, c1, l1 / c1
+    printf f, 2, l2, c2, l2 / c2
+    printf "%s at 2 ranks: LIGGGHTS %.0f %%, chute %.0f %%\n", label, 50 * l1 / l2, 50 * c1 / c2 }'
+}
+table "LIGGGHTS [s]" "chute [s]" 1 efficiency "${t_lig[1]}" "${t_lig[2]}" "${t_chute[1]}" \
+  "${t_chute[2]}" "   (LIGGGHTS ends with ${atoms[1]} / ${atoms[2]} atoms at 1 / 2 ranks)"
 # The time-step loops alone (LIGGGHTS' "Loop time", chute's DEM wall-clock time): without the
 # set-up each code runs on every rank (chute's design and meshing, LIGGGHTS' mesh reading).
-printf '%-6s %14s %14s %8s\n' ranks "LIGGGHTS loop" "chute DEM" ratio
-for np in 1 2; do
-  awk -v np="$np" -v l="${loop_lig[$np]}" -v c="${loop_chute[$np]}" \
-    'BEGIN { printf "%-6d %14.2f %14.2f %8.2f\n", np, l, c, l / c }'
-done
-awk -v l1="${loop_lig[1]}" -v l2="${loop_lig[2]}" -v c1="${loop_chute[1]}" -v c2="${loop_chute[2]}" \
-  'BEGIN { printf "loop efficiency at 2 ranks: LIGGGHTS %.0f %%, chute %.0f %%\n", 50 * l1 / l2, 50 * c1 / c2 }'
+table "LIGGGHTS loop" "chute DEM" 2 "loop efficiency" "${loop_lig[1]}" "${loop_lig[2]}" \
+  "${loop_chute[1]}" "${loop_chute[2]}"

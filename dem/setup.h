@@ -7,6 +7,7 @@
 #include "dem/vec3.h"
 #include "geometry/tri_mesh.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -21,6 +22,29 @@ struct Box {
   Vec3 hi;
   friend constexpr bool operator==(const Box&, const Box&) = default;
 };
+
+/// The smallest box holding a, b and c (a triangle's bounding box).
+inline Box bounding_box(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return {{std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})},
+          {std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})}};
+}
+
+/// `b` grown by d on every side.
+inline Box grown(const Box& b, double d) {
+  return {b.lo - Vec3{d, d, d}, b.hi + Vec3{d, d, d}};
+}
+
+/// Whether the boxes share a point.
+inline bool overlaps(const Box& a, const Box& b) {
+  return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y &&
+         a.lo.z <= b.hi.z && b.lo.z <= a.hi.z;
+}
+
+/// Whether `outer` holds all of `inner`.
+inline bool contains(const Box& outer, const Box& inner) {
+  return outer.lo.x <= inner.lo.x && outer.lo.y <= inner.lo.y && outer.lo.z <= inner.lo.z &&
+         outer.hi.x >= inner.hi.x && outer.hi.y >= inner.hi.y && outer.hi.z >= inner.hi.z;
+}
 
 /// One size class of a particle size distribution: spheres of radius R make up this fraction of
 /// the inserted mass.

@@ -67,17 +67,6 @@ inline bool inside(const Box& b, const Vec3& x) {
          x.z <= b.hi.z;
 }
 
-/// `b` grown by d on every side.
-inline Box grown(const Box& b, double d) {
-  return {b.lo - Vec3{d, d, d}, b.hi + Vec3{d, d, d}};
-}
-
-/// Whether `outer` holds all of `inner`.
-inline bool contains(const Box& outer, const Box& inner) {
-  return outer.lo.x <= inner.lo.x && outer.lo.y <= inner.lo.y && outer.lo.z <= inner.lo.z &&
-         outer.hi.x >= inner.hi.x && outer.hi.y >= inner.hi.y && outer.hi.z >= inner.hi.z;
-}
-
 } // namespace simulation_detail
 
 /// Below this many particles the store is never re-sorted by cell.
@@ -293,7 +282,6 @@ struct Simulation::State {
           // whole-mesh numbers, so it carries over.
           const double reach = e.contact_distance_factor * global_radius + skin;
           const Box& brick = decomposition.brick(c.rank());
-          using simulation_detail::contains, simulation_detail::grown;
           const Box region = grown(brick, reach);
           const Vec3 span = region.hi - region.lo;
           const double slack = wall_slack * std::max({span.x, span.y, span.z});
@@ -426,8 +414,7 @@ struct Simulation::State {
             near.hi = {std::max(near.hi.x, q.x), std::max(near.hi.y, q.y),
                        std::max(near.hi.z, q.z)};
           }
-      near.lo = near.lo - Vec3{margin, margin, margin};
-      near.hi = near.hi + Vec3{margin, margin, margin};
+      near = grown(near, margin);
       parallel::Bytes mine;
       parallel::Packer out(mine);
       for (std::size_t i = 0; i < particles.n_local; ++i)

@@ -50,14 +50,10 @@ void WallContacts::build_grid(const WallSet& walls, double reach) {
   std::vector<double> extent;
   extent.reserve(nt);
   for (std::size_t t = 0; t < nt; ++t) {
-    Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
-    for (const Vec3& P : walls.tri_corner[t]) {
-      lo = {std::min(lo.x, P.x), std::min(lo.y, P.y), std::min(lo.z, P.z)};
-      hi = {std::max(hi.x, P.x), std::max(hi.y, P.y), std::max(hi.z, P.z)};
-    }
-    tri_box_[t] = {lo, hi};
-    if (region_ && (hi.x < region_->lo.x || lo.x > region_->hi.x || hi.y < region_->lo.y ||
-                    lo.y > region_->hi.y || hi.z < region_->lo.z || lo.z > region_->hi.z))
+    const auto& P = walls.tri_corner[t];
+    tri_box_[t] = bounding_box(P[0], P[1], P[2]);
+    const auto& [lo, hi] = tri_box_[t];
+    if (region_ && !overlaps(tri_box_[t], *region_))
       continue;
     kept.push_back(static_cast<std::uint32_t>(t));
     extent.push_back(std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}));
@@ -86,10 +82,7 @@ void WallContacts::build_grid(const WallSet& walls, double reach) {
   entries.reserve(8 * kept.size());
   for (const std::uint32_t t : kept) {
     const auto& P = walls.tri_corner[t];
-    const Vec3 lo{std::min({P[0].x, P[1].x, P[2].x}), std::min({P[0].y, P[1].y, P[2].y}),
-                  std::min({P[0].z, P[1].z, P[2].z})};
-    const Vec3 hi{std::max({P[0].x, P[1].x, P[2].x}), std::max({P[0].y, P[1].y, P[2].y}),
-                  std::max({P[0].z, P[1].z, P[2].z})};
+    const auto& [lo, hi] = tri_box_[t];
     const std::uint64_t x0 = axis_cell(lo.x, grid_lo_.x, cell_, dims_[0]);
     const std::uint64_t x1 = axis_cell(hi.x, grid_lo_.x, cell_, dims_[0]);
     const std::uint64_t y0 = axis_cell(lo.y, grid_lo_.y, cell_, dims_[1]);
@@ -175,10 +168,9 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
     const Vec3 x = p.position[i];
     const double reach = contact_distance_factor * p.radius[i] + skin;
     const double reach2 = reach * reach;
+    const Box query = grown(Box{x, x}, reach);
     const std::size_t first = feature_.size();
-    if (nt > 0 && x.x + reach >= grid_lo_.x && x.x - reach <= grid_hi_.x &&
-        x.y + reach >= grid_lo_.y && x.y - reach <= grid_hi_.y && x.z + reach >= grid_lo_.z &&
-        x.z - reach <= grid_hi_.z) {
+    if (nt > 0 && overlaps(query, Box{grid_lo_, grid_hi_})) {
       ++stamp_now_;
       const std::uint64_t x0 = axis_cell(x.x - reach, grid_lo_.x, cell_, dims_[0]);
       const std::uint64_t x1 = axis_cell(x.x + reach, grid_lo_.x, cell_, dims_[0]);
@@ -208,9 +200,7 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
               stamp_[t] = stamp_now_;
               // Cheap rejections first, each a lower bound on the distance: the bounding box,
               // then the plane.
-              const auto& [lo, hi] = tri_box_[t];
-              if (x.x + reach < lo.x || x.x - reach > hi.x || x.y + reach < lo.y ||
-                  x.y - reach > hi.y || x.z + reach < lo.z || x.z - reach > hi.z)
+              if (!overlaps(tri_box_[t], query))
                 continue;
               const auto& P = walls.tri_corner[t];
               const double s = dot(x - P[0], walls.tri_normal[t]);

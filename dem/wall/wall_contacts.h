@@ -161,7 +161,7 @@ private:
   /// Cell c's entries are [cell_start_[c], cell_start_[c+1]) when the grid has few enough cells
   /// for a dense table (empty otherwise: a binary search over cell_key_ finds them).
   std::vector<std::uint32_t> cell_start_;
-  std::vector<std::array<Vec3, 2>> tri_box_; ///< bounding box of each searched triangle [m]
+  std::vector<Box> tri_box_; ///< bounding box of each triangle [m]
   std::vector<std::uint64_t> stamp_;
   std::uint64_t stamp_now_ = 0;
 
@@ -203,13 +203,9 @@ void WallContacts::for_each_hit(const ParticleStore& p, const WallSet& walls, do
         }
         // Farther from its bounding box than the reach (a coplanar neighbour of the touched
         // triangle, typically): no contact either, without the feature search.
-        if (boxes_current) {
-          const auto& [lo, hi] = tri_box_[feature];
-          if (x.x + range < lo.x || x.x - range > hi.x || x.y + range < lo.y ||
-              x.y - range > hi.y || x.z + range < lo.z || x.z - range > hi.z) {
-            hit_[c] = 0;
-            continue;
-          }
+        if (boxes_current && !overlaps(tri_box_[feature], grown(Box{x, x}, range))) {
+          hit_[c] = 0;
+          continue;
         }
         const TriangleHit h = walls.classify(feature, x);
         if (h.feature != WallFeature::none && h.distance2 <= range2 &&

@@ -73,6 +73,12 @@ WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<Pl
       if (const Vec3 x = to_dem(m.vertices[v]); !finite(x))
         throw geometry::InvalidMesh(
             name, "finite", "vertex " + std::to_string(v) + " = " + text(x) + " is not finite");
+    // The triangles this set keeps: all, or the core (bounding box meeting the region: its
+    // vertices are `near`) and the core's one-ring.
+    const bool whole = !region || meshes[p].motion.has_value();
+    std::vector<std::uint8_t> keep(m.triangles.size(), whole ? 1 : 0);
+    std::vector<std::uint32_t> new_vertex(m.vertices.size(), whole ? 0U : no_index);
+    std::vector<std::uint8_t> near(whole ? 0U : m.vertices.size(), 0);
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       for (const std::uint32_t i : m.triangles[t])
         if (i >= m.vertices.size())
@@ -87,27 +93,11 @@ WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<Pl
       if (!(norm(cross(b - a, c - a)) > 1e-12 * l2))
         throw geometry::InvalidMesh(name, "degenerate faces",
                                     "triangle " + std::to_string(t) + " has zero area");
-    }
-    // The triangles this set keeps: all, or the core near the region and its one-ring.
-    const bool whole = !region || meshes[p].motion.has_value();
-    std::vector<std::uint8_t> keep(m.triangles.size(), whole ? 1 : 0);
-    std::vector<std::uint32_t> new_vertex(m.vertices.size(), whole ? 0U : no_index);
-    if (!whole) {
-      std::vector<std::uint8_t> near(m.vertices.size(), 0);
-      for (const auto& tri : m.triangles) {
-        Vec3 lo = to_dem(m.vertices[tri[0]]), hi = lo;
-        for (const std::uint32_t i : tri) {
-          const Vec3 x = to_dem(m.vertices[i]);
-          lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
-          hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
-        }
-        const Box& r = *region;
-        if (hi.x < r.lo.x || lo.x > r.hi.x || hi.y < r.lo.y || lo.y > r.hi.y || hi.z < r.lo.z ||
-            lo.z > r.hi.z)
-          continue;
-        for (const std::uint32_t i : tri)
+      if (!whole && overlaps(bounding_box(a, b, c), *region))
+        for (const std::uint32_t i : m.triangles[t])
           near[i] = 1;
-      }
+    }
+    if (!whole) {
       for (std::size_t t = 0; t < m.triangles.size(); ++t)
         for (const std::uint32_t i : m.triangles[t])
           keep[t] = static_cast<std::uint8_t>(keep[t] | near[i]);

@@ -138,8 +138,7 @@ TEST_SUITE("dem.wall.subset") {
     std::size_t compared = 0;
     for (std::size_t b = 0; b < bricks.size(); ++b) {
       CAPTURE(b);
-      const Box region{bricks[b].lo - Vec3{reach, reach, reach},
-                       bricks[b].hi + Vec3{reach, reach, reach}};
+      const Box region = grown(bricks[b], reach);
       const WallSet part = WallSet::build(meshes, floor_only, region);
       CHECK(part.global_triangle_count() == n_whole);
       CHECK(part.triangle_count() < n_whole);
@@ -155,8 +154,7 @@ TEST_SUITE("dem.wall.subset") {
           lo = {std::min(lo.x, P.x), std::min(lo.y, P.y), std::min(lo.z, P.z)};
           hi = {std::max(hi.x, P.x), std::max(hi.y, P.y), std::max(hi.z, P.z)};
         }
-        const bool meets = !(hi.x < region.lo.x || lo.x > region.hi.x || hi.y < region.lo.y ||
-                             lo.y > region.hi.y || hi.z < region.lo.z || lo.z > region.hi.z);
+        const bool meets = overlaps(Box{lo, hi}, region);
         const bool moving = whole.tri_part[t] == 2;
         if (!meets && !moving)
           continue;
@@ -206,7 +204,7 @@ TEST_SUITE("dem.wall.subset") {
     const Box brick{{0.3, -1.0, 0.2}, {1.4, 2.0, 0.8}};
     const ParticleStore p = spheres_near(whole, brick, 5);
     REQUIRE(p.n_local > 50);
-    const Box a{brick.lo - Vec3{reach, reach, reach}, brick.hi + Vec3{reach, reach, reach}};
+    const Box a = grown(brick, reach);
     const Box b{a.lo - Vec3{0.3, 0.3, 0.3}, a.hi + Vec3{0.0, 0.0, 0.2}};
     const WallSet first = WallSet::build(meshes, floor_only, a);
     const WallSet second = WallSet::build(meshes, floor_only, b);
