@@ -3,6 +3,7 @@
 # count every geometric face, edge or corner once; WallContacts the candidate lists and history.
 add_library(chute_dem_wall STATIC
   wall_set.cpp
+  triangle_grid.cpp
   wall_contacts.cpp)
 target_link_libraries(chute_dem_wall PUBLIC chute_dem_types)
 chute_target_defaults(chute_dem_wall)

@@ -7,119 +7,65 @@
 #include <utility>
 
 namespace chute::dem {
-namespace {
-
-/// Cells per axis are capped so that keys stay far from overflow.
-constexpr double max_cells_per_axis = 1 << 20;
-
-std::uint64_t axis_cell(double x, double lo, double cell, std::uint64_t n) {
-  const double s = std::floor((x - lo) / cell);
-  if (!(s > 0.0))
-    return 0;
-  return s < static_cast<double>(n - 1) ? static_cast<std::uint64_t>(s) : n - 1;
-}
-
-} // namespace
-
 void WallContacts::set_region(const std::optional<Box>& region) {
   if (region == region_)
     return;
   region_ = region;
-  grid_built_ = false; // rebuilt with the new region at the next build
+  grids_built_ = false; // rebuilt with the new region at the next build
 }
 
-void WallContacts::build_grid(const WallSet& walls, double reach) {
+void WallContacts::refresh_grids(const WallSet& walls, double reach_max) {
   const std::size_t nt = walls.triangle_count();
-  grid_built_ = true;
+  const bool same_set = grids_built_ && grid_identity_ == walls.identity && grid_triangles_ == nt;
+  const bool fixed_stale = !same_set || fixed_grid_.reach() < reach_max;
+  const bool moving_stale = fixed_stale || grid_version_ != walls.version;
+  if (!fixed_stale && !moving_stale)
+    return;
+  const auto moving = [&](std::size_t t) { return walls.part_moving[walls.tri_part[t]] != 0; };
+  // Kept triangles: all, or those whose bounding box meets the region.
+  const auto select = [&](bool want_moving) {
+    grid_ids_.clear();
+    for (std::size_t t = 0; t < nt; ++t) {
+      if (moving(t) != want_moving)
+        continue;
+      const auto& P = walls.tri_corner[t];
+      tri_box_[t] = bounding_box(P[0], P[1], P[2]);
+      if (!region_ || overlaps(tri_box_[t], *region_))
+        grid_ids_.push_back(static_cast<std::uint32_t>(t));
+    }
+  };
+  tri_box_.resize(nt);
+  // A larger reach re-grids with some margin, so a size distribution's growing largest particle
+  // does not re-grid at every build.
+  const double reach = fixed_grid_.reach() < reach_max && same_set
+                           ? std::max(reach_max, 1.1 * fixed_grid_.reach())
+                           : reach_max;
+  if (fixed_stale) {
+    select(false);
+    fixed_grid_.build(walls, grid_ids_, reach);
+  }
+  select(true);
+  moving_grid_.build(walls, grid_ids_, fixed_grid_.reach());
+  grids_built_ = true;
+  grid_identity_ = walls.identity;
   grid_version_ = walls.version;
   grid_triangles_ = nt;
-  cell_key_.clear();
-  cell_tri_.clear();
-  cell_start_.clear();
-  tri_box_.resize(nt);
-  stamp_.assign(nt, 0);
-  stamp_now_ = 0;
-  if (nt == 0)
-    return;
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  grid_lo_ = {inf, inf, inf};
-  grid_hi_ = {-inf, -inf, -inf};
-  // The triangles to search: all, or those whose bounding box meets the region.
-  std::vector<std::uint32_t> kept;
-  kept.reserve(nt);
-  std::vector<double> extent;
-  extent.reserve(nt);
-  for (std::size_t t = 0; t < nt; ++t) {
-    const auto& P = walls.tri_corner[t];
-    tri_box_[t] = bounding_box(P[0], P[1], P[2]);
-    const auto& [lo, hi] = tri_box_[t];
-    if (region_ && !overlaps(tri_box_[t], *region_))
+}
+
+void WallContacts::add_near(std::span<const std::uint32_t> near, const WallSet& walls,
+                            const Vec3& x, double reach) {
+  const Box query = grown(Box{x, x}, reach);
+  for (const std::uint32_t t : near) {
+    // Cheap rejections first, each a lower bound on the distance: the bounding box, then the
+    // plane.
+    if (!overlaps(tri_box_[t], query))
       continue;
-    kept.push_back(static_cast<std::uint32_t>(t));
-    extent.push_back(std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}));
-    grid_lo_ = {std::min(grid_lo_.x, lo.x), std::min(grid_lo_.y, lo.y), std::min(grid_lo_.z, lo.z)};
-    grid_hi_ = {std::max(grid_hi_.x, hi.x), std::max(grid_hi_.y, hi.y), std::max(grid_hi_.z, hi.z)};
-  }
-  grid_kept_ = kept.size();
-  if (kept.empty()) { // no triangle near this region: an empty grid of one cell
-    grid_lo_ = grid_hi_ = {};
-    dims_ = {1, 1, 1};
-    cell_ = std::max(2.0 * reach, 1e-9);
-    return;
-  }
-  // Cells about the size of a typical triangle, and no smaller than a search sphere, so a query
-  // touches at most 2 x 2 x 2 cells and a triangle a few.
-  const std::size_t mid = kept.size() / 2;
-  std::nth_element(extent.begin(), extent.begin() + static_cast<std::ptrdiff_t>(mid), extent.end());
-  const Vec3 span = grid_hi_ - grid_lo_;
-  const double widest = std::max({span.x, span.y, span.z});
-  cell_ = std::max({2.0 * reach, extent[mid], widest / max_cells_per_axis, 1e-9});
-  dims_ = {static_cast<std::uint64_t>(span.x / cell_) + 1,
-           static_cast<std::uint64_t>(span.y / cell_) + 1,
-           static_cast<std::uint64_t>(span.z / cell_) + 1};
-  const double half_diagonal = 0.5 * std::sqrt(3.0) * cell_;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
-  entries.reserve(8 * kept.size());
-  for (const std::uint32_t t : kept) {
     const auto& P = walls.tri_corner[t];
-    const auto& [lo, hi] = tri_box_[t];
-    const std::uint64_t x0 = axis_cell(lo.x, grid_lo_.x, cell_, dims_[0]);
-    const std::uint64_t x1 = axis_cell(hi.x, grid_lo_.x, cell_, dims_[0]);
-    const std::uint64_t y0 = axis_cell(lo.y, grid_lo_.y, cell_, dims_[1]);
-    const std::uint64_t y1 = axis_cell(hi.y, grid_lo_.y, cell_, dims_[1]);
-    const std::uint64_t z0 = axis_cell(lo.z, grid_lo_.z, cell_, dims_[2]);
-    const std::uint64_t z1 = axis_cell(hi.z, grid_lo_.z, cell_, dims_[2]);
-    const bool small = x1 - x0 + y1 - y0 + z1 - z0 <= 3;
-    for (std::uint64_t iz = z0; iz <= z1; ++iz)
-      for (std::uint64_t iy = y0; iy <= y1; ++iy)
-        for (std::uint64_t ix = x0; ix <= x1; ++ix) {
-          if (!small) { // a large triangle: skip the cells its plane does not cross
-            const Vec3 centre = grid_lo_ + Vec3{(static_cast<double>(ix) + 0.5) * cell_,
-                                                (static_cast<double>(iy) + 0.5) * cell_,
-                                                (static_cast<double>(iz) + 0.5) * cell_};
-            if (std::abs(dot(centre - P[0], walls.tri_normal[t])) > half_diagonal)
-              continue;
-          }
-          entries.emplace_back((iz * dims_[1] + iy) * dims_[0] + ix, static_cast<std::uint32_t>(t));
-        }
-  }
-  std::sort(entries.begin(), entries.end());
-  cell_key_.resize(entries.size());
-  cell_tri_.resize(entries.size());
-  for (std::size_t k = 0; k < entries.size(); ++k) {
-    cell_key_[k] = entries[k].first;
-    cell_tri_[k] = entries[k].second;
-  }
-  // A dense start table replaces the binary search per queried cell where it costs at most a few
-  // words per entry (a surface mesh in a coarse grid); a fine mesh in a large domain keeps the
-  // search.
-  const std::uint64_t cells = dims_[0] * dims_[1] * dims_[2];
-  if (cells <= 4 * entries.size() + 4096) {
-    cell_start_.assign(cells + 1, 0);
-    for (const std::uint64_t key : cell_key_)
-      ++cell_start_[key + 1];
-    for (std::uint64_t c = 0; c < cells; ++c)
-      cell_start_[c + 1] += cell_start_[c];
+    const double s = dot(x - P[0], walls.tri_normal[t]);
+    if (s > reach || s < -reach)
+      continue;
+    if (norm2(x - closest_point_on_triangle(x, P[0], P[1], P[2]).point) <= reach * reach)
+      feature_.push_back(t);
   }
 }
 
@@ -158,59 +104,23 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
   double reach_max = 0.0;
   for (std::size_t i = 0; i < n; ++i)
     reach_max = std::max(reach_max, contact_distance_factor * p.radius[i] + skin);
-  if (!grid_built_ || grid_version_ != walls.version || grid_triangles_ != nt ||
-      (nt > 0 && cell_ < reach_max))
-    build_grid(walls, reach_max);
+  if (nt > 0 && reach_max > 0.0)
+    refresh_grids(walls, reach_max);
+  const bool search = nt > 0 && reach_max > 0.0;
 
   begin_.assign(1, 0);
   feature_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 x = p.position[i];
     const double reach = contact_distance_factor * p.radius[i] + skin;
-    const double reach2 = reach * reach;
-    const Box query = grown(Box{x, x}, reach);
-    const std::size_t first = feature_.size();
-    if (nt > 0 && overlaps(query, Box{grid_lo_, grid_hi_})) {
-      ++stamp_now_;
-      const std::uint64_t x0 = axis_cell(x.x - reach, grid_lo_.x, cell_, dims_[0]);
-      const std::uint64_t x1 = axis_cell(x.x + reach, grid_lo_.x, cell_, dims_[0]);
-      const std::uint64_t y0 = axis_cell(x.y - reach, grid_lo_.y, cell_, dims_[1]);
-      const std::uint64_t y1 = axis_cell(x.y + reach, grid_lo_.y, cell_, dims_[1]);
-      const std::uint64_t z0 = axis_cell(x.z - reach, grid_lo_.z, cell_, dims_[2]);
-      const std::uint64_t z1 = axis_cell(x.z + reach, grid_lo_.z, cell_, dims_[2]);
-      for (std::uint64_t iz = z0; iz <= z1; ++iz)
-        for (std::uint64_t iy = y0; iy <= y1; ++iy)
-          for (std::uint64_t ix = x0; ix <= x1; ++ix) {
-            const std::uint64_t key = (iz * dims_[1] + iy) * dims_[0] + ix;
-            std::size_t k = 0, end = 0;
-            if (!cell_start_.empty()) {
-              k = cell_start_[key];
-              end = cell_start_[key + 1];
-            } else {
-              k = static_cast<std::size_t>(
-                  std::lower_bound(cell_key_.begin(), cell_key_.end(), key) - cell_key_.begin());
-              end = k;
-              while (end < cell_key_.size() && cell_key_[end] == key)
-                ++end;
-            }
-            for (; k < end; ++k) {
-              const std::uint32_t t = cell_tri_[k];
-              if (stamp_[t] == stamp_now_)
-                continue;
-              stamp_[t] = stamp_now_;
-              // Cheap rejections first, each a lower bound on the distance: the bounding box,
-              // then the plane.
-              if (!overlaps(tri_box_[t], query))
-                continue;
-              const auto& P = walls.tri_corner[t];
-              const double s = dot(x - P[0], walls.tri_normal[t]);
-              if (s > reach || s < -reach)
-                continue;
-              if (norm2(x - closest_point_on_triangle(x, P[0], P[1], P[2]).point) <= reach2)
-                feature_.push_back(t);
-            }
-          }
-      std::sort(feature_.begin() + static_cast<std::ptrdiff_t>(first), feature_.end());
+    if (search) {
+      const std::size_t first = feature_.size();
+      add_near(fixed_grid_.near(x), walls, x, reach);
+      const std::size_t mid = feature_.size();
+      if (moving_grid_.triangle_count() > 0)
+        add_near(moving_grid_.near(x), walls, x, reach);
+      if (mid != first && feature_.size() != mid) // both grids listed some: ascending again
+        std::sort(feature_.begin() + static_cast<std::ptrdiff_t>(first), feature_.end());
     }
     for (std::size_t k = 0; k < walls.plane_count(); ++k)
       if (dot(x - walls.plane_point[k], walls.plane_normal[k]) <= reach)

@@ -16,6 +16,7 @@
 #include "dem/contact/geometry.h"
 #include "dem/particles.h"
 #include "dem/vec3.h"
+#include "dem/wall/triangle_grid.h"
 #include "dem/wall/wall_set.h"
 
 #include <array>
@@ -95,18 +96,26 @@ public:
   /// Candidates of owned particle i.
   std::size_t candidate_count(std::size_t i) const { return begin_[i + 1] - begin_[i]; }
   std::size_t history_size() const { return history_size_; }
-  /// Builds so far, and the grid cell edge of the last one [m].
+  /// Builds so far, and the cell edge of the triangle search grid [m].
   std::size_t build_count() const { return builds_; }
-  double cell_size() const { return cell_; }
+  double cell_size() const { return fixed_grid_.cell_size(); }
+  /// The candidates of owned particle i: triangle t, or triangle_count() + plane index; ascending.
+  std::span<const std::uint32_t> candidates(std::size_t i) const {
+    return {feature_.data() + begin_[i], feature_.data() + begin_[i + 1]};
+  }
 
   /// Restricts the triangle search to the triangles whose bounding box meets `region` (a rank's
   /// brick grown by the largest reach: the triangles its owned particles can touch before the
   /// next build), or lifts the restriction (nullopt). Takes effect at the next build.
   void set_region(const std::optional<Box>& region);
-  /// Triangles in the search grid of the last build (all of them without a region).
-  std::size_t grid_triangle_count() const { return grid_kept_; }
-  /// (cell, triangle) entries of the search grid.
-  std::size_t grid_entry_count() const { return cell_key_.size(); }
+  /// Triangles in the search grids of the last build (all of them without a region).
+  std::size_t grid_triangle_count() const {
+    return fixed_grid_.triangle_count() + moving_grid_.triangle_count();
+  }
+  /// (cell, triangle) entries of the search grids.
+  std::size_t grid_entry_count() const {
+    return fixed_grid_.entry_count() + moving_grid_.entry_count();
+  }
 
 private:
   struct Carried {
@@ -115,7 +124,9 @@ private:
     std::uint32_t slot;
   };
 
-  void build_grid(const WallSet& walls, double reach);
+  void refresh_grids(const WallSet& walls, double reach_max);
+  void add_near(std::span<const std::uint32_t> near, const WallSet& walls, const Vec3& x,
+                double reach);
   void hand_over(const WallSet& walls, std::uint32_t b, std::uint32_t e);
   void merge_shallow_creases(const WallSet& walls, std::uint32_t b, std::uint32_t e, const Vec3& x);
   double* history(std::size_t c) { return history_.data() + c * history_size_; }
@@ -146,24 +157,17 @@ private:
   std::vector<Vec3> point_;
   std::vector<double> distance_;
 
-  // Triangle grid: sorted (cell key, triangle) entries over the triangles' bounding box.
-  bool grid_built_ = false;
+  // Triangle search: the parts without a motion in one grid, rebuilt only for another set, region
+  // or a larger reach; the moving parts in another, rebuilt whenever they have moved.
+  TriangleGrid fixed_grid_;
+  TriangleGrid moving_grid_;
+  bool grids_built_ = false;
+  std::uint64_t grid_identity_ = 0;
   std::uint64_t grid_version_ = 0;
   std::size_t grid_triangles_ = 0;
-  double cell_ = 0.0;
-  Vec3 grid_lo_;
-  Vec3 grid_hi_;
-  std::array<std::uint64_t, 3> dims_{1, 1, 1};
   std::optional<Box> region_;
-  std::size_t grid_kept_ = 0;
-  std::vector<std::uint64_t> cell_key_;
-  std::vector<std::uint32_t> cell_tri_;
-  /// Cell c's entries are [cell_start_[c], cell_start_[c+1]) when the grid has few enough cells
-  /// for a dense table (empty otherwise: a binary search over cell_key_ finds them).
-  std::vector<std::uint32_t> cell_start_;
-  std::vector<Box> tri_box_; ///< bounding box of each triangle [m]
-  std::vector<std::uint64_t> stamp_;
-  std::uint64_t stamp_now_ = 0;
+  std::vector<Box> tri_box_; ///< bounding box of each triangle at the last build [m]
+  std::vector<std::uint32_t> grid_ids_;
 
   // Rebuild scratch.
   std::vector<Carried> carried_;
@@ -180,8 +184,9 @@ void WallContacts::for_each_hit(const ParticleStore& p, const WallSet& walls, do
   CHUTE_REQUIRE(built_ && p.n_local == n_built_,
                 "wall contacts used before build() or after the owned particles changed");
   const std::size_t n_tri = walls.triangle_count();
-  // The grid's triangle boxes hold while the walls have not moved since it was built.
-  const bool boxes_current = grid_built_ && grid_version_ == walls.version;
+  // The triangles' boxes of the last build, grown by the walls' travel since, still hold them.
+  const bool boxes_current = grids_built_ && grid_identity_ == walls.identity;
+  const double travel = walls.travel - travel_built_;
   for (std::size_t i = 0; i < n_built_; ++i) {
     const std::uint32_t b = begin_[i], e = begin_[i + 1];
     if (b == e)
@@ -203,7 +208,7 @@ void WallContacts::for_each_hit(const ParticleStore& p, const WallSet& walls, do
         }
         // Farther from its bounding box than the reach (a coplanar neighbour of the touched
         // triangle, typically): no contact either, without the feature search.
-        if (boxes_current && !overlaps(tri_box_[feature], grown(Box{x, x}, range))) {
+        if (boxes_current && !overlaps(tri_box_[feature], grown(Box{x, x}, range + travel))) {
           hit_[c] = 0;
           continue;
         }

@@ -3,6 +3,7 @@
 #include "core/errors.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -59,7 +60,9 @@ std::vector<PlaneWall> box_planes(const Box& box, std::uint32_t species) {
 
 WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<PlaneWall>& planes,
                        const std::optional<Box>& region) {
+  static std::atomic<std::uint64_t> builds{0};
   WallSet w;
+  w.identity = ++builds;
   w.region = region;
   std::vector<std::uint8_t> part_has_flags;
   std::vector<std::size_t> part_source_begin; // whole-mesh number of each part's first triangle

@@ -286,6 +286,9 @@ struct WallSet {
 
   double travel = 0.0;       ///< bound on the distance any wall point moved, summed over steps [m]
   std::uint64_t version = 0; ///< incremented by every move() and by take_motion_state()
+  /// Distinct for every set build() makes (copies share it): search structures over the parts
+  /// without a motion stay valid while it is unchanged.
+  std::uint64_t identity = 0;
   std::optional<Box> region; ///< the region the set was built for (none: the whole mesh)
 
   /// Recomputes the derived data of part p's triangles and vertices from `vertex`.

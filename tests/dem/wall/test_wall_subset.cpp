@@ -27,44 +27,6 @@ constexpr double R = 0.01;
 constexpr double skin = 0.4 * R;
 constexpr double reach = R + skin; // f_c = 1
 
-/// A trough: a half cylinder of radius 0.4 about the z axis through (0.5, 0.4), y below the axis,
-/// n_arc facets round and n_z along z in [0, 1]; the facets meet at active edges (about 6°), the
-/// two triangles of a facet at an inactive one.
-geometry::TriMesh trough(std::size_t n_arc, std::size_t n_z) {
-  geometry::TriMesh m;
-  m.part = "trough";
-  for (std::size_t j = 0; j <= n_z; ++j)
-    for (std::size_t i = 0; i <= n_arc; ++i) {
-      const double a = std::numbers::pi * static_cast<double>(i) / static_cast<double>(n_arc);
-      m.vertices.push_back({0.5 - 0.4 * std::cos(a), 0.4 - 0.4 * std::sin(a),
-                            static_cast<double>(j) / static_cast<double>(n_z)});
-    }
-  const auto id = [n_arc](std::size_t i, std::size_t j) {
-    return static_cast<std::uint32_t>(j * (n_arc + 1) + i);
-  };
-  for (std::size_t j = 0; j < n_z; ++j)
-    for (std::size_t i = 0; i < n_arc; ++i) {
-      m.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
-    }
-  set_flags(m);
-  return m;
-}
-
-/// Three parts: an irregular tilted plate (many inactive edges and vertex zones), the faceted
-/// trough, and a rotating pulley (a part with a motion) beside them.
-std::vector<MeshWall> parts() {
-  const double c = std::cos(0.35), s = std::sin(0.35);
-  std::vector<MeshWall> m;
-  m.push_back(wall_of(plate({1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, {c, s, 0.0}, 1.0, 0.8, 8, 7, 0.3)));
-  m.push_back(wall_of(trough(30, 8)));
-  geometry::TriMesh pulley = cylinder(0.1, 1.0, 24);
-  for (auto& v : pulley.vertices)
-    v[0] += 2.2;
-  m.push_back(MeshWall{pulley, 1, MeshMotion{{}, {0.0, 0.0, 3.0}, {2.2, 0.0, 0.0}}});
-  return m;
-}
-
 const std::vector<PlaneWall> floor_only{{"floor", 1, {0.0, -0.5, 0.0}, {0.0, 1.0, 0.0}}};
 
 bool inside(const Box& b, const Vec3& x) {
@@ -126,7 +88,7 @@ std::vector<Contact> contacts(const ParticleStore& p, const WallSet& walls) {
 
 TEST_SUITE("dem.wall.subset") {
   TEST_CASE("a region's subset gives the whole mesh's contacts bit for bit, by whole numbers") {
-    const std::vector<MeshWall> meshes = parts();
+    const std::vector<MeshWall> meshes = three_parts();
     const WallSet whole = WallSet::build(meshes, floor_only);
     REQUIRE(whole.triangle_count() == whole.global_triangle_count());
     const std::size_t n_whole = whole.triangle_count();
@@ -199,7 +161,7 @@ TEST_SUITE("dem.wall.subset") {
   TEST_CASE("contact history moves onto another subset by whole-mesh numbers") {
     // A re-cut swaps a rank's subset under its contact lists: the active contacts and their
     // history must come out of the next build unchanged.
-    const std::vector<MeshWall> meshes = parts();
+    const std::vector<MeshWall> meshes = three_parts();
     const WallSet whole = WallSet::build(meshes, floor_only);
     const Box brick{{0.3, -1.0, 0.2}, {1.4, 2.0, 0.8}};
     const ParticleStore p = spheres_near(whole, brick, 5);
@@ -239,7 +201,7 @@ TEST_SUITE("dem.wall.subset") {
   }
 
   TEST_CASE("a moving part is kept whole and take_motion_state carries its motion over") {
-    const std::vector<MeshWall> meshes = parts();
+    const std::vector<MeshWall> meshes = three_parts();
     WallSet whole = WallSet::build(meshes, floor_only);
     whole.set_motion(2, RigidMotion{{}, {0.0, 0.0, 3.0}, {2.2, 0.0, 0.0}});
     for (int k = 0; k < 50; ++k)
@@ -264,7 +226,7 @@ TEST_SUITE("dem.wall.subset") {
   }
 
   TEST_CASE("every triangle is validated, also where the region keeps none") {
-    std::vector<MeshWall> meshes = parts();
+    std::vector<MeshWall> meshes = three_parts();
     meshes[0].mesh.vertices.push_back({9.0, 9.0, 9.0});
     const auto n = static_cast<std::uint32_t>(meshes[0].mesh.vertices.size());
     meshes[0].mesh.triangles.push_back({n - 1, n - 1, 0});

@@ -187,4 +187,42 @@ inline MeshWall wall_of(geometry::TriMesh m, std::uint32_t species = 1) {
   return MeshWall{std::move(m), species};
 }
 
+/// A trough: a half cylinder of radius 0.4 about the z axis through (0.5, 0.4), y below the axis,
+/// n_arc facets round and n_z along z in [0, 1]; the facets meet at active edges (about 6°), the
+/// two triangles of a facet at an inactive one.
+inline geometry::TriMesh trough(std::size_t n_arc, std::size_t n_z) {
+  geometry::TriMesh m;
+  m.part = "trough";
+  for (std::size_t j = 0; j <= n_z; ++j)
+    for (std::size_t i = 0; i <= n_arc; ++i) {
+      const double a = std::numbers::pi * static_cast<double>(i) / static_cast<double>(n_arc);
+      m.vertices.push_back({0.5 - 0.4 * std::cos(a), 0.4 - 0.4 * std::sin(a),
+                            static_cast<double>(j) / static_cast<double>(n_z)});
+    }
+  const auto id = [n_arc](std::size_t i, std::size_t j) {
+    return static_cast<std::uint32_t>(j * (n_arc + 1) + i);
+  };
+  for (std::size_t j = 0; j < n_z; ++j)
+    for (std::size_t i = 0; i < n_arc; ++i) {
+      m.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+    }
+  set_flags(m);
+  return m;
+}
+
+/// Three parts: an irregular tilted plate (many inactive edges and vertex zones), the faceted
+/// trough, and a rotating pulley (a part with a motion) beside them.
+inline std::vector<MeshWall> three_parts() {
+  const double c = std::cos(0.35), s = std::sin(0.35);
+  std::vector<MeshWall> m;
+  m.push_back(wall_of(plate({1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, {c, s, 0.0}, 1.0, 0.8, 8, 7, 0.3)));
+  m.push_back(wall_of(trough(30, 8)));
+  geometry::TriMesh pulley = cylinder(0.1, 1.0, 24);
+  for (auto& v : pulley.vertices)
+    v[0] += 2.2;
+  m.push_back(MeshWall{pulley, 1, MeshMotion{{}, {0.0, 0.0, 3.0}, {2.2, 0.0, 0.0}}});
+  return m;
+}
+
 } // namespace chute::dem::testing

@@ -1,0 +1,117 @@
+#include "dem/wall/triangle_grid.h"
+
+#include "core/errors.h"
+#include "dem/wall/triangle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace chute::dem {
+namespace {
+
+/// Cells per axis are capped so that keys stay far from overflow.
+constexpr double max_cells_per_axis = 1 << 20;
+
+std::uint64_t axis_cell(double x, double lo, double cell, std::uint64_t n) {
+  const double s = std::floor((x - lo) / cell);
+  if (!(s > 0.0))
+    return 0;
+  return s < static_cast<double>(n - 1) ? static_cast<std::uint64_t>(s) : n - 1;
+}
+
+} // namespace
+
+void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> ids, double reach) {
+  CHUTE_REQUIRE(reach > 0.0 && std::isfinite(reach), "a triangle grid needs a finite reach > 0");
+  CHUTE_REQUIRE(std::is_sorted(ids.begin(), ids.end()), "triangle grid ids must be ascending");
+  reach_ = reach;
+  triangles_ = ids.size();
+  entries_.clear();
+  dense_start_.clear();
+  key_.clear();
+  key_start_.clear();
+  dims_ = {0, 0, 0};
+  if (ids.empty())
+    return;
+
+  // No point outside the triangles' box grown by the reach comes within reach of one.
+  Box all = bounding_box(walls.tri_corner[ids[0]][0], walls.tri_corner[ids[0]][1],
+                         walls.tri_corner[ids[0]][2]);
+  for (const std::uint32_t t : ids) {
+    const auto& P = walls.tri_corner[t];
+    const Box b = bounding_box(P[0], P[1], P[2]);
+    all.lo = {std::min(all.lo.x, b.lo.x), std::min(all.lo.y, b.lo.y), std::min(all.lo.z, b.lo.z)};
+    all.hi = {std::max(all.hi.x, b.hi.x), std::max(all.hi.y, b.hi.y), std::max(all.hi.z, b.hi.z)};
+  }
+  all = grown(all, reach);
+  const Vec3 span = all.hi - all.lo;
+  const double widest = std::max({span.x, span.y, span.z});
+  // Cells of edge `reach`: a cell's list covers a (3 reach)-wide neighbourhood of the query.
+  cell_ = std::max(reach, widest / max_cells_per_axis);
+  lo_ = all.lo;
+  dims_ = {static_cast<std::uint64_t>(span.x / cell_) + 1,
+           static_cast<std::uint64_t>(span.y / cell_) + 1,
+           static_cast<std::uint64_t>(span.z / cell_) + 1};
+  // Listing radius: the reach, padded for the rounding of a query's cell index.
+  const double r = reach + 1e-9 * (widest + reach);
+  const double h = 0.5 * cell_;
+  const double sphere = r + std::sqrt(3.0) * h;
+
+  // (cell, triangle) for every cell the triangle may come within r of: the cell meets the
+  // triangle's box grown by r (the loop range), the triangle's plane passes within r of the cell
+  // (support h |n|_1 of the cube), and the triangle within r of the cell's circumscribed sphere.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> pairs;
+  pairs.reserve(16 * ids.size());
+  for (const std::uint32_t t : ids) {
+    const auto& P = walls.tri_corner[t];
+    const Vec3& n = walls.tri_normal[t];
+    const double slab = r + h * (std::abs(n.x) + std::abs(n.y) + std::abs(n.z));
+    const Box b = grown(bounding_box(P[0], P[1], P[2]), r);
+    const std::uint64_t x0 = axis_cell(b.lo.x, lo_.x, cell_, dims_[0]);
+    const std::uint64_t x1 = axis_cell(b.hi.x, lo_.x, cell_, dims_[0]);
+    const std::uint64_t y0 = axis_cell(b.lo.y, lo_.y, cell_, dims_[1]);
+    const std::uint64_t y1 = axis_cell(b.hi.y, lo_.y, cell_, dims_[1]);
+    const std::uint64_t z0 = axis_cell(b.lo.z, lo_.z, cell_, dims_[2]);
+    const std::uint64_t z1 = axis_cell(b.hi.z, lo_.z, cell_, dims_[2]);
+    for (std::uint64_t iz = z0; iz <= z1; ++iz)
+      for (std::uint64_t iy = y0; iy <= y1; ++iy)
+        for (std::uint64_t ix = x0; ix <= x1; ++ix) {
+          const Vec3 centre = lo_ + Vec3{(static_cast<double>(ix) + 0.5) * cell_,
+                                         (static_cast<double>(iy) + 0.5) * cell_,
+                                         (static_cast<double>(iz) + 0.5) * cell_};
+          if (std::abs(dot(centre - P[0], n)) > slab)
+            continue;
+          if (norm2(centre - closest_point_on_triangle(centre, P[0], P[1], P[2]).point) >
+              sphere * sphere)
+            continue;
+          pairs.emplace_back((iz * dims_[1] + iy) * dims_[0] + ix, t);
+        }
+  }
+
+  const std::uint64_t cells = dims_[0] * dims_[1] * dims_[2];
+  entries_.resize(pairs.size());
+  if (cells <= 4 * pairs.size() + 4096) {
+    // A table of every cell, filled by a counting sort (stable: each cell's triangles ascend).
+    dense_start_.assign(cells + 1, 0);
+    for (const auto& [key, t] : pairs)
+      ++dense_start_[key + 1];
+    for (std::uint64_t c = 0; c < cells; ++c)
+      dense_start_[c + 1] += dense_start_[c];
+    std::vector<std::uint32_t> fill(dense_start_.begin(), dense_start_.end() - 1);
+    for (const auto& [key, t] : pairs)
+      entries_[fill[key]++] = t;
+    return;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (k == 0 || pairs[k].first != pairs[k - 1].first) {
+      key_.push_back(pairs[k].first);
+      key_start_.push_back(static_cast<std::uint32_t>(k));
+    }
+    entries_[k] = pairs[k].second;
+  }
+  key_start_.push_back(static_cast<std::uint32_t>(pairs.size()));
+}
+
+} // namespace chute::dem

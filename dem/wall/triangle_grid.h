@@ -1,0 +1,76 @@
+#pragma once
+// The triangles near a point, for the wall candidate search (docs/dem/mesh-walls.md §5).
+//
+// A uniform grid whose every cell lists each triangle that may lie within `reach` of some point of
+// the cell. A query reads the one cell holding the point: no neighbouring cells, no duplicates to
+// skip. The lists are a superset (the tests are necessary conditions for the triangle to come that
+// close), so a caller still measures the exact distance.
+
+#include "dem/setup.h"
+#include "dem/vec3.h"
+#include "dem/wall/wall_set.h"
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace chute::dem {
+
+class TriangleGrid {
+public:
+  /// Bins the triangles `ids` of `walls` for queries of radius up to `reach` (> 0, finite;
+  /// chute::InternalError otherwise). Cells have the edge `reach`.
+  void build(const WallSet& walls, std::span<const std::uint32_t> ids, double reach);
+
+  /// The triangles that may lie within reach() of x, ascending; empty far from every triangle.
+  std::span<const std::uint32_t> near(const Vec3& x) const {
+    if (entries_.empty())
+      return {};
+    const double sx = (x.x - lo_.x) / cell_, sy = (x.y - lo_.y) / cell_, sz = (x.z - lo_.z) / cell_;
+    if (!(sx >= 0.0 && sx < static_cast<double>(dims_[0]) && sy >= 0.0 &&
+          sy < static_cast<double>(dims_[1]) && sz >= 0.0 && sz < static_cast<double>(dims_[2])))
+      return {};
+    const std::uint64_t ix = static_cast<std::uint64_t>(sx), iy = static_cast<std::uint64_t>(sy),
+                        iz = static_cast<std::uint64_t>(sz);
+    const std::uint64_t key = (iz * dims_[1] + iy) * dims_[0] + ix;
+    std::uint32_t b = 0, e = 0;
+    if (!dense_start_.empty()) {
+      b = dense_start_[key];
+      e = dense_start_[key + 1];
+    } else {
+      const auto it = std::lower_bound(key_.begin(), key_.end(), key);
+      if (it == key_.end() || *it != key)
+        return {};
+      const auto k = static_cast<std::size_t>(it - key_.begin());
+      b = key_start_[k];
+      e = key_start_[k + 1];
+    }
+    return {entries_.data() + b, entries_.data() + e};
+  }
+
+  /// The query radius the grid was built for [m] (0 before the first build).
+  double reach() const { return reach_; }
+  double cell_size() const { return cell_; }
+  /// Triangles binned, and (cell, triangle) entries.
+  std::size_t triangle_count() const { return triangles_; }
+  std::size_t entry_count() const { return entries_.size(); }
+
+private:
+  double reach_ = 0.0;
+  double cell_ = 0.0;
+  Vec3 lo_;
+  std::array<std::uint64_t, 3> dims_{0, 0, 0};
+  std::size_t triangles_ = 0;
+  std::vector<std::uint32_t> entries_; ///< triangles, grouped by cell
+  /// Cell c's entries are [dense_start_[c], dense_start_[c+1]) where a table of every cell costs
+  /// at most a few words per entry; otherwise the occupied cells' keys, ascending, and their
+  /// starts.
+  std::vector<std::uint32_t> dense_start_;
+  std::vector<std::uint64_t> key_;
+  std::vector<std::uint32_t> key_start_;
+};
+
+} // namespace chute::dem

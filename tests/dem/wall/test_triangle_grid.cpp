@@ -1,0 +1,151 @@
+// The wall candidate search (TriangleGrid, WallContacts::build; docs/dem/mesh-walls.md §5) against
+// brute force: every triangle within reach by the exact point-triangle distance, over a plate, a
+// faceted trough and a rotating pulley, for spheres of several sizes, inside and outside a search
+// region, before and after the moving part turns.
+
+#include "tests/dem/wall/wall_test_meshes.h"
+
+#include "dem/wall/triangle.h"
+#include "dem/wall/triangle_grid.h"
+#include "dem/wall/wall_contacts.h"
+#include "dem/wall/wall_set.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+using namespace chute::dem;
+using namespace chute::dem::testing;
+
+namespace {
+
+double distance_to(const WallSet& w, std::size_t t, const Vec3& x) {
+  const auto& P = w.tri_corner[t];
+  return norm(x - closest_point_on_triangle(x, P[0], P[1], P[2]).point);
+}
+
+/// Every triangle (in `only`, if given) within `reach` of x, and every plane within it, ascending.
+std::vector<std::uint32_t> brute_force(const WallSet& w, const Vec3& x, double reach,
+                                       const std::optional<Box>& only = std::nullopt) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t t = 0; t < w.triangle_count(); ++t) {
+    const auto& P = w.tri_corner[t];
+    if (only && !overlaps(bounding_box(P[0], P[1], P[2]), *only))
+      continue;
+    if (distance_to(w, t, x) <= reach)
+      out.push_back(static_cast<std::uint32_t>(t));
+  }
+  for (std::size_t k = 0; k < w.plane_count(); ++k)
+    if (dot(x - w.plane_point[k], w.plane_normal[k]) <= reach)
+      out.push_back(static_cast<std::uint32_t>(w.triangle_count() + k));
+  return out;
+}
+
+/// Spheres of radius 4-25 mm, half of them within 30 mm of a random triangle, the rest anywhere
+/// in the walls' box.
+ParticleStore spheres(const WallSet& w, unsigned seed, std::size_t n) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  ParticleStore p;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double R = 0.004 + 0.021 * u(rng);
+    Vec3 x;
+    if (k % 2 == 0) {
+      const auto t = static_cast<std::size_t>(u(rng) * static_cast<double>(w.triangle_count()));
+      const auto& P = w.tri_corner[std::min(t, w.triangle_count() - 1)];
+      double a = u(rng), b = u(rng);
+      if (a + b > 1.0) {
+        a = 1.0 - a;
+        b = 1.0 - b;
+      }
+      x = P[0] + a * (P[1] - P[0]) + b * (P[2] - P[0]) +
+          0.03 * Vec3{2.0 * u(rng) - 1.0, 2.0 * u(rng) - 1.0, 2.0 * u(rng) - 1.0};
+    } else {
+      x = {-0.1 + 2.5 * u(rng), -0.6 + 1.4 * u(rng), -0.1 + 1.2 * u(rng)};
+    }
+    p.add_local(static_cast<ParticleId>(k), 0, R, 1.0, x);
+  }
+  return p;
+}
+
+} // namespace
+
+TEST_SUITE("dem.wall.search") {
+  TEST_CASE("a grid cell lists every triangle within reach of any of its points, ascending") {
+    const WallSet w = WallSet::build(three_parts(), {});
+    std::vector<std::uint32_t> all(w.triangle_count());
+    for (std::size_t t = 0; t < all.size(); ++t)
+      all[t] = static_cast<std::uint32_t>(t);
+    for (const double reach : {0.01, 0.035, 0.2}) {
+      CAPTURE(reach);
+      TriangleGrid grid;
+      grid.build(w, all, reach);
+      CHECK(grid.reach() == reach);
+      CHECK(grid.triangle_count() == all.size());
+      std::mt19937_64 rng(7);
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      std::size_t exact = 0, listed = 0;
+      for (int k = 0; k < 4000; ++k) {
+        const Vec3 x{-0.3 + 2.9 * u(rng), -0.8 + 1.8 * u(rng), -0.3 + 1.6 * u(rng)};
+        const auto near = grid.near(x);
+        CHECK(std::is_sorted(near.begin(), near.end()));
+        CHECK(std::adjacent_find(near.begin(), near.end()) == near.end());
+        const std::vector<std::uint32_t> want = brute_force(w, x, reach);
+        exact += want.size();
+        listed += near.size();
+        for (const std::uint32_t t : want) {
+          CAPTURE(t);
+          CHECK(std::binary_search(near.begin(), near.end(), t));
+        }
+      }
+      CHECK(exact > 0);
+      // A cell of edge `reach` lists the triangles near a 3-reach neighbourhood, not the mesh.
+      CHECK(listed < 12 * exact + 4000);
+    }
+  }
+
+  TEST_CASE("wall candidates equal brute force for spheres of several sizes and a moving part") {
+    const std::vector<PlaneWall> planes{{"floor", 1, {0.0, -0.5, 0.0}, {0.0, 1.0, 0.0}}};
+    WallSet w = WallSet::build(three_parts(), planes);
+    ParticleStore p = spheres(w, 3, 1500);
+    const double f_c = 1.2, skin = 0.006;
+    WallContacts contacts(2);
+    const auto check_all = [&](const std::optional<Box>& region) {
+      contacts.build(p, w, f_c, skin);
+      for (std::size_t i = 0; i < p.n_local; ++i) {
+        CAPTURE(i);
+        const auto got = contacts.candidates(i);
+        const std::vector<std::uint32_t> want =
+            brute_force(w, p.position[i], f_c * p.radius[i] + skin, region);
+        CHECK(std::vector<std::uint32_t>(got.begin(), got.end()) == want);
+      }
+    };
+    check_all(std::nullopt);
+    const std::size_t entries = contacts.grid_entry_count();
+    CHECK(entries > 0);
+
+    SUBCASE("the pulley turns: its triangles are searched where they are now") {
+      for (int k = 0; k < 40; ++k)
+        w.move(1e-3); // 0.12 rad
+      check_all(std::nullopt);
+    }
+    SUBCASE("a larger sphere re-grids for its reach") {
+      const double cell = contacts.cell_size();
+      p.add_local(100000, 0, 0.06, 1.0, {0.9, 0.05, 0.5});
+      check_all(std::nullopt);
+      CHECK(contacts.cell_size() > cell);
+    }
+    SUBCASE("a region: only triangles whose box meets it are searched") {
+      const Box region{{0.9, -0.6, -0.1}, {1.6, 0.8, 1.1}};
+      contacts.set_region(region);
+      check_all(region);
+      CHECK(contacts.grid_entry_count() < entries);
+      contacts.set_region(std::nullopt);
+      check_all(std::nullopt);
+      CHECK(contacts.grid_entry_count() == entries);
+    }
+  }
+}
