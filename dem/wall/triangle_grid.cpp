@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace chute::dem {
@@ -18,6 +19,18 @@ std::uint64_t axis_cell(double x, double lo, double cell, std::uint64_t n) {
   if (!(s > 0.0))
     return 0;
   return s < static_cast<double>(n - 1) ? static_cast<std::uint64_t>(s) : n - 1;
+}
+
+/// The largest float not above x, and the smallest not below it.
+float float_below(double x) {
+  const auto f = static_cast<float>(x);
+  return static_cast<double>(f) <= x ? f
+                                     : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+float float_above(double x) {
+  const auto f = static_cast<float>(x);
+  return static_cast<double>(f) >= x ? f
+                                     : std::nextafter(f, std::numeric_limits<float>::infinity());
 }
 
 } // namespace
@@ -62,12 +75,17 @@ void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> id
   // triangle's box grown by r (the loop range), the triangle's plane passes within r of the cell
   // (support h |n|_1 of the cube), and the triangle within r of the cell's circumscribed sphere.
   std::vector<std::pair<std::uint64_t, std::uint32_t>> pairs;
+  std::vector<Entry> entry_of(walls.triangle_count());
   pairs.reserve(16 * ids.size());
   for (const std::uint32_t t : ids) {
     const auto& P = walls.tri_corner[t];
     const Vec3& n = walls.tri_normal[t];
     const double slab = r + h * (std::abs(n.x) + std::abs(n.y) + std::abs(n.z));
-    const Box b = grown(bounding_box(P[0], P[1], P[2]), r);
+    const Box tight = bounding_box(P[0], P[1], P[2]);
+    entry_of[t] = {{float_below(tight.lo.x), float_below(tight.lo.y), float_below(tight.lo.z)},
+                   {float_above(tight.hi.x), float_above(tight.hi.y), float_above(tight.hi.z)},
+                   t};
+    const Box b = grown(tight, r);
     const std::uint64_t x0 = axis_cell(b.lo.x, lo_.x, cell_, dims_[0]);
     const std::uint64_t x1 = axis_cell(b.hi.x, lo_.x, cell_, dims_[0]);
     const std::uint64_t y0 = axis_cell(b.lo.y, lo_.y, cell_, dims_[1]);
@@ -100,7 +118,7 @@ void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> id
       dense_start_[c + 1] += dense_start_[c];
     std::vector<std::uint32_t> fill(dense_start_.begin(), dense_start_.end() - 1);
     for (const auto& [key, t] : pairs)
-      entries_[fill[key]++] = t;
+      entries_[fill[key]++] = entry_of[t];
     return;
   }
   std::sort(pairs.begin(), pairs.end());
@@ -109,7 +127,7 @@ void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> id
       key_.push_back(pairs[k].first);
       key_start_.push_back(static_cast<std::uint32_t>(k));
     }
-    entries_[k] = pairs[k].second;
+    entries_[k] = entry_of[pairs[k].second];
   }
   key_start_.push_back(static_cast<std::uint32_t>(pairs.size()));
 }

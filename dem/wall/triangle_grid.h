@@ -25,8 +25,22 @@ public:
   /// chute::InternalError otherwise). Cells have the edge `reach`.
   void build(const WallSet& walls, std::span<const std::uint32_t> ids, double reach);
 
+  /// A listed triangle with its bounding box, rounded outwards to float: the first rejection
+  /// needs no access to the triangle's own data.
+  struct Entry {
+    std::array<float, 3> lo;
+    std::array<float, 3> hi;
+    std::uint32_t triangle;
+    /// Whether the box comes within d of x (a lower bound on the triangle's distance).
+    bool may_reach(const Vec3& x, double d) const {
+      const auto f = [](float v) { return static_cast<double>(v); };
+      return x.x + d >= f(lo[0]) && x.x - d <= f(hi[0]) && x.y + d >= f(lo[1]) &&
+             x.y - d <= f(hi[1]) && x.z + d >= f(lo[2]) && x.z - d <= f(hi[2]);
+    }
+  };
+
   /// The triangles that may lie within reach() of x, ascending; empty far from every triangle.
-  std::span<const std::uint32_t> near(const Vec3& x) const {
+  std::span<const Entry> near(const Vec3& x) const {
     if (entries_.empty())
       return {};
     const double sx = (x.x - lo_.x) / cell_, sy = (x.y - lo_.y) / cell_, sz = (x.z - lo_.z) / cell_;
@@ -64,7 +78,7 @@ private:
   Vec3 lo_;
   std::array<std::uint64_t, 3> dims_{0, 0, 0};
   std::size_t triangles_ = 0;
-  std::vector<std::uint32_t> entries_; ///< triangles, grouped by cell
+  std::vector<Entry> entries_; ///< triangles, grouped by cell
   /// Cell c's entries are [dense_start_[c], dense_start_[c+1]) where a table of every cell costs
   /// at most a few words per entry; otherwise the occupied cells' keys, ascending, and their
   /// starts.

@@ -52,14 +52,14 @@ void WallContacts::refresh_grids(const WallSet& walls, double reach_max) {
   grid_triangles_ = nt;
 }
 
-void WallContacts::add_near(std::span<const std::uint32_t> near, const WallSet& walls,
+void WallContacts::add_near(std::span<const TriangleGrid::Entry> near, const WallSet& walls,
                             const Vec3& x, double reach) {
-  const Box query = grown(Box{x, x}, reach);
-  for (const std::uint32_t t : near) {
-    // Cheap rejections first, each a lower bound on the distance: the bounding box, then the
-    // plane.
-    if (!overlaps(tri_box_[t], query))
+  for (const TriangleGrid::Entry& entry : near) {
+    // Cheap rejections first, each a lower bound on the distance: the bounding box (stored with
+    // the entry), then the plane.
+    if (!entry.may_reach(x, reach))
       continue;
+    const std::uint32_t t = entry.triangle;
     const auto& P = walls.tri_corner[t];
     const double s = dot(x - P[0], walls.tri_normal[t]);
     if (s > reach || s < -reach)
@@ -139,20 +139,29 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
   distance_.resize(nc);
   active_count_ = 0;
   if (!carried_.empty())
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (begin_[i] == begin_[i + 1])
+        continue;
+      // This particle's carried records (a few at most), then each candidate among them.
+      const auto first =
+          std::lower_bound(carried_.begin(), carried_.end(), p.id[i],
+                           [](const Carried& a, ParticleId id) { return a.id < id; });
+      auto last = first;
+      while (last != carried_.end() && last->id == p.id[i])
+        ++last;
+      if (first == last)
+        continue;
       for (std::uint32_t c = begin_[i]; c < begin_[i + 1]; ++c) {
-        const Carried key{p.id[i], global_[c], 0};
-        const auto it = std::lower_bound(
-            carried_.begin(), carried_.end(), key, [](const Carried& a, const Carried& b) {
-              return std::tie(a.id, a.feature) < std::tie(b.id, b.feature);
-            });
-        if (it == carried_.end() || it->id != key.id || it->feature != key.feature)
+        const auto it =
+            std::find_if(first, last, [&](const Carried& r) { return r.feature == global_[c]; });
+        if (it == last)
           continue;
         std::copy_n(old_history_.begin() + static_cast<std::ptrdiff_t>(it->slot * hs), hs,
                     history_.begin() + static_cast<std::ptrdiff_t>(c * hs));
         active_[c] = 1;
         ++active_count_;
       }
+    }
 
   x_built_.assign(p.position.begin(), p.position.begin() + static_cast<std::ptrdiff_t>(n));
   id_built_.assign(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(n));

@@ -125,7 +125,7 @@ private:
   };
 
   void refresh_grids(const WallSet& walls, double reach_max);
-  void add_near(std::span<const std::uint32_t> near, const WallSet& walls, const Vec3& x,
+  void add_near(std::span<const TriangleGrid::Entry> near, const WallSet& walls, const Vec3& x,
                 double reach);
   void hand_over(const WallSet& walls, std::uint32_t b, std::uint32_t e);
   void merge_shallow_creases(const WallSet& walls, std::uint32_t b, std::uint32_t e, const Vec3& x);

@@ -90,7 +90,14 @@ TEST_SUITE("dem.wall.search") {
       std::size_t exact = 0, listed = 0;
       for (int k = 0; k < 4000; ++k) {
         const Vec3 x{-0.3 + 2.9 * u(rng), -0.8 + 1.8 * u(rng), -0.3 + 1.6 * u(rng)};
-        const auto near = grid.near(x);
+        std::vector<std::uint32_t> near;
+        for (const TriangleGrid::Entry& e : grid.near(x)) {
+          near.push_back(e.triangle);
+          const auto& P = w.tri_corner[e.triangle];
+          const Box b = bounding_box(P[0], P[1], P[2]);
+          CHECK(static_cast<double>(e.lo[0]) <= b.lo.x);
+          CHECK(static_cast<double>(e.hi[2]) >= b.hi.z);
+        }
         CHECK(std::is_sorted(near.begin(), near.end()));
         CHECK(std::adjacent_find(near.begin(), near.end()) == near.end());
         const std::vector<std::uint32_t> want = brute_force(w, x, reach);
