@@ -66,6 +66,17 @@ ClosestPoint MeshDistance::closest(const Vec3& p) const {
   return c;
 }
 
+std::optional<ClosestPoint> MeshDistance::closest_within(const Vec3& p, double r) const {
+  // No triangle meets the cube of half-edge r about p: none lies within r.
+  if (!impl_->tree.do_intersect(
+          CGAL::Bbox_3(p[0] - r, p[1] - r, p[2] - r, p[0] + r, p[1] + r, p[2] + r)))
+    return std::nullopt;
+  const ClosestPoint c = closest(p);
+  if (c.distance > r)
+    return std::nullopt;
+  return c;
+}
+
 double MeshDistance::signed_distance(const Vec3& p) const {
   const Point3 q(p[0], p[1], p[2]);
   const auto [point, it] = impl_->tree.closest_point_and_primitive(q);

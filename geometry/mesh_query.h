@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace chute::geometry {
@@ -38,6 +39,9 @@ public:
   MeshDistance& operator=(const MeshDistance&) = delete;
 
   ClosestPoint closest(const Vec3& p) const;
+  /// The nearest point if it lies within r of p, else nothing: a box query first, so a point
+  /// far from every surface costs a fraction of closest().
+  std::optional<ClosestPoint> closest_within(const Vec3& p, double r) const;
   double unsigned_distance(const Vec3& p) const { return closest(p).distance; }
   /// Positive on the normal (stream) side of the nearest triangle, negative behind it; e.g. the
   /// build-up thickness at a point of a build-up surface. Near an edge between faces meeting at

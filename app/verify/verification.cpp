@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <unordered_set>
@@ -37,6 +38,9 @@ double largest_radius(const std::vector<dem::SizeClass>& sizes) {
 }
 
 /// A particle's nearest liner surface: its distance and the mesh part.
+/// The part of a particle with no surface near it.
+constexpr std::size_t no_part = std::numeric_limits<std::size_t>::max();
+
 struct Nearest {
   dem::ParticleId id = 0;
   double distance = 0.0; ///< [m]
@@ -277,8 +281,11 @@ void VerificationProbes::sample(const dem::Simulation& sim) {
   std::vector<Nearest> nearest(own.n_local);
   for (std::size_t i = 0; i < own.n_local; ++i) {
     const dem::Vec3& x = own.position[i];
-    const geometry::ClosestPoint cp = s.tree.closest({x.x, x.y, x.z});
-    nearest[i] = {own.id[i], cp.distance, cp.part};
+    // The probes below read the surface only within 1.5 R (touching: gap < 0.1 R; the envelope
+    // stations: gap > 0.5 R), so farther particles skip the exact query.
+    const auto cp = s.tree.closest_within({x.x, x.y, x.z}, 1.5 * own.radius[i]);
+    nearest[i] = cp ? Nearest{own.id[i], cp->distance, cp->part}
+                    : Nearest{own.id[i], std::numeric_limits<double>::infinity(), no_part};
   }
   dem::ParticleStore gathered;
   if (const dem::parallel::Communicator* c = sim.communicator()) {

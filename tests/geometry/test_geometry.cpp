@@ -173,6 +173,32 @@ TEST_SUITE("geometry") {
     CHECK(c.closest.point[1] == doctest::Approx(0.0).epsilon(1e-12));
   }
 
+  TEST_CASE("closest_within: the nearest point inside the radius, nothing beyond it") {
+    const TriMesh a = remesh(arc(1.0, std::numbers::pi / 2, 1.0, 0.005), {0.05, 3, 60.0, 1e-3});
+    const MeshDistance d(a);
+    std::size_t near = 0, far = 0;
+    for (int k = 0; k < 400; ++k) {
+      const double r = 0.6 + 0.002 * k, phi = 0.1 + 0.003 * k, z = -0.2 + 0.0035 * k;
+      const Vec3 p{r * std::cos(phi), r * std::sin(phi), z};
+      const ClosestPoint exact = d.closest(p);
+      for (const double within : {0.05, 0.2}) {
+        CAPTURE(k);
+        CAPTURE(within);
+        const auto c = d.closest_within(p, within);
+        CHECK(c.has_value() == (exact.distance <= within));
+        if (c) {
+          CHECK(c->distance == exact.distance);
+          CHECK(c->part == exact.part);
+          ++near;
+        } else {
+          ++far;
+        }
+      }
+    }
+    CHECK(near > 50); // both outcomes are exercised
+    CHECK(far > 50);
+  }
+
   TEST_CASE("distance to a cylinder section is R - r inside and r - R outside") {
     const double R = 1.0;
     const TriMesh a = remesh(arc(R, std::numbers::pi / 2, 1.0, 0.005), {0.05, 3, 60.0, 1e-3});
