@@ -223,17 +223,9 @@ struct Simulation::State {
     particles.clear_ghosts();
     // A rank's work is its particles, its listed pairs and above all its touching contacts with
     // particles and walls (a settled bed has several per particle, a falling stream almost
-    // none), so the imbalance and the cuts weigh all of them (cost model in
-    // docs/dem/parallel.md §6).
-    const double cost = std::visit(
-        [&](const auto& e) {
-          return static_cast<double>(particles.n_local) +
-                 listed_pair_cost * static_cast<double>(e.pairs.size()) +
-                 active_pair_cost * static_cast<double>(e.pairs.active_count()) +
-                 active_wall_cost * static_cast<double>(e.walls.active_count());
-        },
-        engine);
-    imbalance = parallel::imbalance(c, cost);
+    // none), and the list builds they cost at the current build rate, so the imbalance and the
+    // cuts weigh all of them (cost model in docs/dem/parallel.md §6).
+    imbalance = parallel::imbalance(c, rank_cost());
     // Re-cut past the threshold, at most every rebalance_min_steps steps (a re-cut costs about
     // two steps; a stream entering an empty box would otherwise re-cut at every build). The
     // build after a checkpoint keeps the bricks: a restart has no lists yet to weigh.
@@ -299,31 +291,69 @@ struct Simulation::State {
     changed = false;
   }
 
-  /// Work of one particle update (integration, skin check, wall search), relative to which a
-  /// listed pair's distance test and a touching pair's or wall contact's law evaluation cost
-  /// this much: CPU time shares of the serial settle benchmark (docs/dem/parallel.md §6).
+  /// Costs per event relative to one particle's update (integration, skin check, its share of
+  /// the list builds; about 13 ns): per step for a listed pair's distance test, a touching
+  /// pair's law, a touching plane's law, a mesh-triangle candidate's plane test and a touching
+  /// triangle's (the feature rules and the law); per list build for a listed pair and a triangle
+  /// candidate (the search). CPU time per event on the settle benchmark and the chute
+  /// verification of example 05 (docs/dem/parallel.md §6).
   static constexpr double listed_pair_cost = 0.15;
   static constexpr double active_pair_cost = 3.0;
-  static constexpr double active_wall_cost = 3.0;
+  static constexpr double active_plane_cost = 3.0;
+  static constexpr double triangle_candidate_cost = 0.5;
+  static constexpr double active_triangle_cost = 18.0;
+  static constexpr double listed_pair_build_cost = 8.0;
+  static constexpr double triangle_candidate_build_cost = 15.0;
+
+  /// List builds per step so far (1 before the first step): the rate the per-build costs recur
+  /// at. A count, not a time, so the cuts are the same on a restart and for any machine load.
+  double builds_per_step() const {
+    return step > 0 ? std::min(1.0, static_cast<double>(builds) / static_cast<double>(step)) : 1.0;
+  }
+
+  /// This rank's work by the same costs: the sum of particle_costs() without the sort by id.
+  double rank_cost() const {
+    const double rate = builds_per_step();
+    double cost = static_cast<double>(particles.n_local);
+    std::visit(
+        [&](const auto& e) {
+          cost += (listed_pair_cost + rate * listed_pair_build_cost) *
+                      static_cast<double>(e.pairs.size()) +
+                  active_pair_cost * static_cast<double>(e.pairs.active_count());
+          e.walls.for_each_particle_load(
+              [&](ParticleId, std::size_t candidates, std::size_t triangles, std::size_t planes) {
+                cost += (triangle_candidate_cost + rate * triangle_candidate_build_cost) *
+                            static_cast<double>(candidates) +
+                        active_triangle_cost * static_cast<double>(triangles) +
+                        active_plane_cost * static_cast<double>(planes);
+              });
+        },
+        engine);
+    return cost;
+  }
 
   /// Each owned particle's cost for the cuts: 1, plus half of each pair of the last list it is
-  /// in (a pair's cost is shared by its two particles), plus its touching wall contacts, found
-  /// by id (store indices may have moved since the lists were built).
+  /// in (a pair's cost is shared by its two particles), plus its wall candidates and touching
+  /// wall contacts, found by id (store indices may have moved since the lists were built).
   std::vector<double> particle_costs() const {
+    const double rate = builds_per_step();
+    const double listed = listed_pair_cost + rate * listed_pair_build_cost;
+    const double candidate = triangle_candidate_cost + rate * triangle_candidate_build_cost;
     std::vector<std::pair<ParticleId, double>> ends;
     std::visit(
         [&](const auto& e) {
           ends.reserve(2 * e.pairs.size());
           for (std::size_t k = 0; k < e.pairs.size(); ++k) {
-            const double w =
-                0.5 * (listed_pair_cost + (e.pairs.is_active(k) ? active_pair_cost : 0.0));
+            const double w = 0.5 * (listed + (e.pairs.is_active(k) ? active_pair_cost : 0.0));
             ends.emplace_back(e.pairs.first_id(k), w);
             ends.emplace_back(e.pairs.second_id(k), w);
           }
-          e.walls.for_each_active_history(
-              [&](ParticleId id, std::uint32_t, std::span<const double>) {
-                ends.emplace_back(id, active_wall_cost);
-              });
+          e.walls.for_each_particle_load([&](ParticleId id, std::size_t candidates,
+                                             std::size_t triangles, std::size_t planes) {
+            ends.emplace_back(id, candidate * static_cast<double>(candidates) +
+                                      active_triangle_cost * static_cast<double>(triangles) +
+                                      active_plane_cost * static_cast<double>(planes));
+          });
         },
         engine);
     std::sort(ends.begin(), ends.end(),

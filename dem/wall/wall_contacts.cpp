@@ -166,6 +166,7 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
   x_built_.assign(p.position.begin(), p.position.begin() + static_cast<std::ptrdiff_t>(n));
   id_built_.assign(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(n));
   n_built_ = n;
+  triangles_built_ = nt;
   skin_ = skin;
   travel_built_ = walls.travel;
   built_ = true;

@@ -84,6 +84,22 @@ public:
             std::span<const double>(history_.data() + std::size_t{c} * history_size_,
                                     history_size_));
   }
+  /// Calls f(ParticleId id, std::size_t triangle_candidates, std::size_t touching_triangles,
+  /// std::size_t touching_planes) for every particle of the last build that has a candidate: the
+  /// work it brings to the wall pass and search (the load-balancing weights, parallel.md §6).
+  template <class F> void for_each_particle_load(F&& f) const {
+    for (std::size_t i = 0; i < n_built_; ++i) {
+      std::size_t candidates = 0, triangles = 0, planes = 0;
+      for (std::uint32_t c = begin_[i]; c < begin_[i + 1]; ++c) {
+        const bool triangle = feature_[c] < triangles_built_;
+        candidates += triangle ? 1U : 0U;
+        if (active_[c] != 0)
+          (triangle ? triangles : planes) += 1;
+      }
+      if (begin_[i] != begin_[i + 1])
+        f(id_built_[i], candidates, triangles, planes);
+    }
+  }
   /// Queues a history record for the next build(): the candidate (id, feature) of the new lists,
   /// the feature by its whole-mesh number, takes these values and starts active, if it exists.
   /// build() empties the queue.
@@ -140,6 +156,7 @@ private:
   bool built_ = false;
   std::size_t builds_ = 0;
   std::size_t n_built_ = 0;
+  std::size_t triangles_built_ = 0; ///< the wall set's triangle count at the last build
   double skin_ = 0.0;
   double travel_built_ = 0.0;
   std::vector<Vec3> x_built_;
