@@ -267,8 +267,8 @@ struct Simulation::State {
           const double cutoff = 2.0 * e.contact_distance_factor * global_radius + skin;
           halo.build(c, decomposition, cutoff, particles);
           e.pairs.build(particles, e.contact_distance_factor, skin);
-          // This rank holds and searches only the triangles its particles can reach before the
-          // next build: its brick grown by the largest reach (docs/dem/parallel.md §5, §6). Any
+          // This rank holds only the triangles its particles can reach before the next build: its
+          // brick grown by the largest reach (docs/dem/parallel.md §5, §6). Any
           // subset covering that region gives the same forces, so it is rebuilt only when the
           // bricks or the reach have moved by more than a slack; contact history is keyed by
           // whole-mesh numbers, so it carries over.
@@ -283,7 +283,6 @@ struct Simulation::State {
             subset.take_motion_state(walls);
             walls = std::move(subset);
           }
-          e.walls.set_region(region);
           e.walls.build(particles, walls, e.contact_distance_factor, skin);
         },
         engine);

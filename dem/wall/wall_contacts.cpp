@@ -7,13 +7,6 @@
 #include <utility>
 
 namespace chute::dem {
-void WallContacts::set_region(const std::optional<Box>& region) {
-  if (region == region_)
-    return;
-  region_ = region;
-  grids_built_ = false; // rebuilt with the new region at the next build
-}
-
 void WallContacts::refresh_grids(const WallSet& walls, double reach_max) {
   const std::size_t nt = walls.triangle_count();
   const bool same_set = grids_built_ && grid_identity_ == walls.identity && grid_triangles_ == nt;
@@ -22,7 +15,6 @@ void WallContacts::refresh_grids(const WallSet& walls, double reach_max) {
   if (!fixed_stale && !moving_stale)
     return;
   const auto moving = [&](std::size_t t) { return walls.part_moving[walls.tri_part[t]] != 0; };
-  // Kept triangles: all, or those whose bounding box meets the region.
   const auto select = [&](bool want_moving) {
     grid_ids_.clear();
     for (std::size_t t = 0; t < nt; ++t) {
@@ -30,8 +22,7 @@ void WallContacts::refresh_grids(const WallSet& walls, double reach_max) {
         continue;
       const auto& P = walls.tri_corner[t];
       tri_box_[t] = bounding_box(P[0], P[1], P[2]);
-      if (!region_ || overlaps(tri_box_[t], *region_))
-        grid_ids_.push_back(static_cast<std::uint32_t>(t));
+      grid_ids_.push_back(static_cast<std::uint32_t>(t));
     }
   };
   tri_box_.resize(nt);

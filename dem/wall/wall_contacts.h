@@ -120,11 +120,7 @@ public:
     return {feature_.data() + begin_[i], feature_.data() + begin_[i + 1]};
   }
 
-  /// Restricts the triangle search to the triangles whose bounding box meets `region` (a rank's
-  /// brick grown by the largest reach: the triangles its owned particles can touch before the
-  /// next build), or lifts the restriction (nullopt). Takes effect at the next build.
-  void set_region(const std::optional<Box>& region);
-  /// Triangles in the search grids of the last build (all of them without a region).
+  /// Triangles in the search grids of the last build (all of the set's).
   std::size_t grid_triangle_count() const {
     return fixed_grid_.triangle_count() + moving_grid_.triangle_count();
   }
@@ -174,15 +170,15 @@ private:
   std::vector<Vec3> point_;
   std::vector<double> distance_;
 
-  // Triangle search: the parts without a motion in one grid, rebuilt only for another set, region
-  // or a larger reach; the moving parts in another, rebuilt whenever they have moved.
+  // Triangle search: the parts without a motion in one grid, rebuilt only for another set or a
+  // larger reach; the moving parts in another, rebuilt whenever they have moved. A query reads
+  // only the cell it falls in, so triangles far from this rank's particles cost memory, not time.
   TriangleGrid fixed_grid_;
   TriangleGrid moving_grid_;
   bool grids_built_ = false;
   std::uint64_t grid_identity_ = 0;
   std::uint64_t grid_version_ = 0;
   std::size_t grid_triangles_ = 0;
-  std::optional<Box> region_;
   std::vector<Box> tri_box_; ///< bounding box of each triangle at the last build [m]
   std::vector<std::uint32_t> grid_ids_;
 

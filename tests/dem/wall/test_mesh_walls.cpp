@@ -552,38 +552,4 @@ TEST_SUITE("dem.wall.mesh") {
     // Cells of ~ a triangle (5 cm) and a 1.4 cm search sphere: a handful of triangles each.
     CHECK(static_cast<double>(contacts.candidate_count()) / static_cast<double>(p.size()) < 12.0);
   }
-
-  TEST_CASE("a search region keeps the triangles near it and the same contacts inside it") {
-    // The 10 x 6 plate (120 triangles, x in [0, 0.6]); a rank's region x in [0, 0.25] plus reach.
-    const WallSet w = WallSet::build({wall_of(flat_plate())}, {});
-    const double R = 0.01;
-    ParticleStore p;
-    for (int k = 0; k < 20; ++k)
-      p.add_local(static_cast<ParticleId>(k), 0, R, 1.0,
-                  {0.012 * k + 0.005, 0.5 * R, 0.05 * k + 0.02});
-    WallContacts all(3), local(3);
-    const double reach = R + 0.4 * R;
-    local.set_region(Box{{-reach, -1.0, -1.0}, {0.25 + reach, 1.0, 2.0}});
-    all.build(p, w, 1.0, 0.4 * R);
-    local.build(p, w, 1.0, 0.4 * R);
-    CHECK(all.grid_triangle_count() == 120);
-    // Columns of quads 0.1 m wide in x: x <= 0.264 meets 3 of the 6 (10 quads, 20 triangles each).
-    CHECK(local.grid_triangle_count() == 60);
-    CHECK(local.grid_entry_count() < all.grid_entry_count());
-    for (std::size_t i = 0; i < p.n_local; ++i) {
-      CAPTURE(i);
-      CHECK(local.candidate_count(i) == all.candidate_count(i));
-    }
-    std::size_t touching = 0;
-    local.for_each_contact(p, w, 1e-5, 1.0,
-                           [&](std::size_t, const ContactGeometry& g, std::uint32_t, double*) {
-                             touching += g.delta_n == doctest::Approx(0.5 * R) ? 1U : 0U;
-                             return true;
-                           });
-    CHECK(touching == p.n_local);
-    // Lifting the region searches every triangle again.
-    local.set_region(std::nullopt);
-    local.build(p, w, 1.0, 0.4 * R);
-    CHECK(local.grid_triangle_count() == 120);
-  }
 }

@@ -1,7 +1,7 @@
 // The wall candidate search (TriangleGrid, WallContacts::build; docs/dem/mesh-walls.md §5) against
 // brute force: every triangle within reach by the exact point-triangle distance, over a plate, a
-// faceted trough and a rotating pulley, for spheres of several sizes, inside and outside a search
-// region, before and after the moving part turns.
+// faceted trough and a rotating pulley, for spheres of several sizes, before and after the moving
+// part turns.
 
 #include "tests/dem/wall/wall_test_meshes.h"
 
@@ -27,14 +27,10 @@ double distance_to(const WallSet& w, std::size_t t, const Vec3& x) {
   return norm(x - closest_point_on_triangle(x, P[0], P[1], P[2]).point);
 }
 
-/// Every triangle (in `only`, if given) within `reach` of x, and every plane within it, ascending.
-std::vector<std::uint32_t> brute_force(const WallSet& w, const Vec3& x, double reach,
-                                       const std::optional<Box>& only = std::nullopt) {
+/// Every triangle within `reach` of x, and every plane within it, ascending.
+std::vector<std::uint32_t> brute_force(const WallSet& w, const Vec3& x, double reach) {
   std::vector<std::uint32_t> out;
   for (std::size_t t = 0; t < w.triangle_count(); ++t) {
-    const auto& P = w.tri_corner[t];
-    if (only && !overlaps(bounding_box(P[0], P[1], P[2]), *only))
-      continue;
     if (distance_to(w, t, x) <= reach)
       out.push_back(static_cast<std::uint32_t>(t));
   }
@@ -120,39 +116,29 @@ TEST_SUITE("dem.wall.search") {
     ParticleStore p = spheres(w, 3, 1500);
     const double f_c = 1.2, skin = 0.006;
     WallContacts contacts(2);
-    const auto check_all = [&](const std::optional<Box>& region) {
+    const auto check_all = [&] {
       contacts.build(p, w, f_c, skin);
       for (std::size_t i = 0; i < p.n_local; ++i) {
         CAPTURE(i);
         const auto got = contacts.candidates(i);
         const std::vector<std::uint32_t> want =
-            brute_force(w, p.position[i], f_c * p.radius[i] + skin, region);
+            brute_force(w, p.position[i], f_c * p.radius[i] + skin);
         CHECK(std::vector<std::uint32_t>(got.begin(), got.end()) == want);
       }
     };
-    check_all(std::nullopt);
-    const std::size_t entries = contacts.grid_entry_count();
-    CHECK(entries > 0);
+    check_all();
+    CHECK(contacts.grid_entry_count() > 0);
 
     SUBCASE("the pulley turns: its triangles are searched where they are now") {
       for (int k = 0; k < 40; ++k)
         w.move(1e-3); // 0.12 rad
-      check_all(std::nullopt);
+      check_all();
     }
     SUBCASE("a larger sphere re-grids for its reach") {
       const double cell = contacts.cell_size();
       p.add_local(100000, 0, 0.06, 1.0, {0.9, 0.05, 0.5});
-      check_all(std::nullopt);
+      check_all();
       CHECK(contacts.cell_size() > cell);
-    }
-    SUBCASE("a region: only triangles whose box meets it are searched") {
-      const Box region{{0.9, -0.6, -0.1}, {1.6, 0.8, 1.1}};
-      contacts.set_region(region);
-      check_all(region);
-      CHECK(contacts.grid_entry_count() < entries);
-      contacts.set_region(std::nullopt);
-      check_all(std::nullopt);
-      CHECK(contacts.grid_entry_count() == entries);
     }
   }
 }
