@@ -1,9 +1,9 @@
 #include "dem/wall/triangle_grid.h"
 
 #include "core/errors.h"
-#include "dem/wall/triangle.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -60,8 +60,11 @@ void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> id
   all = grown(all, reach);
   const Vec3 span = all.hi - all.lo;
   const double widest = std::max({span.x, span.y, span.z});
-  // Cells of edge `reach`: a cell's list covers a (3 reach)-wide neighbourhood of the query.
-  cell_ = std::max(reach, widest / max_cells_per_axis);
+  // Cells of edge 1.5 reach: a cell's list covers a (3.5 reach)-wide neighbourhood of the query.
+  // Edge reach listed 45 % fewer triangles per query on the chute verification of example 05 but
+  // binned 2.5 times as many entries (about 50 per 150 mm triangle), and a rank re-bins at every
+  // change of its wall subset; 2 reach listed 40 % more again for little further saving.
+  cell_ = std::max(1.5 * reach, widest / max_cells_per_axis);
   lo_ = all.lo;
   dims_ = {static_cast<std::uint64_t>(span.x / cell_) + 1,
            static_cast<std::uint64_t>(span.y / cell_) + 1,
@@ -69,18 +72,33 @@ void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> id
   // Listing radius: the reach, padded for the rounding of a query's cell index.
   const double r = reach + 1e-9 * (widest + reach);
   const double h = 0.5 * cell_;
-  const double sphere = r + std::sqrt(3.0) * h;
+  const auto support = [h](const Vec3& m) {
+    return h * (std::abs(m.x) + std::abs(m.y) + std::abs(m.z));
+  };
 
   // (cell, triangle) for every cell the triangle may come within r of: the cell meets the
-  // triangle's box grown by r (the loop range), the triangle's plane passes within r of the cell
-  // (support h |n|_1 of the cube), and the triangle within r of the cell's circumscribed sphere.
+  // triangle's box grown by r (the loop range), the triangle's plane passes within r of the cell,
+  // and so does each of the three planes through an edge perpendicular to the triangle (the
+  // triangle lies behind them). For a cell of centre c and a unit normal m, the cell reaches
+  // m·(c − P) + h |m|_1 at most (the cube's support).
   std::vector<std::pair<std::uint64_t, std::uint32_t>> pairs;
   std::vector<Entry> entry_of(walls.triangle_count());
   pairs.reserve(16 * ids.size());
   for (const std::uint32_t t : ids) {
     const auto& P = walls.tri_corner[t];
     const Vec3& n = walls.tri_normal[t];
-    const double slab = r + h * (std::abs(n.x) + std::abs(n.y) + std::abs(n.z));
+    const double slab = r + support(n);
+    std::array<Vec3, 3> side;     // outward in-plane normals of the edges
+    std::array<double, 3> beyond; // how far past an edge's plane a listed cell's centre may lie
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Vec3& a = P[k];
+      const Vec3& b = P[k == 2 ? 0 : k + 1];
+      const Vec3& opposite = P[k == 0 ? 2 : k - 1];
+      Vec3 m = cross(b - a, n);
+      m = m / norm(m);
+      side[k] = dot(opposite - a, m) > 0.0 ? -m : m;
+      beyond[k] = r + support(side[k]);
+    }
     const Box tight = bounding_box(P[0], P[1], P[2]);
     entry_of[t] = {{float_below(tight.lo.x), float_below(tight.lo.y), float_below(tight.lo.z)},
                    {float_above(tight.hi.x), float_above(tight.hi.y), float_above(tight.hi.z)},
@@ -100,8 +118,8 @@ void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> id
                                          (static_cast<double>(iz) + 0.5) * cell_};
           if (std::abs(dot(centre - P[0], n)) > slab)
             continue;
-          if (norm2(centre - closest_point_on_triangle(centre, P[0], P[1], P[2]).point) >
-              sphere * sphere)
+          if (dot(centre - P[0], side[0]) > beyond[0] || dot(centre - P[1], side[1]) > beyond[1] ||
+              dot(centre - P[2], side[2]) > beyond[2])
             continue;
           pairs.emplace_back((iz * dims_[1] + iy) * dims_[0] + ix, t);
         }

@@ -22,7 +22,7 @@ namespace chute::dem {
 class TriangleGrid {
 public:
   /// Bins the triangles `ids` of `walls` for queries of radius up to `reach` (> 0, finite;
-  /// chute::InternalError otherwise). Cells have the edge `reach`.
+  /// chute::InternalError otherwise). Cells have the edge 1.5 reach.
   void build(const WallSet& walls, std::span<const std::uint32_t> ids, double reach);
 
   /// A listed triangle with its bounding box, rounded outwards to float: the first rejection

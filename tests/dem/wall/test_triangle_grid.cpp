@@ -105,7 +105,7 @@ TEST_SUITE("dem.wall.search") {
         }
       }
       CHECK(exact > 0);
-      // A cell of edge `reach` lists the triangles near a 3-reach neighbourhood, not the mesh.
+      // A cell of edge 1.5 reach lists the triangles near a 3.5-reach neighbourhood, not the mesh.
       CHECK(listed < 12 * exact + 4000);
     }
   }
