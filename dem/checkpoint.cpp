@@ -356,6 +356,7 @@ void Simulation::write_checkpoint(const std::filesystem::path& path,
   // order.
   s.changed = true;
   s.hold_decomposition = true;
+  std::visit([](auto& e) { e.walls.search_all_next_build(); }, s.engine);
 }
 
 void Simulation::load_checkpoint(const std::filesystem::path& checkpoint,
@@ -481,6 +482,7 @@ void Simulation::load_checkpoint(const std::filesystem::path& checkpoint,
       }
       s.changed = true;
       s.hold_decomposition = true;
+      std::visit([](auto& e) { e.walls.search_all_next_build(); }, s.engine);
     } catch (const InternalError& e) {
       // The checksum matched, so the bytes are as written: by a chute whose layout differs.
       throw InputError(key, fmt::format("'{}' does not fit this chute's checkpoint layout ({})",

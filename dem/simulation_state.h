@@ -145,7 +145,7 @@ struct Simulation::State {
             particles.permute_local(cell_order(particles, cell));
           }
           e.pairs.build(particles, e.contact_distance_factor, skin);
-          e.walls.build(particles, walls, e.contact_distance_factor, skin);
+          e.walls.build(particles, walls, e.contact_distance_factor, skin, wall_horizon());
         },
         engine);
     ++builds;
@@ -283,12 +283,17 @@ struct Simulation::State {
             subset.take_motion_state(walls);
             walls = std::move(subset);
           }
-          e.walls.build(particles, walls, e.contact_distance_factor, skin);
+          e.walls.build(particles, walls, e.contact_distance_factor, skin, wall_horizon());
         },
         engine);
     ++builds;
     changed = false;
   }
+
+  /// The relative motion the wall lists must cover after a build: the pair list's trigger
+  /// (skin/2 of displacement) bounds it, and needs_rebuild adds the walls' travel; a particle
+  /// whose last wall search lies within the other skin/2 keeps its list (mesh-walls.md §5).
+  double wall_horizon() const { return 0.5 * skin; }
 
   /// Costs per event relative to one particle's update (integration, skin check, its share of
   /// the list builds; about 13 ns): per step for a listed pair's distance test, a touching

@@ -61,10 +61,13 @@ void WallContacts::add_near(std::span<const TriangleGrid::Entry> near, const Wal
 }
 
 void WallContacts::build(const ParticleStore& p, const WallSet& walls,
-                         double contact_distance_factor, double skin) {
+                         double contact_distance_factor, double skin,
+                         std::optional<double> horizon) {
   CHUTE_REQUIRE(contact_distance_factor >= 1.0 && std::isfinite(contact_distance_factor),
                 "wall contacts need a contact distance factor >= 1");
   CHUTE_REQUIRE(skin >= 0.0 && std::isfinite(skin), "wall contacts need a finite skin >= 0");
+  const double cover = horizon.value_or(skin);
+  CHUTE_REQUIRE(cover >= 0.0 && cover <= skin, "wall contacts need 0 <= horizon <= skin");
   const std::size_t n = p.n_local;
   const std::size_t nt = walls.triangle_count();
   const std::size_t hs = history_size_;
@@ -77,7 +80,10 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
         if (active_[c] != 0)
           carried_.push_back({id_built_[i], global_[c], c});
   old_history_.swap(history_);
-  // Imported records (migration) act as further active candidates of the old lists.
+  // Imported records (migration) act as further active candidates of the old lists; their
+  // particles are searched.
+  imported_ids_.assign(import_id_.begin(), import_id_.end());
+  std::sort(imported_ids_.begin(), imported_ids_.end());
   if (!import_id_.empty()) {
     const std::size_t old = built_ ? feature_.size() : 0;
     old_history_.resize(old * hs);
@@ -99,13 +105,69 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
     refresh_grids(walls, reach_max);
   const bool search = nt > 0 && reach_max > 0.0;
 
+  // A particle keeps its list when it was built on these walls with the same reach and the
+  // relative motion since its search plus the horizon stays within the skin: the list then holds
+  // every feature within f_c R + horizon of where it is now (docs/dem/mesh-walls.md §5).
+  const bool may_keep = built_ && !search_all_ && lists_identity_ == walls.identity &&
+                        lists_triangles_ == nt && lists_planes_ == walls.plane_count() &&
+                        skin == skin_ && contact_distance_factor == factor_;
+  const double allowance = skin - cover;
+  old_begin_.swap(begin_);
+  old_feature_.swap(feature_);
+  old_global_.swap(global_);
+  old_active_.swap(active_);
+  old_x_searched_.swap(x_searched_);
+  old_travel_searched_.swap(travel_searched_);
+  old_by_id_.clear();
+  const auto old_slot = [&](std::size_t i) -> std::optional<std::size_t> {
+    if (i < n_built_ && id_built_[i] == p.id[i]) // the usual case: the particle has not moved
+      return i;
+    if (old_by_id_.empty()) {
+      old_by_id_.reserve(n_built_);
+      for (std::size_t k = 0; k < n_built_; ++k)
+        old_by_id_.emplace_back(id_built_[k], static_cast<std::uint32_t>(k));
+      std::sort(old_by_id_.begin(), old_by_id_.end());
+    }
+    const auto it = std::lower_bound(old_by_id_.begin(), old_by_id_.end(),
+                                     std::pair<ParticleId, std::uint32_t>{p.id[i], 0});
+    if (it == old_by_id_.end() || it->first != p.id[i])
+      return std::nullopt;
+    return it->second;
+  };
+
   begin_.assign(1, 0);
   feature_.clear();
+  global_.clear();
+  history_.clear();
+  active_.clear();
+  x_searched_.resize(n);
+  travel_searched_.resize(n);
+  searched_.assign(n, 1);
+  kept_ = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 x = p.position[i];
+    if (may_keep && !std::binary_search(imported_ids_.begin(), imported_ids_.end(), p.id[i])) {
+      if (const auto k = old_slot(i);
+          k &&
+          norm(x - old_x_searched_[*k]) + (walls.travel - old_travel_searched_[*k]) <= allowance) {
+        const std::uint32_t b = old_begin_[*k], e = old_begin_[*k + 1];
+        feature_.insert(feature_.end(), old_feature_.begin() + b, old_feature_.begin() + e);
+        global_.insert(global_.end(), old_global_.begin() + b, old_global_.begin() + e);
+        active_.insert(active_.end(), old_active_.begin() + b, old_active_.begin() + e);
+        history_.insert(history_.end(),
+                        old_history_.begin() + static_cast<std::ptrdiff_t>(std::size_t{b} * hs),
+                        old_history_.begin() + static_cast<std::ptrdiff_t>(std::size_t{e} * hs));
+        x_searched_[i] = old_x_searched_[*k];
+        travel_searched_[i] = old_travel_searched_[*k];
+        searched_[i] = 0;
+        ++kept_;
+        begin_.push_back(static_cast<std::uint32_t>(feature_.size()));
+        continue;
+      }
+    }
+    const std::size_t first = feature_.size();
     const double reach = contact_distance_factor * p.radius[i] + skin;
     if (search) {
-      const std::size_t first = feature_.size();
       add_near(fixed_grid_.near(x), walls, x, reach);
       const std::size_t mid = feature_.size();
       if (moving_grid_.triangle_count() > 0)
@@ -116,22 +178,19 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
     for (std::size_t k = 0; k < walls.plane_count(); ++k)
       if (dot(x - walls.plane_point[k], walls.plane_normal[k]) <= reach)
         feature_.push_back(static_cast<std::uint32_t>(nt + k));
+    for (std::size_t c = first; c < feature_.size(); ++c)
+      global_.push_back(walls.global_feature(feature_[c]));
+    active_.resize(feature_.size(), 0);
+    history_.resize(feature_.size() * hs, 0.0);
+    x_searched_[i] = x;
+    travel_searched_[i] = walls.travel;
     begin_.push_back(static_cast<std::uint32_t>(feature_.size()));
   }
 
-  const std::size_t nc = feature_.size();
-  global_.resize(nc);
-  for (std::size_t c = 0; c < nc; ++c)
-    global_[c] = walls.global_feature(feature_[c]);
-  history_.assign(nc * hs, 0.0);
-  active_.assign(nc, 0);
-  hit_.assign(nc, 0);
-  point_.resize(nc);
-  distance_.resize(nc);
-  active_count_ = 0;
+  // The searched particles take the history of their contacts that were active.
   if (!carried_.empty())
     for (std::size_t i = 0; i < n; ++i) {
-      if (begin_[i] == begin_[i + 1])
+      if (searched_[i] == 0 || begin_[i] == begin_[i + 1])
         continue;
       // This particle's carried records (a few at most), then each candidate among them.
       const auto first =
@@ -150,16 +209,26 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
         std::copy_n(old_history_.begin() + static_cast<std::ptrdiff_t>(it->slot * hs), hs,
                     history_.begin() + static_cast<std::ptrdiff_t>(c * hs));
         active_[c] = 1;
-        ++active_count_;
       }
     }
+  const std::size_t nc = feature_.size();
+  active_count_ = static_cast<std::size_t>(std::count(active_.begin(), active_.end(), 1));
+  hit_.assign(nc, 0);
+  point_.resize(nc);
+  distance_.resize(nc);
 
   x_built_.assign(p.position.begin(), p.position.begin() + static_cast<std::ptrdiff_t>(n));
   id_built_.assign(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(n));
   n_built_ = n;
   triangles_built_ = nt;
   skin_ = skin;
+  horizon_ = cover;
+  factor_ = contact_distance_factor;
   travel_built_ = walls.travel;
+  lists_identity_ = walls.identity;
+  lists_triangles_ = nt;
+  lists_planes_ = walls.plane_count();
+  search_all_ = false;
   built_ = true;
   ++builds_;
 }
@@ -170,7 +239,7 @@ bool WallContacts::needs_rebuild(const ParticleStore& p, const WallSet& walls) c
   double d2 = 0.0;
   for (std::size_t i = 0; i < n_built_; ++i)
     d2 = std::max(d2, norm2(p.position[i] - x_built_[i]));
-  return std::sqrt(d2) + (walls.travel - travel_built_) > skin_;
+  return std::sqrt(d2) + (walls.travel - travel_built_) > horizon_;
 }
 
 void WallContacts::import_history(ParticleId id, std::uint32_t feature,

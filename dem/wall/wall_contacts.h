@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace chute::dem {
@@ -43,18 +44,29 @@ public:
   explicit WallContacts(std::size_t history_size) : history_size_(history_size) {}
 
   /// Rebuilds the candidate lists for the owned particles [0, n_local): triangles at distance
-  /// <= f_c R_i + skin, planes at signed distance <= f_c R_i + skin. Requires f_c >= 1 and a finite
-  /// skin >= 0 (chute::InternalError otherwise). History of contacts that were active is carried by
+  /// <= f_c R_i + skin, planes at signed distance <= f_c R_i + skin, from where the particle was
+  /// last searched. The caller rebuilds before any particle moves, relative to the walls, more
+  /// than `horizon` (default: the skin; needs_rebuild tells) from where it is now, so a particle
+  /// whose last search lies within skin - horizon (its own displacement plus the walls' travel)
+  /// keeps its list without a new search. Requires f_c >= 1, a finite skin >= 0 and 0 <= horizon
+  /// <= skin (chute::InternalError otherwise). History of contacts that were active is carried by
   /// (particle id, whole-mesh number of the triangle or plane), also onto another subset of the
   /// same mesh.
   void build(const ParticleStore& p, const WallSet& walls, double contact_distance_factor,
-             double skin);
+             double skin, std::optional<double> horizon = std::nullopt);
 
   /// True before the first build, when the owned count changed, or when the largest particle
-  /// displacement since the build plus the walls' travel since then exceeds the skin (the
-  /// relative motion a candidate list covers). The pair list's skin/2 trigger is stricter, so a
-  /// caller that rebuilds both together only needs this for moving walls.
+  /// displacement since the build plus the walls' travel since then exceeds the horizon (the
+  /// relative motion the lists cover). The pair list's skin/2 trigger covers a horizon of skin/2
+  /// for particles, so a caller that rebuilds both together only needs this for moving walls.
   bool needs_rebuild(const ParticleStore& p, const WallSet& walls) const;
+
+  /// The next build searches every particle (no list kept): a checkpoint calls it, so that the
+  /// run that wrote it and the run restarted from it hold the same lists from there on.
+  void search_all_next_build() { search_all_ = true; }
+  /// Particles of the last build that kept their list, and those searched.
+  std::size_t kept_count() const { return kept_; }
+  std::size_t searched_count() const { return n_built_ - kept_; }
 
   /// For every owned particle and every wall contact within d <= f_c R_i (after de-duplication)
   /// fills a ContactGeometry and calls `bool f(particle, geometry, wall_species, history)`, which
@@ -154,9 +166,19 @@ private:
   std::size_t n_built_ = 0;
   std::size_t triangles_built_ = 0; ///< the wall set's triangle count at the last build
   double skin_ = 0.0;
+  double horizon_ = 0.0;
+  double factor_ = 0.0; ///< f_c of the last build
   double travel_built_ = 0.0;
   std::vector<Vec3> x_built_;
   std::vector<ParticleId> id_built_;
+  // Where each particle of the last build was searched, and the walls' travel then.
+  std::vector<Vec3> x_searched_;
+  std::vector<double> travel_searched_;
+  std::uint64_t lists_identity_ = 0; ///< walls.identity of the last build
+  std::size_t lists_triangles_ = 0;
+  std::size_t lists_planes_ = 0;
+  bool search_all_ = false;
+  std::size_t kept_ = 0;
 
   // Candidates, grouped by particle: particle i owns [begin_[i], begin_[i+1]).
   std::vector<std::uint32_t> begin_{0};
@@ -182,9 +204,19 @@ private:
   std::vector<Box> tri_box_; ///< bounding box of each triangle at the last build [m]
   std::vector<std::uint32_t> grid_ids_;
 
-  // Rebuild scratch.
+  // Rebuild scratch: the old lists while the new ones are built, the old particles by id, which
+  // new particles were searched, the imported particles' ids.
   std::vector<Carried> carried_;
   std::vector<double> old_history_;
+  std::vector<std::uint32_t> old_begin_;
+  std::vector<std::uint32_t> old_feature_;
+  std::vector<std::uint32_t> old_global_;
+  std::vector<std::uint8_t> old_active_;
+  std::vector<Vec3> old_x_searched_;
+  std::vector<double> old_travel_searched_;
+  std::vector<std::pair<ParticleId, std::uint32_t>> old_by_id_;
+  std::vector<std::uint8_t> searched_;
+  std::vector<ParticleId> imported_ids_;
   // Records queued by import_history() for the next build.
   std::vector<ParticleId> import_id_;
   std::vector<std::uint32_t> import_feature_;

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <random>
+#include <tuple>
 #include <vector>
 
 using namespace chute::dem;
@@ -140,5 +141,60 @@ TEST_SUITE("dem.wall.search") {
       check_all();
       CHECK(contacts.cell_size() > cell);
     }
+  }
+  TEST_CASE("a particle keeps its list while it moved less than skin - horizon, same contacts") {
+    const std::vector<PlaneWall> planes{{"floor", 1, {0.0, -0.5, 0.0}, {0.0, 1.0, 0.0}}};
+    WallSet w = WallSet::build(three_parts(), planes);
+    ParticleStore p = spheres(w, 5, 800);
+    const double f_c = 1.0, skin = 0.008, horizon = 0.5 * skin;
+    WallContacts kept(1), searched(1);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::size_t kept_lists = 0;
+    for (int build = 0; build < 12; ++build) {
+      CAPTURE(build);
+      searched.search_all_next_build();
+      kept.build(p, w, f_c, skin, horizon);
+      searched.build(p, w, f_c, skin, horizon);
+      CHECK(searched.kept_count() == 0);
+      kept_lists += kept.kept_count();
+      CHECK(kept.kept_count() + kept.searched_count() == p.n_local);
+      for (std::size_t i = 0; i < p.n_local; ++i) {
+        // Every feature within f_c R + horizon of where the particle is now is listed.
+        const auto got = kept.candidates(i);
+        for (const std::uint32_t t : brute_force(w, p.position[i], f_c * p.radius[i] + horizon))
+          CHECK(std::binary_search(got.begin(), got.end(), t));
+      }
+      // Three steps up to the next build: particles move up to 0.15 horizon a step, the pulley
+      // turns by a travel of 0.05 horizon a step (3 rad/s, 1.005 m from its centre at most):
+      // 0.6 horizon in all. Both lists give the same contacts each step.
+      const Vec3 d{u(rng), u(rng), u(rng)};
+      const Vec3 drift = (0.1 * horizon / norm(d)) * d;
+      for (int step = 0; step < 3; ++step) {
+        for (std::size_t i = 0; i < p.n_local; ++i)
+          p.position[i] += drift + (0.05 * horizon / std::sqrt(3.0)) * Vec3{u(rng), u(rng), u(rng)};
+        w.move(0.05 * horizon / (3.0 * 1.005));
+        CHECK_FALSE(kept.needs_rebuild(p, w));
+        using Seen = std::tuple<std::size_t, std::uint32_t, double, double>;
+        std::vector<Seen> a, b;
+        kept.for_each_hit(p, w, 1e-4, f_c,
+                          [&](std::size_t i, const ContactGeometry& g, std::uint32_t, double* h,
+                              const WallHit& hit) {
+                            h[0] += 1.0;
+                            a.emplace_back(i, hit.index, g.r, h[0]);
+                            return true;
+                          });
+        searched.for_each_hit(p, w, 1e-4, f_c,
+                              [&](std::size_t i, const ContactGeometry& g, std::uint32_t, double* h,
+                                  const WallHit& hit) {
+                                h[0] += 1.0;
+                                b.emplace_back(i, hit.index, g.r, h[0]);
+                                return true;
+                              });
+        CHECK(!a.empty());
+        CHECK(a == b); // the same contacts, in the same order, with the same history
+      }
+    }
+    CHECK(kept_lists > 0);
   }
 }
