@@ -307,7 +307,7 @@ struct Simulation::State {
   static constexpr double triangle_candidate_cost = 0.5;
   static constexpr double active_triangle_cost = 18.0;
   static constexpr double listed_pair_build_cost = 8.0;
-  static constexpr double triangle_candidate_build_cost = 15.0;
+  static constexpr double triangle_candidate_build_cost = 7.0;
 
   /// List builds per step so far (1 before the first step): the rate the per-build costs recur
   /// at. A count, not a time, so the cuts are the same on a restart and for any machine load.
