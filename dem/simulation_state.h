@@ -295,19 +295,26 @@ struct Simulation::State {
   /// whose last wall search lies within the other skin/2 keeps its list (mesh-walls.md §5).
   double wall_horizon() const { return 0.5 * skin; }
 
-  /// Costs per event relative to one particle's update (integration, skin check, its share of
-  /// the list builds; about 13 ns): per step for a listed pair's distance test, a touching
-  /// pair's law, a touching plane's law, a mesh-triangle candidate's plane test and a touching
-  /// triangle's (the feature rules and the law); per list build for a listed pair and a triangle
-  /// candidate (the search). CPU time per event on the settle benchmark and the chute
-  /// verification of example 05 (docs/dem/parallel.md §6).
-  static constexpr double listed_pair_cost = 0.15;
+  /// Costs per event relative to one particle's update (integration, skin check; about 13 ns):
+  /// per step for a listed pair's distance test, a touching pair's law, a touching plane's law,
+  /// a mesh-triangle candidate's tests and a touching triangle's (the feature rules and the law);
+  /// per list build for a listed pair, a triangle candidate and, with mesh walls, a particle
+  /// (the wall search or the kept-list check). CPU time per event on the settle benchmark and on
+  /// the chute verification of example 05 at 2 ranks (docs/dem/parallel.md §6).
+  static constexpr double listed_pair_cost = 0.3;
   static constexpr double active_pair_cost = 3.0;
   static constexpr double active_plane_cost = 3.0;
-  static constexpr double triangle_candidate_cost = 0.5;
-  static constexpr double active_triangle_cost = 18.0;
+  static constexpr double triangle_candidate_cost = 1.0;
+  static constexpr double active_triangle_cost = 12.0;
   static constexpr double listed_pair_build_cost = 8.0;
-  static constexpr double triangle_candidate_build_cost = 7.0;
+  static constexpr double triangle_candidate_build_cost = 2.5;
+  static constexpr double mesh_particle_build_cost = 10.0;
+
+  /// A particle's own cost: its update, and its wall search at the build rate where there are
+  /// mesh walls to search.
+  double particle_cost() const {
+    return 1.0 + (walls.triangle_count() > 0 ? builds_per_step() * mesh_particle_build_cost : 0.0);
+  }
 
   /// List builds per step so far (1 before the first step): the rate the per-build costs recur
   /// at. A count, not a time, so the cuts are the same on a restart and for any machine load.
@@ -318,7 +325,7 @@ struct Simulation::State {
   /// This rank's work by the same costs: the sum of particle_costs() without the sort by id.
   double rank_cost() const {
     const double rate = builds_per_step();
-    double cost = static_cast<double>(particles.n_local);
+    double cost = particle_cost() * static_cast<double>(particles.n_local);
     std::visit(
         [&](const auto& e) {
           cost += (listed_pair_cost + rate * listed_pair_build_cost) *
@@ -336,8 +343,8 @@ struct Simulation::State {
     return cost;
   }
 
-  /// Each owned particle's cost for the cuts: 1, plus half of each pair of the last list it is
-  /// in (a pair's cost is shared by its two particles), plus its wall candidates and touching
+  /// Each owned particle's cost for the cuts: its own, plus half of each pair of the last list it
+  /// is in (a pair's cost is shared by its two particles), plus its wall candidates and touching
   /// wall contacts, found by id (store indices may have moved since the lists were built).
   std::vector<double> particle_costs() const {
     const double rate = builds_per_step();
@@ -362,7 +369,7 @@ struct Simulation::State {
         engine);
     std::sort(ends.begin(), ends.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<double> cost(particles.n_local, 1.0);
+    std::vector<double> cost(particles.n_local, particle_cost());
     for (std::size_t i = 0; i < particles.n_local; ++i) {
       auto it = std::lower_bound(ends.begin(), ends.end(), particles.id[i],
                                  [](const auto& a, ParticleId id) { return a.first < id; });

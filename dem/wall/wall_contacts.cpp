@@ -144,6 +144,20 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
   travel_searched_.resize(n);
   searched_.assign(n, 1);
   kept_ = 0;
+  // Kept lists are appended in runs: consecutive particles that keep theirs usually sit
+  // consecutively in the old lists too (the store's order changes only at sorts and migrations).
+  std::uint32_t run_b = 0, run_e = 0; // old candidates [run_b, run_e) still to append
+  const auto flush = [&] {
+    if (run_e == run_b)
+      return;
+    feature_.insert(feature_.end(), old_feature_.begin() + run_b, old_feature_.begin() + run_e);
+    global_.insert(global_.end(), old_global_.begin() + run_b, old_global_.begin() + run_e);
+    active_.insert(active_.end(), old_active_.begin() + run_b, old_active_.begin() + run_e);
+    history_.insert(history_.end(),
+                    old_history_.begin() + static_cast<std::ptrdiff_t>(std::size_t{run_b} * hs),
+                    old_history_.begin() + static_cast<std::ptrdiff_t>(std::size_t{run_e} * hs));
+    run_b = run_e;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 x = p.position[i];
     if (may_keep && !std::binary_search(imported_ids_.begin(), imported_ids_.end(), p.id[i])) {
@@ -151,20 +165,20 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
           k &&
           norm(x - old_x_searched_[*k]) + (walls.travel - old_travel_searched_[*k]) <= allowance) {
         const std::uint32_t b = old_begin_[*k], e = old_begin_[*k + 1];
-        feature_.insert(feature_.end(), old_feature_.begin() + b, old_feature_.begin() + e);
-        global_.insert(global_.end(), old_global_.begin() + b, old_global_.begin() + e);
-        active_.insert(active_.end(), old_active_.begin() + b, old_active_.begin() + e);
-        history_.insert(history_.end(),
-                        old_history_.begin() + static_cast<std::ptrdiff_t>(std::size_t{b} * hs),
-                        old_history_.begin() + static_cast<std::ptrdiff_t>(std::size_t{e} * hs));
+        if (b != run_e) {
+          flush();
+          run_b = b;
+        }
+        run_e = e;
         x_searched_[i] = old_x_searched_[*k];
         travel_searched_[i] = old_travel_searched_[*k];
         searched_[i] = 0;
         ++kept_;
-        begin_.push_back(static_cast<std::uint32_t>(feature_.size()));
+        begin_.push_back(static_cast<std::uint32_t>(feature_.size() + (run_e - run_b)));
         continue;
       }
     }
+    flush();
     const std::size_t first = feature_.size();
     const double reach = contact_distance_factor * p.radius[i] + skin;
     if (search) {
@@ -186,6 +200,7 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
     travel_searched_[i] = walls.travel;
     begin_.push_back(static_cast<std::uint32_t>(feature_.size()));
   }
+  flush();
 
   // The searched particles take the history of their contacts that were active.
   if (!carried_.empty())
