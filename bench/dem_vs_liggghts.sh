@@ -20,7 +20,10 @@ if ! command -v liggghts >/dev/null || ! [ -x /usr/bin/time ]; then
 fi
 launch=()
 if [ "$NP" -gt 1 ]; then
-  launch=(mpirun -np "$NP" --oversubscribe --allow-run-as-root)
+  launch=(mpirun -np "$NP" --allow-run-as-root)
+  # Only where the ranks outnumber the cores: oversubscribed, Open MPI yields the core while it
+  # polls for messages, which slows both codes' exchanges.
+  [ "$NP" -gt "$(nproc)" ] && launch+=(--oversubscribe)
 fi
 build=${BUILD_DIR:-$root/build/release}
 if ! [ -x "$build/bench/bench_dem_settle" ]; then
