@@ -1,16 +1,18 @@
 #pragma once
 // Particle-wall candidate lists and contact history (docs/dem/mesh-walls.md; dem-models.md §1.7).
 //
-// build() bins the triangles in a uniform grid and lists, per owned particle, every triangle within
-// f_c R_i + skin and every plane wall within that distance, so between rebuilds (relative motion of
-// particle and wall below the skin) no contact is missed. Each candidate (particle, triangle or
-// plane) holds history_size doubles of contact history and an active flag; at a rebuild the
-// history of active contacts is carried by (particle global id, whole-mesh feature number), so it
-// survives a change of the WallSet's subset (docs/dem/parallel.md §5). for_each_contact()
-// resolves, per step and without allocating, which candidates touch: one contact per geometric
-// face, edge or corner (WallSet::classify / accepts), one per plane, and one where two faces of a
-// part meet in a shallow concave crease (WallSet::crease_merge_cos). When a particle slides from
-// one triangle to an adjacent, nearly coplanar one of the same part, its history moves along.
+// build() lists, per owned particle, every triangle within f_c R_i + skin (found through a
+// TriangleGrid) and every plane wall within that distance of where the particle was searched; a
+// particle whose relative motion since its search leaves room for the next horizon keeps its list
+// without a new search, so between rebuilds no contact is missed. Each candidate (particle,
+// triangle or plane) holds history_size doubles of contact history and an active flag; at a
+// rebuild the history of active contacts is carried by (particle global id, whole-mesh feature
+// number), so it survives a change of the WallSet's subset (docs/dem/parallel.md §5).
+// for_each_contact() resolves, per step and without allocating, which candidates touch: one
+// contact per geometric face, edge or corner (WallSet::classify / accepts), one per plane, and one
+// where two faces of a part meet in a shallow concave crease (WallSet::crease_merge_cos). When a
+// particle slides from one triangle to an adjacent, nearly coplanar one of the same part, its
+// history moves along.
 
 #include "core/errors.h"
 #include "dem/contact/geometry.h"
