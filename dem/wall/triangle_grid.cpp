@@ -51,20 +51,28 @@ void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> id
   // No point outside the triangles' box grown by the reach comes within reach of one.
   Box all = bounding_box(walls.tri_corner[ids[0]][0], walls.tri_corner[ids[0]][1],
                          walls.tri_corner[ids[0]][2]);
+  std::vector<double> extent;
+  extent.reserve(ids.size());
   for (const std::uint32_t t : ids) {
     const auto& P = walls.tri_corner[t];
     const Box b = bounding_box(P[0], P[1], P[2]);
     all.lo = {std::min(all.lo.x, b.lo.x), std::min(all.lo.y, b.lo.y), std::min(all.lo.z, b.lo.z)};
     all.hi = {std::max(all.hi.x, b.hi.x), std::max(all.hi.y, b.hi.y), std::max(all.hi.z, b.hi.z)};
+    extent.push_back(std::max({b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z}));
   }
+  const auto mid = extent.begin() + static_cast<std::ptrdiff_t>(extent.size() / 2);
+  std::nth_element(extent.begin(), mid, extent.end());
+  const double typical_extent = *mid;
   all = grown(all, reach);
   const Vec3 span = all.hi - all.lo;
   const double widest = std::max({span.x, span.y, span.z});
   // Cells of edge 1.5 reach: a cell's list covers a (3.5 reach)-wide neighbourhood of the query.
   // Edge reach listed 45 % fewer triangles per query on the chute verification of example 05 but
   // binned 2.5 times as many entries (about 50 per 150 mm triangle), and a rank re-bins at every
-  // change of its wall subset; 2 reach listed 40 % more again for little further saving.
-  cell_ = std::max(1.5 * reach, widest / max_cells_per_axis);
+  // change of its wall subset; 2 reach listed 40 % more again for little further saving. Cells
+  // of at least half the median triangle: triangles much larger than the reach (small ore on a
+  // coarse mesh) would otherwise be binned in (L / 1.5 reach)² cells each.
+  cell_ = std::max({1.5 * reach, 0.5 * typical_extent, widest / max_cells_per_axis});
   lo_ = all.lo;
   dims_ = {static_cast<std::uint64_t>(span.x / cell_) + 1,
            static_cast<std::uint64_t>(span.y / cell_) + 1,

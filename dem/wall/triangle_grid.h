@@ -22,7 +22,8 @@ namespace chute::dem {
 class TriangleGrid {
 public:
   /// Bins the triangles `ids` of `walls` for queries of radius up to `reach` (> 0, finite;
-  /// chute::InternalError otherwise). Cells have the edge 1.5 reach.
+  /// chute::InternalError otherwise). Cells have the edge max(1.5 reach, half the
+  /// median triangle extent).
   void build(const WallSet& walls, std::span<const std::uint32_t> ids, double reach);
 
   /// A listed triangle with its bounding box, rounded outwards to float: the first rejection

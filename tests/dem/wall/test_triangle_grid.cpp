@@ -111,6 +111,34 @@ TEST_SUITE("dem.wall.search") {
     }
   }
 
+  TEST_CASE("triangles much larger than the reach are binned in a bounded number of cells") {
+    // A 2 m plate of 32 triangles of 0.5 m, searched for 10 mm: cells of a quarter metre, not
+    // of 15 mm (which would bin each triangle in thousands of cells).
+    const WallSet w = WallSet::build(
+        {wall_of(plate({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 2.0, 2.0, 4, 4, 0.0))},
+        {});
+    std::vector<std::uint32_t> all(w.triangle_count());
+    for (std::size_t t = 0; t < all.size(); ++t)
+      all[t] = static_cast<std::uint32_t>(t);
+    TriangleGrid grid;
+    grid.build(w, all, 0.01);
+    CHECK(grid.cell_size() >= 0.25);
+    CHECK(grid.entry_count() < 40 * all.size());
+    // Still every triangle within reach is listed.
+    for (const double x : {0.004, 0.5, 0.9999, 1.3, 1.996})
+      for (const double h : {-0.009, 0.0, 0.0099}) {
+        const auto near = grid.near({x, h, 0.77});
+        std::size_t exact = 0;
+        for (std::size_t t = 0; t < all.size(); ++t)
+          if (distance_to(w, t, {x, h, 0.77}) <= 0.01) {
+            ++exact;
+            CHECK(std::any_of(near.begin(), near.end(),
+                              [&](const TriangleGrid::Entry& e) { return e.triangle == t; }));
+          }
+        CHECK(exact > 0);
+      }
+  }
+
   TEST_CASE("wall candidates equal brute force for spheres of several sizes and a moving part") {
     const std::vector<PlaneWall> planes{{"floor", 1, {0.0, -0.5, 0.0}, {0.0, 1.0, 0.0}}};
     WallSet w = WallSet::build(three_parts(), planes);
