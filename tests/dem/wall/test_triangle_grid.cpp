@@ -170,6 +170,7 @@ TEST_SUITE("dem.wall.search") {
       CHECK(contacts.cell_size() > cell);
     }
   }
+
   TEST_CASE("a particle keeps its list while it moved less than skin - horizon, same contacts") {
     const std::vector<PlaneWall> planes{{"floor", 1, {0.0, -0.5, 0.0}, {0.0, 1.0, 0.0}}};
     WallSet w = WallSet::build(three_parts(), planes);
@@ -203,22 +204,20 @@ TEST_SUITE("dem.wall.search") {
           p.position[i] += drift + (0.05 * horizon / std::sqrt(3.0)) * Vec3{u(rng), u(rng), u(rng)};
         w.move(0.05 * horizon / (3.0 * 1.005));
         CHECK_FALSE(kept.needs_rebuild(p, w));
-        using Seen = std::tuple<std::size_t, std::uint32_t, double, double>;
-        std::vector<Seen> a, b;
-        kept.for_each_hit(p, w, 1e-4, f_c,
-                          [&](std::size_t i, const ContactGeometry& g, std::uint32_t, double* h,
-                              const WallHit& hit) {
-                            h[0] += 1.0;
-                            a.emplace_back(i, hit.index, g.r, h[0]);
-                            return true;
-                          });
-        searched.for_each_hit(p, w, 1e-4, f_c,
-                              [&](std::size_t i, const ContactGeometry& g, std::uint32_t, double* h,
-                                  const WallHit& hit) {
-                                h[0] += 1.0;
-                                b.emplace_back(i, hit.index, g.r, h[0]);
-                                return true;
-                              });
+        // One pass: every contact (particle, triangle, distance, steps held), counting history.
+        const auto pass = [&](WallContacts& contacts) {
+          std::vector<std::tuple<std::size_t, std::uint32_t, double, double>> seen;
+          contacts.for_each_hit(p, w, 1e-4, f_c,
+                                [&](std::size_t i, const ContactGeometry& g, std::uint32_t,
+                                    double* h, const WallHit& hit) {
+                                  h[0] += 1.0;
+                                  seen.emplace_back(i, hit.index, g.r, h[0]);
+                                  return true;
+                                });
+          return seen;
+        };
+        const auto a = pass(kept);
+        const auto b = pass(searched);
         CHECK(!a.empty());
         CHECK(a == b); // the same contacts, in the same order, with the same history
       }
