@@ -205,7 +205,6 @@ void Simulation::step() {
     s.walls.move(s.dt);
   s.time += s.dt;
   ++s.step;
-  s.remove_escaped();
   s.insert_streams();
   if (s.needs_rebuild())
     s.rebuild();

@@ -137,6 +137,7 @@ struct Simulation::State {
   /// Rebuilds both contact lists, re-sorting the particles by cell every tenth build. Small
   /// systems (which fit in cache anyway) keep their insertion order, which tests rely on.
   void rebuild() {
+    remove_escaped();
     std::visit(
         [&](auto& e) {
           if (builds % 10 == 0 && particles.ghost_count() == 0 &&
@@ -176,12 +177,16 @@ struct Simulation::State {
         engine);
   }
 
+  /// Particles outside the domain leave the run (and count as mass out) at the list build that
+  /// follows their exit, as LIGGGHTS loses them at its next re-neighbouring: removal renumbers
+  /// the store, so removing at the exit step would force a build of its own (on a chute's
+  /// receiving belt, a third of all builds). Until then a particle is outside by less than
+  /// skin/2 and interacts as any other.
   void remove_escaped() {
     for (std::size_t i = particles.n_local; i-- > 0;)
       if (!simulation_detail::inside(setup.domain, particles.position[i])) {
         mass_out += particles.mass[i];
         particles.remove_local(i);
-        changed = true;
       }
   }
 
@@ -221,6 +226,7 @@ struct Simulation::State {
   void rebuild_parallel() {
     const parallel::Communicator& c = *comm;
     particles.clear_ghosts();
+    remove_escaped();
     // A rank's work is its particles, its listed pairs and above all its touching contacts with
     // particles and walls (a settled bed has several per particle, a falling stream almost
     // none), and the list builds they cost at the current build rate, so the imbalance and the
@@ -519,7 +525,6 @@ struct Simulation::State {
       walls.move(dt);
     time += dt;
     ++step;
-    remove_escaped(); // remove_local drops the ghosts; `changed` makes the rebuild follow
     insert_streams_parallel();
     if (c.any(needs_rebuild()))
       rebuild_parallel();

@@ -339,6 +339,51 @@ TEST_CASE("a stream inserts the same spheres whatever the rank count") {
   compare_particles(serial, par, 1e-9, 0.1, 1.0);
 }
 
+TEST_CASE(
+    "spheres leaving the domain count as mass out at the next list build, on any rank count") {
+  // Ten free spheres, 30 mm apart, cross the domain's +x face at 3 m/s: each one leaves the run at
+  // the first list build after its exit (the skin/2 = 1 mm trigger, every 34 steps), held until
+  // then no further out than the travel since the last build, and the mass in and out always adds
+  // up to what was inserted.
+  SimulationSetup s = base_setup(0.5, 0.3);
+  s.domain = {{-0.2, -0.05, -0.05}, {0.1, 0.05, 0.05}};
+  s.end_time = 0.1;
+  for (const bool parallel : {false, true}) {
+    CAPTURE(parallel);
+    Simulation sim = parallel ? Simulation(s, comm()) : Simulation(s);
+    for (int k = 0; k < 10; ++k)
+      sim.add_particle(0, R, {0.085 - 0.03 * k, 0.0, 0.0}, {3.0, 0.0, 0.0});
+    const double total = 10.0 * sphere_mass;
+    std::uint64_t builds = 0;
+    double out = 0.0;
+    std::size_t removals = 0;
+    bool removed_between_builds = false;
+    double farthest = -1.0;
+    while (sim.time() < s.end_time) {
+      sim.step();
+      const Diagnostics d = sim.diagnostics();
+      CHECK(d.mass_in_domain + d.mass_out == doctest::Approx(total).epsilon(1e-12));
+      if (d.mass_out != out) {
+        ++removals;
+        removed_between_builds = removed_between_builds || d.list_builds == builds;
+      }
+      out = d.mass_out;
+      builds = d.list_builds;
+      const ParticleStore& p = sim.particles();
+      for (std::size_t i = 0; i < p.n_local; ++i)
+        farthest = std::max(farthest, p.position[i].x - s.domain.hi.x);
+    }
+    CHECK(sim.diagnostics().particles == 0U);
+    CHECK(sim.diagnostics().mass_out == doctest::Approx(total).epsilon(1e-12));
+    CHECK_FALSE(removed_between_builds);
+    CHECK(removals == 10U); // one build each: they exit 1000 steps apart
+    if (parallel)
+      farthest = comm().max(farthest);              // the rank holding the +x face saw it
+    CHECK(farthest > 0.0);                          // held outside for a while ...
+    CHECK(farthest <= 0.5 * s.skin + 3e-5 + 1e-12); // ... by at most skin/2 and one step
+  }
+}
+
 TEST_CASE("a cohesive settle of 500 spheres agrees with the serial run") {
   // Hertz + Mindlin + SJKR + EPSD2, a loose pack of 500 spheres dropped in a box for 50 ms.
   // Chaotic: totals agree within a few percent; count and mass exactly (no sphere leaves).
