@@ -238,10 +238,17 @@ struct Simulation::State {
     if (!decomposed || (!hold_decomposition && imbalance > rebalance_threshold &&
                         step >= last_rebalance_step + rebalance_min_steps)) {
       last_rebalance_step = step;
-      const std::vector<double> weight = particle_costs();
+      const ParticleCosts cost = particle_costs();
+      parallel::RcbOptions cuts;
+      cuts.build_weight = cost.build;
+      cuts.halo = std::visit(
+          [&](const auto& e) {
+            return 2.0 * e.contact_distance_factor * c.max(largest_radius()) + skin;
+          },
+          engine);
       decomposition = parallel::Decomposition::rcb(
           c, setup.domain, std::span<const Vec3>(particles.position.data(), particles.n_local),
-          weight);
+          cost.total, cuts);
       decomposed = true;
       ++rebalances;
     }
@@ -318,8 +325,9 @@ struct Simulation::State {
 
   /// A particle's own cost: its update, and its wall search at the build rate where there are
   /// mesh walls to search.
-  double particle_cost() const {
-    return 1.0 + (walls.triangle_count() > 0 ? builds_per_step() * mesh_particle_build_cost : 0.0);
+  double particle_cost() const { return 1.0 + particle_build_cost(); }
+  double particle_build_cost() const {
+    return walls.triangle_count() > 0 ? builds_per_step() * mesh_particle_build_cost : 0.0;
   }
 
   /// List builds per step so far (1 before the first step): the rate the per-build costs recur
@@ -349,38 +357,56 @@ struct Simulation::State {
     return cost;
   }
 
-  /// Each owned particle's cost for the cuts: its own, plus half of each pair of the last list it
-  /// is in (a pair's cost is shared by its two particles), plus its wall candidates and touching
-  /// wall contacts, found by id (store indices may have moved since the lists were built).
-  std::vector<double> particle_costs() const {
+  /// Each owned particle's cost for the cuts, and the part of it spent in list builds.
+  struct ParticleCosts {
+    std::vector<double> total;
+    std::vector<double> build;
+  };
+
+  /// Each owned particle's cost: its own, plus half of each pair of the last list it is in (a
+  /// pair's cost is shared by its two particles), plus its wall candidates and touching wall
+  /// contacts, found by id (store indices may have moved since the lists were built).
+  ParticleCosts particle_costs() const {
     const double rate = builds_per_step();
-    const double listed = listed_pair_cost + rate * listed_pair_build_cost;
-    const double candidate = triangle_candidate_cost + rate * triangle_candidate_build_cost;
-    std::vector<std::pair<ParticleId, double>> ends;
+    const double listed_build = rate * listed_pair_build_cost;
+    const double candidate_build = rate * triangle_candidate_build_cost;
+    struct End {
+      ParticleId id;
+      double total;
+      double build;
+    };
+    std::vector<End> ends;
     std::visit(
         [&](const auto& e) {
           ends.reserve(2 * e.pairs.size());
           for (std::size_t k = 0; k < e.pairs.size(); ++k) {
-            const double w = 0.5 * (listed + (e.pairs.is_active(k) ? active_pair_cost : 0.0));
-            ends.emplace_back(e.pairs.first_id(k), w);
-            ends.emplace_back(e.pairs.second_id(k), w);
+            const double step_part =
+                listed_pair_cost + (e.pairs.is_active(k) ? active_pair_cost : 0.0);
+            const double total = 0.5 * (step_part + listed_build);
+            ends.push_back({e.pairs.first_id(k), total, 0.5 * listed_build});
+            ends.push_back({e.pairs.second_id(k), total, 0.5 * listed_build});
           }
           e.walls.for_each_particle_load([&](ParticleId id, std::size_t candidates,
                                              std::size_t triangles, std::size_t planes) {
-            ends.emplace_back(id, candidate * static_cast<double>(candidates) +
-                                      active_triangle_cost * static_cast<double>(triangles) +
-                                      active_plane_cost * static_cast<double>(planes));
+            const double build = candidate_build * static_cast<double>(candidates);
+            ends.push_back({id,
+                            build + triangle_candidate_cost * static_cast<double>(candidates) +
+                                active_triangle_cost * static_cast<double>(triangles) +
+                                active_plane_cost * static_cast<double>(planes),
+                            build});
           });
         },
         engine);
-    std::sort(ends.begin(), ends.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<double> cost(particles.n_local, particle_cost());
+    std::sort(ends.begin(), ends.end(), [](const End& a, const End& b) { return a.id < b.id; });
+    ParticleCosts cost{std::vector<double>(particles.n_local, particle_cost()),
+                       std::vector<double>(particles.n_local, particle_build_cost())};
     for (std::size_t i = 0; i < particles.n_local; ++i) {
       auto it = std::lower_bound(ends.begin(), ends.end(), particles.id[i],
-                                 [](const auto& a, ParticleId id) { return a.first < id; });
-      for (; it != ends.end() && it->first == particles.id[i]; ++it)
-        cost[i] += it->second;
+                                 [](const End& a, ParticleId id) { return a.id < id; });
+      for (; it != ends.end() && it->id == particles.id[i]; ++it) {
+        cost.total[i] += it->total;
+        cost.build[i] += it->build;
+      }
     }
     return cost;
   }

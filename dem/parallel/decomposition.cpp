@@ -48,7 +48,15 @@ struct Work {
   int ranks = 0;
   std::int32_t parent = -1; ///< tree node whose child this is (-1: root)
   bool upper_side = false;
-  // Cut search state.
+  std::uint32_t axis = 0; ///< the cut chosen
+  double cut = 0.0;
+  std::size_t first_search = 0; ///< this node's searches: [first_search, first_search + searches)
+  std::size_t searches = 0;
+};
+
+/// The search for one node's cut across one axis.
+struct Search {
+  std::size_t node = 0;
   std::uint32_t axis = 0;
   bool resolved = false;
   double cut = 0.0;
@@ -83,6 +91,11 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
                                  const RcbOptions& options) {
   CHUTE_REQUIRE(options.bins >= 2, "RCB needs at least 2 histogram bins");
   CHUTE_REQUIRE(weight.empty() || weight.size() == x.size(), "RCB needs one weight per particle");
+  CHUTE_REQUIRE(options.build_weight.empty() || options.build_weight.size() == weight.size(),
+                "RCB build weights need one weight per particle");
+  CHUTE_REQUIRE(options.halo >= 0.0 && std::isfinite(options.halo) && options.ghost_cost >= 0.0 &&
+                    std::isfinite(options.ghost_cost),
+                "RCB halo and ghost cost must be finite and >= 0");
   CHUTE_REQUIRE(domain.hi.x >= domain.lo.x && domain.hi.y >= domain.lo.y &&
                     domain.hi.z >= domain.lo.z,
                 "RCB domain has min > max");
@@ -103,6 +116,14 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
     for (std::size_t i = 0; i < n; ++i)
       q[i] = std::max<std::uint64_t>(
           1, static_cast<std::uint64_t>(std::llround(std::ldexp(weight[i] / w_max, 32))));
+  const std::span<const double> build = options.build_weight;
+  const bool phases = !build.empty() || options.halo > 0.0;
+  std::vector<std::uint64_t> qb(phases ? n : 0, 0);
+  for (std::size_t i = 0; i < build.size(); ++i) {
+    CHUTE_REQUIRE(build[i] >= 0.0 && build[i] <= weight[i], "RCB build weights must lie in [0, w]");
+    qb[i] =
+        std::min(q[i], static_cast<std::uint64_t>(std::llround(std::ldexp(build[i] / w_max, 32))));
+  }
   if (P == 1)
     return d;
 
@@ -136,40 +157,51 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
     }
     comm.min(bb);
 
-    std::vector<std::int32_t> slot_of(A, -1);
+    // The searches of this level: across the longest edge of each node's particles or, with a
+    // phase model, across every edge they span, to be scored once resolved.
+    std::vector<Search> search;
     for (std::size_t k = 0; k < A; ++k) {
       Work& w = level[k];
-      const double nl = static_cast<double>(w.ranks / 2);
-      const double frac = nl / static_cast<double>(w.ranks);
+      w.first_search = search.size();
+      w.searches = 0;
       const double* b = bb.data() + 6 * k;
       if (b[0] == inf) { // no particles: halve geometrically
+        const double frac = static_cast<double>(w.ranks / 2) / static_cast<double>(w.ranks);
         w.axis = longest_axis(w.box.hi - w.box.lo);
         const double lo = coord(w.box.lo, w.axis), hi = coord(w.box.hi, w.axis);
         w.cut = lo + (hi - lo) * frac;
-        w.resolved = true;
         continue;
       }
       const Vec3 lo{b[0], b[1], b[2]};
       const Vec3 hi{-b[3], -b[4], -b[5]};
       const Vec3 extent = hi - lo;
-      w.axis = extent.x == 0.0 && extent.y == 0.0 && extent.z == 0.0
-                   ? longest_axis(w.box.hi - w.box.lo)
-                   : longest_axis(extent);
-      w.a = coord(lo, w.axis);
-      w.b = std::nextafter(coord(hi, w.axis), inf);
-      w.below = 0;
-      w.target = -1.0; // set from the first histogram
-      w.resolved = false;
+      const bool point = extent.x == 0.0 && extent.y == 0.0 && extent.z == 0.0;
+      const std::uint32_t longest =
+          point ? longest_axis(w.box.hi - w.box.lo) : longest_axis(extent);
+      // The longest edge first: it wins ties.
+      for (std::uint32_t axis : {longest, (longest + 1) % 3, (longest + 2) % 3}) {
+        if (axis != longest && (!phases || coord(extent, axis) == 0.0))
+          continue;
+        Search sr;
+        sr.node = k;
+        sr.axis = axis;
+        sr.a = coord(lo, axis);
+        sr.b = std::nextafter(coord(hi, axis), inf);
+        sr.target = -1.0; // set from the first histogram
+        search.push_back(sr);
+        ++w.searches;
+      }
     }
 
-    // Refine the cut of every unresolved node at once: one allreduce per round.
+    // Refine every unresolved search at once: one allreduce per round.
     std::vector<double> edges;
     std::vector<std::uint64_t> hist;
     std::vector<std::size_t> open;
+    std::vector<std::int32_t> slot_of(search.size(), -1);
     for (int round = 0; round < max_rounds; ++round) {
       open.clear();
-      for (std::size_t k = 0; k < A; ++k)
-        if (!level[k].resolved) {
+      for (std::size_t k = 0; k < search.size(); ++k)
+        if (!search[k].resolved) {
           slot_of[k] = static_cast<std::int32_t>(open.size());
           open.push_back(k);
         } else {
@@ -180,7 +212,7 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
       const std::size_t U = open.size();
       edges.assign(U * (B + 1), 0.0);
       for (std::size_t s = 0; s < U; ++s) {
-        const Work& w = level[open[s]];
+        const Search& w = search[open[s]];
         double* e = edges.data() + s * (B + 1);
         for (std::size_t j = 0; j < B; ++j)
           e[j] = w.a + (w.b - w.a) * (static_cast<double>(j) / static_cast<double>(B));
@@ -190,24 +222,28 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
       for (std::size_t i = 0; i < n; ++i) {
         if (node_of[i] < 0)
           continue;
-        const std::int32_t s = slot_of[static_cast<std::size_t>(node_of[i])];
-        if (s < 0)
-          continue;
-        const auto su = static_cast<std::size_t>(s);
-        const Work& w = level[open[su]];
-        const double v = coord(xc[i], w.axis);
-        if (v < w.a || v >= w.b)
-          continue;
-        const double* e = edges.data() + su * (B + 1);
-        const auto j = static_cast<std::size_t>(std::upper_bound(e, e + B + 1, v) - e) - 1;
-        hist[su * 2 * B + j] += q[i];
-        hist[su * 2 * B + B + j] += 1;
+        const Work& node = level[static_cast<std::size_t>(node_of[i])];
+        for (std::size_t t = node.first_search; t < node.first_search + node.searches; ++t) {
+          const std::int32_t s = slot_of[t];
+          if (s < 0)
+            continue;
+          const auto su = static_cast<std::size_t>(s);
+          const Search& w = search[t];
+          const double v = coord(xc[i], w.axis);
+          if (v < w.a || v >= w.b)
+            continue;
+          const double* e = edges.data() + su * (B + 1);
+          const auto j = static_cast<std::size_t>(std::upper_bound(e, e + B + 1, v) - e) - 1;
+          hist[su * 2 * B + j] += q[i];
+          hist[su * 2 * B + B + j] += 1;
+        }
       }
       comm.sum(hist);
 
       const bool last = round + 1 == max_rounds;
       for (std::size_t s = 0; s < U; ++s) {
-        Work& w = level[open[s]];
+        Search& w = search[open[s]];
+        const Work& node = level[w.node];
         const std::uint64_t* wh = hist.data() + s * 2 * B;
         const std::uint64_t* ch = wh + B;
         const double* e = edges.data() + s * (B + 1);
@@ -215,8 +251,8 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
           std::uint64_t total = 0;
           for (std::size_t j = 0; j < B; ++j)
             total += wh[j];
-          w.target = static_cast<double>(total) * static_cast<double>(w.ranks / 2) /
-                     static_cast<double>(w.ranks);
+          w.target = static_cast<double>(total) * static_cast<double>(node.ranks / 2) /
+                     static_cast<double>(node.ranks);
         }
         // The bin where the running weight reaches the target.
         std::uint64_t cum = w.below;
@@ -241,9 +277,64 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
         const double below_lo = std::abs(static_cast<double>(cum) - w.target);
         const double below_hi = std::abs(static_cast<double>(cum + wh[k]) - w.target);
         w.cut = below_lo <= below_hi ? lo : hi;
-        w.cut = std::clamp(w.cut, coord(w.box.lo, w.axis), coord(w.box.hi, w.axis));
+        w.cut = std::clamp(w.cut, coord(node.box.lo, w.axis), coord(node.box.hi, w.axis));
         w.resolved = true;
       }
+    }
+
+    // Score each node's cuts by the modelled time of a step (options.phases, docs/dem/parallel.md
+    // §2) and keep the best; without a model the node has just the one.
+    std::vector<std::uint64_t> sums;
+    if (phases) {
+      // Per search: weight and build weight below the cut and in the node, and the weight within
+      // the halo below and above the cut (the ghosts each side receives). Integers: exact.
+      constexpr std::size_t F = 6;
+      sums.assign(F * search.size(), 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (node_of[i] < 0)
+          continue;
+        const Work& node = level[static_cast<std::size_t>(node_of[i])];
+        for (std::size_t t = node.first_search; t < node.first_search + node.searches; ++t) {
+          const Search& w = search[t];
+          const double v = coord(xc[i], w.axis);
+          std::uint64_t* f = sums.data() + F * t;
+          const bool below = v < w.cut;
+          f[0] += below ? q[i] : 0U;
+          f[1] += below ? qb[i] : 0U;
+          f[2] += q[i];
+          f[3] += qb[i];
+          f[4] += below && v >= w.cut - options.halo ? q[i] : 0U;
+          f[5] += !below && v < w.cut + options.halo ? q[i] : 0U;
+        }
+      }
+      comm.sum(sums);
+      for (std::size_t k = 0; k < A; ++k) {
+        Work& w = level[k];
+        double best = inf;
+        for (std::size_t t = w.first_search; t < w.first_search + w.searches; ++t) {
+          const std::uint64_t* f = sums.data() + F * t;
+          const double nl = static_cast<double>(w.ranks / 2);
+          const double nu = static_cast<double>(w.ranks - w.ranks / 2);
+          const auto real = [](std::uint64_t v) { return static_cast<double>(v); };
+          const double build_lo = real(f[1]), build_hi = real(f[3] - f[1]);
+          const double step_lo = real(f[0] - f[1]) + options.ghost_cost * real(f[5]);
+          const double step_hi =
+              real(f[2] - f[0] - (f[3] - f[1])) + options.ghost_cost * real(f[4]);
+          const double time =
+              std::max(step_lo / nl, step_hi / nu) + std::max(build_lo / nl, build_hi / nu);
+          if (time < best) {
+            best = time;
+            w.axis = search[t].axis;
+            w.cut = search[t].cut;
+          }
+        }
+      }
+    } else {
+      for (std::size_t k = 0; k < A; ++k)
+        if (level[k].searches > 0) {
+          level[k].axis = search[level[k].first_search].axis;
+          level[k].cut = search[level[k].first_search].cut;
+        }
     }
 
     // Record the cuts, make the children, move the particles down.

@@ -23,6 +23,17 @@ double distance2(const Box& a, const Box& b);
 
 struct RcbOptions {
   std::size_t bins = 64; ///< histogram bins per refinement round (>= 2)
+  /// The phase model (docs/dem/parallel.md §2, "which edge to cut"). Ranks meet at every step and
+  /// inside every list build, so a step costs the slowest rank's step work plus, at a build, the
+  /// slowest rank's build work: two bricks of equal total weight can still wait on each other
+  /// turn about. Given each particle's build part b_i of its weight (0 <= b_i <= w_i, at the
+  /// build rate) or a halo width, every node cuts across each edge its particles span and keeps
+  /// the cut with the least max_c(S_c / n_c) + max_c(B_c / n_c) over its two children c (S the
+  /// step weight plus ghost_cost x the weight within `halo` of the cut on the other side, B the
+  /// build weight, n the ranks); the longest edge wins ties. Neither given: the longest edge.
+  std::span<const double> build_weight;
+  double halo = 0.0;         ///< [m] the halo cutoff (particles this close to a cut become ghosts)
+  double ghost_cost = 0.125; ///< a ghost's extra work per unit of its weight (§2)
 };
 
 /// One brick per rank. Brick r is a closed box; where two bricks share a face, a point on it

@@ -188,6 +188,79 @@ TEST_CASE("weighted RCB of a chute-like jet balances within one particle, same o
     CHECK(std::abs(count[static_cast<std::size_t>(s)] - 3000.0 / P) <= 1.0 - 1.0 / P);
 }
 
+TEST_CASE("the phase model cuts a stream beside a bed across the edge that halves both phases") {
+  // 4 m x 1 m x 1 m: a "stream" of 2000 points in x < 2 whose work is mostly list builds (w = 1,
+  // b = 0.8) beside a "bed" of 2000 in x > 2 whose work is mostly steps (w = 1, b = 0.1). Cut
+  // across x (the longest edge) the halves hold equal weight but wait on each other in turn: the
+  // model's time per unit is max(0.2, 0.9) + max(0.8, 0.1) = 1.7 against 1.0 for a cut across y
+  // or z, where each half holds half the stream and half the bed.
+  const int P = comm().size();
+  const int r = comm().rank();
+  CAPTURE(r);
+  const Box domain{{0, 0, 0}, {4, 1, 1}};
+  std::mt19937_64 rng(21 + static_cast<std::uint64_t>(r));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> x;
+  std::vector<double> w, b;
+  const std::size_t n = 4000 / static_cast<std::size_t>(P);
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool stream = k % 2 == 0;
+    x.push_back({(stream ? 0.0 : 2.0) + 2.0 * u(rng), u(rng), u(rng)});
+    w.push_back(1.0);
+    b.push_back(stream ? 0.8 : 0.1);
+  }
+  RcbOptions phases;
+  phases.build_weight = b;
+  const Decomposition d = Decomposition::rcb(comm(), domain, x, w, phases);
+  check_tiling(d, domain);
+  const std::vector<double> build = brick_weights(d, x, b);
+  const std::vector<double> total = brick_weights(d, x, w);
+  const double mean_build = 0.45 * 4000.0 / P;
+  for (int s = 0; s < P; ++s) {
+    CAPTURE(s);
+    CHECK(std::abs(total[static_cast<std::size_t>(s)] - 4000.0 / P) <= 1.0);
+    // Binomial scatter of the stream's share of a brick: 4 % at 1000 points a brick.
+    CHECK(std::abs(build[static_cast<std::size_t>(s)] - mean_build) <= 0.1 * mean_build);
+  }
+  if (P > 1)
+    CHECK(d.tree()[0].axis != 0U);
+  const std::vector<Bytes> all = comm().allgather(serialise(d));
+  for (const Bytes& bytes : all)
+    CHECK(bytes == all[0]);
+  // Without the model the cut goes across x, and the stream's brick does 8 times the builds.
+  if (P == 2) {
+    const Decomposition plain = Decomposition::rcb(comm(), domain, x, w);
+    CHECK(plain.tree()[0].axis == 0U);
+    const std::vector<double> plain_build = brick_weights(plain, x, b);
+    CHECK(plain_build[0] == doctest::Approx(8.0 * plain_build[1]).epsilon(0.05));
+  }
+}
+
+TEST_CASE("with a halo, the phase model still cuts a uniform cloud across its longest edge") {
+  // Every axis balances both phases of a uniform cloud alike (b = 0.3 w everywhere); the ghosts
+  // decide: a cut across x (1 m x 1 m) copies a quarter of what one across y or z (4 m x 1 m)
+  // copies. So the bricks are those of the cloud without the model.
+  const int P = comm().size();
+  const int r = comm().rank();
+  CAPTURE(r);
+  const Box domain{{0, 0, 0}, {4, 1, 1}};
+  std::mt19937_64 rng(31 + static_cast<std::uint64_t>(r));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> x;
+  const std::size_t n = 4000 / static_cast<std::size_t>(P);
+  for (std::size_t k = 0; k < n; ++k)
+    x.push_back({4.0 * u(rng), u(rng), u(rng)});
+  const std::vector<double> w(n, 1.0), b(n, 0.3);
+  RcbOptions phases;
+  phases.build_weight = b;
+  phases.halo = 0.1;
+  const Decomposition d = Decomposition::rcb(comm(), domain, x, w, phases);
+  const Decomposition plain = Decomposition::rcb(comm(), domain, x, w);
+  CHECK(serialise(d) == serialise(plain));
+  for (const Decomposition::Node& node : d.tree())
+    CHECK(node.axis == 0U);
+}
+
 TEST_CASE("RCB depends only on the global particle set, not on which rank holds which") {
   const int P = comm().size();
   const int r = comm().rank();
