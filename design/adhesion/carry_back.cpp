@@ -39,7 +39,14 @@ struct BeltMargins {
   bool strict() const { return tension > 0.0 && shear > 0.0; }
 };
 
-BeltMargins belt_margins(const BeltFilm& f, const BeltWrap& w, double g, double theta, double t) {
+/// The wrap angle's trigonometry, evaluated once per angle (the thickness search calls
+/// belt_margins a thousand times at each).
+struct WrapAngle {
+  double cos_theta, sin_theta, tan_phi_w;
+};
+
+BeltMargins belt_margins(const BeltFilm& f, const BeltWrap& w, double g, const WrapAngle& a,
+                         double t) {
   Surface s;
   s.kind = Surface::Kind::convex;
   s.R_s = w.R_s;
@@ -48,9 +55,9 @@ BeltMargins belt_margins(const BeltFilm& f, const BeltWrap& w, double g, double 
                          ? w.V_b * w.V_b / e.R_t
                          : (w.V_b / w.R_s) * (w.V_b / w.R_s) * e.R_t;
   const double m = f.rho * t * e.kappa;
-  const double sigma_n = m * (g * std::cos(theta) - a_c);
-  const double tau = m * g * std::sin(theta);
-  return {sigma_n + f.sigma_hold, f.tau_wa + sigma_n * std::tan(f.phi_w) - std::abs(tau)};
+  const double sigma_n = m * (g * a.cos_theta - a_c);
+  const double tau = m * g * a.sin_theta;
+  return {sigma_n + f.sigma_hold, f.tau_wa + sigma_n * a.tan_phi_w - std::abs(tau)};
 }
 
 } // namespace
@@ -88,10 +95,12 @@ CarryBackResult carry_back_exact(const BeltFilm& f, const BeltWrap& w, double g,
   r.status = CarryBackStatus::held_to_t_max;
   r.t_bc = t_max;
   r.theta_governing = w.theta_0;
+  const std::vector<double> ts = adhesion_detail::scan_points(t_max); // the same at every angle
   for (const double theta : thetas) {
-    const auto at = [&](double t) { return belt_margins(f, w, g, theta, t); };
+    const WrapAngle angle{std::cos(theta), std::sin(theta), std::tan(f.phi_w)};
+    const auto at = [&](double t) { return belt_margins(f, w, g, angle, t); };
     const auto holds = [&](double t) { return at(t).holds(); };
-    const auto s = search_thickness(holds, at(0.0).strict(), t_max);
+    const auto s = search_thickness(holds, at(0.0).strict(), ts);
     double t_here = 0.0, t_fail = 0.0;
     switch (s.outcome) {
     case ThicknessSearch::Outcome::unbounded:

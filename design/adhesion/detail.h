@@ -12,7 +12,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace chute::design::adhesion_detail {
@@ -90,10 +92,11 @@ template <class Holds> std::pair<double, double> bisect(Holds&& holds, double a,
 /// `strict_at_zero` says the t = 0 state has slack in every criterion (then thin layers hold even
 /// if the first sample does not). Margins are low-order polynomials in t, so a 1600-point scan
 /// does not step over a failing band in practice.
+/// `ts` = scan_points(t_max), which a caller searching many times may make once.
 template <class Holds>
-ThicknessSearch search_thickness(Holds&& holds, bool strict_at_zero, double t_max) {
+ThicknessSearch search_thickness(Holds&& holds, bool strict_at_zero, std::span<const double> ts) {
   using O = ThicknessSearch::Outcome;
-  const std::vector<double> ts = scan_points(t_max);
+  const double t_max = ts.back();
   if (strict_at_zero || holds(ts.front())) {
     double lo = strict_at_zero ? 0.0 : ts.front();
     for (const double t : ts) {
@@ -113,6 +116,11 @@ ThicknessSearch search_thickness(Holds&& holds, bool strict_at_zero, double t_ma
     return {O::holds_thick, b, a};
   }
   return {O::fails_at_zero, 0.0, ts.front()};
+}
+
+template <class Holds>
+ThicknessSearch search_thickness(Holds&& holds, bool strict_at_zero, double t_max) {
+  return search_thickness(std::forward<Holds>(holds), strict_at_zero, scan_points(t_max));
 }
 
 } // namespace chute::design::adhesion_detail
