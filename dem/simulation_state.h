@@ -308,15 +308,15 @@ struct Simulation::State {
   /// whose last wall search lies within the other skin/2 keeps its list (mesh-walls.md §5).
   double wall_horizon() const { return 0.5 * skin; }
 
-  /// Costs per event relative to one particle's update (integration, skin check; about 13 ns):
+  /// Costs per event relative to one particle's update (integration, skin check; 8-13 ns):
   /// per step for a listed pair's distance test, a touching pair's law, a touching plane's law,
   /// a mesh-triangle candidate's tests and a touching triangle's (the feature rules and the law);
   /// per list build for a listed pair, a triangle candidate and, with mesh walls, a particle
   /// (the wall search or the kept-list check). CPU time per event on the settle benchmark and on
   /// the chute verification of example 05 at 2 ranks (docs/dem/parallel.md §6).
   static constexpr double listed_pair_cost = 0.3;
-  static constexpr double active_pair_cost = 3.0;
-  static constexpr double active_plane_cost = 3.0;
+  static constexpr double active_pair_cost = 4.5;
+  static constexpr double active_plane_cost = 6.0;
   static constexpr double triangle_candidate_cost = 1.0;
   static constexpr double active_triangle_cost = 12.0;
   static constexpr double listed_pair_build_cost = 8.0;
