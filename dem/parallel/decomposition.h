@@ -47,7 +47,8 @@ public:
   /// Collective. Cuts `domain` into comm.size() bricks so that every brick holds about the same
   /// weight of this rank's particles x (all ranks' particles together): at each level the node's
   /// ranks n split into n/2 and n - n/2, the cut goes across the longest edge of the bounding box
-  /// of the node's particles at the position where the weight below it is closest to the target
+  /// of the node's particles (or, with the phase model of RcbOptions, across the edge of least
+  /// modelled time) at the position where the weight below it is closest to the target
   /// share (a brick's weight is within one particle weight of the mean for P a power of two;
   /// docs/dem/parallel.md §2). `weight` empty means one per particle; otherwise finite and > 0,
   /// one per particle. The cuts come from allreduced integer histograms (weights quantised to
