@@ -43,6 +43,16 @@ void WallContacts::refresh_grids(const WallSet& walls, double reach_max) {
   grid_triangles_ = nt;
 }
 
+namespace {
+
+/// The largest float <= v (v >= 0 finite): a float lower bound on a distance.
+float rounded_down(double v) {
+  const auto f = static_cast<float>(v);
+  return static_cast<double>(f) > v ? std::nextafter(f, 0.0F) : f;
+}
+
+} // namespace
+
 void WallContacts::add_near(std::span<const TriangleGrid::Entry> near, const WallSet& walls,
                             const Vec3& x, double reach) {
   for (const TriangleGrid::Entry& entry : near) {
@@ -55,8 +65,11 @@ void WallContacts::add_near(std::span<const TriangleGrid::Entry> near, const Wal
     const double s = dot(x - P[0], walls.tri_normal[t]);
     if (s > reach || s < -reach)
       continue;
-    if (norm2(x - closest_point_on_triangle(x, P[0], P[1], P[2]).point) <= reach * reach)
+    const double d2 = norm2(x - closest_point_on_triangle(x, P[0], P[1], P[2]).point);
+    if (d2 <= reach * reach) {
       feature_.push_back(t);
+      clearance_.push_back(rounded_down(std::sqrt(d2)));
+    }
   }
 }
 
@@ -115,6 +128,7 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
   old_begin_.swap(begin_);
   old_feature_.swap(feature_);
   old_global_.swap(global_);
+  old_clearance_.swap(clearance_);
   old_active_.swap(active_);
   old_x_searched_.swap(x_searched_);
   old_travel_searched_.swap(travel_searched_);
@@ -138,6 +152,7 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
   begin_.assign(1, 0);
   feature_.clear();
   global_.clear();
+  clearance_.clear();
   history_.clear();
   active_.clear();
   x_searched_.resize(n);
@@ -152,6 +167,8 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
       return;
     feature_.insert(feature_.end(), old_feature_.begin() + run_b, old_feature_.begin() + run_e);
     global_.insert(global_.end(), old_global_.begin() + run_b, old_global_.begin() + run_e);
+    clearance_.insert(clearance_.end(), old_clearance_.begin() + run_b,
+                      old_clearance_.begin() + run_e);
     active_.insert(active_.end(), old_active_.begin() + run_b, old_active_.begin() + run_e);
     history_.insert(history_.end(),
                     old_history_.begin() + static_cast<std::ptrdiff_t>(std::size_t{run_b} * hs),
@@ -186,12 +203,20 @@ void WallContacts::build(const ParticleStore& p, const WallSet& walls,
       const std::size_t mid = feature_.size();
       if (moving_grid_.triangle_count() > 0)
         add_near(moving_grid_.near(x), walls, x, reach);
-      if (mid != first && feature_.size() != mid) // both grids listed some: ascending again
-        std::sort(feature_.begin() + static_cast<std::ptrdiff_t>(first), feature_.end());
+      if (mid != first && feature_.size() != mid) { // both grids listed some: ascending again
+        by_feature_.clear();
+        for (std::size_t c = first; c < feature_.size(); ++c)
+          by_feature_.emplace_back(feature_[c], clearance_[c]);
+        std::sort(by_feature_.begin(), by_feature_.end());
+        for (std::size_t c = first; c < feature_.size(); ++c)
+          std::tie(feature_[c], clearance_[c]) = by_feature_[c - first];
+      }
     }
     for (std::size_t k = 0; k < walls.plane_count(); ++k)
-      if (dot(x - walls.plane_point[k], walls.plane_normal[k]) <= reach)
+      if (dot(x - walls.plane_point[k], walls.plane_normal[k]) <= reach) {
         feature_.push_back(static_cast<std::uint32_t>(nt + k));
+        clearance_.push_back(0.0F);
+      }
     for (std::size_t c = first; c < feature_.size(); ++c)
       global_.push_back(walls.global_feature(feature_[c]));
     active_.resize(feature_.size(), 0);

@@ -186,6 +186,10 @@ private:
   std::vector<std::uint32_t> begin_{0};
   std::vector<std::uint32_t> feature_; ///< triangle t, or triangle_count + plane index
   std::vector<std::uint32_t> global_;  ///< the same feature's whole-mesh number
+  /// A lower bound on the triangle's distance from where the particle was searched (0 for a
+  /// plane): the pass skips a triangle still farther than the particle's reach plus its motion
+  /// since, reading this array in order instead of the triangle's data.
+  std::vector<float> clearance_;
   std::vector<double> history_;
   std::vector<std::uint8_t> active_;
   std::size_t active_count_ = 0;
@@ -213,6 +217,8 @@ private:
   std::vector<std::uint32_t> old_begin_;
   std::vector<std::uint32_t> old_feature_;
   std::vector<std::uint32_t> old_global_;
+  std::vector<float> old_clearance_;
+  std::vector<std::pair<std::uint32_t, float>> by_feature_; ///< sorting both grids' candidates
   std::vector<std::uint8_t> old_active_;
   std::vector<Vec3> old_x_searched_;
   std::vector<double> old_travel_searched_;
@@ -242,11 +248,19 @@ void WallContacts::for_each_hit(const ParticleStore& p, const WallSet& walls, do
     const double R = p.radius[i];
     const double range = contact_distance_factor * R;
     const double range2 = range * range;
+    // A triangle whose distance at the search exceeds this by a margin for round-off is out of
+    // reach now: the particle and the walls moved at most this much since.
+    const double out_of_reach =
+        (range + norm(x - x_searched_[i]) + (walls.travel - travel_searched_[i])) * (1.0 + 1e-6);
     std::uint32_t faces = 0;
     for (std::uint32_t c = b; c < e; ++c) {
       const std::uint32_t feature = feature_[c];
       WallFeature kind = WallFeature::none;
       if (feature < n_tri) {
+        if (static_cast<double>(clearance_[c]) > out_of_reach) {
+          hit_[c] = 0;
+          continue;
+        }
         // Farther from the triangle's plane than the reach: no contact (the cheap, common case).
         const double s = dot(x - walls.tri_corner[feature][0], walls.tri_normal[feature]);
         if (s > range || s < -range) {

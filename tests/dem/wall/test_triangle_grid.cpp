@@ -172,11 +172,13 @@ TEST_SUITE("dem.wall.search") {
   }
 
   TEST_CASE("a particle keeps its list while it moved less than skin - horizon, same contacts") {
+    // Also against lists searched afresh before every pass: the pass skips a candidate by its
+    // distance at the search less the motion since, which must never skip a contact.
     const std::vector<PlaneWall> planes{{"floor", 1, {0.0, -0.5, 0.0}, {0.0, 1.0, 0.0}}};
     WallSet w = WallSet::build(three_parts(), planes);
     ParticleStore p = spheres(w, 5, 800);
     const double f_c = 1.0, skin = 0.008, horizon = 0.5 * skin;
-    WallContacts kept(1), searched(1);
+    WallContacts kept(1), searched(1), fresh(1);
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::size_t kept_lists = 0;
@@ -216,10 +218,14 @@ TEST_SUITE("dem.wall.search") {
                                 });
           return seen;
         };
+        fresh.search_all_next_build();
+        fresh.build(p, w, f_c, skin, horizon);
         const auto a = pass(kept);
         const auto b = pass(searched);
+        const auto c = pass(fresh);
         CHECK(!a.empty());
         CHECK(a == b); // the same contacts, in the same order, with the same history
+        CHECK(a == c);
       }
     }
     CHECK(kept_lists > 0);
