@@ -241,11 +241,7 @@ struct Simulation::State {
       const ParticleCosts cost = particle_costs();
       parallel::RcbOptions cuts;
       cuts.build_weight = cost.build;
-      cuts.halo = std::visit(
-          [&](const auto& e) {
-            return 2.0 * e.contact_distance_factor * c.max(largest_radius()) + skin;
-          },
-          engine);
+      cuts.halo = halo_cutoff(c.max(largest_radius()));
       decomposition = parallel::Decomposition::rcb(
           c, setup.domain, std::span<const Vec3>(particles.position.data(), particles.n_local),
           cost.total, cuts);
@@ -277,8 +273,7 @@ struct Simulation::State {
             const double cell = 2.0 * e.contact_distance_factor * largest_radius() + skin;
             particles.permute_local(cell_order(particles, cell));
           }
-          const double cutoff = 2.0 * e.contact_distance_factor * global_radius + skin;
-          halo.build(c, decomposition, cutoff, particles);
+          halo.build(c, decomposition, halo_cutoff(global_radius), particles);
           e.pairs.build(particles, e.contact_distance_factor, skin);
           // This rank holds only the triangles its particles can reach before the next build: its
           // brick grown by the largest reach (docs/dem/parallel.md §5, §6). Any
@@ -301,6 +296,12 @@ struct Simulation::State {
         engine);
     ++builds;
     changed = false;
+  }
+
+  /// The ghost reach for particles up to radius r_max: f_c 2 r_max + skin (parallel.md §3).
+  double halo_cutoff(double r_max) const {
+    return std::visit([&](const auto& e) { return 2.0 * e.contact_distance_factor * r_max + skin; },
+                      engine);
   }
 
   /// The relative motion the wall lists must cover after a build: the pair list's trigger

@@ -308,14 +308,14 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
         }
       }
       comm.sum(sums);
+      const auto real = [](std::uint64_t v) { return static_cast<double>(v); };
       for (std::size_t k = 0; k < A; ++k) {
         Work& w = level[k];
+        const double nl = static_cast<double>(w.ranks / 2);
+        const double nu = static_cast<double>(w.ranks - w.ranks / 2);
         double best = inf;
         for (std::size_t t = w.first_search; t < w.first_search + w.searches; ++t) {
           const std::uint64_t* f = sums.data() + F * t;
-          const double nl = static_cast<double>(w.ranks / 2);
-          const double nu = static_cast<double>(w.ranks - w.ranks / 2);
-          const auto real = [](std::uint64_t v) { return static_cast<double>(v); };
           const double build_lo = real(f[1]), build_hi = real(f[3] - f[1]);
           const double step_lo = real(f[0] - f[1]) + options.ghost_cost * real(f[5]);
           const double step_hi =

@@ -96,8 +96,9 @@ CarryBackResult carry_back_exact(const BeltFilm& f, const BeltWrap& w, double g,
   r.t_bc = t_max;
   r.theta_governing = w.theta_0;
   const std::vector<double> ts = adhesion_detail::scan_points(t_max); // the same at every angle
+  const double tan_phi_w = std::tan(f.phi_w);
   for (const double theta : thetas) {
-    const WrapAngle angle{std::cos(theta), std::sin(theta), std::tan(f.phi_w)};
+    const WrapAngle angle{std::cos(theta), std::sin(theta), tan_phi_w};
     const auto at = [&](double t) { return belt_margins(f, w, g, angle, t); };
     const auto holds = [&](double t) { return at(t).holds(); };
     const auto s = search_thickness(holds, at(0.0).strict(), ts);

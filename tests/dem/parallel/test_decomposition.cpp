@@ -58,6 +58,17 @@ std::vector<double> brick_weights(const Decomposition& d, const std::vector<Vec3
   return per;
 }
 
+/// This rank's share of 4000 points uniform in 4 m x 1 m x 1 m (a seed per rank).
+std::vector<Vec3> uniform_cloud(std::uint64_t seed) {
+  std::mt19937_64 rng(seed + static_cast<std::uint64_t>(comm().rank()));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> x;
+  const std::size_t n = 4000 / static_cast<std::size_t>(comm().size());
+  for (std::size_t k = 0; k < n; ++k)
+    x.push_back({4.0 * u(rng), u(rng), u(rng)});
+  return x;
+}
+
 void check_tiling(const Decomposition& d, const Box& domain) {
   double v = 0.0;
   for (const Box& b : d.bricks()) {
@@ -132,12 +143,7 @@ TEST_CASE("RCB of a uniform cloud cuts the longest edge at its median") {
   // median of n uniform points has standard deviation L / (2 sqrt n) = 4 / (2 sqrt 4000) = 0.032 m
   // (lower levels: sqrt 2 larger); 0.15 m is > 3 sigma.
   const Box domain{{0, 0, 0}, {4, 1, 1}};
-  std::mt19937_64 rng(11 + static_cast<std::uint64_t>(r));
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Vec3> mine;
-  const std::size_t n = 4000 / static_cast<std::size_t>(P);
-  for (std::size_t k = 0; k < n; ++k)
-    mine.push_back({4.0 * u(rng), u(rng), u(rng)});
+  const std::vector<Vec3> mine = uniform_cloud(11);
   const Decomposition d = Decomposition::rcb(comm(), domain, mine);
   for (int s = 0; s < P; ++s) {
     const Box& b = d.brick(s);
@@ -240,17 +246,11 @@ TEST_CASE("with a halo, the phase model still cuts a uniform cloud across its lo
   // Every axis balances both phases of a uniform cloud alike (b = 0.3 w everywhere); the ghosts
   // decide: a cut across x (1 m x 1 m) copies a quarter of what one across y or z (4 m x 1 m)
   // copies. So the bricks are those of the cloud without the model.
-  const int P = comm().size();
   const int r = comm().rank();
   CAPTURE(r);
   const Box domain{{0, 0, 0}, {4, 1, 1}};
-  std::mt19937_64 rng(31 + static_cast<std::uint64_t>(r));
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Vec3> x;
-  const std::size_t n = 4000 / static_cast<std::size_t>(P);
-  for (std::size_t k = 0; k < n; ++k)
-    x.push_back({4.0 * u(rng), u(rng), u(rng)});
-  const std::vector<double> w(n, 1.0), b(n, 0.3);
+  const std::vector<Vec3> x = uniform_cloud(31);
+  const std::vector<double> w(x.size(), 1.0), b(x.size(), 0.3);
   RcbOptions phases;
   phases.build_weight = b;
   phases.halo = 0.1;
