@@ -508,7 +508,7 @@ MeshSection mesh_section(const YamlNode& node, const std::string& case_file) {
 CaseFile read_case_file(const std::string& file, SourceMap& source) {
   const YamlNode root = load_case_file(file, source);
   root.allow_only({"case", "ore", "ores", "liners", "liner_angle", "conveyor", "receiving_belt",
-                   "design", "mesh", "dem", "verify", "uncertainty"});
+                   "design", "mesh", "dem", "verify", "uncertainty", "calibration"});
   CaseFile c;
   if (const auto meta = root.optional("case")) {
     meta->allow_only({"name", "description"});
@@ -573,8 +573,15 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
       }
     }
   }
-  if (const auto d = root.optional("dem"))
+  if (const auto d = root.optional("dem")) {
     c.dem = read_dem_section(*d, file);
+    c.dem_calibration = read_dem_calibration(*d);
+  }
+  if (const auto cal = root.optional("calibration")) {
+    require_material(c);
+    c.calibration = read_calibration_section(
+        *cal, c.material.ores.size() == 1 ? c.material.ores.front().name : std::string());
+  }
   if (const auto v = root.optional("verify")) {
     v->allow_only({"species", "sizes", "end_time", "quick_end_time", "sample_interval",
                    "mesh_edge_length", "feed_belt_length", "rest_speed", "blockage_fill_fraction"});

@@ -2,6 +2,8 @@
 // YAML case file -> typed, validated inputs (docs/case-file.md). Only this file and yaml_reader
 // know YAML; the modules receive plain structs in SI units.
 
+#include "app/calibration_section.h"
+#include "app/dem_section.h"
 #include "app/yaml_reader.h"
 #include "dem/setup.h"
 #include "design/adhesion/liner_angle_study.h"
@@ -78,7 +80,10 @@ struct CaseFile {
   std::optional<DesignSection> design;            ///< `design`
   std::optional<MeshSection> mesh;                ///< `mesh`
   std::optional<dem::SimulationSetup> dem;        ///< `dem` (for `chute simulate`)
-  std::optional<VerifySection> verify;            ///< `verify` (for `chute verify`)
+  /// `dem.materials.calibration`: the materials came from chute calibrate.
+  std::optional<CalibratedMaterials> dem_calibration;
+  std::optional<CalibrationSection> calibration; ///< `calibration` (for `chute calibrate`)
+  std::optional<VerifySection> verify;           ///< `verify` (for `chute verify`)
   /// `uncertainty`: what varies and how it is sampled (liner-angle and design, §7).
   std::optional<design::uncertainty::UncertaintySettings> uncertainty;
 };

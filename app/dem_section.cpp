@@ -260,14 +260,60 @@ void walls(const YamlNode& node, const SpeciesNames& names, const std::string& c
 
 } // namespace
 
+std::optional<CalibratedMaterials> read_dem_calibration(const YamlNode& dem_node) {
+  const auto materials = dem_node.optional("materials");
+  if (!materials)
+    return std::nullopt;
+  const auto c = materials->optional("calibration");
+  if (!c)
+    return std::nullopt;
+  c->allow_only({"provenance", "case", "ore", "moisture_content", "particle_diameter",
+                 "coarse_graining", "all_targets_met", "targets"});
+  CalibratedMaterials m;
+  c->required("provenance").choice({"calibrated"});
+  m.file = c->source_file();
+  if (const auto v = c->optional("case"))
+    m.source_case = v->text();
+  m.ore = c->required("ore").text();
+  if (const auto v = c->optional_quantity("moisture_content", Dimension::fraction))
+    m.moisture_content = *v;
+  m.particle_diameter = c->required("particle_diameter").quantity(Dimension::length);
+  if (!(m.particle_diameter > 0.0))
+    throw InputError(c->path() + ".particle_diameter",
+                     fmt::format("= {} m is out of range (expected > 0)", m.particle_diameter));
+  if (const auto r = c->optional("coarse_graining"))
+    m.rule = dem::parse_coarse_grain_rule(r->choice({"cohesive_stress", "bond_number"}), r->path());
+  m.all_targets_met = flag(*c, "all_targets_met", false);
+  if (const auto t = c->optional("targets"))
+    for (const auto& item : t->items()) {
+      item.allow_only({"name", "measured", "achieved", "tolerance", "status"});
+      m.targets.push_back({item.required("name").text(), item.required("measured").text(),
+                           item.required("achieved").text(), item.required("tolerance").text(),
+                           item.required("status").text()});
+    }
+  return m;
+}
+
 std::vector<dem::SizeClass> read_size_classes(const YamlNode& node) {
   return sizes(node);
 }
 
 dem::SimulationSetup read_dem_section(const YamlNode& node, const std::string& case_file) {
   node.allow_only({"end_time", "time_step", "rayleigh_fraction", "skin", "gravity", "seed",
-                   "domain", "contact", "species", "interactions", "liquid_bridge", "eepa",
-                   "insert", "streams", "walls", "output"});
+                   "domain", "materials", "contact", "species", "interactions", "liquid_bridge",
+                   "eepa", "insert", "streams", "walls", "output"});
+  // The materials and the contact law: in the section, or in its `materials` map (a file of
+  // their own through {include: FILE}, as chute calibrate writes one), not both.
+  const std::optional<YamlNode> materials_map = node.optional("materials");
+  if (materials_map) {
+    materials_map->allow_only(
+        {"calibration", "contact", "species", "interactions", "liquid_bridge", "eepa"});
+    for (const char* k : {"contact", "species", "interactions", "liquid_bridge", "eepa"})
+      if (node.has(k))
+        throw InputError(node.path() + "." + k,
+                         "is given together with dem.materials; give the materials in one place");
+  }
+  const YamlNode& mat = materials_map ? *materials_map : node;
   dem::SimulationSetup s;
   // end_time and domain are required by `chute simulate`; `chute verify` sets both itself.
   if (const auto t = node.optional_quantity("end_time", Dimension::time)) {
@@ -293,14 +339,14 @@ dem::SimulationSetup read_dem_section(const YamlNode& node, const std::string& c
     s.domain = box(*d);
 
   SpeciesNames names;
-  for (const auto& item : node.required("species").items(1)) {
+  for (const auto& item : mat.required("species").items(1)) {
     s.properties.species.push_back(material(item));
     names.add(s.properties.species.back().name, item.path() + ".name");
   }
-  if (const auto c = node.optional("contact"))
+  if (const auto c = mat.optional("contact"))
     contact_section(*c, s);
-  interactions(node.required("interactions"), names, s);
-  if (const auto l = node.optional("liquid_bridge")) {
+  interactions(mat.required("interactions"), names, s);
+  if (const auto l = mat.optional("liquid_bridge")) {
     l->allow_only({"surface_tension", "viscosity", "min_separation_ratio", "max_separation_ratio"});
     if (const auto v = l->optional_quantity("surface_tension", Dimension::surface_energy))
       s.properties.liquid.surface_tension = *v;
@@ -311,7 +357,7 @@ dem::SimulationSetup read_dem_section(const YamlNode& node, const std::string& c
     s.properties.liquid.max_separation_ratio =
         fraction(*l, "max_separation_ratio", s.properties.liquid.max_separation_ratio);
   }
-  if (const auto e = node.optional("eepa")) {
+  if (const auto e = mat.optional("eepa")) {
     e->allow_only({"overlap_exponent", "adhesion_exponent"});
     s.properties.eepa.overlap = fraction(*e, "overlap_exponent", s.properties.eepa.overlap);
     s.properties.eepa.adhesion = fraction(*e, "adhesion_exponent", s.properties.eepa.adhesion);

@@ -223,6 +223,10 @@ int main(int argc, char** argv) {
   int ranks = 0;
   verify->add_option("--np", ranks, "run the DEM on N MPI ranks (re-launches under mpirun -np N)")
       ->check(CLI::Range(1, 4096));
+  auto* calibrate = cli.add_subcommand(
+      "calibrate", "calibrate the DEM ore against the case's wall and residual-mass tests: rigs, "
+                   "response surfaces, a materials file for dem (-o DIR)");
+  add_common(*calibrate, options);
   auto* export_cmd = cli.add_subcommand("export", "write the case in another tool's format");
   export_cmd->require_subcommand(1);
   auto* export_liggghts =
@@ -289,6 +293,8 @@ int main(int argc, char** argv) {
     }
     if (verify->parsed())
       return chute::app::run_verify(options, quick, verify_liggghts, source);
+    if (calibrate->parsed())
+      return chute::app::run_calibrate(options, source);
     if (export_liggghts->parsed())
       return chute::app::run_export_liggghts(options, source);
     return 2;

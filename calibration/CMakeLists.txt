@@ -9,7 +9,9 @@ add_library(chute_calibration STATIC
   response_surface.cpp
   inverse.cpp
   calibration.cpp
-  dem_rigs.cpp)
+  dem_rigs.cpp
+  lab_targets.cpp
+  wall_pair.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET nlopt_cxx)
 target_link_libraries(chute_calibration

@@ -137,7 +137,8 @@ void set_rig_material(RigMaterials& materials, const std::string& field, double 
 }
 
 RigSet tilting_coupon_rig_set(const dem::rigs::TiltingCouponSetup& base,
-                              const std::vector<std::string>& fields, double start_below) {
+                              const std::vector<std::string>& fields, double start_below,
+                              bool censor) {
   check_fields(fields);
   base.validate();
   if (!(std::isfinite(start_below) && start_below >= 0.0))
@@ -157,13 +158,17 @@ RigSet tilting_coupon_rig_set(const dem::rigs::TiltingCouponSetup& base,
   set.responses = {"coupon.slip_angle"};
   set.identity = fmt::format(
       "tilting_coupon R {} n {} coupon {} bed {} settle {} start {} below {} step {} dwell {} "
-      "max {} v_th {} g {} dt {} seed {}; {}",
+      "max {} v_th {} g {} dt {} seed {}{}; {}",
       base.particle_radius, base.particle_count, base.coupon_half_length, base.bed_half_length,
       base.settle_time, base.start_tilt, start_below, base.tilt_step, base.dwell, base.max_tilt,
-      base.slip_speed, base.gravity, base.rayleigh_fraction, base.seed, describe(base.materials));
+      base.slip_speed, base.gravity, base.rayleigh_fraction, base.seed, censor ? " censored" : "",
+      describe(base.materials));
   set.check = [setup](const std::vector<double>& p) { setup(p, 0).validate(); };
-  set.evaluate = [setup, fields](const std::vector<double>& p, std::size_t replicate) {
+  set.evaluate = [setup, fields, censor, max_tilt = base.max_tilt](const std::vector<double>& p,
+                                                                   std::size_t replicate) {
     const dem::rigs::TiltingCouponResult r = dem::rigs::run_tilting_coupon(setup(p, replicate));
+    if (!r.slipped && censor)
+      return std::vector<double>{max_tilt * degrees_per_radian};
     if (!r.slipped)
       throw Error(fmt::format("tilting coupon: the bed did not slip by max_tilt at {} "
                               "(replicate {}): narrow the box or raise max_tilt",

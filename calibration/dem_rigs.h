@@ -33,8 +33,11 @@ void set_rig_material(dem::rigs::RigMaterials& materials, const std::string& fie
 /// tilt starts that far below the Coulomb angle atan(min(μ_pw, μ_r,pw)) of each point (a
 /// laboratory tilts quickly to near the expected angle) instead of at base.start_tilt [rad].
 /// A point at which the bed does not slip by max_tilt throws chute::Error naming the point.
+/// With `censor` a point that does not slip returns max_tilt (a lower bound on its slip angle:
+/// the ore sticks at any angle the rig can tilt to) instead of throwing.
 RigSet tilting_coupon_rig_set(const dem::rigs::TiltingCouponSetup& base,
-                              const std::vector<std::string>& fields, double start_below = 0.0);
+                              const std::vector<std::string>& fields, double start_below = 0.0,
+                              bool censor = false);
 
 /// The residual-mass plate (§3): one response per plate angle β of base.plate_angles,
 /// `residual_mass.retained_per_area[<β in deg>]` [kg/m²]. Seeds as for the coupon.

@@ -92,6 +92,21 @@ foreach(case ${malformed_uncertainty_cases})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/with_uncertainty.cmake)
   set_tests_properties(malformed_uncertainty:${case_name} PROPERTIES LABELS "unit;cli")
 endforeach()
+# The malformed calibration corpus: example 09 with its calibration section replaced by each
+# snippet; `chute calibrate` must refuse it (exit 2, the key named) before any rig runs.
+file(GLOB malformed_calibration_cases CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/cases/malformed_calibration/*.yaml)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/calibration_cases)
+foreach(case ${malformed_calibration_cases})
+  get_filename_component(case_name ${case} NAME_WE)
+  add_test(NAME malformed_calibration:${case_name}
+           COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DSNIPPET=${case}
+                   -DCOMMAND=calibrate -DSECTION=calibration
+                   -DBASE=${PROJECT_SOURCE_DIR}/examples/09_dem_calibration/case.yaml
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/calibration_cases
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/with_uncertainty.cmake)
+  set_tests_properties(malformed_calibration:${case_name} PROPERTIES LABELS "unit;cli")
+endforeach()
 # ---- chute simulate / export liggghts (the case file's dem section) ----
 # The malformed dem corpus: each file is tests/cases/dem/malformed_dem_base.yaml with one defect;
 # `chute simulate` must reject it with exit code 2 and the first line's "# expect:" text.

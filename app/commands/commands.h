@@ -33,6 +33,9 @@ int run_trajectory(const CommonOptions& options, SourceMap& source);
 int run_mesh(const CommonOptions& options, const std::string& edge_length, SourceMap& source);
 /// `chute simulate`; a non-empty `restart` continues the run from that checkpoint file.
 int run_simulate(const CommonOptions& options, const std::string& restart, SourceMap& source);
+/// `chute calibrate`: the DEM ore's particle-wall values from the case's wall and residual-mass
+/// tests; writes the calibrated materials file (exit 3 when a target is not met).
+int run_calibrate(const CommonOptions& options, SourceMap& source);
 int run_export_liggghts(const CommonOptions& options, SourceMap& source);
 /// `chute verify`: design, mesh, DEM and the comparison; `quick` uses verify.quick_end_time. A
 /// non-empty `liggghts_dir` writes the verification's DEM set-up as a LIGGGHTS input there

@@ -129,14 +129,18 @@ TiltingCouponResult run_tilting_coupon(const TiltingCouponSetup& rig) {
     throw InputError("tilting_coupon.particle_count",
                      "left no sphere on the coupon after settling (enlarge the coupon)");
 
-  // The bed's centre of mass and slope velocity, mass-weighted so that a few spheres rolling off
-  // its free edges do not count as the bed sliding.
+  // The wall layer's centre of mass and slope velocity: the spheres touching the coupon (centre
+  // within 1.05 R of its plane y = 0), mass-weighted. Wall friction is slip at the wall; an
+  // unconfined bed tilted past its own angle of repose slumps above a layer that holds, and that
+  // slump is not wall slip. Few spheres rolling off the free edges do not count either.
   const auto slope_state = [&sim] {
     const ParticleStore& p = sim.particles();
     double mass = 0.0;
     double momentum = 0.0;
     double moment = 0.0;
     for (std::size_t i = 0; i < p.n_local; ++i) {
+      if (p.position[i].y > 1.05 * p.radius[i])
+        continue;
       mass += p.mass[i];
       momentum += p.mass[i] * p.velocity[i].x;
       moment += p.mass[i] * p.position[i].x;

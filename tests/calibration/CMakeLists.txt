@@ -6,4 +6,5 @@ chute_add_test_executable(test_calibration
   test_response_surface.cpp
   test_inverse.cpp
   test_calibration_driver.cpp
-  test_coupon_calibration.cpp)
+  test_coupon_calibration.cpp
+  test_lab_targets.cpp)

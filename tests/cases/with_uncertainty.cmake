@@ -1,13 +1,17 @@
-# Builds a case from BASE (example 08) with its `uncertainty` section replaced by the SNIPPET
+# Builds a case from BASE (example 08) with its `uncertainty` section (or -DSECTION=name's, the
+# file's last section) replaced by the SNIPPET
 # file's (a malformed section, first line "# expect: ..."), then runs expect_input_error.cmake on
 # it (or, with -DEXPECT_EXIT=3, checks that chute exits 3 and still writes its report).
 file(READ ${BASE} base)
 # The copy is written elsewhere: its includes of the shared library must still find it.
 get_filename_component(example_dir ${BASE} DIRECTORY)
 string(REPLACE "{include: ../" "{include: ${example_dir}/../" base "${base}")
-string(FIND "${base}" "\nuncertainty:" at)
+if(NOT DEFINED SECTION)
+  set(SECTION uncertainty)
+endif()
+string(FIND "${base}" "\n${SECTION}:" at)
 if(at EQUAL -1)
-  message(FATAL_ERROR "${BASE} has no uncertainty section")
+  message(FATAL_ERROR "${BASE} has no ${SECTION} section")
 endif()
 string(SUBSTRING "${base}" 0 ${at} base)
 file(READ ${SNIPPET} snippet)

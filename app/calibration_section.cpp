@@ -1,0 +1,168 @@
+#include "app/calibration_section.h"
+
+#include "core/errors.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+
+namespace chute::app {
+namespace {
+
+using units::Dimension;
+
+struct VariedField {
+  const char* name;
+  std::optional<Dimension> dimension; ///< none: a plain number
+  bool log_scale;
+};
+
+// The particle-wall properties a calibration may vary (dem::Interaction's fields).
+constexpr VariedField varied_fields[] = {
+    {"friction", Dimension::fraction, false},
+    {"rolling_friction", Dimension::fraction, false},
+    {"restitution", Dimension::fraction, false},
+    {"cohesion_energy_density", Dimension::stress, false},
+    {"unloading_stiffness_ratio", Dimension::fraction, false},
+    {"pull_off_force", Dimension::force, false},
+    {"surface_energy", Dimension::surface_energy, false},
+};
+
+double value_of(const YamlNode& node, std::optional<Dimension> dim) {
+  return dim ? node.quantity(*dim) : node.number();
+}
+
+std::size_t whole_number(const YamlNode& node, double lo, double hi) {
+  const double v = node.number();
+  if (!(v >= lo && v <= hi && std::floor(v) == v))
+    throw InputError(
+        node.path(),
+        fmt::format("= {} is out of range (expected a whole number {} to {})", v, lo, hi));
+  return static_cast<std::size_t>(v);
+}
+
+CalibrationPair pair(const YamlNode& node, const std::string& species) {
+  node.allow_only({"liner", "vary"});
+  CalibrationPair p;
+  p.key = node.path();
+  p.liner = node.required("liner").text();
+  const YamlNode vary = node.required("vary");
+  if (!vary.is_map())
+    throw InputError(vary.path(), "is not a mapping (expected property: [low, high], e.g. "
+                                  "friction: [0.2 -, 0.9 -])");
+  for (const auto& [name, range] : vary.entries()) {
+    const VariedField* field = nullptr;
+    for (const VariedField& f : varied_fields)
+      if (name == f.name)
+        field = &f;
+    if (field == nullptr) {
+      std::string known;
+      for (const VariedField& f : varied_fields)
+        known += (known.empty() ? "" : ", ") + std::string(f.name);
+      throw InputError(range.path(), fmt::format("is not a particle-wall property the "
+                                                 "calibration can vary (expected one of {})",
+                                                 known));
+    }
+    const auto items = range.items();
+    if (items.size() != 2)
+      throw InputError(range.path(),
+                       fmt::format("has {} value(s); a box is [low, high]", items.size()));
+    calibration::Parameter par;
+    par.name = fmt::format("{} ({})", name, p.liner);
+    par.key = fmt::format("dem.interactions[{},{}].{}", species, p.liner, name);
+    par.lower = value_of(items[0], field->dimension);
+    par.upper = value_of(items[1], field->dimension);
+    par.log_scale = field->log_scale;
+    if (!(par.lower < par.upper))
+      throw InputError(range.path(), fmt::format("= [{:g}, {:g}] (SI) is empty (expected low < "
+                                                 "high)",
+                                                 par.lower, par.upper));
+    p.fields.push_back(name);
+    p.parameters.push_back(par);
+  }
+  if (p.fields.empty())
+    throw InputError(vary.path(), "is empty (expected at least one property to vary)");
+  calibration::validate(p.parameters, vary.path());
+  return p;
+}
+
+} // namespace
+
+CalibrationSection read_calibration_section(const YamlNode& node, const std::string& only_ore) {
+  node.allow_only({"ore", "species", "moisture_content", "particle_diameter", "coarse_graining",
+                   "design", "confirmations", "tolerances", "pairs", "output"});
+  CalibrationSection s;
+  if (const auto o = node.optional("ore"))
+    s.ore = o->text();
+  else if (only_ore.empty())
+    throw InputError(node.path() + ".ore", "is missing (the case has several ores: name the one "
+                                           "whose tests are the targets)");
+  else
+    s.ore = only_ore;
+  s.species = s.ore;
+  if (const auto sp = node.optional("species"))
+    s.species = sp->text();
+  s.moisture_content = node.optional_quantity("moisture_content", Dimension::fraction);
+  const YamlNode d = node.required("particle_diameter");
+  s.particle_diameter = d.quantity(Dimension::length);
+  if (!(s.particle_diameter >= 1.0e-4 && s.particle_diameter <= 0.2))
+    throw InputError(d.path(), fmt::format("= {:.4g} mm is out of range (expected 0.1 mm to 200 "
+                                           "mm)",
+                                           1e3 * s.particle_diameter));
+  if (const auto r = node.optional("coarse_graining"))
+    s.rule = dem::parse_coarse_grain_rule(r->choice({"cohesive_stress", "bond_number"}), r->path());
+  if (const auto des = node.optional("design")) {
+    des->allow_only({"levels", "samples", "seed"});
+    if (const auto l = des->optional("levels")) {
+      s.design.kind = calibration::DesignKind::full_factorial;
+      s.design.levels = whole_number(*l, 3, 9);
+    }
+    if (const auto n = des->optional("samples")) {
+      if (des->has("levels"))
+        throw InputError(n->path(), "is given with levels; a design is a full factorial "
+                                    "(levels) or a Latin hypercube (samples)");
+      s.design.kind = calibration::DesignKind::latin_hypercube;
+      s.design.samples = whole_number(*n, 1, 1000);
+    }
+    if (const auto seed = des->optional("seed"))
+      s.design.seed = whole_number(*seed, 0, 9.0e15);
+  }
+  if (const auto c = node.optional("confirmations"))
+    s.confirmations = whole_number(*c, 1, 20);
+  if (const auto t = node.optional("tolerances")) {
+    t->allow_only({"slip_angle", "retained_mass"});
+    if (const auto a = t->optional("slip_angle")) {
+      s.slip_angle_tolerance = a->quantity(Dimension::angle);
+      if (!(s.slip_angle_tolerance >= 0.1 * 0.0174533 && s.slip_angle_tolerance <= 0.174533))
+        throw InputError(a->path(), fmt::format("= {:.3g} deg is out of range (expected 0.1 deg "
+                                                "to 10 deg)",
+                                                s.slip_angle_tolerance / 0.0174533));
+    }
+    if (const auto m = t->optional("retained_mass")) {
+      s.retained_mass_tolerance = m->quantity(Dimension::fraction);
+      if (!(s.retained_mass_tolerance >= 0.01 && s.retained_mass_tolerance <= 1.0))
+        throw InputError(m->path(), fmt::format("= {:.3g} % is out of range (expected 1 % to "
+                                                "100 %)",
+                                                100 * s.retained_mass_tolerance));
+    }
+  }
+  std::set<std::string> liners;
+  for (const auto& item : node.required("pairs").items(1)) {
+    s.pairs.push_back(pair(item, s.species));
+    if (!liners.insert(s.pairs.back().liner).second)
+      throw InputError(
+          item.path() + ".liner",
+          fmt::format("= '{}' is given twice; one pair per liner", s.pairs.back().liner));
+  }
+  if (const auto o = node.optional("output")) {
+    s.output = o->text();
+    if (s.output.empty() || s.output.find('/') != std::string::npos)
+      throw InputError(o->path(), fmt::format("= '{}' is not a file name (expected a name "
+                                              "without folders, written into -o)",
+                                              s.output));
+  }
+  return s;
+}
+
+} // namespace chute::app

@@ -1,0 +1,44 @@
+#pragma once
+// The case file's `calibration` section (docs/case-file.md, "calibration"): which ore sample's lab
+// tests the DEM ore is calibrated against, the rigs' sphere size, and per liner the particle-wall
+// properties `chute calibrate` varies over a box.
+
+#include "calibration/design_of_experiments.h"
+#include "calibration/parameters.h"
+
+#include "app/yaml_reader.h"
+#include "dem/contact/coarse_graining.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chute::app {
+
+/// One ore-liner pair: the DEM interaction between the ore's species and the liner's wall species.
+struct CalibrationPair {
+  std::string liner;               ///< a case liner and a dem wall species of the same name
+  std::vector<std::string> fields; ///< Interaction field names, in the order given
+  std::vector<calibration::Parameter> parameters; ///< their boxes, keys dem.interactions[A,B].f
+  std::string key;                                ///< calibration.pairs[i]
+};
+
+struct CalibrationSection {
+  std::string ore;                        ///< the case ore whose tests are the targets
+  std::string species;                    ///< its DEM particle species
+  std::optional<double> moisture_content; ///< the sample; default the wettest
+  double particle_diameter = 0.0;         ///< the rigs' spheres [m]
+  dem::CoarseGrainRule rule = dem::CoarseGrainRule::cohesive_stress;
+  calibration::DesignPlan design;
+  std::size_t confirmations = 2;
+  double slip_angle_tolerance = 0.0174533; ///< [rad]
+  double retained_mass_tolerance = 0.3;    ///< relative [-]
+  std::vector<CalibrationPair> pairs;
+  std::string output = "calibrated_dem.yaml"; ///< the materials file written into -o
+};
+
+/// Reads the section; `ore` falls back on `only_ore` (the case's only ore, else empty: then the
+/// section must name it) and `species` on the ore's name.
+CalibrationSection read_calibration_section(const YamlNode& node, const std::string& only_ore);
+
+} // namespace chute::app

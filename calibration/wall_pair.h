@@ -1,0 +1,81 @@
+#pragma once
+// One ore on one liner, calibrated (docs/calibration.md §7): the particle-wall parameters a case
+// varies, the tilting coupon against the wall yield locus and, where the case has residual-mass
+// tests on that liner, the plate rig against them, through the calibration of calibration.h. The
+// caller (app/) maps case-file keys and lab fits to these plain inputs.
+
+#include "calibration/calibration.h"
+#include "calibration/lab_targets.h"
+
+#include "dem/rigs/rig_common.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chute::calibration {
+
+/// The laboratory's word on the ore sample against the liner.
+struct WallLab {
+  std::string liner;
+  double phi_w = 0.0;  ///< pooled WYL slope angle [rad]
+  double tau_wa = 0.0; ///< its intercept [Pa]
+  std::optional<ResidualMassLab> residual_mass;
+};
+
+struct WallPairStage {
+  /// Species 0 the ore's DEM species, species 1 the liner's, at the values before calibration.
+  dem::rigs::RigMaterials materials;
+  /// The varied particle-wall properties: `fields[j]` is an Interaction field name (friction,
+  /// cohesion_energy_density, rolling_friction, restitution, pull_off_force, surface_energy,
+  /// unloading_stiffness_ratio) and parameters[j] its box; parameters[j].key the case-file key.
+  std::vector<std::string> fields;
+  std::vector<Parameter> parameters;
+  WallLab lab;
+  double particle_radius = 0.005;          ///< the rigs' spheres [m]
+  double slip_angle_tolerance = 0.0174533; ///< on the coupon's slip angle [rad] (1 deg)
+  double retained_mass_tolerance = 0.3;    ///< relative, on each residual-mass target [-]
+  DesignPlan design;
+  std::size_t confirmations = 1;
+  std::filesystem::path cache_file; ///< empty: in memory
+};
+
+/// One coupon of a stage: a bed weight, the normal stress it puts on the coupon and the slip
+/// angle the wall yield locus predicts there.
+struct CouponLoad {
+  std::string label; ///< "light" or "heavy"
+  dem::rigs::TiltingCouponSetup rig;
+  double normal_stress = 0.0; ///< σ_n [Pa]
+  double target = 0.0;        ///< atan(tan φ_w + τ_wa / σ_n) [rad]
+  std::string response;       ///< coupon.slip_angle[<label>]
+};
+
+struct WallPairOutcome {
+  CalibrationResult result;
+  dem::Interaction calibrated; ///< the particle-wall interaction at the solution
+  /// Two beds, 150 and 600 spheres: the locus's intercept (adhesion) and slope (friction) part
+  /// as in a laboratory wall test at two normal loads.
+  std::vector<CouponLoad> coupons;
+  std::optional<dem::rigs::ResidualMassSetup> residual_mass_rig; ///< as matched to the test
+};
+
+/// The coupon a stage uses with `particles` spheres of the stage's radius R poured over a
+/// footprint of 16 R x 16 R on a coupon twice as wide, tilted in 0.5 deg steps held 0.15 s from
+/// 3 deg below the Coulomb angle of each point up to 80 deg.
+dem::rigs::TiltingCouponSetup stage_coupon(const WallPairStage& stage, std::uint64_t particles);
+
+/// The plate rig a stage uses before matching: spheres of radius R dropped 0.1 m at 0.5 kg/s for
+/// 0.3 s, drained for up to 2 s.
+dem::rigs::ResidualMassSetup stage_plate(const WallPairStage& stage);
+
+/// Builds the rigs and targets, runs the calibration and returns it with the calibrated
+/// interaction. InputError naming `key`.<field> for a bad stage (before any rig runs).
+/// `after_run`, when given, is called after every rig run (not for cached points): the caller's
+/// progress line.
+WallPairOutcome calibrate_wall_pair(const WallPairStage& stage, const std::string& key,
+                                    const std::function<void()>& after_run = {});
+
+} // namespace chute::calibration

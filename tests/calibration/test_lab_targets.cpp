@@ -1,0 +1,145 @@
+// The case's laboratory tests as calibration targets (docs/calibration.md §7) against hand
+// calculations, and the coarse-graining rules on a loaded wall contact (§6).
+
+#include "calibration/lab_targets.h"
+#include "calibration/wall_pair.h"
+
+#include "core/errors.h"
+#include "dem/contact/coarse_graining.h"
+#include "dem/rigs/residual_mass.h"
+#include "dem/rigs/tilting_coupon.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace chute::calibration;
+using namespace chute::dem;
+using namespace chute::dem::rigs;
+
+namespace {
+
+constexpr double deg = std::numbers::pi / 180.0;
+
+RigMaterials lcid_on_ceramic() {
+  RigMaterials m;
+  m.particle = {"LCID", 1e8, 0.3, 3500.0, 0.0, 0.0, false};
+  m.wall = {"ceramic", 1e9, 0.25, 0.0, 0.0, 0.0, true};
+  m.particle_particle = {0.3, 0.6, 0.3, 2e4};
+  m.particle_wall = {0.3, 0.45, 0.3, 2e4};
+  m.model = {NormalModel::hertz, CohesionModel::sjkr, RollingModel::epsd2};
+  return m;
+}
+
+ResidualMassLab ceramic_tests() {
+  // examples/library/ores/lcid.yaml, 8 % on ceramic: 100 cm², 3.0 m/s.
+  ResidualMassLab lab;
+  lab.sample_area = 0.01;
+  lab.impact_velocity = 3.0;
+  lab.points = {{45 * deg, 0.062}, {65 * deg, 0.014}, {85 * deg, 0.0012}};
+  return lab;
+}
+
+} // namespace
+
+TEST_CASE("lab targets: the coupon's normal stress and the wall yield locus' slip angle") {
+  WallPairStage stage;
+  stage.materials = lcid_on_ceramic();
+  stage.particle_radius = 0.005;
+  const TiltingCouponSetup light = stage_coupon(stage, 150);
+  // m_p = 4/3 π (5 mm)³ 3500 kg/m³ = 1.8326 g; 150 of them weigh 2.6967 N over (16 R)² =
+  // 0.0064 m²: 421.4 Pa.
+  CHECK(coupon_normal_stress(light) == doctest::Approx(421.36).epsilon(1e-4));
+  CHECK(coupon_normal_stress(stage_coupon(stage, 600)) ==
+        doctest::Approx(4 * 421.36).epsilon(1e-4));
+  // LCID 12 % on ceramic: φ_w = 25.11 deg, τ_wa = 339.3 Pa; at 421.4 Pa tan θ = 0.4687 + 0.8052
+  // = 1.2739, θ = 51.87 deg (the secant angle of the locus).
+  CHECK(wall_locus_slip_angle(25.11 * deg, 339.3, 421.36) / deg ==
+        doctest::Approx(51.87).epsilon(1e-3));
+  // Without adhesion the secant angle is φ_w at any stress; it falls towards φ_w as σ_n grows.
+  CHECK(wall_locus_slip_angle(25.11 * deg, 0.0, 100.0) / deg == doctest::Approx(25.11));
+  double last = 90.0;
+  for (const double sigma : {200.0, 400.0, 800.0, 1600.0, 3200.0}) {
+    const double theta = wall_locus_slip_angle(25.11 * deg, 339.3, sigma) / deg;
+    CHECK(theta < last);
+    CHECK(theta > 25.11);
+    last = theta;
+  }
+  CHECK_THROWS_AS(wall_locus_slip_angle(0.4, 100.0, 0.0), chute::Error);
+}
+
+TEST_CASE("lab targets: the plate rig matched to a residual-mass test") {
+  ResidualMassSetup base;
+  base.materials = lcid_on_ceramic();
+  base.particle_radius = 0.005;
+  const ResidualMassSetup rig = matched_residual_mass_rig(base, ceramic_tests(), "lab");
+  // v_0 = √(3² − 2 x 9.81 x 0.1) = 2.6529 m/s reaches the plate at 3 m/s; a 10 cm square plate.
+  CHECK(rig.stream_speed == doctest::Approx(2.65292).epsilon(1e-5));
+  CHECK(std::sqrt(rig.stream_speed * rig.stream_speed + 2 * rig.gravity * rig.drop_height) ==
+        doctest::Approx(3.0));
+  CHECK(rig.plate_half_length == doctest::Approx(0.05));
+  CHECK(rig.stream_half_width <= 0.4 * rig.plate_half_length + 1e-12);
+  REQUIRE(rig.plate_angles.size() == 3);
+  CHECK(rig.plate_angles[1] == doctest::Approx(65 * deg));
+  const std::vector<Target> t = residual_mass_targets(ceramic_tests(), rig, 0.3, "ceramic");
+  REQUIRE(t.size() == 3);
+  // 62 g on 100 cm²: 6.2 kg/m² ± 30 % = 1.86; 1.2 g: 0.12 kg/m², tolerance one 1.8326 g sphere
+  // over the plate, 0.183 kg/m² (the rig cannot resolve less).
+  CHECK(t[0].measured == doctest::Approx(6.2));
+  CHECK(t[0].tolerance == doctest::Approx(1.86));
+  CHECK(t[2].measured == doctest::Approx(0.12));
+  CHECK(t[2].tolerance == doctest::Approx(0.18326).epsilon(1e-4));
+  CHECK(t[1].response == "residual_mass.retained_per_area[65deg]");
+
+  ResidualMassLab slow = ceramic_tests();
+  slow.impact_velocity = 1.0; // slower than the 0.1 m drop alone (1.40 m/s)
+  CHECK_THROWS_WITH_AS(matched_residual_mass_rig(base, slow, "lab"),
+                       doctest::Contains("lab.impact_velocity"), chute::InputError);
+  ResidualMassLab none = ceramic_tests();
+  none.points.clear();
+  CHECK_THROWS_WITH_AS(matched_residual_mass_rig(base, none, "lab"), doctest::Contains("lab.tests"),
+                       chute::InputError);
+}
+
+TEST_CASE("coarse graining: a loaded wall contact holds to the same angle at both sizes") {
+  // The wall contact of a bed under stress σ carries σ (2R)² (one sphere per (2R)² of the
+  // coupon). The steepest plate it holds on, from dem/rigs' closed form with g chosen so that a
+  // sphere weighs σ (2R)², must not change when R doubles and k follows the cohesive-stress rule
+  // (k kept): adhesion k A and load both grow as s². Under the Bond-number rule with real
+  // gravity (load ∝ s³) the angle is kept with k x s^(1/3), and is not without it.
+  RigMaterials m = lcid_on_ceramic();
+  m.particle_wall.cohesion_energy_density = 5e5;
+  m.particle_wall.rolling_friction = 0.6;
+  const auto loaded_g = [&m](double R, double sigma) {
+    const double mass = m.particle.density * 4.0 / 3.0 * std::numbers::pi * R * R * R;
+    return sigma * 4.0 * R * R / mass;
+  };
+  const double R = 0.005, sigma = 500.0;
+  const auto fine = single_sphere_retention_limit(m, R, loaded_g(R, sigma));
+  REQUIRE(fine);
+  CHECK(*fine > std::atan(0.45)); // the adhesion holds it past the Coulomb angle
+  CHECK(*fine < 0.5 * std::numbers::pi);
+  for (const double s : {2.0, 4.0, 8.0}) {
+    RigMaterials stress = m;
+    stress.particle_wall =
+        coarse_grained(m.properties(), m.model, s, CoarseGrainRule::cohesive_stress)
+            .interaction(particle_species, wall_species);
+    const auto coarse = single_sphere_retention_limit(stress, s * R, loaded_g(s * R, sigma));
+    REQUIRE(coarse);
+    CHECK(*coarse == doctest::Approx(*fine).epsilon(1e-6));
+
+    RigMaterials bond = m;
+    bond.particle_wall = coarse_grained(m.properties(), m.model, s, CoarseGrainRule::bond_number)
+                             .interaction(particle_species, wall_species);
+    const double g = 9.81;
+    const auto one = single_sphere_retention_limit(m, R, g);
+    const auto scaled = single_sphere_retention_limit(bond, s * R, g);
+    const auto unscaled = single_sphere_retention_limit(m, s * R, g);
+    REQUIRE(one);
+    REQUIRE(scaled);
+    REQUIRE(unscaled);
+    CHECK(*scaled == doctest::Approx(*one).epsilon(1e-6));
+    CHECK(*unscaled < *one - 1.0 * deg); // a heavier sphere with the same k slides sooner
+  }
+}

@@ -1,0 +1,9 @@
+# expect: calibration.pairs[0].liner
+calibration:
+  ore: LCID
+  moisture_content: 12 %
+  particle_diameter: 10 mm
+  design: {levels: 3}
+  pairs:
+  - liner: uhmwpe
+    vary: {friction: [0.2 -, 0.8 -]}

@@ -1,0 +1,11 @@
+# expect: calibration.pairs[1].liner
+calibration:
+  ore: LCID
+  moisture_content: 12 %
+  particle_diameter: 10 mm
+  design: {levels: 3}
+  pairs:
+  - liner: ceramic
+    vary: {friction: [0.2 -, 0.8 -]}
+  - liner: ceramic
+    vary: {friction: [0.2 -, 0.8 -]}
