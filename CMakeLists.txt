@@ -28,6 +28,7 @@ add_subdirectory(design)
 add_subdirectory(geometry)
 add_subdirectory(dem)
 add_subdirectory(calibration)
+add_subdirectory(verification)
 add_subdirectory(app)
 add_subdirectory(bench)
 

@@ -9,7 +9,6 @@ add_library(chute_app
   commands/init.cpp
   commands/simulate.cpp
   commands/verify.cpp
-  verify/verification.cpp
   dem_section.cpp
   uncertainty_section.cpp
   commands/output.cpp
@@ -22,7 +21,7 @@ add_library(chute_app
   report/html_page.cpp
   report/input_tables.cpp
   report/svg_plot.cpp)
-target_link_libraries(chute_app PUBLIC chute_design chute_core chute_dem
+target_link_libraries(chute_app PUBLIC chute_design chute_core chute_dem chute_verification
   PRIVATE chute_dem_parallel chute_geometry yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
 chute_target_defaults(chute_app)
 # `chute init` falls back to the source tree's example library when none is installed.

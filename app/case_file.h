@@ -2,6 +2,8 @@
 // YAML case file -> typed, validated inputs (docs/case-file.md). Only this file and yaml_reader
 // know YAML; the modules receive plain structs in SI units.
 
+#include "verification/verify_settings.h"
+
 #include "app/yaml_reader.h"
 #include "dem/setup.h"
 #include "design/adhesion/liner_angle_study.h"
@@ -51,18 +53,7 @@ struct MeshSection {
 };
 
 /// The `verify` section (for `chute verify`): the DEM stream that checks the design.
-struct VerifySection {
-  std::string species;                    ///< the particle species in dem.species
-  std::vector<dem::SizeClass> sizes;      ///< the DEM particle sizes (often coarser than the ore)
-  double end_time = 4.0;                  ///< simulated time [s]
-  double quick_end_time = 1.0;            ///< with --quick [s]
-  double sample_interval = 0.02;          ///< between probe samples [s]
-  std::optional<double> mesh_edge_length; ///< default 2 d_max of the DEM particles, 50-150 mm
-  double feed_belt_length = 2.0;          ///< flat feed belt behind the pulley [m]
-  double rest_speed = 0.1; ///< below this a particle on a liner counts as retained [m/s]
-  /// The chute counts as blocked once ore at rest fills this fraction of its volume [-].
-  double blockage_fill_fraction = 0.5;
-};
+using VerifySection = verification::VerifySettings;
 
 struct CaseFile {
   std::string name;

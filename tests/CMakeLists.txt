@@ -29,7 +29,7 @@ chute_add_test_executable(test_design
 
 set(CHUTE_TEST_LIBS chute_app)
 chute_add_test_executable(test_app app/test_case_file.cpp app/test_includes.cpp
-                          app/test_report.cpp app/test_verification_probes.cpp
+                          app/test_report.cpp
                           app/test_html_report.cpp)
 target_compile_definitions(test_app PRIVATE CHUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,3 +1,5 @@
+#include "verification/verification.h"
+
 #include "app/case_file.h"
 #include "app/commands/commands.h"
 #include "app/commands/design_input.h"
@@ -5,7 +7,6 @@
 #include "app/report/input_tables.h"
 #include "app/report/quantity_table.h"
 #include "app/report/svg_plot.h"
-#include "app/verify/verification.h"
 #include "core/errors.h"
 #include "dem/io/liggghts_export.h"
 #include "dem/io/vtk.h"
@@ -25,6 +26,10 @@
 
 namespace chute::app {
 namespace {
+
+using verification::PartVerdict;
+using verification::VerificationProbes;
+using verification::VerificationResult;
 
 Cell number_or_empty(const std::optional<double>& v) {
   return v ? Cell(*v) : Cell(std::monostate{});
@@ -222,7 +227,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   const double end_time = quick ? v.quick_end_time : v.end_time;
   std::optional<dem::SimulationSetup> setup;
   on_every_rank([&] {
-    setup.emplace(verification_setup(c, d, ctx.input, chute, end_time));
+    CHUTE_REQUIRE(c.dem, "verify needs the dem section");
+    setup.emplace(verification::verification_setup(*c.dem, v, d, ctx.input, chute, end_time));
     // The step-count limit (dem/insertion/time_step.h) names the key the end time came from.
     setup->end_time_key = quick ? "verify.quick_end_time" : "verify.end_time";
   });

@@ -1,3 +1,8 @@
 # The verification suite: the whole solver against analytic answers (docs/models.md §6.7).
 set(CHUTE_TEST_LIBS chute_dem chute_dem_rigs)
 chute_add_test_executable(test_dem_verification test_chung_ooi.cpp test_closed_forms.cpp)
+
+# The verification pipeline (verification/, docs/verification.md): set-up, probes, mass balance,
+# spillage, the steady-state detector and the stream probes.
+set(CHUTE_TEST_LIBS chute_verification chute_geometry)
+chute_add_test_executable(test_verification pipeline/test_fill_level.cpp)

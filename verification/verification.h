@@ -4,7 +4,8 @@
 // compared with the design's predictions (docs/verification.md). Probes sample the simulation as
 // it runs; evaluate() turns the samples into the comparison and a verdict per chute part.
 
-#include "app/case_file.h"
+#include "verification/verify_settings.h"
+
 #include "dem/setup.h"
 #include "dem/simulation.h"
 #include "design/head_chute/head_chute.h"
@@ -15,12 +16,15 @@
 #include <string>
 #include <vector>
 
-namespace chute::app {
+namespace chute::verification {
 
 /// The DEM run for a design: the case's dem materials and contact law, the chute's meshes as
 /// walls (each part's liner is a wall species of that name), a stream onto the feed belt at the
-/// design throughput, and a domain around it all.
-dem::SimulationSetup verification_setup(const CaseFile& c, const design::HeadChuteDesign& d,
+/// design throughput, and a domain around it all. `dem`: the case's DEM set-up (materials, law,
+/// gravity); `settings`: the verify section.
+dem::SimulationSetup verification_setup(const dem::SimulationSetup& dem,
+                                        const VerifySettings& settings,
+                                        const design::HeadChuteDesign& d,
                                         const design::HeadChuteInput& in,
                                         const geometry::MeshAssembly& chute, double end_time);
 
@@ -93,4 +97,4 @@ private:
   std::unique_ptr<State> state_;
 };
 
-} // namespace chute::app
+} // namespace chute::verification

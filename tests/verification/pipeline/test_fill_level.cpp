@@ -3,8 +3,8 @@
 // the chute counts as blocked once it reaches verify.blockage_fill_fraction.
 
 #include "tests/support/typical_head_chute.h"
+#include "verification/verification.h"
 
-#include "app/verify/verification.h"
 #include "dem/simulation.h"
 #include "design/head_chute/head_chute.h"
 #include "geometry/head_chute_mesh.h"
@@ -37,7 +37,7 @@ dem::SimulationSetup still_setup() {
 
 } // namespace
 
-TEST_CASE("fill level: ore at rest inside the chute section over its volume; blocked at the set "
+TEST_CASE("fill level: ore at rest inside the chute section over its volume, blocked at the set "
           "fraction") {
   const design::HeadChuteInput in = testing::typical_head_chute();
   const design::HeadChuteDesign d = design::design_head_chute(in);
@@ -74,9 +74,9 @@ TEST_CASE("fill level: ore at rest inside the chute section over its volume; blo
 
   for (const double threshold : {0.5 * expected, 2.0 * expected}) {
     CAPTURE(threshold);
-    app::VerificationProbes probes(d, in, chute, 0.1, 0.5, 1.0, section, threshold);
+    verification::VerificationProbes probes(d, in, chute, 0.1, 0.5, 1.0, section, threshold);
     probes.sample(sim);
-    const app::VerificationResult r = probes.evaluate(std::nullopt);
+    const verification::VerificationResult r = probes.evaluate(std::nullopt);
     REQUIRE(r.history.size() == 1);
     CHECK(r.history[0].fill == doctest::Approx(expected).epsilon(1e-12));
     CHECK(r.peak_fill == doctest::Approx(expected).epsilon(1e-12));

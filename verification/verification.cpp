@@ -1,4 +1,4 @@
-#include "app/verify/verification.h"
+#include "verification/verification.h"
 
 #include "core/errors.h"
 #include "dem/parallel/buffer.h"
@@ -15,7 +15,7 @@
 #include <numeric>
 #include <unordered_set>
 
-namespace chute::app {
+namespace chute::verification {
 namespace {
 
 /// Solid fraction of ore at rest in a chute (a random loose packing) for the fill level [DER].
@@ -122,12 +122,11 @@ double slope(const std::vector<double>& t, const std::vector<double>& y) {
 
 } // namespace
 
-dem::SimulationSetup verification_setup(const CaseFile& c, const design::HeadChuteDesign& d,
+dem::SimulationSetup verification_setup(const dem::SimulationSetup& dem, const VerifySettings& v,
+                                        const design::HeadChuteDesign& d,
                                         const design::HeadChuteInput& in,
                                         const geometry::MeshAssembly& chute, double end_time) {
-  CHUTE_REQUIRE(c.dem && c.verify, "verify needs the dem and verify sections");
-  dem::SimulationSetup s = *c.dem;
-  const VerifySection& v = *c.verify;
+  dem::SimulationSetup s = dem;
   const auto& species = s.properties.species;
   const auto find_species = [&](const std::string& name) -> std::optional<std::uint32_t> {
     for (std::size_t k = 0; k < species.size(); ++k)
@@ -500,4 +499,4 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
   return r;
 }
 
-} // namespace chute::app
+} // namespace chute::verification

@@ -1,0 +1,27 @@
+#pragma once
+// The settings of a verification run (docs/verification.md), in SI: the DEM stream's species and
+// sizes, the run's length and sampling, and the thresholds of the probes. app/ fills them from the
+// case file's `verify` section; the pipeline never sees the case file.
+
+#include "dem/setup.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chute::verification {
+
+struct VerifySettings {
+  std::string species;                    ///< the particle species in dem.species
+  std::vector<dem::SizeClass> sizes;      ///< the DEM particle sizes (often coarser than the ore)
+  double end_time = 4.0;                  ///< simulated time [s]
+  double quick_end_time = 1.0;            ///< with --quick [s]
+  double sample_interval = 0.02;          ///< between probe samples [s]
+  std::optional<double> mesh_edge_length; ///< default 2 d_max of the DEM particles, 50-150 mm
+  double feed_belt_length = 2.0;          ///< flat feed belt behind the pulley [m]
+  double rest_speed = 0.1; ///< below this a particle on a liner counts as retained [m/s]
+  /// The chute counts as blocked once ore at rest fills this fraction of its volume [-].
+  double blockage_fill_fraction = 0.5;
+};
+
+} // namespace chute::verification
