@@ -1,18 +1,26 @@
 #include "verification/verification.h"
 
+#include "verification/chute_envelope.h"
+#include "verification/steady_state.h"
+#include "verification/stream_section.h"
+
 #include "core/errors.h"
 #include "dem/parallel/buffer.h"
 #include "dem/parallel/communicator.h"
+#include "geometry/head_chute_mesh.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_query.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <tuple>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace chute::verification {
@@ -193,29 +201,78 @@ dem::SimulationSetup verification_setup(const dem::SimulationSetup& dem, const V
   return s;
 }
 
+double TimeSample::balance_residual() const {
+  double accounted = delivered + in_stream + spilled + carried_back;
+  for (const double m : retained)
+    accounted += m;
+  return mass_inserted - accounted;
+}
+
+namespace {
+
+/// A particle whose class sticks once given: escaped (place index) or carried back.
+struct Flagged {
+  double mass = 0.0;
+  int place = 0;        ///< an Escape, or carried_back_class
+  std::size_t seen = 0; ///< the last sample it was in the domain
+};
+constexpr int carried_back_class = -1;
+
+/// What one sample's stream probes saw.
+struct SampleProbes {
+  StreamSample lip, belt;
+  std::vector<double> hood_x;                 ///< x of moving particles touching the deflector
+  std::vector<std::vector<double>> station_y; ///< per envelope station: heights in free flight
+  std::vector<double> spoon_deposit;          ///< (distance + R) of particles at rest on the spoon
+};
+
+/// Least-squares slope of y(t) and its standard error.
+std::pair<double, double> slope_with_error(const std::vector<double>& t,
+                                           const std::vector<double>& y) {
+  const std::size_t n = t.size();
+  if (n < 3)
+    return {slope(t, y), 0.0};
+  const double b = slope(t, y);
+  const double tm = std::accumulate(t.begin(), t.end(), 0.0) / static_cast<double>(n);
+  const double ym = std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(n);
+  double sxx = 0.0, rss = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    sxx += (t[k] - tm) * (t[k] - tm);
+    const double r = y[k] - ym - b * (t[k] - tm);
+    rss += r * r;
+  }
+  const double se = sxx > 0.0 ? std::sqrt(rss / static_cast<double>(n - 2) / sxx) : 0.0;
+  return {b, se};
+}
+
+} // namespace
+
 struct VerificationProbes::State {
   const design::HeadChuteDesign& d;
   const design::HeadChuteInput& in;
   geometry::MeshDistance tree;
   std::vector<std::string> part_names;
   std::size_t hood, spoon, left, right, receiving, pulley;
-  std::vector<std::size_t> liners; ///< hood, spoon, side walls
-  double rest_speed, steady_from, end_time;
+  std::vector<std::size_t> liners;      ///< hood, spoon, side walls, skirts
+  std::vector<std::string> liner_names; ///< their part names
+  double rest_speed, end_time;
   double R_s;
-  // Accumulated over the steady period.
+  ChuteEnvelope envelope;
+  StreamStation lip_station, belt_station;
   std::vector<double> station_x;
   std::vector<std::pair<double, double>> station_band; ///< y range counted at each station
-  std::vector<std::vector<double>> station_y;
-  std::vector<double> lip_speed, lip_angle, lip_thickness, belt_speed, hood_contact_x;
-  std::unordered_set<dem::ParticleId> carried_back;
-  std::unordered_set<dem::ParticleId> reached_hood; ///< no longer in the first free flight
-  double carried_back_mass = 0.0;
+  std::unordered_set<dem::ParticleId> reached_hood;    ///< no longer in the first free flight
+  std::unordered_map<dem::ParticleId, Flagged> flagged;
+  std::array<double, escape_places> spilled_left{}; ///< mass that escaped here and left [kg]
+  double carried_left = 0.0;
+  std::array<Spill, escape_places> spills{};
   std::vector<TimeSample> history;
-  std::vector<double> thickness; ///< per liner part at the last sample
+  std::vector<SampleProbes> probes; ///< one per sample, aligned with history
+  std::vector<double> thickness;    ///< per liner part at the last sample
   std::vector<std::pair<double, double>> snapshot;
   double particle_diameter = 0.0;
-  std::vector<design::Point2> section; ///< the chute's vertical section, for the fill level
-  double section_volume = 0.0;         ///< its area x the chute width [m^3]
+  double largest_particle_mass = 0.0; ///< seen so far [kg]
+  double section_volume = 0.0;        ///< section area x the chute width [m^3]
   double blockage_fill = 0.5;
 
   State(const design::HeadChuteDesign& d_, const design::HeadChuteInput& in_,
@@ -230,23 +287,48 @@ struct VerificationProbes::State {
     receiving = part_index(chute, "receiving_belt");
     pulley = part_index(chute, "head_pulley");
     liners = {hood, spoon, left, right};
+    for (const char* skirt : {"skirt_left", "skirt_right"})
+      for (std::size_t k = 0; k < chute.parts.size(); ++k)
+        if (chute.parts[k].part == skirt)
+          liners.push_back(k);
+    for (const std::size_t k : liners)
+      liner_names.push_back(part_names[k]);
     R_s = in.pulley.R_h + in.pulley.t_belt;
   }
 };
 
 VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
                                        const design::HeadChuteInput& in,
-                                       const geometry::MeshAssembly& chute, double rest_speed,
-                                       double steady_from, double end_time,
-                                       std::vector<design::Point2> section, double blockage_fill)
+                                       const geometry::MeshAssembly& chute,
+                                       const geometry::HeadChuteMeshOptions& mesh,
+                                       const VerifySettings& settings, double end_time)
     : state_(std::make_unique<State>(d, in, chute)) {
   State& s = *state_;
+  std::vector<design::Point2> section = geometry::side_wall_outline(d, in, mesh, 0.02);
   s.section_volume = std::abs(geometry::polygon_area(section)) * in.chute_width;
-  s.section = std::move(section);
-  s.blockage_fill = blockage_fill;
-  s.rest_speed = rest_speed;
-  s.steady_from = steady_from;
+  s.envelope = chute_envelope(d, in, std::move(section), geometry::skirt_outline(d, in, mesh)[0].x);
+  s.blockage_fill = settings.blockage_fill_fraction;
+  s.rest_speed = settings.rest_speed;
   s.end_time = end_time;
+  const double R_max = settings.sizes.empty() ? 0.0 : largest_radius(settings.sizes);
+  // The lip station: a slab across the stream ending at the lip, along the lip's slope.
+  StreamStation& lip = s.lip_station;
+  lip.tx = std::cos(d.exit_angle);
+  lip.ty = -std::sin(d.exit_angle);
+  lip.half_length = std::max(0.075, 2.0 * R_max);
+  lip.x = d.spoon.x_end - lip.half_length * lip.tx;
+  lip.y = d.spoon.y_end - lip.half_length * lip.ty;
+  lip.max_depth = std::max(4.0 * d.exit_thickness, 10.0 * R_max);
+  lip.half_width = 0.5 * in.chute_width;
+  lip.rest_speed = settings.rest_speed;
+  // The landing zone on the receiving belt: 0.3 m before the lip to 1 m after it.
+  StreamStation& belt = s.belt_station;
+  belt.half_length = 0.65;
+  belt.x = d.spoon.x_end + 0.35;
+  belt.y = in.receiving.surface_y;
+  belt.max_depth = std::max(0.5, d.spoon.y_end - in.receiving.surface_y + 0.2);
+  belt.half_width = 0.5 * in.chute_width;
+  belt.rest_speed = settings.rest_speed;
   // Stations in the free flight between the discharge and the hood.
   const double x0 = std::max(d.discharge.upper.launch.x, d.discharge.lower.launch.x) + 0.05;
   double x1 = d.deflector_entry().x - 0.1;
@@ -265,7 +347,6 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
       s.station_x.push_back(x);
       s.station_band.emplace_back(*lo - 0.5, *hi + 0.5);
     }
-  s.station_y.resize(s.station_x.size());
   s.thickness.assign(s.liners.size(), 0.0);
 }
 
@@ -296,71 +377,107 @@ void VerificationProbes::sample(const dem::Simulation& sim) {
   }
   const dem::ParticleStore& p = sim.communicator() != nullptr ? gathered : own;
   CHUTE_REQUIRE(nearest.size() == p.n_local, "a nearest surface for every particle");
-  const double t = sim.time();
-  const bool steady = t >= s.steady_from;
+  const std::size_t sample_index = s.history.size() + 1; // 0: never seen
   TimeSample ts;
-  ts.t = t;
+  ts.t = sim.time();
   ts.mass_inserted = diag.mass_inserted;
   ts.mass_out = diag.mass_out;
   ts.mass_in_domain = diag.mass_in_domain;
   ts.retained.assign(s.liners.size(), 0.0);
+  SampleProbes probes;
+  probes.station_y.resize(s.station_x.size());
+  probes.lip = measure_stream(s.lip_station, p);
+  probes.belt = measure_stream(s.belt_station, p);
   std::vector<double> thickness(s.liners.size(), 0.0);
   const double station_half = 0.05;
+  double spilled_in = 0.0, carried_in = 0.0;
   s.snapshot.clear();
   for (std::size_t i = 0; i < p.n_local; ++i) {
     const dem::Vec3& x = p.position[i];
     const dem::Vec3& v = p.velocity[i];
     const double R = p.radius[i];
+    const double m = p.mass[i];
+    const dem::ParticleId id = p.id[i];
     s.particle_diameter = std::max(s.particle_diameter, 2.0 * R);
+    s.largest_particle_mass = std::max(s.largest_particle_mass, m);
     const Nearest& cp = nearest[i];
-    CHUTE_REQUIRE(cp.id == p.id[i], "nearest surfaces in particle order");
+    CHUTE_REQUIRE(cp.id == id, "nearest surfaces in particle order");
     const double gap = cp.distance - R;
     const bool touching = gap < 0.1 * R;
     const double speed = dem::norm(v);
     if (i % 3 == 0)
       s.snapshot.emplace_back(x.x, x.y);
-    // Carry-back: ore taken round under the pulley by the belt or its own adhesion.
-    if (x.y < -0.5 * s.R_s && std::abs(x.x) < s.R_s + 4.0 * R && x.x < 0.5 * s.R_s &&
-        s.carried_back.insert(p.id[i]).second)
-      s.carried_back_mass += p.mass[i];
     // Ore at rest inside the chute, as a bulk volume at a random packing of 0.6.
     if (speed < s.rest_speed && std::abs(x.z) < 0.5 * s.in.chute_width &&
-        geometry::inside_polygon(s.section, {x.x, x.y}))
+        geometry::inside_polygon(s.envelope.section, {x.x, x.y}))
       ts.fill += (4.0 / 3.0) * std::numbers::pi * R * R * R / random_packing;
+    if (touching && cp.part == s.hood)
+      s.reached_hood.insert(id);
+
+    // The particle's class (docs/verification.md "Mass balance"): carried back and escaped stick
+    // once given; otherwise retained on a liner part, or in the stream.
+    auto flag = s.flagged.find(id);
+    if (flag == s.flagged.end()) {
+      // Carry-back: ore taken round under the pulley by the belt or its own adhesion.
+      if (x.y < -0.5 * s.R_s && std::abs(x.x) < s.R_s + 4.0 * R && x.x < 0.5 * s.R_s)
+        flag = s.flagged.emplace(id, Flagged{m, carried_back_class, 0}).first;
+      else if (const Escape e = s.envelope.classify(x.x, x.y, x.z, R); e != Escape::none) {
+        flag = s.flagged.emplace(id, Flagged{m, static_cast<int>(e), 0}).first;
+        Spill& spill = s.spills[static_cast<std::size_t>(e)];
+        if (spill.particles++ == 0)
+          spill.first_time = ts.t;
+        spill.mass += m;
+      }
+    }
+    if (flag != s.flagged.end()) {
+      flag->second.seen = sample_index;
+      (flag->second.place == carried_back_class ? carried_in : spilled_in) += m;
+      continue;
+    }
+    bool retained = false;
     for (std::size_t k = 0; k < s.liners.size(); ++k)
       if (touching && cp.part == s.liners[k] && speed < s.rest_speed) {
-        ts.retained[k] += p.mass[i];
+        ts.retained[k] += m;
         thickness[k] = std::max(thickness[k], cp.distance + R);
+        if (s.liners[k] == s.spoon)
+          probes.spoon_deposit.push_back(cp.distance + R);
+        retained = true;
+        break;
       }
-    if (touching && cp.part == s.hood)
-      s.reached_hood.insert(p.id[i]);
-    if (!steady)
-      continue;
+    if (!retained)
+      ts.in_stream += m;
+
     // The envelope stations see the first flight only: not the fall from the hood lip to the
     // spoon, which passes the same x further down.
-    if (gap > 0.5 * R && !s.reached_hood.contains(p.id[i]))
+    if (gap > 0.5 * R && !s.reached_hood.contains(id))
       for (std::size_t k = 0; k < s.station_x.size(); ++k)
         if (std::abs(x.x - s.station_x[k]) < station_half && x.y > s.station_band[k].first &&
             x.y < s.station_band[k].second)
-          s.station_y[k].push_back(x.y);
-    // Lip particles on the stream side of the spoon (the mesh is two-sided for the DEM: ore piled
-    // on the belt under the lip touches its back).
-    if (touching && cp.part == s.spoon &&
-        std::hypot(x.x - s.d.spoon.x_end, x.y - s.d.spoon.y_end) < 0.3 && speed >= s.rest_speed &&
-        s.tree.signed_distance({x.x, x.y, x.z}) > 0.0) {
-      s.lip_speed.push_back(speed);
-      s.lip_angle.push_back(std::atan2(-v.y, v.x));
-      s.lip_thickness.push_back(cp.distance + R);
-    }
-    if (touching && cp.part == s.receiving && x.x > s.d.spoon.x_end - 0.3 &&
-        x.x < s.d.spoon.x_end + 1.0)
-      s.belt_speed.push_back(v.x);
+          probes.station_y[k].push_back(x.y);
     if (touching && cp.part == s.hood && speed >= s.rest_speed)
-      s.hood_contact_x.push_back(x.x);
+      probes.hood_x.push_back(x.x);
   }
+  // Flagged particles not in the domain any more have left it since the last sample: their mass
+  // is in mass_out, and stays in their class.
+  for (auto it = s.flagged.begin(); it != s.flagged.end();) {
+    if (it->second.seen == sample_index) {
+      ++it;
+      continue;
+    }
+    if (it->second.place == carried_back_class)
+      s.carried_left += it->second.mass;
+    else
+      s.spilled_left[static_cast<std::size_t>(it->second.place)] += it->second.mass;
+    it = s.flagged.erase(it);
+  }
+  const double spilled_left = std::accumulate(s.spilled_left.begin(), s.spilled_left.end(), 0.0);
+  ts.spilled = spilled_in + spilled_left;
+  ts.carried_back = carried_in + s.carried_left;
+  ts.delivered = ts.mass_out - spilled_left - s.carried_left;
   s.thickness = thickness;
   ts.fill = s.section_volume > 0.0 ? ts.fill / s.section_volume : 0.0;
   s.history.push_back(std::move(ts));
+  s.probes.push_back(std::move(probes));
 }
 
 VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_carry_back) const {
@@ -369,29 +486,97 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
   VerificationResult r;
   r.inflow_rate = s.in.load.mdot;
   const double deg = 180.0 / pi;
+  const std::size_t n_samples = s.history.size();
 
-  // Outflow over the second half of the run.
-  std::vector<double> t, out, held;
-  for (const auto& h : s.history)
-    if (h.t >= 0.5 * s.end_time) {
-      t.push_back(h.t);
-      out.push_back(h.mass_out);
-      held.push_back(h.mass_in_domain);
+  // Steady state: MSER-5 and the drift check on the outflow rate and the stream probes' series
+  // (steady_state.h); the window is the latest onset of them all.
+  {
+    std::vector<double> t_out, q_out, t_lip, lip_flow, lip_speed, t_belt, belt_speed;
+    for (std::size_t k = 1; k < n_samples; ++k) {
+      const auto& a = s.history[k - 1];
+      const auto& b = s.history[k];
+      if (b.t > a.t) {
+        t_out.push_back(b.t);
+        q_out.push_back((b.mass_out - a.mass_out) / (b.t - a.t));
+      }
+    }
+    for (std::size_t k = 0; k < n_samples; ++k) {
+      const StreamSample& lip = s.probes[k].lip;
+      t_lip.push_back(s.history[k].t);
+      lip_flow.push_back(lip.mass_flow);
+      if (lip.count > 0) {
+        lip_speed.push_back(std::hypot(lip.momentum_x, lip.momentum_y) / lip.mass);
+        t_belt.push_back(s.history[k].t);
+      }
+    }
+    std::vector<double> t_belt_speed;
+    for (std::size_t k = 0; k < n_samples; ++k)
+      if (const StreamSample& b = s.probes[k].belt; b.count > 0) {
+        t_belt_speed.push_back(s.history[k].t);
+        belt_speed.push_back(b.momentum_x / b.mass);
+      }
+    SteadyCriteria flow;
+    flow.scale = r.inflow_rate;
+    const std::vector<std::pair<std::string, SteadyWindow>> series = {
+        {"outflow", detect_steady(t_out, q_out, flow)},
+        {"mass flow at the lip", detect_steady(t_lip, lip_flow, flow)},
+        {"speed at the lip", detect_steady(t_belt, lip_speed)},
+        {"speed on the receiving belt", detect_steady(t_belt_speed, belt_speed)}};
+    r.steady = true;
+    std::vector<std::string> not_steady;
+    for (const auto& [name, w] : series) {
+      if (!w.reached) {
+        r.steady = false;
+        not_steady.push_back(name + ": " + w.reason);
+      } else
+        r.steady_from = std::max(r.steady_from, w.onset);
+    }
+    // A steady outflow of nothing is no steady flow through the chute.
+    if (r.steady && series[0].second.mean < 0.5 * r.inflow_rate) {
+      r.steady = false;
+      not_steady.push_back(fmt::format("outflow: {:.0f} % of the inflow over the window",
+                                       100.0 * series[0].second.mean / r.inflow_rate));
+    }
+    const double t_end = n_samples > 0 ? s.history.back().t : s.end_time;
+    if (r.steady) {
+      r.window_start = r.steady_from;
+      r.steady_note = fmt::format("steady from t = {:.2f} s (MSER-5 onset of the latest of the "
+                                  "outflow and the stream probes); averages over {:.2f} to "
+                                  "{:.2f} s",
+                                  r.steady_from, r.window_start, t_end);
+    } else {
+      r.window_start = 0.5 * t_end;
+      std::string why;
+      for (const auto& w : not_steady)
+        why += (why.empty() ? "" : "; ") + w;
+      r.steady_note = fmt::format("steady flow NOT reached ({}); averages over the second half, "
+                                  "{:.2f} to {:.2f} s, describe a flow still changing",
+                                  why, r.window_start, t_end);
+    }
+  }
+  const auto in_window = [&](std::size_t k) { return s.history[k].t >= r.window_start - 1e-12; };
+
+  std::vector<double> t, out, carried;
+  for (std::size_t k = 0; k < n_samples; ++k)
+    if (in_window(k)) {
+      t.push_back(s.history[k].t);
+      out.push_back(s.history[k].mass_out);
+      carried.push_back(s.history[k].carried_back);
     }
   r.outflow_rate = slope(t, out);
   // Blockage: the outflow stays below half the inflow while the hold-up grows, from some time to
   // the end, once the first ore has left (or after 3 s without any).
   const double window = 0.5;
   bool any_out = false;
-  for (std::size_t k = 0; k < s.history.size(); ++k) {
+  for (std::size_t k = 0; k < n_samples; ++k) {
     const auto& h = s.history[k];
     any_out = any_out || h.mass_out > 0.0;
     if (!(any_out || h.t > 3.0) || h.t + window > s.end_time + 1e-9)
       continue;
     bool holds = true;
-    for (std::size_t m = k; m < s.history.size() && holds; ++m) {
+    for (std::size_t m = k; m < n_samples && holds; ++m) {
       std::size_t e = m;
-      while (e + 1 < s.history.size() && s.history[e].t < s.history[m].t + window)
+      while (e + 1 < n_samples && s.history[e].t < s.history[m].t + window)
         ++e;
       if (s.history[e].t < s.history[m].t + window - 1e-9)
         break;
@@ -418,77 +603,122 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
     }
   }
 
-  // Per liner part: retained mass, thickness and growth over the second half.
-  const std::vector<std::string> names = {d.deflector_part(), "spoon", "side_wall_left",
-                                          "side_wall_right"};
-  std::size_t most = 0;
+  // Per liner part: retained mass, thickness and growth over the window. A part is self-cleaning
+  // only with nothing at rest on it at the end and no growth; growth beyond twice its standard
+  // error and one particle's mass over the window is build-up.
+  const double particle_mass = s.largest_particle_mass;
+  std::optional<std::size_t> most;
   for (std::size_t k = 0; k < s.liners.size(); ++k) {
     PartVerdict pv;
-    pv.part = names[k];
+    pv.part = s.liner_names[k];
     std::vector<double> tk, mk;
-    for (const auto& h : s.history)
-      if (h.t >= 0.5 * s.end_time) {
-        tk.push_back(h.t);
-        mk.push_back(h.retained[k]);
+    for (std::size_t j = 0; j < n_samples; ++j)
+      if (in_window(j)) {
+        tk.push_back(s.history[j].t);
+        mk.push_back(s.history[j].retained[k]);
       }
     pv.retained_mass = s.history.empty() ? 0.0 : s.history.back().retained[k];
     pv.thickness = s.thickness[k];
-    pv.growth_rate = slope(tk, mk);
-    if (!s.history.empty() && s.history.back().retained[k] > s.history.back().retained[most])
+    std::tie(pv.growth_rate, pv.growth_error) = slope_with_error(tk, mk);
+    if (pv.retained_mass > 0.0 && (!most || pv.retained_mass > r.parts[*most].retained_mass))
       most = k;
+    const double span = tk.size() >= 2 ? tk.back() - tk.front() : 0.0;
+    const bool grows = pv.growth_rate > 2.0 * pv.growth_error &&
+                       pv.growth_rate * span > particle_mass && pv.growth_rate > 0.0;
     // The design's vocabulary (docs/models.md §4.8b): a layer that stays but does not grow coats
     // (its thickness is reported beside it), one that grows builds up.
-    if (pv.retained_mass <= 0.0)
-      pv.verdict = "self-cleaning";
-    else if (pv.growth_rate > 0.01 * r.inflow_rate)
+    if (grows)
       pv.verdict = "builds up";
-    else
+    else if (pv.retained_mass > 0.0)
       pv.verdict = "coats";
+    else
+      pv.verdict = "self-cleaning";
     r.parts.push_back(pv);
   }
-  if (r.blocked) {
-    r.blockage_place = names[most];
-    r.parts[most].verdict = "blocks";
+  if (r.blocked && most) {
+    r.blockage_place = r.parts[*most].part;
+    r.blockage_place_mass = r.parts[*most].retained_mass;
+    r.parts[*most].verdict = "blocks";
   }
+  for (std::size_t e = 1; e < s.spills.size(); ++e)
+    if (s.spills[e].particles > 0) {
+      Spill sp = s.spills[e];
+      sp.place = name_of(static_cast<Escape>(e));
+      r.spills.push_back(sp);
+    }
+  std::sort(r.spills.begin(), r.spills.end(),
+            [](const Spill& a, const Spill& b) { return a.mass > b.mass; });
 
-  // Predictions against the simulation.
+  // Predictions against the simulation, averaged over the window.
+  std::vector<StreamSample> lip_samples, belt_samples;
+  std::vector<double> hood_x, spoon_deposit;
+  std::vector<std::vector<double>> station_y(s.station_x.size());
+  for (std::size_t k = 0; k < n_samples; ++k)
+    if (in_window(k)) {
+      const SampleProbes& pr = s.probes[k];
+      lip_samples.push_back(pr.lip);
+      belt_samples.push_back(pr.belt);
+      hood_x.insert(hood_x.end(), pr.hood_x.begin(), pr.hood_x.end());
+      for (std::size_t j = 0; j < station_y.size(); ++j)
+        station_y[j].insert(station_y[j].end(), pr.station_y[j].begin(), pr.station_y[j].end());
+    }
+  if (n_samples > 0)
+    spoon_deposit = s.probes.back().spoon_deposit;
+  const std::string window_note =
+      r.steady ? fmt::format("steady window from {:.2f} s", r.window_start)
+               : fmt::format("NOT steady; second half from {:.2f} s", r.window_start);
   const auto add = [&](std::string q, std::string unit, std::optional<double> pred,
                        std::optional<double> sim, std::string note) {
-    r.comparisons.push_back({std::move(q), std::move(unit), pred, sim, std::move(note)});
+    r.comparisons.push_back(
+        {std::move(q), std::move(unit), pred, sim, std::move(note) + " (" + window_note + ")"});
   };
   add("mass flow through the chute", "kg/s", r.inflow_rate,
       t.size() >= 2 ? std::optional<double>(r.outflow_rate) : std::nullopt,
-      "design throughput against the outflow over the second half");
+      "design throughput against the slope of the mass out");
   const std::string deflector = d.deflector_name();
   add(fmt::format("first impact on the {} (x)", deflector), "m",
-      first_crossing(d.envelopes.upper, d.hood_outline(0.02)), quantile(s.hood_contact_x, 0.05),
+      first_crossing(d.envelopes.upper, d.hood_outline(0.02)), quantile(hood_x, 0.05),
       fmt::format("upper envelope meets the {0}; simulated: 5 % of {0} contacts lie upstream",
                   deflector));
-  const auto lip_speed = mean(s.lip_speed);
-  add("exit speed at the spoon lip", "m/s", d.exit_speed, lip_speed,
-      "moving particles on the spoon within 0.3 m of the lip");
-  const auto lip_angle = mean(s.lip_angle);
+  const auto lip = average_stream(s.lip_station, lip_samples, s.in.rho_s);
+  const auto belt = average_stream(s.belt_station, belt_samples, s.in.rho_s);
+  const auto lip_value = [&](auto f) {
+    return lip ? std::optional<double>(f(*lip)) : std::nullopt;
+  };
+  add("exit speed at the spoon lip", "m/s", d.exit_speed,
+      lip_value([](const StreamAverage& a) { return a.speed; }),
+      "mass-weighted mean velocity of every moving particle in the slab across the stream ending "
+      "at the lip");
   add("exit direction below horizontal", "deg", d.exit_angle * deg,
-      lip_angle ? std::optional<double>(*lip_angle * deg) : std::nullopt, "same particles");
-  const auto lip_t = quantile(s.lip_thickness, 0.95);
-  add("stream thickness at the spoon lip", "mm", 1e3 * d.exit_thickness,
-      lip_t ? std::optional<double>(1e3 * *lip_t) : std::nullopt,
-      "95 % of the lip particles lie within it (one particle layer at least)");
+      lip_value([&](const StreamAverage& a) { return a.direction * deg; }),
+      "direction of that mean velocity");
+  add("stream thickness at the spoon lip (from the flux)", "mm", 1e3 * d.exit_thickness,
+      lip_value([](const StreamAverage& a) { return 1e3 * a.flux_thickness; }),
+      "mass flux / (design stream density x mean speed x measured width)");
+  add("stream thickness at the spoon lip (outer envelope)", "mm", 1e3 * d.exit_thickness,
+      lip_value([](const StreamAverage& a) { return 1e3 * a.envelope; }),
+      "95 % of the slab's mass lies within it, measured normal to the lip");
+  add("mass flow past the spoon lip", "kg/s", r.inflow_rate,
+      lip_value([](const StreamAverage& a) { return a.mass_flow; }),
+      "sum m (v . t) / slab length in the lip slab");
   add("speed along the receiving belt at landing", "m/s", d.exit_speed_along_belt,
-      mean(s.belt_speed), "particles on the belt from 0.3 m before to 1 m after the lip");
+      belt ? std::optional<double>(belt->along) : std::nullopt,
+      "mass-weighted mean v_x of every moving particle from 0.3 m before to 1 m after the lip");
   add("build-up height on the spoon", "mm",
       d.spoon_build_up ? std::optional<double>(1e3 * d.spoon_build_up->H_b) : std::nullopt,
-      1e3 * s.thickness[1], "design: the §4.6 build-up loop; DEM: deposit at rest on the spoon");
+      1e3 * (spoon_deposit.empty() ? 0.0
+                                   : *std::max_element(spoon_deposit.begin(), spoon_deposit.end())),
+      "design: the §4.6 build-up loop; DEM: deposit at rest on the spoon at the end");
   add("carry-back past the head pulley", "kg/s", predicted_carry_back,
-      s.carried_back_mass / std::max(s.end_time, 1e-9),
+      t.size() >= 2 ? std::optional<double>(slope(t, carried)) : std::nullopt,
       "design: belt carry-back of the liner-angle study (with conveyor.belt_liner)");
 
   for (std::size_t k = 0; k < s.station_x.size(); ++k) {
     VerificationResult::Station st;
     st.x = s.station_x[k];
-    st.sim_low = quantile(s.station_y[k], 0.05);
-    st.sim_mean = mean(s.station_y[k]);
-    st.sim_high = quantile(s.station_y[k], 0.95);
+    st.sim_low = quantile(station_y[k], 0.05);
+    st.sim_mean = mean(station_y[k]);
+    st.sim_high = quantile(station_y[k], 0.95);
     st.lower = height_at(d.envelopes.lower, st.x);
     st.centroid = height_at(d.envelopes.centroid, st.x);
     st.upper = height_at(d.envelopes.upper, st.x);

@@ -9,6 +9,7 @@
 #include "dem/setup.h"
 #include "dem/simulation.h"
 #include "design/head_chute/head_chute.h"
+#include "geometry/head_chute_mesh.h"
 #include "geometry/tri_mesh.h"
 
 #include <memory>
@@ -42,17 +43,35 @@ struct PartVerdict {
   std::string part;
   double retained_mass = 0.0; ///< at the end [kg]
   double thickness = 0.0;     ///< deposit thickness at the end [m]
-  double growth_rate = 0.0;   ///< of the retained mass over the second half [kg/s]
-  std::string verdict;        ///< clean, coats, builds up, blocks
+  double growth_rate = 0.0;   ///< of the retained mass over the averaging window [kg/s]
+  double growth_error = 0.0;  ///< its standard error (least squares) [kg/s]
+  std::string verdict;        ///< self-cleaning, coats, builds up, blocks
 };
 
+/// One sample of the run. The masses from `delivered` on are a partition of the inserted mass by
+/// particle class (docs/verification.md "Mass balance"): inserted = delivered + sum retained +
+/// in_stream + spilled + carried_back, to round-off.
 struct TimeSample {
   double t = 0.0;
   double mass_inserted = 0.0, mass_out = 0.0, mass_in_domain = 0.0;
-  std::vector<double> retained; ///< per liner part [kg]
+  std::vector<double> retained; ///< per liner part: touching it and at rest [kg]
   /// Chute fill level: bulk volume of the ore at rest inside the chute's section over the chute's
   /// volume (side-wall outline area x width) [-].
   double fill = 0.0;
+  double delivered = 0.0;    ///< left the domain without having escaped or been carried back [kg]
+  double in_stream = 0.0;    ///< in the domain and in no other class (moving, on the belts) [kg]
+  double spilled = 0.0;      ///< escaped the envelope: still in the domain or left since [kg]
+  double carried_back = 0.0; ///< taken under the pulley: still in the domain or left since [kg]
+  /// inserted - (delivered + retained + in_stream + spilled + carried_back) [kg]
+  double balance_residual() const;
+};
+
+/// Ore that left the chute's envelope at one place, over the whole run.
+struct Spill {
+  std::string place; ///< "over the hood", "outside the side walls", ...
+  double mass = 0.0; ///< [kg]
+  std::size_t particles = 0;
+  double first_time = 0.0; ///< first seen outside [s]
 };
 
 struct VerificationResult {
@@ -63,9 +82,18 @@ struct VerificationResult {
   std::optional<double> blockage_time; ///< [s]
   std::string blockage_cause;          ///< "outflow" or "fill level"
   double peak_fill = 0.0;              ///< largest fill level sampled [-]
-  std::string blockage_place;          ///< the part with most retained mass when it blocked
-  double inflow_rate = 0.0;            ///< set by the design [kg/s]
-  double outflow_rate = 0.0;           ///< over the second half [kg/s]
+  /// The part with most retained mass when it blocked; empty when no liner part holds ore at rest
+  /// (the hold-up is then in the moving stream).
+  std::string blockage_place;
+  double blockage_place_mass = 0.0; ///< retained on it at the end [kg]
+  double inflow_rate = 0.0;         ///< set by the design [kg/s]
+  double outflow_rate = 0.0;        ///< over the averaging window [kg/s]
+  std::vector<Spill> spills;        ///< places with escaped ore, most mass first
+  /// Steady state (steady_state.h): reached by every series, from `steady_from`; the averages are
+  /// over [window_start, end] (the steady window, or the second half when not reached).
+  bool steady = false;
+  double steady_from = 0.0, window_start = 0.0; ///< [s]
+  std::string steady_note;                      ///< which series, and why not steady
   /// Stream envelope: per station x, the simulated 5 % / mean / 95 % heights of particles in free
   /// flight and the predicted lower / centroid / upper heights.
   struct Station {
@@ -80,11 +108,12 @@ struct VerificationResult {
 
 class VerificationProbes {
 public:
-  /// `section`: the chute's vertical section (geometry::side_wall_outline) over which the fill
-  /// level is measured; `blockage_fill`: the fill level at which the chute counts as blocked.
+  /// `mesh`: the options `chute` was meshed with (for the chute's section, the fill level's
+  /// volume and the envelope); `settings`: rest speed and blockage fill fraction.
   VerificationProbes(const design::HeadChuteDesign& d, const design::HeadChuteInput& in,
-                     const geometry::MeshAssembly& chute, double rest_speed, double steady_from,
-                     double end_time, std::vector<design::Point2> section, double blockage_fill);
+                     const geometry::MeshAssembly& chute,
+                     const geometry::HeadChuteMeshOptions& mesh, const VerifySettings& settings,
+                     double end_time);
   ~VerificationProbes();
   VerificationProbes(const VerificationProbes&) = delete;
   VerificationProbes& operator=(const VerificationProbes&) = delete;

@@ -40,13 +40,14 @@ std::string history_csv(const VerificationResult& r, const std::vector<PartVerdi
   out << "time [s],mass_inserted [kg],mass_out [kg],mass_in_domain [kg],fill [-]";
   for (const auto& p : parts)
     out << ",retained_" << p.part << " [kg]";
-  out << "\n";
+  out << ",delivered [kg],in_stream [kg],spilled [kg],carried_back [kg],balance_residual [kg]\n";
   for (const auto& h : r.history) {
-    out << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}", h.t, h.mass_inserted, h.mass_out,
+    out << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.6g}", h.t, h.mass_inserted, h.mass_out,
                        h.mass_in_domain, h.fill);
     for (const double m : h.retained)
-      out << fmt::format(",{:.6g}", m);
-    out << "\n";
+      out << fmt::format(",{:.9g}", m);
+    out << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.3g}\n", h.delivered, h.in_stream, h.spilled,
+                       h.carried_back, h.balance_residual());
   }
   return out.str();
 }
@@ -250,12 +251,10 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     }
     return 0;
   }
-  // The stream needs the feed-belt run, the flight and the chute to reach the belt: the second
-  // half of the run is taken as the steady period.
+  // The liner loads are integrated over the second half of the run (the steady window the
+  // probes find afterwards is not known while it runs).
   const double steady_from = 0.5 * end_time;
-  VerificationProbes probes(d, ctx.input, chute, v.rest_speed, steady_from, end_time,
-                            geometry::side_wall_outline(d, ctx.input, mo, 0.02),
-                            v.blockage_fill_fraction);
+  VerificationProbes probes(d, ctx.input, chute, mo, v, end_time);
   if (root)
     std::cerr << fmt::format("verify: DEM of {:.0f} kg/s over {:.3g} s, {}, dt = {:.3g} s{}\n",
                              ctx.input.load.mdot, end_time, sim.contact_law_name(), sim.time_step(),
@@ -346,22 +345,79 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                            p_max, s_max, liner ? Cell(d.max_pressure) : Cell(std::monostate{})});
     }
   }
+  // Findings: blockage, spillage, steady state and the mass balance, each in one line of the text
+  // report and a row of the findings table (text, JSON, HTML).
+  Table findings("findings", "Findings (DEM)",
+                 {Column("finding", "finding"), Column("place", "where"),
+                  Column("mass", "mass", units::Dimension::mass, "kg", Provenance::derived),
+                  Column("time", "from", units::Dimension::time, "s", Provenance::derived),
+                  Column("note", "note")});
+  std::vector<std::string> finding_lines;
+  const std::string held_where =
+      r.blockage_place.empty()
+          ? std::string("no liner part holds ore at rest: the hold-up is in the moving stream")
+          : fmt::format("most retained mass on the {} ({:.1f} kg)", r.blockage_place,
+                        r.blockage_place_mass);
+  if (r.blocked) {
+    const std::string how =
+        r.blockage_cause == "fill level"
+            ? fmt::format("ore at rest fills {:.0f} % of the chute (verify.blockage_fill_fraction)",
+                          100.0 * v.blockage_fill_fraction)
+            : std::string("the outflow stays below half the inflow while the hold-up grows");
+    finding_lines.push_back(fmt::format("the chute BLOCKS from t = {:.2f} s: {}; {}",
+                                        *r.blockage_time, how, held_where));
+    findings.add_row({std::string("blocks"),
+                      r.blockage_place.empty() ? std::string("the stream") : r.blockage_place,
+                      r.blockage_place_mass, *r.blockage_time, how});
+  } else
+    findings.add_row({std::string("does not block"), std::string("-"), Cell(std::monostate{}),
+                      Cell(std::monostate{}),
+                      fmt::format("peak fill level {:.1f} %", 100.0 * r.peak_fill)});
+  for (const auto& sp : r.spills) {
+    finding_lines.push_back(fmt::format("the chute SPILLS {} : {:.1f} kg ({} particles) from "
+                                        "t = {:.2f} s",
+                                        sp.place, sp.mass, sp.particles, sp.first_time));
+    findings.add_row({std::string("spills"), sp.place, sp.mass, sp.first_time,
+                      fmt::format("{} particles left the chute's envelope here", sp.particles)});
+  }
+  findings.add_row({std::string(r.steady ? "steady" : "not steady"), std::string("-"),
+                    Cell(std::monostate{}), r.steady ? Cell(r.steady_from) : Cell(std::monostate{}),
+                    r.steady_note});
+  finding_lines.push_back(r.steady_note);
+  if (!r.history.empty()) {
+    const auto& last = r.history.back();
+    findings.add_row({std::string("mass balance"), std::string("-"), last.balance_residual(),
+                      last.t,
+                      "inserted - (delivered + retained + in the stream + spilled + carried "
+                      "back) at the end"});
+  }
+  Table balance("mass_balance", "Mass balance at the end of the run (DEM)",
+                {Column("class", "class"),
+                 Column("mass", "mass", units::Dimension::mass, "kg", Provenance::derived),
+                 Column("share", "share of inserted", std::nullopt, "", Provenance::derived)});
+  if (!r.history.empty()) {
+    const auto& last = r.history.back();
+    const double in = last.mass_inserted > 0.0 ? last.mass_inserted : 1.0;
+    const auto row = [&](const std::string& name, double m) { balance.add_row({name, m, m / in}); };
+    row("inserted", last.mass_inserted);
+    row("delivered (left the domain)", last.delivered);
+    for (std::size_t k = 0; k < r.parts.size(); ++k)
+      row("retained on " + r.parts[k].part, last.retained[k]);
+    row("in the stream (moving, on the belts)", last.in_stream);
+    row("spilled", last.spilled);
+    row("carried back", last.carried_back);
+    row("residual", last.balance_residual());
+  }
   Report rep;
-  rep.tables = {compare, parts, stations, liner_loads};
+  rep.tables = {findings, compare, parts, balance, stations, liner_loads};
   rep.warnings = sim.warnings();
-  if (r.blocked && r.blockage_cause == "fill level")
-    rep.warnings.push_back(fmt::format("the chute blocks: at t = {:.2f} s ore at rest fills {:.0f} "
-                                       "% of the chute (verify.blockage_fill_fraction); most "
-                                       "retained mass on the {}",
-                                       *r.blockage_time, 100.0 * v.blockage_fill_fraction,
-                                       r.blockage_place));
-  else if (r.blocked)
-    rep.warnings.push_back(fmt::format("the chute blocks: from t = {:.2f} s the outflow stays "
-                                       "below half the inflow while the hold-up grows; most "
-                                       "retained mass on the {}",
-                                       *r.blockage_time, r.blockage_place));
+  for (const auto& line : finding_lines)
+    rep.warnings.push_back(line);
   if (quick)
-    rep.warnings.push_back("--quick: a short run; the steady period may not have been reached");
+    rep.warnings.push_back(fmt::format("--quick: a SMOKE RUN of {:.3g} s that checks the set-up "
+                                       "runs; it verifies nothing (run without --quick, "
+                                       "verify.end_time, for the comparison)",
+                                       end_time));
   if (!options.output_dir.empty())
     dem::write_walls_vtp(std::filesystem::path(options.output_dir) / "liner_loads.vtp",
                          sim.setup().meshes,
@@ -375,7 +431,7 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   rep.summary.push_back(fmt::format("design {}; DEM of {:.0f} kg/s over {:.3g} s{}, {}, "
                                     "dt = {:.3g} s; {}",
                                     design::name_of(d.status), ctx.input.load.mdot, end_time,
-                                    quick ? " (--quick)" : "", sim.contact_law_name(),
+                                    quick ? " (--quick: a smoke run)" : "", sim.contact_law_name(),
                                     sim.time_step(),
                                     r.blocked ? "the chute BLOCKS" : "the chute does not block"));
   for (const auto& p : r.parts)
@@ -402,9 +458,36 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   nlohmann::json verdicts = nlohmann::json::object();
   for (const auto& p : r.parts)
     verdicts[p.part] = p.verdict;
+  nlohmann::json spills = nlohmann::json::array();
+  for (const auto& sp : r.spills)
+    spills.push_back({{"place", sp.place},
+                      {"mass_kg", sp.mass},
+                      {"particles", sp.particles},
+                      {"first_time_s", sp.first_time}});
+  nlohmann::json mass_balance = nlohmann::json::object();
+  if (!r.history.empty()) {
+    const auto& last = r.history.back();
+    nlohmann::json retained = nlohmann::json::object();
+    for (std::size_t k = 0; k < r.parts.size(); ++k)
+      retained[r.parts[k].part] = last.retained[k];
+    mass_balance = {{"inserted_kg", last.mass_inserted},
+                    {"delivered_kg", last.delivered},
+                    {"retained_kg", retained},
+                    {"in_stream_kg", last.in_stream},
+                    {"spilled_kg", last.spilled},
+                    {"carried_back_kg", last.carried_back},
+                    {"residual_kg", last.balance_residual()}};
+  }
   rep.extra_json = {{"verdicts", verdicts},
+                    {"spills", spills},
+                    {"mass_balance", mass_balance},
                     {"blocked", r.blocked},
                     {"blockage_cause", r.blockage_cause},
+                    {"blockage_place", r.blockage_place},
+                    {"steady", r.steady},
+                    {"steady_from", r.steady ? nlohmann::json(r.steady_from) : nlohmann::json()},
+                    {"averaging_window_start", r.window_start},
+                    {"smoke_run", quick},
                     {"peak_fill", r.peak_fill},
                     {"performance",
                      {{"wall_seconds", run.wall_seconds},

@@ -2,7 +2,7 @@
 // vertical section, as a bulk volume at a packing of 0.6, over the section area x chute width;
 // the chute counts as blocked once it reaches verify.blockage_fill_fraction.
 
-#include "tests/support/typical_head_chute.h"
+#include "tests/verification/pipeline/probe_fixture.h"
 #include "verification/verification.h"
 
 #include "dem/simulation.h"
@@ -20,19 +20,7 @@ namespace {
 using namespace chute;
 
 dem::SimulationSetup still_setup() {
-  dem::SimulationSetup s;
-  dem::Material ore;
-  ore.name = "ore";
-  ore.youngs_modulus = 5e6;
-  ore.poisson_ratio = 0.3;
-  ore.density = 2500.0;
-  s.properties.species = {ore};
-  s.properties.interactions.assign(1, dem::Interaction{});
-  s.gravity = {0.0, 0.0, 0.0};
-  s.domain = {{-20.0, -20.0, -5.0}, {20.0, 20.0, 5.0}};
-  s.time_step = 1e-5;
-  s.end_time = 1.0;
-  return s;
+  return testing::free_particles_setup();
 }
 
 } // namespace
@@ -74,7 +62,10 @@ TEST_CASE("fill level: ore at rest inside the chute section over its volume, blo
 
   for (const double threshold : {0.5 * expected, 2.0 * expected}) {
     CAPTURE(threshold);
-    verification::VerificationProbes probes(d, in, chute, 0.1, 0.5, 1.0, section, threshold);
+    verification::VerifySettings settings;
+    settings.rest_speed = 0.1;
+    settings.blockage_fill_fraction = threshold;
+    verification::VerificationProbes probes(d, in, chute, mo, settings, 1.0);
     probes.sample(sim);
     const verification::VerificationResult r = probes.evaluate(std::nullopt);
     REQUIRE(r.history.size() == 1);

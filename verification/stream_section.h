@@ -1,0 +1,66 @@
+#pragma once
+// The stream measured across a station (docs/verification.md "Stream probes"): every particle in
+// a slab across the stream, not only those touching a wall. Mass-weighted mean velocity, the mass
+// flux through the station, and the stream's thickness twice: from the flux (h = mdot /
+// (rho_b V w)) and from the outer envelope of the particles.
+
+#include "dem/particles.h"
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace chute::verification {
+
+/// A station across the stream in the x-y plane: the surface point it starts from, the stream's
+/// direction there (a unit vector) and the slab counted about it.
+struct StreamStation {
+  double x = 0.0, y = 0.0;   ///< surface point (the spoon lip, a point on the belt) [m]
+  double tx = 1.0, ty = 0.0; ///< unit tangent, the stream's direction of travel
+  double half_length = 0.1;  ///< slab |s| <= half_length along the tangent [m]
+  double max_depth = 0.6;    ///< particles with normal distance n in [-R, max_depth] [m]
+  double half_width = 1.0;   ///< |z| <= half_width [m]
+  double rest_speed = 0.1;   ///< slower particles are not the stream [m/s]
+  /// Normal (towards the stream) = the tangent turned +90 deg: (-ty, tx).
+  double nx() const { return -ty; }
+  double ny() const { return tx; }
+};
+
+/// One sample of a station: sums over the particles in its slab.
+struct StreamSample {
+  std::size_t count = 0;
+  double mass = 0.0;       ///< sum m [kg]
+  double momentum_x = 0.0; ///< sum m v_x [kg m/s]
+  double momentum_y = 0.0; ///< sum m v_y [kg m/s]
+  double mass_flow = 0.0;  ///< sum m (v . t) / (2 half_length) [kg/s]
+  double envelope = 0.0;   ///< mass-weighted 95 % quantile of n + R (the outer envelope) [m]
+  double width = 0.0;      ///< z extent of the particles (max z - min z + 2 R_mean) [m]
+};
+
+/// Sums the particles of `p` (owned ones, 0..n_local) that lie in the station's slab and move
+/// faster than its rest speed in its direction (v . t > 0).
+StreamSample measure_stream(const StreamStation& station, const dem::ParticleStore& p);
+
+/// A station's samples averaged over a window.
+struct StreamAverage {
+  std::size_t samples = 0; ///< with particles in the slab
+  double speed = 0.0;      ///< |sum m v| / sum m over all samples [m/s]
+  double direction = 0.0;  ///< atan2(-V_y, V_x): below horizontal [rad]
+  double along = 0.0;      ///< V . t [m/s]
+  double mass_flow = 0.0;  ///< mean over the samples (empty ones count as 0) [kg/s]
+  double width = 0.0;      ///< mean over the samples with particles [m]
+  double envelope = 0.0;   ///< mean over the samples with particles [m]
+  /// mdot / (rho_b (V . t) w): the thickness a stream of bulk density rho_b needs to carry the
+  /// measured flux at the measured speed and width [m].
+  double flux_thickness = 0.0;
+};
+
+/// Averages `samples` (all of the window, empty ones included); nothing when no sample holds
+/// particles. `bulk_density`: rho_b of the stream [kg/m^3]; `width`: the stream width to use, or
+/// nothing for the measured one.
+std::optional<StreamAverage> average_stream(const StreamStation& station,
+                                            const std::vector<StreamSample>& samples,
+                                            double bulk_density,
+                                            std::optional<double> width = std::nullopt);
+
+} // namespace chute::verification
