@@ -5,12 +5,18 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 namespace chute::verification {
 
 StreamSample measure_stream(const StreamStation& st, const dem::ParticleStore& p) {
+  CHUTE_REQUIRE(st.bin_width > 0.0 && st.max_depth > 0.0, "a depth profile");
   StreamSample s;
-  std::vector<std::pair<double, double>> depth_mass; // (n + R, m) of the slab's particles
+  const auto bins = static_cast<std::size_t>(std::ceil(st.max_depth / st.bin_width)) + 1;
+  s.bin_mass.assign(bins, 0.0);
+  s.bin_momentum_x.assign(bins, 0.0);
+  s.bin_momentum_y.assign(bins, 0.0);
+  s.bin_flux.assign(bins, 0.0);
   double z_lo = 1e300, z_hi = -1e300, radius_sum = 0.0;
   for (std::size_t i = 0; i < p.n_local; ++i) {
     const dem::Vec3& x = p.position[i];
@@ -31,7 +37,12 @@ StreamSample measure_stream(const StreamStation& st, const dem::ParticleStore& p
     s.momentum_x += m * v.x;
     s.momentum_y += m * v.y;
     s.mass_flow += m * v_along;
-    depth_mass.emplace_back(normal + R, m);
+    const auto k =
+        std::min(bins - 1, static_cast<std::size_t>(std::max(0.0, normal) / st.bin_width));
+    s.bin_mass[k] += m;
+    s.bin_momentum_x[k] += m * v.x;
+    s.bin_momentum_y[k] += m * v.y;
+    s.bin_flux[k] += m * v_along;
     z_lo = std::min(z_lo, x.z);
     z_hi = std::max(z_hi, x.z);
     radius_sum += R;
@@ -41,17 +52,6 @@ StreamSample measure_stream(const StreamStation& st, const dem::ParticleStore& p
   s.mass_flow /= 2.0 * st.half_length;
   s.width =
       std::min(z_hi - z_lo + 2.0 * radius_sum / static_cast<double>(s.count), 2.0 * st.half_width);
-  // Mass-weighted 95 % quantile: the depth below which 95 % of the slab's mass lies.
-  std::sort(depth_mass.begin(), depth_mass.end());
-  double cumulative = 0.0;
-  s.envelope = depth_mass.back().first;
-  for (const auto& [depth, m] : depth_mass) {
-    cumulative += m;
-    if (cumulative >= 0.95 * s.mass) {
-      s.envelope = depth;
-      break;
-    }
-  }
   return s;
 }
 
@@ -60,28 +60,51 @@ std::optional<StreamAverage> average_stream(const StreamStation& st,
                                             double bulk_density, std::optional<double> width) {
   CHUTE_REQUIRE(bulk_density > 0.0, "a stream bulk density");
   StreamAverage a;
-  double mass = 0.0, px = 0.0, py = 0.0, flow = 0.0, w = 0.0, env = 0.0;
+  std::vector<double> mass, px, py, flux;
+  double w = 0.0, slab_mass = 0.0;
   for (const StreamSample& s : samples) {
-    flow += s.mass_flow;
     if (s.count == 0)
       continue;
     ++a.samples;
-    mass += s.mass;
-    px += s.momentum_x;
-    py += s.momentum_y;
     w += s.width;
-    env += s.envelope;
+    slab_mass += s.mass;
+    if (mass.size() < s.bin_mass.size()) {
+      mass.resize(s.bin_mass.size(), 0.0);
+      px.resize(s.bin_mass.size(), 0.0);
+      py.resize(s.bin_mass.size(), 0.0);
+      flux.resize(s.bin_mass.size(), 0.0);
+    }
+    for (std::size_t k = 0; k < s.bin_mass.size(); ++k) {
+      mass[k] += s.bin_mass[k];
+      px[k] += s.bin_momentum_x[k];
+      py[k] += s.bin_momentum_y[k];
+      flux[k] += s.bin_flux[k];
+    }
   }
-  if (a.samples == 0 || !(mass > 0.0))
+  if (a.samples == 0 || !(slab_mass > 0.0))
     return std::nullopt;
+  // The layer: from the surface through the profile's peak to the first bin under half of it.
+  const std::size_t peak =
+      static_cast<std::size_t>(std::max_element(mass.begin(), mass.end()) - mass.begin());
+  std::size_t edge = peak + 1;
+  while (edge < mass.size() && mass[edge] >= 0.5 * mass[peak])
+    ++edge;
+  double m = 0.0, mx = 0.0, my = 0.0, f = 0.0;
+  for (std::size_t k = 0; k < edge; ++k) {
+    m += mass[k];
+    mx += px[k];
+    my += py[k];
+    f += flux[k];
+  }
   const double n = static_cast<double>(a.samples);
-  const double vx = px / mass, vy = py / mass;
+  const double vx = mx / m, vy = my / m;
   a.speed = std::hypot(vx, vy);
   a.direction = std::atan2(-vy, vx);
   a.along = vx * st.tx + vy * st.ty;
-  a.mass_flow = flow / static_cast<double>(samples.size());
+  a.mass_flow = f / (2.0 * st.half_length) / static_cast<double>(samples.size());
   a.width = width ? *width : w / n;
-  a.envelope = env / n;
+  a.envelope = static_cast<double>(edge) * st.bin_width;
+  a.layer_share = m / slab_mass;
   a.flux_thickness =
       a.along > 0.0 && a.width > 0.0 ? a.mass_flow / (bulk_density * a.along * a.width) : 0.0;
   return a;

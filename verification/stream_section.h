@@ -1,8 +1,10 @@
 #pragma once
 // The stream measured across a station (docs/verification.md "Stream probes"): every particle in
-// a slab across the stream, not only those touching a wall. Mass-weighted mean velocity, the mass
-// flux through the station, and the stream's thickness twice: from the flux (h = mdot /
-// (rho_b V w)) and from the outer envelope of the particles.
+// a slab across the stream, not only those touching a wall, binned by their distance from the
+// surface (a coarse-grained density profile, Weinhart et al. 2012). The stream is the layer from
+// the surface up to where the profile falls below half its peak; above it, ore falling onto the
+// stream is not counted. Mass-weighted mean velocity, the mass flux through the station, and the
+// stream's thickness twice: from the flux (h = mdot / (rho_b V w)) and from the profile's edge.
 
 #include "dem/particles.h"
 
@@ -21,6 +23,7 @@ struct StreamStation {
   double max_depth = 0.6;    ///< particles with normal distance n in [-R, max_depth] [m]
   double half_width = 1.0;   ///< |z| <= half_width [m]
   double rest_speed = 0.1;   ///< slower particles are not the stream [m/s]
+  double bin_width = 0.02;   ///< of the depth profile (one particle diameter) [m]
   /// Normal (towards the stream) = the tangent turned +90 deg: (-ty, tx).
   double nx() const { return -ty; }
   double ny() const { return tx; }
@@ -33,8 +36,10 @@ struct StreamSample {
   double momentum_x = 0.0; ///< sum m v_x [kg m/s]
   double momentum_y = 0.0; ///< sum m v_y [kg m/s]
   double mass_flow = 0.0;  ///< sum m (v . t) / (2 half_length) [kg/s]
-  double envelope = 0.0;   ///< mass-weighted 95 % quantile of n + R (the outer envelope) [m]
   double width = 0.0;      ///< z extent of the particles (max z - min z + 2 R_mean) [m]
+  /// The depth profile: per bin k of centres with n in [k w_b, (k + 1) w_b) (n < 0 in bin 0),
+  /// sum m, sum m v_x, sum m v_y and sum m (v . t).
+  std::vector<double> bin_mass, bin_momentum_x, bin_momentum_y, bin_flux;
 };
 
 /// Sums the particles of `p` (owned ones, 0..n_local) that lie in the station's slab and move
@@ -44,20 +49,23 @@ StreamSample measure_stream(const StreamStation& station, const dem::ParticleSto
 /// A station's samples averaged over a window.
 struct StreamAverage {
   std::size_t samples = 0; ///< with particles in the slab
-  double speed = 0.0;      ///< |sum m v| / sum m over all samples [m/s]
+  double speed = 0.0;      ///< |sum m v| / sum m over the layer of all samples [m/s]
   double direction = 0.0;  ///< atan2(-V_y, V_x): below horizontal [rad]
   double along = 0.0;      ///< V . t [m/s]
-  double mass_flow = 0.0;  ///< mean over the samples (empty ones count as 0) [kg/s]
+  double mass_flow = 0.0;  ///< in the stream layer, mean over the samples (empty ones: 0) [kg/s]
   double width = 0.0;      ///< mean over the samples with particles [m]
-  double envelope = 0.0;   ///< mean over the samples with particles [m]
+  /// The stream layer's edge: the first bin above the profile's peak holding less than half the
+  /// peak's mass (of the window's summed profile) [m].
+  double envelope = 0.0;
+  double layer_share = 0.0; ///< of the slab's mass inside the layer [-]
   /// mdot / (rho_b (V . t) w): the thickness a stream of bulk density rho_b needs to carry the
   /// measured flux at the measured speed and width [m].
   double flux_thickness = 0.0;
 };
 
-/// Averages `samples` (all of the window, empty ones included); nothing when no sample holds
-/// particles. `bulk_density`: rho_b of the stream [kg/m^3]; `width`: the stream width to use, or
-/// nothing for the measured one.
+/// Averages `samples` (all of the window, empty ones included) over the stream layer of their
+/// summed depth profile; nothing when no sample holds particles. `bulk_density`: rho_b of the
+/// stream [kg/m^3]; `width`: the stream width to use, or nothing for the measured one.
 std::optional<StreamAverage> average_stream(const StreamStation& station,
                                             const std::vector<StreamSample>& samples,
                                             double bulk_density,

@@ -321,6 +321,7 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   lip.max_depth = std::max(4.0 * d.exit_thickness, 10.0 * R_max);
   lip.half_width = 0.5 * in.chute_width;
   lip.rest_speed = settings.rest_speed;
+  lip.bin_width = std::max(2.0 * R_max, 0.01);
   // The landing zone on the receiving belt: 0.3 m before the lip to 1 m after it.
   StreamStation& belt = s.belt_station;
   belt.half_length = 0.65;
@@ -329,6 +330,7 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   belt.max_depth = std::max(0.5, d.spoon.y_end - in.receiving.surface_y + 0.2);
   belt.half_width = 0.5 * in.chute_width;
   belt.rest_speed = settings.rest_speed;
+  belt.bin_width = std::max(2.0 * R_max, 0.01);
   // Stations in the free flight between the discharge and the hood.
   const double x0 = std::max(d.discharge.upper.launch.x, d.discharge.lower.launch.x) + 0.05;
   double x1 = d.deflector_entry().x - 0.1;
@@ -687,8 +689,8 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
   };
   add("exit speed at the spoon lip", "m/s", d.exit_speed,
       lip_value([](const StreamAverage& a) { return a.speed; }),
-      "mass-weighted mean velocity of every moving particle in the slab across the stream ending "
-      "at the lip");
+      "mass-weighted mean velocity of every moving particle in the stream layer of the slab across "
+      "the stream ending at the lip");
   add("exit direction below horizontal", "deg", d.exit_angle * deg,
       lip_value([&](const StreamAverage& a) { return a.direction * deg; }),
       "direction of that mean velocity");
@@ -697,10 +699,10 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
       "mass flux / (design stream density x mean speed x measured width)");
   add("stream thickness at the spoon lip (outer envelope)", "mm", 1e3 * d.exit_thickness,
       lip_value([](const StreamAverage& a) { return 1e3 * a.envelope; }),
-      "95 % of the slab's mass lies within it, measured normal to the lip");
+      "depth where the slab's density profile falls below half its peak (bins of one diameter)");
   add("mass flow past the spoon lip", "kg/s", r.inflow_rate,
       lip_value([](const StreamAverage& a) { return a.mass_flow; }),
-      "sum m (v . t) / slab length in the lip slab");
+      "sum m (v . t) / slab length over the stream layer at the lip");
   add("speed along the receiving belt at landing", "m/s", d.exit_speed_along_belt,
       belt ? std::optional<double>(belt->along) : std::nullopt,
       "mass-weighted mean v_x of every moving particle from 0.3 m before to 1 m after the lip");
