@@ -53,6 +53,8 @@ struct Nearest {
   dem::ParticleId id = 0;
   double distance = 0.0; ///< [m]
   std::size_t part = 0;
+  std::size_t triangle = 0;            ///< in the part
+  double px = 0.0, py = 0.0, pz = 0.0; ///< the nearest surface point [m]
 };
 
 /// Every rank's nearest surfaces on rank 0, sorted by particle id as gather_particles() sorts the
@@ -272,7 +274,14 @@ struct VerificationProbes::State {
   std::vector<std::pair<double, double>> snapshot;
   double particle_diameter = 0.0;
   double largest_particle_mass = 0.0; ///< seen so far [kg]
-  double section_volume = 0.0;        ///< section area x the chute width [m^3]
+  // Slip of the particles touching each wall triangle (the whole assembly's numbering) over the
+  // liner-loads window, for the wear indicator.
+  std::vector<std::size_t> triangle_offset; ///< of each part
+  std::vector<std::optional<geometry::SurfaceVelocity>> part_velocity;
+  std::vector<double> slip_sum;
+  std::vector<std::size_t> slip_count;
+  double loads_from = 0.0;
+  double section_volume = 0.0; ///< section area x the chute width [m^3]
   double blockage_fill = 0.5;
 
   State(const design::HeadChuteDesign& d_, const design::HeadChuteInput& in_,
@@ -293,6 +302,14 @@ struct VerificationProbes::State {
           liners.push_back(k);
     for (const std::size_t k : liners)
       liner_names.push_back(part_names[k]);
+    std::size_t triangles = 0;
+    for (const auto& p : chute.parts) {
+      triangle_offset.push_back(triangles);
+      triangles += p.triangles.size();
+      part_velocity.push_back(p.surface_velocity);
+    }
+    slip_sum.assign(triangles, 0.0);
+    slip_count.assign(triangles, 0);
     R_s = in.pulley.R_h + in.pulley.t_belt;
   }
 };
@@ -310,6 +327,7 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   s.blockage_fill = settings.blockage_fill_fraction;
   s.rest_speed = settings.rest_speed;
   s.end_time = end_time;
+  s.loads_from = liner_loads_from(end_time);
   const double R_max = settings.sizes.empty() ? 0.0 : largest_radius(settings.sizes);
   // The lip station: a slab across the stream ending at the lip, along the lip's slope.
   StreamStation& lip = s.lip_station;
@@ -354,6 +372,19 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
 
 VerificationProbes::~VerificationProbes() = default;
 
+double liner_loads_from(double end_time) {
+  return 0.5 * end_time;
+}
+
+std::vector<double> VerificationProbes::slip_speeds() const {
+  const State& s = *state_;
+  std::vector<double> out(s.slip_sum.size(), 0.0);
+  for (std::size_t k = 0; k < out.size(); ++k)
+    if (s.slip_count[k] > 0)
+      out[k] = s.slip_sum[k] / static_cast<double>(s.slip_count[k]);
+  return out;
+}
+
 void VerificationProbes::sample(const dem::Simulation& sim) {
   State& s = *state_;
   // Parallel runs: the probes look at every rank's particles, gathered on rank 0 (collective).
@@ -367,7 +398,8 @@ void VerificationProbes::sample(const dem::Simulation& sim) {
     // The probes below read the surface only within 1.5 R (touching: gap < 0.1 R; the envelope
     // stations: gap > 0.5 R), so farther particles skip the exact query.
     const auto cp = s.tree.closest_within({x.x, x.y, x.z}, 1.5 * own.radius[i]);
-    nearest[i] = cp ? Nearest{own.id[i], cp->distance, cp->part}
+    nearest[i] = cp ? Nearest{own.id[i],    cp->distance, cp->part,    cp->triangle,
+                              cp->point[0], cp->point[1], cp->point[2]}
                     : Nearest{own.id[i], std::numeric_limits<double>::infinity(), no_part};
   }
   dem::ParticleStore gathered;
@@ -415,6 +447,24 @@ void VerificationProbes::sample(const dem::Simulation& sim) {
       ts.fill += (4.0 / 3.0) * std::numbers::pi * R * R * R / random_packing;
     if (touching && cp.part == s.hood)
       s.reached_hood.insert(id);
+    // Slip at the contact point: v + w x (-R n) less the wall's surface velocity, its part along
+    // the wall (n from the wall to the centre).
+    if (touching && ts.t >= s.loads_from && cp.distance > 0.0 &&
+        cp.part < s.triangle_offset.size()) {
+      const dem::Vec3 n{(x.x - cp.px) / cp.distance, (x.y - cp.py) / cp.distance,
+                        (x.z - cp.pz) / cp.distance};
+      const dem::Vec3 arm{-R * n.x, -R * n.y, -R * n.z};
+      dem::Vec3 slip = v + dem::cross(p.angular_velocity[i], arm);
+      if (const auto& sv = s.part_velocity[cp.part]) {
+        const auto w = sv->at({cp.px, cp.py, cp.pz});
+        slip = {slip.x - w[0], slip.y - w[1], slip.z - w[2]};
+      }
+      const double vn = dem::dot(slip, n);
+      const dem::Vec3 tangential{slip.x - vn * n.x, slip.y - vn * n.y, slip.z - vn * n.z};
+      const std::size_t tri = s.triangle_offset[cp.part] + cp.triangle;
+      s.slip_sum[tri] += dem::norm(tangential);
+      ++s.slip_count[tri];
+    }
 
     // The particle's class (docs/verification.md "Mass balance"): carried back and escaped stick
     // once given; otherwise retained on a liner part, or in the stream.

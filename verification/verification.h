@@ -106,6 +106,10 @@ struct VerificationResult {
   std::vector<std::pair<double, double>> snapshot;
 };
 
+/// The liner loads and the slip for the wear indicator are integrated from this time: the second
+/// half of the run (the steady window is found only after it) [s].
+double liner_loads_from(double end_time);
+
 class VerificationProbes {
 public:
   /// `mesh`: the options `chute` was meshed with (for the chute's section, the fill level's
@@ -120,6 +124,9 @@ public:
 
   void sample(const dem::Simulation& sim);
   VerificationResult evaluate(std::optional<double> predicted_carry_back) const;
+  /// Per wall triangle of the chute (its parts in order, triangles in part order): the mean slip
+  /// speed of the particles touching it, over the samples from liner_loads_from() [m/s].
+  std::vector<double> slip_speeds() const;
 
 private:
   struct State;

@@ -1,3 +1,4 @@
+#include "verification/liner_loads.h"
 #include "verification/verification.h"
 
 #include "app/case_file.h"
@@ -145,34 +146,6 @@ std::string mass_svg(const VerificationResult& r) {
   return plot.render();
 }
 
-/// Mean pressure and shear stress on every wall triangle over the loads' duration [Pa].
-struct LinerStress {
-  std::vector<double> pressure, shear;
-  std::vector<double> area; ///< of each triangle [m^2]
-};
-
-LinerStress liner_stress(const std::vector<dem::MeshWall>& walls,
-                         const dem::Simulation::WallLoads& loads) {
-  LinerStress out;
-  std::size_t t = 0;
-  for (const dem::MeshWall& w : walls)
-    for (const auto& tri : w.mesh.triangles) {
-      const auto& a = w.mesh.vertices[tri[0]];
-      const auto& b = w.mesh.vertices[tri[1]];
-      const auto& c = w.mesh.vertices[tri[2]];
-      const dem::Vec3 ab{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-      const dem::Vec3 ac{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      const double area = 0.5 * dem::norm(dem::cross(ab, ac));
-      const double per = loads.duration > 0.0 && area > 0.0 ? 1.0 / (loads.duration * area) : 0.0;
-      out.area.push_back(area);
-      // Not tracked (no steady period reached): no loads to show.
-      out.pressure.push_back(t < loads.normal_impulse.size() ? loads.normal_impulse[t] * per : 0.0);
-      out.shear.push_back(t < loads.shear_impulse.size() ? loads.shear_impulse[t] * per : 0.0);
-      ++t;
-    }
-  return out;
-}
-
 /// `chute verify` serial (comm null) or on every rank of `comm`: the design and meshing run on
 /// every rank (milliseconds, identical), the DEM is domain-decomposed, the probes gather the
 /// particles on rank 0, and rank 0 alone prints and writes. Input errors are collective.
@@ -284,7 +257,12 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     std::cerr << dem::decomposition_summary(run.final, comm->size()) << '\n';
   const VerificationResult r = probes.evaluate(
       ctx.carry_back ? std::optional<double>(ctx.carry_back->carry_back_rate) : std::nullopt);
-  const LinerStress stress = liner_stress(sim.setup().meshes, loads);
+  // The walls are the chute's parts in order (verification_setup), so the probes' per-triangle
+  // slip lines up with the loads.
+  const verification::TriangleLoads stress =
+      verification::triangle_loads(sim.setup().meshes, loads, probes.slip_speeds());
+  const std::vector<verification::PartLoads> part_loads =
+      verification::part_loads(sim.setup().meshes, stress);
 
   Table compare("comparison", "Design prediction against the DEM",
                 {Column("quantity", "quantity"), Column("unit", "unit"),
@@ -316,34 +294,30 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     stations.add_row({st.x, number_or_empty(st.lower), number_or_empty(st.sim_low),
                       number_or_empty(st.centroid), number_or_empty(st.sim_mean),
                       number_or_empty(st.upper), number_or_empty(st.sim_high)});
-  // Liner loads per part over the steady period (impact pressure and shear as cell data in
-  // liner_loads.vtp); the design's peak stream pressure on hood and spoon for comparison.
+  // Liner loads per part over the second half (pressure, shear, slip and the Archard indicator as
+  // cell data in liner_loads.vtp): area-weighted percentiles over the loaded triangles, and the
+  // design's peak stream pressure on hood and spoon beside them.
+  const auto kpa = [](const char* key, const char* title) {
+    return Column(key, title, units::Dimension::stress, "kPa", Provenance::derived);
+  };
   Table liner_loads(
-      "liner_loads", "Pressure and shear on the liners over the steady period (DEM)",
-      {Column("part", "part"),
-       Column("mean_pressure", "mean pressure", units::Dimension::stress, "kPa",
-              Provenance::derived),
-       Column("max_pressure", "max pressure", units::Dimension::stress, "kPa", Provenance::derived),
-       Column("max_shear", "max shear", units::Dimension::stress, "kPa", Provenance::derived),
-       Column("design_pressure", "design peak", units::Dimension::stress, "kPa",
-              Provenance::derived)});
-  {
-    std::size_t t = 0;
-    for (const dem::MeshWall& w : sim.setup().meshes) {
-      double sum = 0.0, area = 0.0, p_max = 0.0, s_max = 0.0;
-      for (std::size_t k = 0; k < w.mesh.triangles.size(); ++k, ++t) {
-        const double A = stress.area[t];
-        if (stress.pressure[t] > 0.0) {
-          sum += stress.pressure[t] * A;
-          area += A;
-        }
-        p_max = std::max(p_max, stress.pressure[t]);
-        s_max = std::max(s_max, stress.shear[t]);
-      }
-      const bool liner = w.mesh.part == d.deflector_part() || w.mesh.part == "spoon";
-      liner_loads.add_row({w.mesh.part, area > 0.0 ? Cell(sum / area) : Cell(std::monostate{}),
-                           p_max, s_max, liner ? Cell(d.max_pressure) : Cell(std::monostate{})});
-    }
+      "liner_loads",
+      "Pressure and shear on the liners over the second half (DEM), percentiles over "
+      "the loaded triangles by area",
+      {Column("part", "part"), kpa("mean_pressure", "mean pressure"), kpa("pressure_p50", "p50"),
+       kpa("pressure_p95", "p95"), kpa("pressure_p99", "p99"), kpa("max_pressure", "max"),
+       kpa("shear_p50", "shear p50"), kpa("shear_p95", "shear p95"), kpa("shear_p99", "shear p99"),
+       Column("archard_p99", "p v_slip p99 [W/m2]", std::nullopt, "", Provenance::derived),
+       kpa("design_pressure", "design peak")});
+  for (const auto& pl : part_loads) {
+    const bool liner = pl.part == d.deflector_part() || pl.part == "spoon";
+    const bool loaded = pl.loaded_area > 0.0;
+    const auto or_empty = [&](double x) { return loaded ? Cell(x) : Cell(std::monostate{}); };
+    liner_loads.add_row({pl.part, or_empty(pl.mean_pressure), or_empty(pl.pressure_p50),
+                         or_empty(pl.pressure_p95), or_empty(pl.pressure_p99), pl.max_pressure,
+                         or_empty(pl.shear_p50), or_empty(pl.shear_p95), or_empty(pl.shear_p99),
+                         or_empty(pl.archard_p99),
+                         liner ? Cell(d.max_pressure) : Cell(std::monostate{})});
   }
   // Findings: blockage, spillage, steady state and the mass balance, each in one line of the text
   // report and a row of the findings table (text, JSON, HTML).
@@ -421,7 +395,10 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   if (!options.output_dir.empty())
     dem::write_walls_vtp(std::filesystem::path(options.output_dir) / "liner_loads.vtp",
                          sim.setup().meshes,
-                         {{"pressure_Pa", stress.pressure}, {"shear_Pa", stress.shear}});
+                         {{"pressure_Pa", stress.pressure},
+                          {"shear_Pa", stress.shear},
+                          {"slip_speed_m_per_s", stress.slip_speed},
+                          {"archard_p_vslip_W_per_m2", stress.archard}});
   rep.files = {{"verify_profile.svg", profile_svg(d, r)},
                {"verify_mass.svg", mass_svg(r)},
                {"verify_history.csv", history_csv(r, r.parts)}};

@@ -1,0 +1,49 @@
+#pragma once
+// Liner loads over a window (docs/verification.md "Liner loads and wear"): per wall triangle the
+// mean pressure and shear stress from the contact impulses it took, the mean slip speed of the
+// particles touching it, and an Archard-type abrasive wear indicator p x v_slip; per part the
+// area-weighted percentiles p50, p95, p99 over the loaded triangles.
+
+#include "dem/setup.h"
+#include "dem/simulation.h"
+
+#include <string>
+#include <vector>
+
+namespace chute::verification {
+
+/// Per triangle of the walls, in the walls' order (the order of Simulation::WallLoads).
+struct TriangleLoads {
+  std::vector<double> area;       ///< [m^2]
+  std::vector<double> pressure;   ///< normal impulse / (duration x area) [Pa]
+  std::vector<double> shear;      ///< tangential impulse / (duration x area) [Pa]
+  std::vector<double> slip_speed; ///< mean contact slip speed of the particles on it [m/s]
+  /// Archard indicator p x v_slip [W/m^2 = Pa m/s]: times k / H (wear coefficient over the
+  /// liner's hardness [1/Pa]) it is the wear depth rate [m/s].
+  std::vector<double> archard;
+};
+
+/// `slip_speed`: per triangle (VerificationProbes::slip_speeds), or empty for none.
+TriangleLoads triangle_loads(const std::vector<dem::MeshWall>& walls,
+                             const dem::Simulation::WallLoads& loads,
+                             const std::vector<double>& slip_speed);
+
+struct PartLoads {
+  std::string part;
+  double loaded_area = 0.0;   ///< of the triangles with pressure > 0 [m^2]
+  double mean_pressure = 0.0; ///< area-weighted over the loaded triangles [Pa]
+  double pressure_p50 = 0.0, pressure_p95 = 0.0, pressure_p99 = 0.0; ///< [Pa]
+  double shear_p50 = 0.0, shear_p95 = 0.0, shear_p99 = 0.0;          ///< [Pa]
+  double max_pressure = 0.0, max_shear = 0.0;                        ///< [Pa]
+  double archard_p99 = 0.0, archard_max = 0.0;                       ///< [W/m^2]
+};
+
+/// The percentiles of each wall's loaded triangles, area-weighted.
+std::vector<PartLoads> part_loads(const std::vector<dem::MeshWall>& walls,
+                                  const TriangleLoads& loads);
+
+/// The q-quantile (0..1) of `values` weighted by `weights`: the smallest value below which at
+/// least a fraction q of the total weight lies; 0 for an empty sample.
+double weighted_quantile(std::vector<double> values, std::vector<double> weights, double q);
+
+} // namespace chute::verification
