@@ -197,3 +197,49 @@ TEST_CASE("blockage with no ore at rest on any liner part names no part") {
     CHECK(p.verdict == "self-cleaning");
   }
 }
+
+TEST_CASE("slip per triangle: a sphere sliding along the hood slips at its speed, one rolling "
+          "without slip at none") {
+  // Along z the hood is straight (an extrusion), so a sphere touching it and moving in z stays
+  // touching. Sliding at 1 m/s without spin: slip 1 m/s. Rolling: w = (n x v) / R makes the
+  // contact point's velocity v + w x (-R n) = v - (n x v) x n = 0 (v normal to n).
+  const testing::ProbeFixture f;
+  const auto hood = f.d.hood.points(0.05);
+  const design::Point2 on = hood[hood.size() / 2];
+  const design::Point2 centre{f.d.hood.centre_x, f.d.hood.centre_y};
+  const double R = 0.05;
+  for (const bool rolling : {false, true}) {
+    CAPTURE(rolling);
+    dem::Simulation sim(testing::free_particles_setup(1e-4));
+    const dem::Vec3 x = touching(part_named(f.chute, "hood"), on, -0.4, centre, R);
+    const geometry::MeshDistance tree(part_named(f.chute, "hood"));
+    const auto cp = tree.closest({x.x, x.y, x.z});
+    const dem::Vec3 n{(x.x - cp.point[0]) / R, (x.y - cp.point[1]) / R, (x.z - cp.point[2]) / R};
+    const dem::Vec3 v{0.0, 0.0, 1.0};
+    const dem::Vec3 w = rolling ? dem::cross(n, v) * (1.0 / R) : dem::Vec3{};
+    sim.add_particle(0, R, x, v, w);
+    verification::VerifySettings settings;
+    verification::VerificationProbes probes(f.d, f.in, f.chute, f.mo, settings, 0.2);
+    for (int k = 0; k <= 4; ++k) { // samples at 0, 0.05, ..., 0.2 s; slip counted from 0.1 s
+      sim.run_until(0.05 * k);
+      probes.sample(sim);
+    }
+    const std::vector<double> slip = probes.slip_speeds();
+    std::size_t triangles = 0;
+    for (const auto& p : f.chute.parts)
+      triangles += p.triangles.size();
+    REQUIRE(slip.size() == triangles);
+    double largest = 0.0;
+    std::size_t touched = 0;
+    for (const double s : slip) {
+      largest = std::max(largest, s);
+      touched += s > 0.0 ? 1 : 0;
+    }
+    if (rolling)
+      CHECK(largest < 1e-9);
+    else {
+      CHECK(largest == doctest::Approx(1.0).epsilon(1e-6));
+      CHECK(touched >= 1);
+    }
+  }
+}
