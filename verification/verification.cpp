@@ -543,7 +543,7 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
   // Steady state: MSER-5 and the drift check on the outflow rate and the stream probes' series
   // (steady_state.h); the window is the latest onset of them all.
   {
-    std::vector<double> t_out, q_out, t_lip, lip_flow, lip_speed, t_belt, belt_speed;
+    std::vector<double> t_out, q_out, t_lip, lip_flow, t_lip_speed, lip_speed, belt_speed;
     for (std::size_t k = 1; k < n_samples; ++k) {
       const auto& a = s.history[k - 1];
       const auto& b = s.history[k];
@@ -558,7 +558,7 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
       lip_flow.push_back(lip.mass_flow);
       if (lip.count > 0) {
         lip_speed.push_back(std::hypot(lip.momentum_x, lip.momentum_y) / lip.mass);
-        t_belt.push_back(s.history[k].t);
+        t_lip_speed.push_back(s.history[k].t);
       }
     }
     std::vector<double> t_belt_speed;
@@ -572,7 +572,7 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
     const std::vector<std::pair<std::string, SteadyWindow>> series = {
         {"outflow", detect_steady(t_out, q_out, flow)},
         {"mass flow at the lip", detect_steady(t_lip, lip_flow, flow)},
-        {"speed at the lip", detect_steady(t_belt, lip_speed)},
+        {"speed at the lip", detect_steady(t_lip_speed, lip_speed)},
         {"speed on the receiving belt", detect_steady(t_belt_speed, belt_speed)}};
     r.steady = true;
     std::vector<std::string> not_steady;
