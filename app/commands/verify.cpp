@@ -1,3 +1,6 @@
+#include "verification/liner_loads.h"
+#include "verification/verification.h"
+
 #include "app/case_file.h"
 #include "app/commands/commands.h"
 #include "app/commands/design_input.h"
@@ -5,7 +8,6 @@
 #include "app/report/input_tables.h"
 #include "app/report/quantity_table.h"
 #include "app/report/svg_plot.h"
-#include "app/verify/verification.h"
 #include "core/errors.h"
 #include "dem/io/liggghts_export.h"
 #include "dem/io/vtk.h"
@@ -26,6 +28,10 @@
 namespace chute::app {
 namespace {
 
+using verification::PartVerdict;
+using verification::VerificationProbes;
+using verification::VerificationResult;
+
 Cell number_or_empty(const std::optional<double>& v) {
   return v ? Cell(*v) : Cell(std::monostate{});
 }
@@ -35,13 +41,14 @@ std::string history_csv(const VerificationResult& r, const std::vector<PartVerdi
   out << "time [s],mass_inserted [kg],mass_out [kg],mass_in_domain [kg],fill [-]";
   for (const auto& p : parts)
     out << ",retained_" << p.part << " [kg]";
-  out << "\n";
+  out << ",delivered [kg],in_stream [kg],spilled [kg],carried_back [kg],balance_residual [kg]\n";
   for (const auto& h : r.history) {
-    out << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}", h.t, h.mass_inserted, h.mass_out,
+    out << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.6g}", h.t, h.mass_inserted, h.mass_out,
                        h.mass_in_domain, h.fill);
     for (const double m : h.retained)
-      out << fmt::format(",{:.6g}", m);
-    out << "\n";
+      out << fmt::format(",{:.9g}", m);
+    out << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.3g}\n", h.delivered, h.in_stream, h.spilled,
+                       h.carried_back, h.balance_residual());
   }
   return out.str();
 }
@@ -139,34 +146,6 @@ std::string mass_svg(const VerificationResult& r) {
   return plot.render();
 }
 
-/// Mean pressure and shear stress on every wall triangle over the loads' duration [Pa].
-struct LinerStress {
-  std::vector<double> pressure, shear;
-  std::vector<double> area; ///< of each triangle [m^2]
-};
-
-LinerStress liner_stress(const std::vector<dem::MeshWall>& walls,
-                         const dem::Simulation::WallLoads& loads) {
-  LinerStress out;
-  std::size_t t = 0;
-  for (const dem::MeshWall& w : walls)
-    for (const auto& tri : w.mesh.triangles) {
-      const auto& a = w.mesh.vertices[tri[0]];
-      const auto& b = w.mesh.vertices[tri[1]];
-      const auto& c = w.mesh.vertices[tri[2]];
-      const dem::Vec3 ab{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-      const dem::Vec3 ac{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      const double area = 0.5 * dem::norm(dem::cross(ab, ac));
-      const double per = loads.duration > 0.0 && area > 0.0 ? 1.0 / (loads.duration * area) : 0.0;
-      out.area.push_back(area);
-      // Not tracked (no steady period reached): no loads to show.
-      out.pressure.push_back(t < loads.normal_impulse.size() ? loads.normal_impulse[t] * per : 0.0);
-      out.shear.push_back(t < loads.shear_impulse.size() ? loads.shear_impulse[t] * per : 0.0);
-      ++t;
-    }
-  return out;
-}
-
 /// `chute verify` serial (comm null) or on every rank of `comm`: the design and meshing run on
 /// every rank (milliseconds, identical), the DEM is domain-decomposed, the probes gather the
 /// particles on rank 0, and rank 0 alone prints and writes. Input errors are collective.
@@ -222,7 +201,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   const double end_time = quick ? v.quick_end_time : v.end_time;
   std::optional<dem::SimulationSetup> setup;
   on_every_rank([&] {
-    setup.emplace(verification_setup(c, d, ctx.input, chute, end_time));
+    CHUTE_REQUIRE(c.dem, "verify needs the dem section");
+    setup.emplace(verification::verification_setup(*c.dem, v, d, ctx.input, chute, end_time));
     // The step-count limit (dem/insertion/time_step.h) names the key the end time came from.
     setup->end_time_key = quick ? "verify.quick_end_time" : "verify.end_time";
   });
@@ -244,12 +224,10 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     }
     return 0;
   }
-  // The stream needs the feed-belt run, the flight and the chute to reach the belt: the second
-  // half of the run is taken as the steady period.
+  // The liner loads are integrated over the second half of the run (the steady window the
+  // probes find afterwards is not known while it runs).
   const double steady_from = 0.5 * end_time;
-  VerificationProbes probes(d, ctx.input, chute, v.rest_speed, steady_from, end_time,
-                            geometry::side_wall_outline(d, ctx.input, mo, 0.02),
-                            v.blockage_fill_fraction);
+  VerificationProbes probes(d, ctx.input, chute, mo, v, end_time);
   if (root)
     std::cerr << fmt::format("verify: DEM of {:.0f} kg/s over {:.3g} s, {}, dt = {:.3g} s{}\n",
                              ctx.input.load.mdot, end_time, sim.contact_law_name(), sim.time_step(),
@@ -279,7 +257,12 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     std::cerr << dem::decomposition_summary(run.final, comm->size()) << '\n';
   const VerificationResult r = probes.evaluate(
       ctx.carry_back ? std::optional<double>(ctx.carry_back->carry_back_rate) : std::nullopt);
-  const LinerStress stress = liner_stress(sim.setup().meshes, loads);
+  // The walls are the chute's parts in order (verification_setup), so the probes' per-triangle
+  // slip lines up with the loads.
+  const verification::TriangleLoads stress =
+      verification::triangle_loads(sim.setup().meshes, loads, probes.slip_speeds());
+  const std::vector<verification::PartLoads> part_loads =
+      verification::part_loads(sim.setup().meshes, stress);
 
   Table compare("comparison", "Design prediction against the DEM",
                 {Column("quantity", "quantity"), Column("unit", "unit"),
@@ -311,55 +294,111 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     stations.add_row({st.x, number_or_empty(st.lower), number_or_empty(st.sim_low),
                       number_or_empty(st.centroid), number_or_empty(st.sim_mean),
                       number_or_empty(st.upper), number_or_empty(st.sim_high)});
-  // Liner loads per part over the steady period (impact pressure and shear as cell data in
-  // liner_loads.vtp); the design's peak stream pressure on hood and spoon for comparison.
+  // Liner loads per part over the second half (pressure, shear, slip and the Archard indicator as
+  // cell data in liner_loads.vtp): area-weighted percentiles over the loaded triangles, and the
+  // design's peak stream pressure on hood and spoon beside them.
+  const auto kpa = [](const char* key, const char* title) {
+    return Column(key, title, units::Dimension::stress, "kPa", Provenance::derived);
+  };
   Table liner_loads(
-      "liner_loads", "Pressure and shear on the liners over the steady period (DEM)",
-      {Column("part", "part"),
-       Column("mean_pressure", "mean pressure", units::Dimension::stress, "kPa",
-              Provenance::derived),
-       Column("max_pressure", "max pressure", units::Dimension::stress, "kPa", Provenance::derived),
-       Column("max_shear", "max shear", units::Dimension::stress, "kPa", Provenance::derived),
-       Column("design_pressure", "design peak", units::Dimension::stress, "kPa",
-              Provenance::derived)});
-  {
-    std::size_t t = 0;
-    for (const dem::MeshWall& w : sim.setup().meshes) {
-      double sum = 0.0, area = 0.0, p_max = 0.0, s_max = 0.0;
-      for (std::size_t k = 0; k < w.mesh.triangles.size(); ++k, ++t) {
-        const double A = stress.area[t];
-        if (stress.pressure[t] > 0.0) {
-          sum += stress.pressure[t] * A;
-          area += A;
-        }
-        p_max = std::max(p_max, stress.pressure[t]);
-        s_max = std::max(s_max, stress.shear[t]);
-      }
-      const bool liner = w.mesh.part == d.deflector_part() || w.mesh.part == "spoon";
-      liner_loads.add_row({w.mesh.part, area > 0.0 ? Cell(sum / area) : Cell(std::monostate{}),
-                           p_max, s_max, liner ? Cell(d.max_pressure) : Cell(std::monostate{})});
-    }
+      "liner_loads",
+      "Pressure and shear on the liners over the second half (DEM), percentiles over "
+      "the loaded triangles by area",
+      {Column("part", "part"), kpa("mean_pressure", "mean pressure"), kpa("pressure_p50", "p50"),
+       kpa("pressure_p95", "p95"), kpa("pressure_p99", "p99"), kpa("max_pressure", "max"),
+       kpa("shear_p50", "shear p50"), kpa("shear_p95", "shear p95"), kpa("shear_p99", "shear p99"),
+       Column("archard_p99", "p v_slip p99 [W/m2]", std::nullopt, "", Provenance::derived),
+       kpa("design_pressure", "design peak")});
+  for (const auto& pl : part_loads) {
+    const bool liner = pl.part == d.deflector_part() || pl.part == "spoon";
+    const bool loaded = pl.loaded_area > 0.0;
+    const auto or_empty = [&](double x) { return loaded ? Cell(x) : Cell(std::monostate{}); };
+    liner_loads.add_row({pl.part, or_empty(pl.mean_pressure), or_empty(pl.pressure_p50),
+                         or_empty(pl.pressure_p95), or_empty(pl.pressure_p99), pl.max_pressure,
+                         or_empty(pl.shear_p50), or_empty(pl.shear_p95), or_empty(pl.shear_p99),
+                         or_empty(pl.archard_p99),
+                         liner ? Cell(d.max_pressure) : Cell(std::monostate{})});
+  }
+  // Findings: blockage, spillage, steady state and the mass balance, each in one line of the text
+  // report and a row of the findings table (text, JSON, HTML).
+  Table findings("findings", "Findings (DEM)",
+                 {Column("finding", "finding"), Column("place", "where"),
+                  Column("mass", "mass", units::Dimension::mass, "kg", Provenance::derived),
+                  Column("time", "from", units::Dimension::time, "s", Provenance::derived),
+                  Column("note", "note")});
+  std::vector<std::string> finding_lines;
+  const std::string held_where =
+      r.blockage_place.empty()
+          ? std::string("no liner part holds ore at rest: the hold-up is in the moving stream")
+          : fmt::format("most retained mass on the {} ({:.1f} kg)", r.blockage_place,
+                        r.blockage_place_mass);
+  if (r.blocked) {
+    const std::string how =
+        r.blockage_cause == "fill level"
+            ? fmt::format("ore at rest fills {:.0f} % of the chute (verify.blockage_fill_fraction)",
+                          100.0 * v.blockage_fill_fraction)
+            : std::string("the outflow stays below half the inflow while the hold-up grows");
+    finding_lines.push_back(fmt::format("the chute BLOCKS from t = {:.2f} s: {}; {}",
+                                        *r.blockage_time, how, held_where));
+    findings.add_row({std::string("blocks"),
+                      r.blockage_place.empty() ? std::string("the stream") : r.blockage_place,
+                      r.blockage_place_mass, *r.blockage_time, how});
+  } else
+    findings.add_row({std::string("does not block"), std::string("-"), Cell(std::monostate{}),
+                      Cell(std::monostate{}),
+                      fmt::format("peak fill level {:.1f} %", 100.0 * r.peak_fill)});
+  for (const auto& sp : r.spills) {
+    finding_lines.push_back(fmt::format("the chute SPILLS {} : {:.1f} kg ({} particles) from "
+                                        "t = {:.2f} s",
+                                        sp.place, sp.mass, sp.particles, sp.first_time));
+    findings.add_row({std::string("spills"), sp.place, sp.mass, sp.first_time,
+                      fmt::format("{} particles left the chute's envelope here", sp.particles)});
+  }
+  findings.add_row({std::string(r.steady ? "steady" : "not steady"), std::string("-"),
+                    Cell(std::monostate{}), r.steady ? Cell(r.steady_from) : Cell(std::monostate{}),
+                    r.steady_note});
+  finding_lines.push_back(r.steady_note);
+  if (!r.history.empty()) {
+    const auto& last = r.history.back();
+    findings.add_row({std::string("mass balance"), std::string("-"), last.balance_residual(),
+                      last.t,
+                      "inserted - (delivered + retained + in the stream + spilled + carried "
+                      "back) at the end"});
+  }
+  Table balance("mass_balance", "Mass balance at the end of the run (DEM)",
+                {Column("class", "class"),
+                 Column("mass", "mass", units::Dimension::mass, "kg", Provenance::derived),
+                 Column("share", "share of inserted", std::nullopt, "", Provenance::derived)});
+  if (!r.history.empty()) {
+    const auto& last = r.history.back();
+    const double in = last.mass_inserted > 0.0 ? last.mass_inserted : 1.0;
+    const auto row = [&](const std::string& name, double m) { balance.add_row({name, m, m / in}); };
+    row("inserted", last.mass_inserted);
+    row("delivered (left the domain)", last.delivered);
+    for (std::size_t k = 0; k < r.parts.size(); ++k)
+      row("retained on " + r.parts[k].part, last.retained[k]);
+    row("in the stream (moving, on the belts)", last.in_stream);
+    row("spilled", last.spilled);
+    row("carried back", last.carried_back);
+    row("residual", last.balance_residual());
   }
   Report rep;
-  rep.tables = {compare, parts, stations, liner_loads};
+  rep.tables = {findings, compare, parts, balance, stations, liner_loads};
   rep.warnings = sim.warnings();
-  if (r.blocked && r.blockage_cause == "fill level")
-    rep.warnings.push_back(fmt::format("the chute blocks: at t = {:.2f} s ore at rest fills {:.0f} "
-                                       "% of the chute (verify.blockage_fill_fraction); most "
-                                       "retained mass on the {}",
-                                       *r.blockage_time, 100.0 * v.blockage_fill_fraction,
-                                       r.blockage_place));
-  else if (r.blocked)
-    rep.warnings.push_back(fmt::format("the chute blocks: from t = {:.2f} s the outflow stays "
-                                       "below half the inflow while the hold-up grows; most "
-                                       "retained mass on the {}",
-                                       *r.blockage_time, r.blockage_place));
+  for (const auto& line : finding_lines)
+    rep.warnings.push_back(line);
   if (quick)
-    rep.warnings.push_back("--quick: a short run; the steady period may not have been reached");
+    rep.warnings.push_back(fmt::format("--quick: a SMOKE RUN of {:.3g} s that checks the set-up "
+                                       "runs; it verifies nothing (run without --quick, "
+                                       "verify.end_time, for the comparison)",
+                                       end_time));
   if (!options.output_dir.empty())
     dem::write_walls_vtp(std::filesystem::path(options.output_dir) / "liner_loads.vtp",
                          sim.setup().meshes,
-                         {{"pressure_Pa", stress.pressure}, {"shear_Pa", stress.shear}});
+                         {{"pressure_Pa", stress.pressure},
+                          {"shear_Pa", stress.shear},
+                          {"slip_speed_m_per_s", stress.slip_speed},
+                          {"archard_p_vslip_W_per_m2", stress.archard}});
   rep.files = {{"verify_profile.svg", profile_svg(d, r)},
                {"verify_mass.svg", mass_svg(r)},
                {"verify_history.csv", history_csv(r, r.parts)}};
@@ -369,7 +408,7 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   rep.summary.push_back(fmt::format("design {}; DEM of {:.0f} kg/s over {:.3g} s{}, {}, "
                                     "dt = {:.3g} s; {}",
                                     design::name_of(d.status), ctx.input.load.mdot, end_time,
-                                    quick ? " (--quick)" : "", sim.contact_law_name(),
+                                    quick ? " (--quick: a smoke run)" : "", sim.contact_law_name(),
                                     sim.time_step(),
                                     r.blocked ? "the chute BLOCKS" : "the chute does not block"));
   for (const auto& p : r.parts)
@@ -396,9 +435,36 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   nlohmann::json verdicts = nlohmann::json::object();
   for (const auto& p : r.parts)
     verdicts[p.part] = p.verdict;
+  nlohmann::json spills = nlohmann::json::array();
+  for (const auto& sp : r.spills)
+    spills.push_back({{"place", sp.place},
+                      {"mass_kg", sp.mass},
+                      {"particles", sp.particles},
+                      {"first_time_s", sp.first_time}});
+  nlohmann::json mass_balance = nlohmann::json::object();
+  if (!r.history.empty()) {
+    const auto& last = r.history.back();
+    nlohmann::json retained = nlohmann::json::object();
+    for (std::size_t k = 0; k < r.parts.size(); ++k)
+      retained[r.parts[k].part] = last.retained[k];
+    mass_balance = {{"inserted_kg", last.mass_inserted},
+                    {"delivered_kg", last.delivered},
+                    {"retained_kg", retained},
+                    {"in_stream_kg", last.in_stream},
+                    {"spilled_kg", last.spilled},
+                    {"carried_back_kg", last.carried_back},
+                    {"residual_kg", last.balance_residual()}};
+  }
   rep.extra_json = {{"verdicts", verdicts},
+                    {"spills", spills},
+                    {"mass_balance", mass_balance},
                     {"blocked", r.blocked},
                     {"blockage_cause", r.blockage_cause},
+                    {"blockage_place", r.blockage_place},
+                    {"steady", r.steady},
+                    {"steady_from", r.steady ? nlohmann::json(r.steady_from) : nlohmann::json()},
+                    {"averaging_window_start", r.window_start},
+                    {"smoke_run", quick},
                     {"peak_fill", r.peak_fill},
                     {"performance",
                      {{"wall_seconds", run.wall_seconds},

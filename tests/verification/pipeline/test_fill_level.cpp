@@ -2,9 +2,9 @@
 // vertical section, as a bulk volume at a packing of 0.6, over the section area x chute width;
 // the chute counts as blocked once it reaches verify.blockage_fill_fraction.
 
-#include "tests/support/typical_head_chute.h"
+#include "tests/verification/pipeline/probe_fixture.h"
+#include "verification/verification.h"
 
-#include "app/verify/verification.h"
 #include "dem/simulation.h"
 #include "design/head_chute/head_chute.h"
 #include "geometry/head_chute_mesh.h"
@@ -20,24 +20,12 @@ namespace {
 using namespace chute;
 
 dem::SimulationSetup still_setup() {
-  dem::SimulationSetup s;
-  dem::Material ore;
-  ore.name = "ore";
-  ore.youngs_modulus = 5e6;
-  ore.poisson_ratio = 0.3;
-  ore.density = 2500.0;
-  s.properties.species = {ore};
-  s.properties.interactions.assign(1, dem::Interaction{});
-  s.gravity = {0.0, 0.0, 0.0};
-  s.domain = {{-20.0, -20.0, -5.0}, {20.0, 20.0, 5.0}};
-  s.time_step = 1e-5;
-  s.end_time = 1.0;
-  return s;
+  return testing::free_particles_setup();
 }
 
 } // namespace
 
-TEST_CASE("fill level: ore at rest inside the chute section over its volume; blocked at the set "
+TEST_CASE("fill level: ore at rest inside the chute section over its volume, blocked at the set "
           "fraction") {
   const design::HeadChuteInput in = testing::typical_head_chute();
   const design::HeadChuteDesign d = design::design_head_chute(in);
@@ -74,9 +62,12 @@ TEST_CASE("fill level: ore at rest inside the chute section over its volume; blo
 
   for (const double threshold : {0.5 * expected, 2.0 * expected}) {
     CAPTURE(threshold);
-    app::VerificationProbes probes(d, in, chute, 0.1, 0.5, 1.0, section, threshold);
+    verification::VerifySettings settings;
+    settings.rest_speed = 0.1;
+    settings.blockage_fill_fraction = threshold;
+    verification::VerificationProbes probes(d, in, chute, mo, settings, 1.0);
     probes.sample(sim);
-    const app::VerificationResult r = probes.evaluate(std::nullopt);
+    const verification::VerificationResult r = probes.evaluate(std::nullopt);
     REQUIRE(r.history.size() == 1);
     CHECK(r.history[0].fill == doctest::Approx(expected).epsilon(1e-12));
     CHECK(r.peak_fill == doctest::Approx(expected).epsilon(1e-12));

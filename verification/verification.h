@@ -1,0 +1,136 @@
+#pragma once
+// `chute verify`: the designed head chute, meshed, run through the DEM with the plant's inflow
+// (ore loaded onto the feed belt at the design throughput and belt speed), and the simulation
+// compared with the design's predictions (docs/verification.md). Probes sample the simulation as
+// it runs; evaluate() turns the samples into the comparison and a verdict per chute part.
+
+#include "verification/verify_settings.h"
+
+#include "dem/setup.h"
+#include "dem/simulation.h"
+#include "design/head_chute/head_chute.h"
+#include "geometry/head_chute_mesh.h"
+#include "geometry/tri_mesh.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chute::verification {
+
+/// The DEM run for a design: the case's dem materials and contact law, the chute's meshes as
+/// walls (each part's liner is a wall species of that name), a stream onto the feed belt at the
+/// design throughput, and a domain around it all. `dem`: the case's DEM set-up (materials, law,
+/// gravity); `settings`: the verify section.
+dem::SimulationSetup verification_setup(const dem::SimulationSetup& dem,
+                                        const VerifySettings& settings,
+                                        const design::HeadChuteDesign& d,
+                                        const design::HeadChuteInput& in,
+                                        const geometry::MeshAssembly& chute, double end_time);
+
+/// One quantity the design predicts and the simulation measures.
+struct Comparison {
+  std::string quantity; ///< "exit speed at the spoon lip", ...
+  std::string unit;     ///< display unit of both values
+  std::optional<double> predicted;
+  std::optional<double> simulated;
+  std::string note;
+};
+
+/// Build-up on one liner part over the run.
+struct PartVerdict {
+  std::string part;
+  double retained_mass = 0.0; ///< at the end [kg]
+  double thickness = 0.0;     ///< deposit thickness at the end [m]
+  double growth_rate = 0.0;   ///< of the retained mass over the averaging window [kg/s]
+  double growth_error = 0.0;  ///< its standard error (least squares) [kg/s]
+  std::string verdict;        ///< self-cleaning, coats, builds up, blocks
+};
+
+/// One sample of the run. The masses from `delivered` on are a partition of the inserted mass by
+/// particle class (docs/verification.md "Mass balance"): inserted = delivered + sum retained +
+/// in_stream + spilled + carried_back, to round-off.
+struct TimeSample {
+  double t = 0.0;
+  double mass_inserted = 0.0, mass_out = 0.0, mass_in_domain = 0.0;
+  std::vector<double> retained; ///< per liner part: touching it and at rest [kg]
+  /// Chute fill level: bulk volume of the ore at rest inside the chute's section over the chute's
+  /// volume (side-wall outline area x width) [-].
+  double fill = 0.0;
+  double delivered = 0.0;    ///< left the domain without having escaped or been carried back [kg]
+  double in_stream = 0.0;    ///< in the domain and in no other class (moving, on the belts) [kg]
+  double spilled = 0.0;      ///< escaped the envelope: still in the domain or left since [kg]
+  double carried_back = 0.0; ///< taken under the pulley: still in the domain or left since [kg]
+  /// inserted - (delivered + retained + in_stream + spilled + carried_back) [kg]
+  double balance_residual() const;
+};
+
+/// Ore that left the chute's envelope at one place, over the whole run.
+struct Spill {
+  std::string place; ///< "over the hood", "outside the side walls", ...
+  double mass = 0.0; ///< [kg]
+  std::size_t particles = 0;
+  double first_time = 0.0; ///< first seen outside [s]
+};
+
+struct VerificationResult {
+  std::vector<Comparison> comparisons;
+  std::vector<PartVerdict> parts;
+  std::vector<TimeSample> history;
+  bool blocked = false;
+  std::optional<double> blockage_time; ///< [s]
+  std::string blockage_cause;          ///< "outflow" or "fill level"
+  double peak_fill = 0.0;              ///< largest fill level sampled [-]
+  /// The part with most retained mass when it blocked; empty when no liner part holds ore at rest
+  /// (the hold-up is then in the moving stream).
+  std::string blockage_place;
+  double blockage_place_mass = 0.0; ///< retained on it at the end [kg]
+  double inflow_rate = 0.0;         ///< set by the design [kg/s]
+  double outflow_rate = 0.0;        ///< over the averaging window [kg/s]
+  std::vector<Spill> spills;        ///< places with escaped ore, most mass first
+  /// Steady state (steady_state.h): reached by every series, from `steady_from`; the averages are
+  /// over [window_start, end] (the steady window, or the second half when not reached).
+  bool steady = false;
+  double steady_from = 0.0, window_start = 0.0; ///< [s]
+  std::string steady_note;                      ///< which series, and why not steady
+  /// Stream envelope: per station x, the simulated 5 % / mean / 95 % heights of particles in free
+  /// flight and the predicted lower / centroid / upper heights.
+  struct Station {
+    double x = 0.0;
+    std::optional<double> sim_low, sim_mean, sim_high;
+    std::optional<double> lower, centroid, upper;
+  };
+  std::vector<Station> stations;
+  /// A late snapshot of particle centres in the x-y plane, for the plot.
+  std::vector<std::pair<double, double>> snapshot;
+};
+
+/// The liner loads and the slip for the wear indicator are integrated from this time: the second
+/// half of the run (the steady window is found only after it) [s].
+double liner_loads_from(double end_time);
+
+class VerificationProbes {
+public:
+  /// `mesh`: the options `chute` was meshed with (for the chute's section, the fill level's
+  /// volume and the envelope); `settings`: rest speed and blockage fill fraction.
+  VerificationProbes(const design::HeadChuteDesign& d, const design::HeadChuteInput& in,
+                     const geometry::MeshAssembly& chute,
+                     const geometry::HeadChuteMeshOptions& mesh, const VerifySettings& settings,
+                     double end_time);
+  ~VerificationProbes();
+  VerificationProbes(const VerificationProbes&) = delete;
+  VerificationProbes& operator=(const VerificationProbes&) = delete;
+
+  void sample(const dem::Simulation& sim);
+  VerificationResult evaluate(std::optional<double> predicted_carry_back) const;
+  /// Per wall triangle of the chute (its parts in order, triangles in part order): the mean slip
+  /// speed of the particles touching it, over the samples from liner_loads_from() [m/s].
+  std::vector<double> slip_speeds() const;
+
+private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+} // namespace chute::verification
