@@ -107,6 +107,17 @@ foreach(case ${malformed_calibration_cases})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/with_uncertainty.cmake)
   set_tests_properties(malformed_calibration:${case_name} PROPERTIES LABELS "unit;cli")
 endforeach()
+# chute calibrate end to end, small (docs/calibration.md §8): release only, its DEM coupons are
+# too slow for the sanitizer build.
+if(NOT CHUTE_SANITIZE)
+  add_test(NAME cli:calibrate_small
+           COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                   -DBASE=${PROJECT_SOURCE_DIR}/examples/09_dem_calibration/case.yaml
+                   -DEXAMPLE05=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/calibrate_small
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/calibration/check_calibrate.cmake)
+  set_tests_properties(cli:calibrate_small PROPERTIES LABELS "cli" TIMEOUT 300)
+endif()
 # ---- chute simulate / export liggghts (the case file's dem section) ----
 # The malformed dem corpus: each file is tests/cases/dem/malformed_dem_base.yaml with one defect;
 # `chute simulate` must reject it with exit code 2 and the first line's "# expect:" text.

@@ -9,6 +9,7 @@
 #include "app/report/quantity_table.h"
 #include "app/report/svg_plot.h"
 #include "core/errors.h"
+#include "dem/contact/coarse_graining.h"
 #include "dem/io/liggghts_export.h"
 #include "dem/io/vtk.h"
 #include "dem/parallel/communicator.h"
@@ -149,6 +150,43 @@ std::string mass_svg(const VerificationResult& r) {
 /// `chute verify` serial (comm null) or on every rank of `comm`: the design and meshing run on
 /// every rank (milliseconds, identical), the DEM is domain-decomposed, the probes gather the
 /// particles on rank 0, and rank 0 alone prints and writes. Input errors are collective.
+/// The DEM materials' provenance, and a calibrated block carried from its spheres to the
+/// verification's parcels by the rule it records (docs/calibration.md §6, §8).
+void carry_over_materials(const CaseFile& c, dem::SimulationSetup& setup,
+                          std::vector<std::string>& notes, std::vector<std::string>& warnings) {
+  if (!c.dem_calibration) {
+    warnings.push_back("the DEM materials are hand-set, not calibrated against this case's tests "
+                       "(chute calibrate writes a calibrated dem.materials block; "
+                       "docs/calibration.md §8)");
+    return;
+  }
+  const CalibratedMaterials& cal = *c.dem_calibration;
+  double mass = 0.0, weighted = 0.0;
+  for (const dem::SizeClass& sc : c.verify->sizes) {
+    mass += sc.mass_fraction;
+    weighted += sc.mass_fraction * 2.0 * sc.radius;
+  }
+  const double d = mass > 0.0 ? weighted / mass : cal.particle_diameter;
+  const double scale = d / cal.particle_diameter;
+  std::vector<std::string> caveats;
+  setup.properties = dem::coarse_grained(setup.properties, setup.model, scale, cal.rule, &caveats);
+  std::size_t met = 0;
+  for (const auto& t : cal.targets)
+    met += t.status == "met" ? 1U : 0U;
+  notes.push_back(fmt::format(
+      "DEM materials calibrated by chute calibrate on {} ({} at {:g} %, {:g} mm spheres; {} of "
+      "{} targets met); carried to {:.3g} mm parcels (s = {:.3g}) by the {} rule",
+      cal.source_case, cal.ore, 100 * cal.moisture_content.value_or(0.0),
+      1e3 * cal.particle_diameter, met, cal.targets.size(), 1e3 * d, scale,
+      dem::name_of(cal.rule)));
+  if (!cal.all_targets_met)
+    warnings.push_back(fmt::format("the calibrated DEM materials (calibrated on {}) did not "
+                                   "meet every target: {} of {} met",
+                                   cal.source_case, met, cal.targets.size()));
+  for (const std::string& w : caveats)
+    warnings.push_back("coarse graining: " + w);
+}
+
 int run_verify_on(const CommonOptions& options, bool quick, const std::string& liggghts_dir,
                   SourceMap& source, const dem::parallel::Communicator* comm) {
   const bool root = comm == nullptr || comm->rank() == 0;
@@ -200,9 +238,11 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
 
   const double end_time = quick ? v.quick_end_time : v.end_time;
   std::optional<dem::SimulationSetup> setup;
+  std::vector<std::string> material_notes, material_warnings;
   on_every_rank([&] {
     CHUTE_REQUIRE(c.dem, "verify needs the dem section");
     setup.emplace(verification::verification_setup(*c.dem, v, d, ctx.input, chute, end_time));
+    carry_over_materials(c, *setup, material_notes, material_warnings);
     // The step-count limit (dem/insertion/time_step.h) names the key the end time came from.
     setup->end_time_key = quick ? "verify.quick_end_time" : "verify.end_time";
   });
@@ -387,6 +427,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   rep.warnings = sim.warnings();
   for (const auto& line : finding_lines)
     rep.warnings.push_back(line);
+  for (const std::string& w : material_warnings)
+    rep.warnings.push_back(w);
   if (quick)
     rep.warnings.push_back(fmt::format("--quick: a SMOKE RUN of {:.3g} s that checks the set-up "
                                        "runs; it verifies nothing (run without --quick, "
@@ -413,6 +455,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                                     r.blocked ? "the chute BLOCKS" : "the chute does not block"));
   for (const auto& p : r.parts)
     rep.summary.push_back(fmt::format("{}: {}", p.part, p.verdict));
+  for (const std::string& n : material_notes)
+    rep.summary.push_back(n);
   Table run_inputs("dem_run", "The DEM run",
                    {Column("quantity", "quantity"), Column("value", "value"),
                     Column("unit", "unit"), Column("provenance", "provenance")});

@@ -146,9 +146,7 @@ std::string response_plot(const CalibratedPair& p, std::size_t k, std::size_t j,
   const calibration::Parameter& par = p.stage.parameters[j];
   const auto [unit, scale] = parameter_unit(p.stage.fields[j]);
   const std::string response = r.surfaces[k].response;
-  SvgPlot plot(fmt::format("{} on {}: {} against {}",
-                           is_slip_angle(response) ? "slip angle" : response, p.liner, target_name,
-                           p.stage.fields[j]),
+  SvgPlot plot(fmt::format("{} against {}", target_name, p.stage.fields[j]),
                fmt::format("{} [{}]", p.stage.fields[j], unit),
                fmt::format("{} [{}]", is_slip_angle(response) ? "slip angle" : "retained",
                            unit_of(response)));
@@ -216,13 +214,18 @@ Report calibration_report(const std::vector<CalibratedPair>& pairs, const Calibr
                 rigs_table(pairs)};
   for (const CalibratedPair& p : pairs) {
     const calibration::CalibrationResult& r = p.outcome.result;
-    rep.summary.push_back(fmt::format("{} on {}: {}", cal.species, p.liner, r.summary));
-    if (!r.all_met)
+    rep.summary.push_back(
+        fmt::format("{} on {}: {}", cal.species, p.liner,
+                    r.all_met ? "every target met" : "NOT every target met (see the warnings)"));
+    // A summary of targets not met already lists the fit warnings and the bounds reached.
+    if (!r.all_met) {
       rep.warnings.push_back(fmt::format("{} on {}: {}", cal.species, p.liner, r.summary));
-    for (const std::string& w : r.warnings)
-      rep.warnings.push_back(fmt::format("{} on {}: {}", cal.species, p.liner, w));
-    for (const std::string& b : r.inverse.at_bounds)
-      rep.warnings.push_back(fmt::format("{} on {}: {}", cal.species, p.liner, b));
+    } else {
+      for (const std::string& w : r.warnings)
+        rep.warnings.push_back(fmt::format("{} on {}: {}", cal.species, p.liner, w));
+      for (const std::string& b : r.inverse.at_bounds)
+        rep.warnings.push_back(fmt::format("{} on {}: {}", cal.species, p.liner, b));
+    }
     for (std::size_t k = 0; k < r.surfaces.size(); ++k) {
       std::string target_name;
       for (const calibration::TargetOutcome& o : r.inverse.targets)

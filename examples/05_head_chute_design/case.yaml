@@ -38,18 +38,13 @@ receiving_belt:
 # hood (R_1 about 2.6 m) presses the stream on hard enough to stay self-cleaning while running and
 # delivers at about 1.15 times the belt speed, so this case accepts up to 1.2.
 design: {ore: LCID, liner: ceramic, chute_width: 1.6 m, limits: {belt_speed_ratio: [0.9, 1.2]}}
-# DEM verification (chute verify): illustrative, uncalibrated DEM properties. The particles are
-# coarse-grained (80 mm for an ore of 2.5 mm d50) so that 4000 t/h is a few thousand spheres.
+# DEM verification (chute verify): LCID's particle-wall values on ceramic and belt rubber come from
+# example 09's calibration against its wall yield loci at 12 % (chute calibrate; the file records
+# the targets and that not all were met). The particles are coarse-grained (80 mm for an ore of
+# 2.5 mm d50, 10 mm in the calibration rigs) so that 4000 t/h is a few thousand spheres; verify
+# carries the calibrated values to 80 mm by the file's coarse-graining rule.
 dem:
-  contact: {normal: hertz, cohesion: sjkr, rolling: epsd2}
-  species:
-  - {name: LCID, youngs_modulus: 100 MPa, poisson_ratio: 0.3 -, density: 3500 kg/m^3}
-  - {name: ceramic, wall: true, youngs_modulus: 1000 MPa, poisson_ratio: 0.25 -}
-  - {name: belt_rubber, wall: true, youngs_modulus: 100 MPa, poisson_ratio: 0.45 -}
-  interactions:
-  - {between: [LCID, LCID], restitution: 0.3 -, friction: 0.6 -, rolling_friction: 0.3 -, cohesion_energy_density: 20 kJ/m^3}
-  - {between: [LCID, ceramic], restitution: 0.3 -, friction: 0.45 -, rolling_friction: 0.3 -, cohesion_energy_density: 20 kJ/m^3}
-  - {between: [LCID, belt_rubber], restitution: 0.3 -, friction: 0.8 -, rolling_friction: 0.3 -, cohesion_energy_density: 20 kJ/m^3}
+  materials: {include: ../library/dem/lcid_calibrated.yaml}
   output: {vtk_interval: 50 ms}
 verify:
   species: LCID

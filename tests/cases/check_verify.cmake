@@ -1,6 +1,7 @@
 # Runs `chute verify CASE --quick --json -o OUT [EXTRA_ARGS]` and checks the report: exit 0, the
 # files, a verdict for each liner part, the free-flight envelope measured at its stations, and the
-# stream's mean pressure on the spoon within a factor 3 of the design's peak stream pressure.
+# 95th percentile of the stream's pressure on the spoon within a factor 3 of the design's peak
+# stream pressure.
 execute_process(COMMAND ${CHUTE} verify ${CASE} --quick --json -o ${OUT} ${EXTRA_ARGS}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -46,7 +47,9 @@ math(EXPR last "${n_loads} - 1")
 foreach(k RANGE ${last})
   string(JSON part GET "${json}" tables liner_loads rows ${k} part)
   if(part STREQUAL "spoon")
-    string(JSON p_mean GET "${json}" tables liner_loads rows ${k} mean_pressure value)
+    # The design's peak stream pressure against the DEM's 95th percentile of triangle pressure
+    # (peak against near-peak; the mean over the loaded triangles also counts the stream's edges).
+    string(JSON p_mean GET "${json}" tables liner_loads rows ${k} pressure_p95 value)
     string(JSON p_design GET "${json}" tables liner_loads rows ${k} design_pressure value)
     # math() is integer-only: compare whole pascals.
     string(REGEX REPLACE "\\..*" "" p_mean_pa "${p_mean}")
@@ -54,7 +57,7 @@ foreach(k RANGE ${last})
     math(EXPR low "${p_design_pa} / 3")
     math(EXPR high "${p_design_pa} * 3")
     if(NOT (p_mean_pa GREATER low AND p_mean_pa LESS high))
-      message(FATAL_ERROR "spoon mean pressure ${p_mean} Pa against the design's ${p_design} Pa")
+      message(FATAL_ERROR "spoon p95 pressure ${p_mean} Pa against the design's ${p_design} Pa")
     endif()
     set(spoon_checked ON)
   endif()

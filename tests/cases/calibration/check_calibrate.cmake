@@ -1,0 +1,67 @@
+# chute calibrate end to end on a small calibration (one pair, the wall friction only, a 3-point
+# design and one confirmation: 4 runs of the two coupons): exit 0 or 3 with the report, the plots,
+# the run cache and the materials file; a second run answers every point from the cache; the
+# materials file, included as example 05's dem.materials, is read by chute verify.
+file(READ ${BASE} base)
+get_filename_component(example_dir ${BASE} DIRECTORY)
+string(REPLACE "{include: ../" "{include: ${example_dir}/../" base "${base}")
+string(FIND "${base}" "\ncalibration:" at)
+string(SUBSTRING "${base}" 0 ${at} base)
+file(MAKE_DIRECTORY ${OUT})
+set(case ${OUT}/small_calibration.yaml)
+file(WRITE ${case} "${base}
+calibration:
+  ore: LCID
+  moisture_content: 12 %
+  particle_diameter: 10 mm
+  design: {levels: 3}
+  confirmations: 1
+  pairs:
+  - liner: ceramic
+    vary: {friction: [0.3 -, 0.7 -]}
+")
+file(REMOVE_RECURSE ${OUT}/run)
+execute_process(COMMAND ${CHUTE} calibrate ${case} -o ${OUT}/run RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT (rc EQUAL 0 OR rc EQUAL 3))
+  message(FATAL_ERROR "chute calibrate: exit code ${rc}\n${out}\n${err}")
+endif()
+foreach(f calibrate.json calibrate.txt calibrate.html calibrated_dem.yaml
+          calibration_runs_ceramic.csv calibration_ceramic_slip_angle_light_friction.svg)
+  if(NOT EXISTS ${OUT}/run/${f})
+    message(FATAL_ERROR "missing output ${OUT}/run/${f}")
+  endif()
+endforeach()
+string(REGEX MATCHALL "rig run [0-9]+ of" runs "${err}")
+list(LENGTH runs run_count)
+if(NOT run_count EQUAL 4)
+  message(FATAL_ERROR "expected 4 rig runs with progress lines, got ${run_count}:\n${err}")
+endif()
+file(READ ${OUT}/run/calibrated_dem.yaml materials)
+if(NOT materials MATCHES "provenance: calibrated" OR NOT materials MATCHES "between: \\[LCID, ceramic\\]")
+  message(FATAL_ERROR "the materials file lacks its provenance or the pair:\n${materials}")
+endif()
+file(READ ${OUT}/run/calibrate.json json)
+string(JSON status GET "${json}" tables targets rows 0 status)
+string(JSON mu GET "${json}" tables parameters rows 0 calibrated)
+message(STATUS "first target ${status}; calibrated friction ${mu}")
+# Resumed: every point from the cache, no rig runs.
+execute_process(COMMAND ${CHUTE} calibrate ${case} -o ${OUT}/run RESULT_VARIABLE rc2
+                OUTPUT_VARIABLE out2 ERROR_VARIABLE err2)
+if(NOT rc2 EQUAL rc OR err2 MATCHES "rig run")
+  message(FATAL_ERROR "the second run re-ran rigs (exit ${rc2}):\n${err2}")
+endif()
+# Example 05 with the calibrated materials: chute verify reads them (the set-up only).
+file(READ ${EXAMPLE05} e05)
+get_filename_component(e05_dir ${EXAMPLE05} DIRECTORY)
+string(REPLACE "{include: ../" "{include: ${e05_dir}/../" e05 "${e05}")
+string(REGEX REPLACE "materials: {include: [^}]*}" "materials: {include: ${OUT}/run/calibrated_dem.yaml}"
+       e05 "${e05}")
+file(WRITE ${OUT}/verify_case.yaml "${e05}")
+file(REMOVE_RECURSE ${OUT}/liggghts)
+execute_process(COMMAND ${CHUTE} verify ${OUT}/verify_case.yaml --export-liggghts ${OUT}/liggghts
+                RESULT_VARIABLE rc3 OUTPUT_VARIABLE out3 ERROR_VARIABLE err3)
+if(NOT rc3 EQUAL 0)
+  message(FATAL_ERROR "chute verify with the calibrated materials: exit ${rc3}\n${err3}")
+endif()
+message(STATUS "ok: calibrate, resume and verify's reading of the materials")
