@@ -91,7 +91,8 @@ CalibrationPair pair(const YamlNode& node, const std::string& species) {
 
 CalibrationSection read_calibration_section(const YamlNode& node, const std::string& only_ore) {
   node.allow_only({"ore", "species", "moisture_content", "particle_diameter", "coarse_graining",
-                   "design", "confirmations", "tolerances", "pairs", "output"});
+                   "normal_stresses", "design", "confirmations", "refinements", "tolerances",
+                   "pairs", "output"});
   CalibrationSection s;
   if (const auto o = node.optional("ore"))
     s.ore = o->text();
@@ -110,6 +111,20 @@ CalibrationSection read_calibration_section(const YamlNode& node, const std::str
     throw InputError(d.path(), fmt::format("= {:.4g} mm is out of range (expected 0.1 mm to 200 "
                                            "mm)",
                                            1e3 * s.particle_diameter));
+  if (const auto n = node.optional("normal_stresses")) {
+    s.normal_stresses.clear();
+    const auto items = n->items(1);
+    if (items.size() > 4)
+      throw InputError(n->path(), fmt::format("has {} stresses (expected 1 to 4)", items.size()));
+    for (const auto& item : items) {
+      const double sigma = item.quantity(Dimension::stress);
+      if (!(sigma >= 100.0 && sigma <= 50.0e3))
+        throw InputError(item.path(), fmt::format("= {:.4g} kPa is out of range (expected 0.1 kPa "
+                                                  "to 50 kPa, a wall test's range)",
+                                                  sigma / 1e3));
+      s.normal_stresses.push_back(sigma);
+    }
+  }
   if (const auto r = node.optional("coarse_graining"))
     s.rule = dem::parse_coarse_grain_rule(r->choice({"cohesive_stress", "bond_number"}), r->path());
   if (const auto des = node.optional("design")) {
@@ -130,6 +145,8 @@ CalibrationSection read_calibration_section(const YamlNode& node, const std::str
   }
   if (const auto c = node.optional("confirmations"))
     s.confirmations = whole_number(*c, 1, 20);
+  if (const auto r = node.optional("refinements"))
+    s.refinements = whole_number(*r, 0, 3);
   if (const auto t = node.optional("tolerances")) {
     t->allow_only({"slip_angle", "retained_mass"});
     if (const auto a = t->optional("slip_angle")) {

@@ -31,8 +31,10 @@ struct CalibrationSection {
   dem::CoarseGrainRule rule = dem::CoarseGrainRule::cohesive_stress;
   calibration::DesignPlan design;
   std::size_t confirmations = 2;
+  std::size_t refinements = 1;             ///< designs in narrowed boxes while a target is missed
   double slip_angle_tolerance = 0.0174533; ///< [rad]
-  double retained_mass_tolerance = 0.3;    ///< relative [-]
+  std::vector<double> normal_stresses = {1000.0, 4000.0}; ///< of the wall shear test [Pa]
+  double retained_mass_tolerance = 0.3;                   ///< relative [-]
   std::vector<CalibrationPair> pairs;
   std::string output = "calibrated_dem.yaml"; ///< the materials file written into -o
 };

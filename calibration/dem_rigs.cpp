@@ -211,6 +211,40 @@ RigSet residual_mass_rig_set(const dem::rigs::ResidualMassSetup& base,
   return set;
 }
 
+std::string wall_shear_response(double sigma) {
+  return fmt::format("wall_shear.secant_angle[{:g}kPa]", sigma / 1e3);
+}
+
+RigSet wall_shear_rig_set(const dem::rigs::WallShearSetup& base,
+                          const std::vector<std::string>& fields) {
+  check_fields(fields);
+  base.validate();
+  RigSet set;
+  std::string stresses;
+  for (const double sigma : base.normal_stresses) {
+    set.responses.push_back(wall_shear_response(sigma));
+    stresses += fmt::format(" {}", sigma);
+  }
+  set.identity = fmt::format(
+      "wall_shear R {} n {} frame {} stresses{} speed {} settle {} transient {} measure {} dt {} "
+      "seed {}; {}",
+      base.particle_radius, base.particle_count, base.frame_half_length, stresses, base.shear_speed,
+      base.settle_time, base.transient_time, base.measure_time, base.rayleigh_fraction, base.seed,
+      describe(base.materials));
+  set.check = [base, fields](const std::vector<double>& p) {
+    at_point(base, fields, p, 0).validate();
+  };
+  set.evaluate = [base, fields](const std::vector<double>& p, std::size_t replicate) {
+    const dem::rigs::WallShearResult r =
+        dem::rigs::run_wall_shear(at_point(base, fields, p, replicate));
+    std::vector<double> y;
+    for (const dem::rigs::WallShearPoint& point : r.points)
+      y.push_back(point.secant_angle * degrees_per_radian);
+    return y;
+  };
+  return set;
+}
+
 RigSet angle_of_repose_rig_set(const dem::rigs::AngleOfReposeSetup& base,
                                const std::vector<std::string>& fields) {
   check_fields(fields);

@@ -11,6 +11,7 @@
 #include "dem/rigs/residual_mass.h"
 #include "dem/rigs/rig_common.h"
 #include "dem/rigs/tilting_coupon.h"
+#include "dem/rigs/wall_shear.h"
 
 #include <string>
 #include <vector>
@@ -47,6 +48,15 @@ RigSet residual_mass_rig_set(const dem::rigs::ResidualMassSetup& base,
 /// The angle of repose (§4): one response, `repose.angle` [deg]. Seeds as for the coupon.
 RigSet angle_of_repose_rig_set(const dem::rigs::AngleOfReposeSetup& base,
                                const std::vector<std::string>& fields);
+
+/// The wall shear test (§2a): one response per normal stress σ of base.normal_stresses,
+/// `wall_shear.secant_angle[<σ in kPa>kPa]` = atan(τ_w / σ_w) [deg], all from one run. Seeds as
+/// for the coupon.
+RigSet wall_shear_rig_set(const dem::rigs::WallShearSetup& base,
+                          const std::vector<std::string>& fields);
+
+/// The response name wall_shear_rig_set gives the stress σ [Pa].
+std::string wall_shear_response(double sigma);
 
 /// Several rig sets run at the same parameter point: their responses concatenated (names must
 /// differ), their checks all applied.

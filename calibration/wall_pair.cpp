@@ -6,6 +6,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -15,17 +16,13 @@ namespace {
 constexpr double degree = std::numbers::pi / 180.0;
 } // namespace
 
-dem::rigs::TiltingCouponSetup stage_coupon(const WallPairStage& stage, std::uint64_t particles) {
-  dem::rigs::TiltingCouponSetup rig;
+dem::rigs::WallShearSetup stage_wall_shear(const WallPairStage& stage) {
+  dem::rigs::WallShearSetup rig;
   rig.materials = stage.materials;
-  const double R = stage.particle_radius;
-  rig.particle_radius = R;
-  rig.particle_count = particles;
-  rig.bed_half_length = 8.0 * R;
-  rig.coupon_half_length = 16.0 * R;
-  rig.tilt_step = 0.5 * degree;
-  rig.dwell = 0.15;
-  rig.max_tilt = 80.0 * degree;
+  rig.particle_radius = stage.particle_radius;
+  rig.particle_count = 300;
+  rig.frame_half_length = 8.0 * stage.particle_radius;
+  rig.normal_stresses = stage.normal_stresses;
   return rig;
 }
 
@@ -52,23 +49,17 @@ WallPairOutcome calibrate_wall_pair(const WallPairStage& stage, const std::strin
   std::vector<RigSet> sets;
   CalibrationPlan plan;
   plan.parameters = stage.parameters;
-  for (const auto& [label, particles] :
-       {std::pair<const char*, std::uint64_t>{"light", 150}, {"heavy", 600}}) {
-    CouponLoad load;
-    load.label = label;
-    load.rig = stage_coupon(stage, particles);
-    load.normal_stress = coupon_normal_stress(load.rig);
-    load.target = wall_locus_slip_angle(stage.lab.phi_w, stage.lab.tau_wa, load.normal_stress);
-    load.response = fmt::format("coupon.slip_angle[{}]", label);
-    RigSet set = tilting_coupon_rig_set(load.rig, rig_fields, 3.0 * degree, true);
-    set.responses = {load.response};
-    set.identity = std::string(label) + " " + set.identity;
-    sets.push_back(std::move(set));
-    plan.targets.push_back({fmt::format("slip angle on {}, {} bed ({:.2g} kPa)", stage.lab.liner,
-                                        label, load.normal_stress / 1e3),
-                            load.response, load.target / degree,
-                            stage.slip_angle_tolerance / degree, 1.0});
-    out.coupons.push_back(std::move(load));
+  out.wall_shear_rig = stage_wall_shear(stage);
+  sets.push_back(wall_shear_rig_set(out.wall_shear_rig, rig_fields));
+  for (const double sigma : stage.normal_stresses) {
+    WallShearLoad load;
+    load.normal_stress = sigma;
+    load.target = wall_locus_slip_angle(stage.lab.phi_w, stage.lab.tau_wa, sigma);
+    load.response = wall_shear_response(sigma);
+    plan.targets.push_back(
+        {fmt::format("wall friction on {} at {:g} kPa", stage.lab.liner, sigma / 1e3),
+         load.response, load.target / degree, stage.slip_angle_tolerance / degree, 1.0});
+    out.loads.push_back(load);
   }
   if (stage.lab.residual_mass) {
     out.residual_mass_rig = matched_residual_mass_rig(stage_plate(stage), *stage.lab.residual_mass,
@@ -91,6 +82,23 @@ WallPairOutcome calibrate_wall_pair(const WallPairStage& stage, const std::strin
     };
   }
   out.result = calibrate(plan, rigs);
+  // Sequential response surfaces (Myers, Montgomery & Anderson-Cook ch. 5-6): a quadratic over a
+  // wide box is a coarse map; where it misses a target, a second design in a box a quarter of the
+  // first's width per side, centred on the first solution and kept inside the first box, fits the
+  // response where the answer lies.
+  for (std::size_t pass = 0; pass < stage.refinements && !out.result.all_met; ++pass) {
+    out.first_boxes.push_back(plan.parameters);
+    for (std::size_t j = 0; j < plan.parameters.size(); ++j) {
+      Parameter& par = plan.parameters[j];
+      const Parameter& wide = stage.parameters[j];
+      const double half = 0.25 * (par.upper - par.lower);
+      const double x = out.result.inverse.parameters[j];
+      par.lower = std::max(wide.lower, std::min(x - half, wide.upper - 2.0 * half));
+      par.upper = std::min(wide.upper, par.lower + 2.0 * half);
+    }
+    out.result = calibrate(plan, rigs);
+  }
+  out.boxes = plan.parameters;
   out.calibrated = stage.materials.particle_wall;
   dem::rigs::RigMaterials solved = stage.materials;
   for (std::size_t j = 0; j < rig_fields.size(); ++j)

@@ -1,6 +1,6 @@
 #pragma once
 // One ore on one liner, calibrated (docs/calibration.md §7): the particle-wall parameters a case
-// varies, the tilting coupon against the wall yield locus and, where the case has residual-mass
+// varies, the wall shear test against the wall yield locus and, where the case has residual-mass
 // tests on that liner, the plate rig against them, through the calibration of calibration.h. The
 // caller (app/) maps case-file keys and lab fits to these plain inputs.
 
@@ -8,6 +8,7 @@
 #include "calibration/lab_targets.h"
 
 #include "dem/rigs/rig_common.h"
+#include "dem/rigs/wall_shear.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -36,36 +37,43 @@ struct WallPairStage {
   std::vector<Parameter> parameters;
   WallLab lab;
   double particle_radius = 0.005;          ///< the rigs' spheres [m]
-  double slip_angle_tolerance = 0.0174533; ///< on the coupon's slip angle [rad] (1 deg)
-  double retained_mass_tolerance = 0.3;    ///< relative, on each residual-mass target [-]
+  double slip_angle_tolerance = 0.0174533; ///< on each secant wall friction angle [rad] (1 deg)
+  /// σ_w of the wall shear test, in the order applied [Pa]: the low end of a Jenike wall test's
+  /// range, where adhesion weighs most, and four times it.
+  std::vector<double> normal_stresses = {1000.0, 4000.0};
+  double retained_mass_tolerance = 0.3; ///< relative, on each residual-mass target [-]
   DesignPlan design;
   std::size_t confirmations = 1;
+  /// Designs in narrowed boxes after the first while a target is missed (0 to 3): each a quarter
+  /// of the previous width per side around the previous solution, inside the first box.
+  std::size_t refinements = 1;
   std::filesystem::path cache_file; ///< empty: in memory
 };
 
-/// One coupon of a stage: a bed weight, the normal stress it puts on the coupon and the slip
-/// angle the wall yield locus predicts there.
-struct CouponLoad {
-  std::string label; ///< "light" or "heavy"
-  dem::rigs::TiltingCouponSetup rig;
-  double normal_stress = 0.0; ///< σ_n [Pa]
-  double target = 0.0;        ///< atan(tan φ_w + τ_wa / σ_n) [rad]
-  std::string response;       ///< coupon.slip_angle[<label>]
+/// One normal load of the wall shear test: the stress, the slip angle the wall yield locus
+/// predicts there and the rig's response name.
+struct WallShearLoad {
+  double normal_stress = 0.0; ///< σ_w [Pa]
+  double target = 0.0;        ///< atan(tan φ_w + τ_wa / σ_w) [rad]
+  std::string response;       ///< wall_shear.secant_angle[<σ>kPa]
 };
 
 struct WallPairOutcome {
   CalibrationResult result;
   dem::Interaction calibrated; ///< the particle-wall interaction at the solution
-  /// Two beds, 150 and 600 spheres: the locus's intercept (adhesion) and slope (friction) part
-  /// as in a laboratory wall test at two normal loads.
-  std::vector<CouponLoad> coupons;
+  /// The wall shear test at the stage's normal stresses: the locus's intercept (adhesion) and
+  /// slope (friction) part as in a laboratory wall test at several normal loads.
+  dem::rigs::WallShearSetup wall_shear_rig;
+  std::vector<WallShearLoad> loads;
   std::optional<dem::rigs::ResidualMassSetup> residual_mass_rig; ///< as matched to the test
+  /// The boxes of the last design (the result's), and of the designs before it, first first.
+  std::vector<Parameter> boxes;
+  std::vector<std::vector<Parameter>> first_boxes;
 };
 
-/// The coupon a stage uses with `particles` spheres of the stage's radius R poured over a
-/// footprint of 16 R x 16 R on a coupon twice as wide, tilted in 0.5 deg steps held 0.15 s from
-/// 3 deg below the Coulomb angle of each point up to 80 deg.
-dem::rigs::TiltingCouponSetup stage_coupon(const WallPairStage& stage, std::uint64_t particles);
+/// The wall shear test a stage uses: 300 spheres of the stage's radius R in a frame of
+/// 16 R x 16 R on a coupon sliding at 10 mm/s, at the stage's normal stresses in turn.
+dem::rigs::WallShearSetup stage_wall_shear(const WallPairStage& stage);
 
 /// The plate rig a stage uses before matching: spheres of radius R dropped 0.1 m at 0.5 kg/s for
 /// 0.3 s, drained for up to 2 s.

@@ -1,5 +1,5 @@
 // `chute calibrate`: the case's DEM ore calibrated against the case's own laboratory tests
-// (docs/calibration.md §7-8): per liner pair, the tilting coupon against the wall yield locus and
+// (docs/calibration.md §7-8): per liner pair, the wall shear test against the wall yield locus and
 // the plate rig against the residual-mass tests, then a materials file the dem section includes.
 
 #include "calibration/wall_pair.h"
@@ -139,7 +139,7 @@ std::string materials_yaml(const CaseFile& c, const dem::SimulationSetup& calibr
       number(1e3 * cal.particle_diameter), dem::name_of(cal.rule), all_met ? "true" : "false");
   for (const CalibratedPair& pair : pairs)
     for (const calibration::ConfirmedTarget& t : pair.outcome.result.targets) {
-      const bool angle = t.name.rfind("slip angle", 0) == 0;
+      const bool angle = t.name.rfind("wall friction", 0) == 0;
       const char* unit = angle ? "deg" : "kg/m^2";
       y += fmt::format("  - {{name: '{}', measured: {} {}, achieved: {} {}, tolerance: {} {}, "
                        "status: {}}}\n",
@@ -221,7 +221,7 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     if (walls == nullptr)
       throw InputError(pair.key + ".liner",
                        fmt::format("= '{}': the {} sample of {} at {:g} % has no wall tests on "
-                                   "it, so the coupon has no target",
+                                   "it, so the wall shear test has no target",
                                    pair.liner, ore->name, ore->name,
                                    100 * ore->samples[sample].moisture_content));
     calibration::WallPairStage stage;
@@ -252,9 +252,11 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
       }
     stage.particle_radius = 0.5 * cal.particle_diameter;
     stage.slip_angle_tolerance = cal.slip_angle_tolerance;
+    stage.normal_stresses = cal.normal_stresses;
     stage.retained_mass_tolerance = cal.retained_mass_tolerance;
     stage.design = cal.design;
     stage.confirmations = cal.confirmations;
+    stage.refinements = cal.refinements;
     if (!options.output_dir.empty())
       stage.cache_file = std::filesystem::path(options.output_dir) /
                          fmt::format("calibration_runs_{}.csv", pair.liner);
@@ -270,7 +272,7 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     const auto points =
         static_cast<std::size_t>(calibration::design_points(stage.parameters, stage.design).rows());
     Progress progress(fmt::format("{} on {}", cal.species, stage.lab.liner),
-                      points + stage.confirmations);
+                      (points + stage.confirmations) * (1 + stage.refinements));
     CalibratedPair done{
         stage.lab.liner,
         calibration::calibrate_wall_pair(stage, cal.pairs[i].key, [&progress] { progress.step(); }),

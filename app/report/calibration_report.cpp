@@ -17,7 +17,7 @@ using units::Dimension;
 constexpr double degree = std::numbers::pi / 180.0;
 
 bool is_slip_angle(const std::string& response) {
-  return response.rfind("coupon.slip_angle", 0) == 0;
+  return response.rfind("wall_shear.secant_angle", 0) == 0;
 }
 
 std::string unit_of(const std::string& response) {
@@ -64,7 +64,7 @@ Table parameters_table(const std::vector<CalibratedPair>& pairs) {
            columns::plain("calibrated", "calibrated"), columns::text("remark", "remark")});
   for (const CalibratedPair& p : pairs)
     for (std::size_t j = 0; j < p.stage.parameters.size(); ++j) {
-      const calibration::Parameter& par = p.stage.parameters[j];
+      const calibration::Parameter& par = p.outcome.boxes.at(j);
       const auto [unit, scale] = parameter_unit(p.stage.fields[j]);
       dem::rigs::RigMaterials before = p.stage.materials;
       double was = 0.0;
@@ -80,8 +80,16 @@ Table parameters_table(const std::vector<CalibratedPair>& pairs) {
       const double v = p.outcome.result.inverse.parameters.at(j);
       const double span = par.upper - par.lower;
       const bool at_bound = std::min(v - par.lower, par.upper - v) <= 1e-6 * span;
+      std::string remark;
+      if (at_bound)
+        remark = p.outcome.first_boxes.empty() ? "at a bound of the box: widen it"
+                                               : "at a bound of the refined box";
+      if (!p.outcome.first_boxes.empty())
+        remark +=
+            fmt::format("{}refined from [{:.4g}, {:.4g}]", remark.empty() ? "" : "; ",
+                        p.stage.parameters[j].lower * scale, p.stage.parameters[j].upper * scale);
       t.add_row({p.liner, par.key, unit, was * scale, par.lower * scale, par.upper * scale,
-                 v * scale, at_bound ? "at a bound of the box: widen it" : ""});
+                 v * scale, remark});
     }
   return t;
 }
@@ -111,20 +119,21 @@ Table rigs_table(const std::vector<CalibratedPair>& pairs) {
   Table t("rigs", "Rigs and the laboratory values their targets come from",
           {columns::text("liner", "liner"), columns::angle("phi_w", "phi_w", Provenance::measured),
            Column("tau_wa", "tau_wa", Dimension::stress, "Pa", Provenance::measured),
-           Column("light_stress", "sigma_n light", Dimension::stress, "Pa", Provenance::standard),
-           columns::angle("light_target", "slip target"),
-           Column("heavy_stress", "sigma_n heavy", Dimension::stress, "Pa", Provenance::standard),
-           columns::angle("heavy_target", "slip target"),
+           Column("low_stress", "sigma_w low", Dimension::stress, "kPa", Provenance::measured),
+           columns::angle("low_target", "phi_secant"),
+           Column("high_stress", "sigma_w high", Dimension::stress, "kPa", Provenance::measured),
+           columns::angle("high_target", "phi_secant"),
            Column("sphere_diameter", "d rig", Dimension::length, "mm", Provenance::measured),
            Column("impact_velocity", "v_i plate", Dimension::velocity, "m/s", Provenance::measured),
            Column("plate_area", "A_ws", Dimension::area, "cm^2", Provenance::measured),
            Column("rig_runs", "runs", std::nullopt, "", Provenance::standard, 4)});
   for (const CalibratedPair& p : pairs) {
     const auto& rm = p.stage.lab.residual_mass;
-    const auto& c = p.outcome.coupons;
-    t.add_row({p.liner, p.stage.lab.phi_w, p.stage.lab.tau_wa, c.at(0).normal_stress,
-               c.at(0).target, c.at(1).normal_stress, c.at(1).target, 2.0 * p.stage.particle_radius,
-               rm ? Cell(rm->impact_velocity) : Cell(), rm ? Cell(rm->sample_area) : Cell(),
+    const auto& c = p.outcome.loads;
+    t.add_row({p.liner, p.stage.lab.phi_w, p.stage.lab.tau_wa, c.front().normal_stress,
+               c.front().target, c.back().normal_stress, c.back().target,
+               2.0 * p.stage.particle_radius, rm ? Cell(rm->impact_velocity) : Cell(),
+               rm ? Cell(rm->sample_area) : Cell(),
                static_cast<double>(p.outcome.result.evaluations_run +
                                    p.outcome.result.evaluations_cached)});
   }
@@ -143,12 +152,13 @@ std::string file_part(std::string s) {
 std::string response_plot(const CalibratedPair& p, std::size_t k, std::size_t j,
                           const std::string& target_name) {
   const calibration::CalibrationResult& r = p.outcome.result;
-  const calibration::Parameter& par = p.stage.parameters[j];
+  const calibration::Parameter& par = p.outcome.boxes.at(j);
   const auto [unit, scale] = parameter_unit(p.stage.fields[j]);
   const std::string response = r.surfaces[k].response;
   SvgPlot plot(fmt::format("{} against {}", target_name, p.stage.fields[j]),
                fmt::format("{} [{}]", p.stage.fields[j], unit),
-               fmt::format("{} [{}]", is_slip_angle(response) ? "slip angle" : "retained",
+               fmt::format("{} [{}]",
+                           is_slip_angle(response) ? "secant wall friction angle" : "retained",
                            unit_of(response)));
   std::vector<double> x, y;
   for (const calibration::Evaluation& e : r.experiments) {
@@ -231,13 +241,14 @@ Report calibration_report(const std::vector<CalibratedPair>& pairs, const Calibr
       for (const calibration::TargetOutcome& o : r.inverse.targets)
         if (o.response == r.surfaces[k].response)
           target_name = o.name;
-      // The coupons' responses and the residual mass at the shallowest angle, per parameter.
-      if (!is_slip_angle(r.surfaces[k].response) && k != p.outcome.coupons.size())
+      // The wall shear responses and the residual mass at the shallowest angle, per parameter.
+      const std::size_t loads = p.outcome.loads.size();
+      if (!is_slip_angle(r.surfaces[k].response) && k != loads)
         continue;
       for (std::size_t j = 0; j < p.stage.parameters.size(); ++j) {
-        const std::string what = k < p.outcome.coupons.size()
-                                     ? "slip_angle_" + p.outcome.coupons[k].label
-                                     : std::string("retained");
+        const std::string what =
+            k < loads ? fmt::format("wall_friction_{:g}kPa", p.outcome.loads[k].normal_stress / 1e3)
+                      : std::string("retained");
         const std::string name = fmt::format("calibration_{}_{}_{}.svg", file_part(p.liner), what,
                                              file_part(p.stage.fields[j]));
         rep.files.emplace_back(name, response_plot(p, k, j, target_name));

@@ -6,6 +6,7 @@ add_library(chute_dem_rigs STATIC
   rig_common.cpp
   tilting_coupon.cpp
   residual_mass.cpp
-  angle_of_repose.cpp)
+  angle_of_repose.cpp
+  wall_shear.cpp)
 target_link_libraries(chute_dem_rigs PUBLIC chute_dem chute_geometry_types PRIVATE fmt::fmt)
 chute_target_defaults(chute_dem_rigs)

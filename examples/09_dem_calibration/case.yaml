@@ -32,11 +32,11 @@ calibration:
   ore: LCID
   moisture_content: 12 %
   particle_diameter: 10 mm
-  design: {levels: 3}
+  design: {levels: 4}
   confirmations: 2
   tolerances: {slip_angle: 1 deg}
   pairs:
   - liner: ceramic
-    vary: {friction: [0.2 -, 0.8 -], rolling_friction: [0.2 -, 0.8 -], cohesion_energy_density: [0 kJ/m^3, 600 kJ/m^3]}
+    vary: {friction: [0.05 -, 0.7 -], cohesion_energy_density: [0 kJ/m^3, 3000 kJ/m^3]}
   - liner: belt_rubber
-    vary: {friction: [0.3 -, 1.0 -], rolling_friction: [0.2 -, 0.8 -], cohesion_energy_density: [0 kJ/m^3, 600 kJ/m^3]}
+    vary: {friction: [0.05 -, 0.9 -], cohesion_energy_density: [0 kJ/m^3, 3000 kJ/m^3]}

@@ -8,6 +8,7 @@
 #include "dem/contact/coarse_graining.h"
 #include "dem/rigs/residual_mass.h"
 #include "dem/rigs/tilting_coupon.h"
+#include "dem/rigs/wall_shear.h"
 
 #include <doctest/doctest.h>
 
@@ -44,15 +45,24 @@ ResidualMassLab ceramic_tests() {
 } // namespace
 
 TEST_CASE("lab targets: the coupon's normal stress and the wall yield locus' slip angle") {
+  TiltingCouponSetup light;
+  light.materials = lcid_on_ceramic();
+  light.particle_radius = 0.005;
+  light.particle_count = 150;
+  light.bed_half_length = 0.04;
+  // m_p = 4/3 π (5 mm)³ 3500 kg/m³ = 1.8326 g; 150 of them weigh 2.6967 N over (2 x 40 mm)² =
+  // 0.0064 m²: 421.4 Pa.
+  CHECK(coupon_normal_stress(light) == doctest::Approx(421.36).epsilon(1e-4));
+  TiltingCouponSetup heavy = light;
+  heavy.particle_count = 600;
+  CHECK(coupon_normal_stress(heavy) == doctest::Approx(4 * 421.36).epsilon(1e-4));
+  // The stage's wall shear test: 300 spheres in a 16 R frame at the stage's stresses.
   WallPairStage stage;
   stage.materials = lcid_on_ceramic();
   stage.particle_radius = 0.005;
-  const TiltingCouponSetup light = stage_coupon(stage, 150);
-  // m_p = 4/3 π (5 mm)³ 3500 kg/m³ = 1.8326 g; 150 of them weigh 2.6967 N over (16 R)² =
-  // 0.0064 m²: 421.4 Pa.
-  CHECK(coupon_normal_stress(light) == doctest::Approx(421.36).epsilon(1e-4));
-  CHECK(coupon_normal_stress(stage_coupon(stage, 600)) ==
-        doctest::Approx(4 * 421.36).epsilon(1e-4));
+  const WallShearSetup shear = stage_wall_shear(stage);
+  CHECK(shear.frame_half_length == doctest::Approx(0.04));
+  CHECK(shear.normal_stresses == std::vector<double>{1000.0, 4000.0});
   // LCID 12 % on ceramic: φ_w = 25.11 deg, τ_wa = 339.3 Pa; at 421.4 Pa tan θ = 0.4687 + 0.8052
   // = 1.2739, θ = 51.87 deg (the secant angle of the locus).
   CHECK(wall_locus_slip_angle(25.11 * deg, 339.3, 421.36) / deg ==

@@ -1,5 +1,5 @@
 # chute calibrate end to end on a small calibration (one pair, the wall friction only, a 3-point
-# design and one confirmation: 4 runs of the two coupons): exit 0 or 3 with the report, the plots,
+# design and one confirmation: 4 runs of the wall shear test): exit 0 or 3 with the report, the plots,
 # the run cache and the materials file; a second run answers every point from the cache; the
 # materials file, included as example 05's dem.materials, is read by chute verify.
 file(READ ${BASE} base)
@@ -16,6 +16,7 @@ calibration:
   particle_diameter: 10 mm
   design: {levels: 3}
   confirmations: 1
+  refinements: 0
   pairs:
   - liner: ceramic
     vary: {friction: [0.3 -, 0.7 -]}
@@ -27,7 +28,7 @@ if(NOT (rc EQUAL 0 OR rc EQUAL 3))
   message(FATAL_ERROR "chute calibrate: exit code ${rc}\n${out}\n${err}")
 endif()
 foreach(f calibrate.json calibrate.txt calibrate.html calibrated_dem.yaml
-          calibration_runs_ceramic.csv calibration_ceramic_slip_angle_light_friction.svg)
+          calibration_runs_ceramic.csv calibration_ceramic_wall_friction_1kPa_friction.svg)
   if(NOT EXISTS ${OUT}/run/${f})
     message(FATAL_ERROR "missing output ${OUT}/run/${f}")
   endif()
