@@ -9,8 +9,9 @@ add_library(chute_verification
   steady_state.cpp
   stream_section.cpp
   chute_envelope.cpp
-  liner_loads.cpp)
+  liner_loads.cpp
+  dem_critical_angle.cpp)
 target_link_libraries(chute_verification
-  PUBLIC chute_core chute_design chute_geometry chute_dem
+  PUBLIC chute_core chute_design chute_geometry chute_dem chute_dem_rigs
   PRIVATE chute_dem_parallel fmt::fmt)
 chute_target_defaults(chute_verification)

@@ -262,7 +262,9 @@ AngleOfReposeResult run_angle_of_repose(const AngleOfReposeSetup& rig) {
   sim.run_until(lift_end);
   AngleOfReposeResult r;
   const double end = lift_end + rig.rest_time;
-  while (!(r.settled = at_rest()) && sim.time() < end)
+  // run_until stops within half a step of its target: compare the same way, or a run that
+  // never comes to rest would ask for the end time forever.
+  while (!(r.settled = at_rest()) && sim.time() + 0.5 * sim.time_step() < end)
     sim.run_until(std::min(sim.time() + 0.02, end));
   r.rest_time = std::max(sim.time() - lift_end, 0.0);
   const ParticleStore& p = sim.particles();

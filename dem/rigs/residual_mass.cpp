@@ -149,7 +149,9 @@ ResidualMassPoint run_residual_mass_point(const ResidualMassSetup& rig, double p
   ResidualMassPoint pt;
   const double drain_check = 0.02;
   const double end = rig.stream_time + rig.drain_time;
-  while (!(pt.drained = at_rest()) && sim.time() < end)
+  // run_until stops within half a step of its target: compare the same way, or a run that
+  // never comes to rest would ask for the end time forever.
+  while (!(pt.drained = at_rest()) && sim.time() + 0.5 * sim.time_step() < end)
     sim.run_until(std::min(sim.time() + drain_check, end));
   pt.drain_time = sim.time() - rig.stream_time;
   pt.plate_angle = plate_angle;
