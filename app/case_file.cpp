@@ -584,10 +584,14 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
   }
   if (const auto v = root.optional("verify")) {
     v->allow_only({"species", "sizes", "end_time", "quick_end_time", "sample_interval",
-                   "mesh_edge_length", "feed_belt_length", "rest_speed", "blockage_fill_fraction"});
+                   "mesh_edge_length", "feed_belt_length", "rest_speed", "blockage_fill_fraction",
+                   "agreement_tolerance", "particles_across", "max_particles"});
     VerifySection vs;
     vs.species = v->required("species").text();
-    vs.sizes = read_size_classes(v->required("sizes"));
+    // Without sizes, chute verify sizes the particles by the resolution rule
+    // (verification/resolution.h).
+    if (const auto sizes = v->optional("sizes"))
+      vs.sizes = read_size_classes(*sizes);
     const auto positive_time = [&](const char* key, double& out) {
       if (const auto t = v->optional_quantity(key, units::Dimension::time)) {
         if (!(*t > 0.0))
@@ -609,6 +613,26 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
         throw InputError(v->path() + ".blockage_fill_fraction",
                          fmt::format("= {:.4g} is out of range (expected 0 < f <= 1)", *f));
       vs.blockage_fill_fraction = *f;
+    }
+    if (const auto f = v->optional_quantity("agreement_tolerance", units::Dimension::fraction)) {
+      if (!(*f > 0.0 && *f <= 1.0))
+        throw InputError(v->path() + ".agreement_tolerance",
+                         fmt::format("= {:.4g} is out of range (expected 0 < f <= 1)", *f));
+      vs.agreement_tolerance = *f;
+    }
+    if (const auto n = v->optional("particles_across")) {
+      const double across = n->number();
+      if (!(across >= 1.0 && across <= 100.0))
+        throw InputError(v->path() + ".particles_across",
+                         fmt::format("= {:g} is out of range (expected 1 to 100)", across));
+      vs.particles_across = across;
+    }
+    if (const auto n = v->optional("max_particles")) {
+      const double count = n->number();
+      if (!(count >= 1e3 && count <= 1e8))
+        throw InputError(v->path() + ".max_particles",
+                         fmt::format("= {:g} is out of range (expected 1000 to 1e8)", count));
+      vs.max_particles = count;
     }
     if (!c.dem)
       throw InputError("dem", "is missing; chute verify takes the particle and liner materials "

@@ -9,7 +9,9 @@ add_library(chute_verification
   steady_state.cpp
   stream_section.cpp
   chute_envelope.cpp
-  liner_loads.cpp)
+  liner_loads.cpp
+  agreement.cpp
+  resolution.cpp)
 target_link_libraries(chute_verification
   PUBLIC chute_core chute_design chute_geometry chute_dem
   PRIVATE chute_dem_parallel fmt::fmt)

@@ -38,6 +38,16 @@ std::size_t part_index(const geometry::MeshAssembly& a, const std::string& name)
   throw InternalError("verify: the chute mesh has no part '" + name + "'");
 }
 
+/// Mass-weighted mean diameter of the size classes [m].
+double mean_diameter(const std::vector<dem::SizeClass>& sizes) {
+  double mass = 0.0, weighted = 0.0;
+  for (const auto& c : sizes) {
+    mass += c.mass_fraction;
+    weighted += c.mass_fraction * 2.0 * c.radius;
+  }
+  return mass > 0.0 ? weighted / mass : 0.0;
+}
+
 double largest_radius(const std::vector<dem::SizeClass>& sizes) {
   double r = 0.0;
   for (const auto& c : sizes)
@@ -283,6 +293,9 @@ struct VerificationProbes::State {
   double loads_from = 0.0;
   double section_volume = 0.0; ///< section area x the chute width [m^3]
   double blockage_fill = 0.5;
+  double tolerance = 0.10;      ///< of the agreement [-]
+  double particles_across = 10; ///< the resolution rule's N [-]
+  double mean_diameter = 0.0;   ///< mass-weighted, of verify.sizes [m]
 
   State(const design::HeadChuteDesign& d_, const design::HeadChuteInput& in_,
         const geometry::MeshAssembly& chute)
@@ -325,6 +338,9 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   s.section_volume = std::abs(geometry::polygon_area(section)) * in.chute_width;
   s.envelope = chute_envelope(d, in, std::move(section), geometry::skirt_outline(d, in, mesh)[0].x);
   s.blockage_fill = settings.blockage_fill_fraction;
+  s.tolerance = settings.agreement_tolerance;
+  s.particles_across = settings.particles_across;
+  s.mean_diameter = mean_diameter(settings.sizes);
   s.rest_speed = settings.rest_speed;
   s.end_time = end_time;
   s.loads_from = liner_loads_from(end_time);
@@ -775,6 +791,52 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
     st.centroid = height_at(d.envelopes.centroid, st.x);
     st.upper = height_at(d.envelopes.upper, st.x);
     r.stations.push_back(st);
+  }
+  // The agreement (docs/verification.md "Agreement"): the five predictions a designer signs
+  // off, each as a percentage of its own scale, judged only over the steady window.
+  r.particles_across_lip = s.mean_diameter > 0.0 ? d.exit_thickness / s.mean_diameter : 0.0;
+  {
+    std::vector<AgreementInput> judged;
+    const auto simulated = [&](std::size_t k) { return r.comparisons[k].simulated; };
+    const auto find = [&](const std::string& prefix) {
+      for (std::size_t k = 0; k < r.comparisons.size(); ++k)
+        if (r.comparisons[k].quantity.rfind(prefix, 0) == 0)
+          return k;
+      throw InternalError("verify: no comparison '" + prefix + "'");
+    };
+    judged.push_back({"exit speed", "m/s", d.exit_speed, simulated(find("exit speed")),
+                      std::nullopt, "of the design's exit speed", ""});
+    // A direction error dtheta turns the velocity by v sin(dtheta) ~ v dtheta sideways: as a
+    // share of the speed it is 100 dtheta [rad] %, so one radian is the scale.
+    judged.push_back({"exit direction", "deg", d.exit_angle * deg,
+                      simulated(find("exit direction")), deg,
+                      "100 x the angle error in radians (the velocity's sideways error over its "
+                      "magnitude)",
+                      ""});
+    std::string thickness_unresolved;
+    if (r.particles_across_lip < s.particles_across)
+      thickness_unresolved = fmt::format(
+          "{:.2g} particles across the design's {:.1f} mm at the lip, fewer than the {:g} the "
+          "resolution rule asks for",
+          r.particles_across_lip, 1e3 * d.exit_thickness, s.particles_across);
+    judged.push_back({"thickness at the lip", "mm", 1e3 * d.exit_thickness,
+                      simulated(find("stream thickness at the spoon lip (from the flux)")),
+                      std::nullopt, "of the design's thickness (the DEM's from its mass flux)",
+                      thickness_unresolved});
+    judged.push_back({"landing speed", "m/s", d.exit_speed_along_belt,
+                      simulated(find("speed along the receiving belt")), std::nullopt,
+                      "of the design's speed along the receiving belt", ""});
+    // The impact point as a share of the free flight's horizontal reach from the discharge.
+    const std::size_t impact = find("first impact");
+    const std::optional<double> impact_x = r.comparisons[impact].predicted;
+    const double reach = impact_x ? *impact_x - d.discharge.upper.launch.x : 0.0;
+    judged.push_back({"impact point", "m", impact_x, simulated(impact),
+                      reach > 0.0 ? std::optional<double>(reach) : std::nullopt,
+                      fmt::format("of the free flight's horizontal reach from the discharge, "
+                                  "{:.2f} m",
+                                  reach),
+                      ""});
+    r.agreement = judge_agreement(judged, r.steady, "", s.tolerance);
   }
   r.history = s.history;
   r.snapshot = s.snapshot;

@@ -4,6 +4,7 @@
 // compared with the design's predictions (docs/verification.md). Probes sample the simulation as
 // it runs; evaluate() turns the samples into the comparison and a verdict per chute part.
 
+#include "verification/agreement.h"
 #include "verification/verify_settings.h"
 
 #include "dem/setup.h"
@@ -104,6 +105,12 @@ struct VerificationResult {
   std::vector<Station> stations;
   /// A late snapshot of particle centres in the x-y plane, for the plot.
   std::vector<std::pair<double, double>> snapshot;
+  /// Each prediction against the DEM with its band and judgement, and the headline
+  /// (agreement.h); judged only over the steady window.
+  AgreementSummary agreement;
+  /// Particles across the design's stream at the lip: exit_thickness / the verification's mean
+  /// particle diameter (resolution.h) [-].
+  double particles_across_lip = 0.0;
 };
 
 /// The liner loads and the slip for the wear indicator are integrated from this time: the second

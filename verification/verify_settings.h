@@ -22,6 +22,15 @@ struct VerifySettings {
   double rest_speed = 0.1; ///< below this a particle on a liner counts as retained [m/s]
   /// The chute counts as blocked once ore at rest fills this fraction of its volume [-].
   double blockage_fill_fraction = 0.5;
+  /// The band of the agreement between the design and the DEM, +- this fraction of each
+  /// quantity's scale (agreement.h) [-].
+  double agreement_tolerance = 0.10;
+  /// The resolution rule (resolution.h): at least this many particle diameters across the
+  /// design's stream at the spoon lip; below it the thickness is not judged [-].
+  double particles_across = 10.0;
+  /// The default particle size is capped so that about this many particles are in the domain at
+  /// once (resolution.h); it does not limit given verify.sizes.
+  double max_particles = 100000.0;
 };
 
 } // namespace chute::verification

@@ -1,4 +1,5 @@
 #include "verification/liner_loads.h"
+#include "verification/resolution.h"
 #include "verification/verification.h"
 
 #include "app/case_file.h"
@@ -152,8 +153,9 @@ std::string mass_svg(const VerificationResult& r) {
 /// particles on rank 0, and rank 0 alone prints and writes. Input errors are collective.
 /// The DEM materials' provenance, and a calibrated block carried from its spheres to the
 /// verification's parcels by the rule it records (docs/calibration.md §6, §8).
-void carry_over_materials(const CaseFile& c, dem::SimulationSetup& setup,
-                          std::vector<std::string>& notes, std::vector<std::string>& warnings) {
+void carry_over_materials(const CaseFile& c, const std::vector<dem::SizeClass>& sizes,
+                          dem::SimulationSetup& setup, std::vector<std::string>& notes,
+                          std::vector<std::string>& warnings) {
   if (!c.dem_calibration) {
     warnings.push_back("the DEM materials are hand-set, not calibrated against this case's tests "
                        "(chute calibrate writes a calibrated dem.materials block; "
@@ -162,7 +164,7 @@ void carry_over_materials(const CaseFile& c, dem::SimulationSetup& setup,
   }
   const CalibratedMaterials& cal = *c.dem_calibration;
   double mass = 0.0, weighted = 0.0;
-  for (const dem::SizeClass& sc : c.verify->sizes) {
+  for (const dem::SizeClass& sc : sizes) {
     mass += sc.mass_fraction;
     weighted += sc.mass_fraction * 2.0 * sc.radius;
   }
@@ -208,26 +210,56 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     make_output_folder(options.output_dir);
   });
   const CaseFile& c = *read;
-  const VerifySection& v = *c.verify;
+  // A copy: without verify.sizes the resolution rule sets them below.
+  VerifySection v = *c.verify;
   std::optional<DesignContext> context;
   std::optional<design::HeadChuteDesign> designed;
   std::optional<geometry::MeshAssembly> meshed;
   geometry::HeadChuteMeshOptions mo;
+  const bool sizes_from_rule = v.sizes.empty();
+  verification::HoldUp hold_up;
+  verification::Resolution resolution;
+  double ore_density = 0.0;
   on_every_rank([&] {
     context.emplace(design_context(c));
     designed.emplace(design::design_head_chute(context->input));
     if (designed->status == design::HeadChuteDesign::Status::no_discharge)
       throw NoSolution(
           "the burden is carried back at the head pulley: there is no chute to verify");
-    double R_max = 0.0;
-    for (const auto& sc : v.sizes)
-      R_max = std::max(R_max, sc.radius);
-    mo.target_edge_length =
-        v.mesh_edge_length ? *v.mesh_edge_length : std::clamp(4.0 * R_max, 0.05, 0.15);
     mo.feed_belt_length = v.feed_belt_length;
     if (c.conveyor && !c.conveyor->belt_liner.empty())
       mo.belt_liner = c.conveyor->belt_liner;
+    const auto edge_length = [&] {
+      double R_max = 0.0;
+      for (const auto& sc : v.sizes)
+        R_max = std::max(R_max, sc.radius);
+      return v.mesh_edge_length ? *v.mesh_edge_length : std::clamp(4.0 * R_max, 0.05, 0.15);
+    };
+    mo.target_edge_length = edge_length();
     meshed.emplace(geometry::mesh_head_chute(*designed, context->input, mo));
+    // The resolution rule (docs/verification.md "Resolution"): the hold-up comes from the design
+    // and the mesh's receiving belt; meshing again at the chosen size costs milliseconds.
+    CHUTE_REQUIRE(c.dem, "verify needs the dem section");
+    const dem::Material* ore = nullptr;
+    for (const auto& sp : c.dem->properties.species)
+      if (sp.name == v.species && !sp.is_wall)
+        ore = &sp;
+    if (ore == nullptr)
+      throw InputError("verify.species",
+                       fmt::format("= '{}' is not a particle species of dem.species", v.species));
+    ore_density = ore->density;
+    hold_up =
+        verification::estimate_hold_up(*designed, context->input, *meshed, v.feed_belt_length);
+    resolution = verification::resolve_particle_size(designed->exit_thickness, v.particles_across,
+                                                     hold_up.mass, ore->density, v.max_particles);
+    if (sizes_from_rule) {
+      dem::SizeClass one;
+      one.radius = 0.5 * resolution.diameter;
+      one.mass_fraction = 1.0;
+      v.sizes = {one};
+      mo.target_edge_length = edge_length();
+      meshed.emplace(geometry::mesh_head_chute(*designed, context->input, mo));
+    }
   });
   const DesignContext& ctx = *context;
   const design::HeadChuteDesign& d = *designed;
@@ -242,7 +274,7 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   on_every_rank([&] {
     CHUTE_REQUIRE(c.dem, "verify needs the dem section");
     setup.emplace(verification::verification_setup(*c.dem, v, d, ctx.input, chute, end_time));
-    carry_over_materials(c, *setup, material_notes, material_warnings);
+    carry_over_materials(c, v.sizes, *setup, material_notes, material_warnings);
     // The step-count limit (dem/insertion/time_step.h) names the key the end time came from.
     setup->end_time_key = quick ? "verify.quick_end_time" : "verify.end_time";
   });
@@ -297,6 +329,37 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     std::cerr << dem::decomposition_summary(run.final, comm->size()) << '\n';
   const VerificationResult r = probes.evaluate(
       ctx.carry_back ? std::optional<double>(ctx.carry_back->carry_back_rate) : std::nullopt);
+  double mean_d = 0.0, fractions = 0.0;
+  for (const auto& sc : v.sizes) {
+    mean_d += sc.mass_fraction * 2.0 * sc.radius;
+    fractions += sc.mass_fraction;
+  }
+  mean_d = fractions > 0.0 ? mean_d / fractions : 0.0;
+  const double run_particles = verification::particle_count(hold_up.mass, ore_density, mean_d);
+  const std::string rule_asks = fmt::format(
+      "the resolution rule asks for at least {:g} particles across the design's {:.1f} mm stream "
+      "at the spoon lip: {:.1f} mm spheres, about {:.3g} particles in the domain",
+      v.particles_across, 1e3 * d.exit_thickness, 1e3 * resolution.rule_diameter,
+      resolution.rule_particles);
+  std::string resolution_note;
+  if (sizes_from_rule)
+    resolution_note =
+        resolution.capped
+            ? fmt::format("particle size from the resolution rule CAPPED: {}; verify.max_particles "
+                          "= {:.3g} allows {:.1f} mm, {:.2g} particles across (the thickness is "
+                          "not judged)",
+                          rule_asks, v.max_particles, 1e3 * resolution.diameter,
+                          resolution.achieved_across)
+            : fmt::format("particle size from the resolution rule: {}", rule_asks);
+  else
+    resolution_note =
+        r.particles_across_lip >= v.particles_across
+            ? fmt::format("verify.sizes resolve the stream: {:.2g} particles across the design's "
+                          "{:.1f} mm at the spoon lip (the rule: at least {:g})",
+                          r.particles_across_lip, 1e3 * d.exit_thickness, v.particles_across)
+            : fmt::format("verify.sizes do NOT resolve the stream: {:.2g} particles across the "
+                          "design's {:.1f} mm at the spoon lip; {} (the thickness is not judged)",
+                          r.particles_across_lip, 1e3 * d.exit_thickness, rule_asks);
   // The walls are the chute's parts in order (verification_setup), so the probes' per-triangle
   // slip lines up with the loads.
   const verification::TriangleLoads stress =
@@ -359,6 +422,21 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                          or_empty(pl.archard_p99),
                          liner ? Cell(d.max_pressure) : Cell(std::monostate{})});
   }
+  // The agreement (docs/verification.md "Agreement"): each prediction's deviation from the DEM
+  // over the steady window, its band and judgement; the headline heads the summary.
+  Table agreement("agreement",
+                  "Agreement of the analytic design with the DEM (over the steady window)",
+                  {Column("quantity", "quantity"), Column("unit", "unit"),
+                   Column("predicted", "design", std::nullopt, "", Provenance::derived),
+                   Column("simulated", "DEM", std::nullopt, "", Provenance::derived),
+                   Column("deviation", "deviation [%]", std::nullopt, "", Provenance::derived),
+                   Column("band", "band +- [%]", std::nullopt, "", Provenance::derived),
+                   Column("judgement", "judgement"), Column("basis", "% of"),
+                   Column("reason", "not judged because")});
+  for (const auto& a : r.agreement.items)
+    agreement.add_row({a.quantity, a.unit, number_or_empty(a.predicted),
+                       number_or_empty(a.simulated), number_or_empty(a.deviation), a.band,
+                       std::string(verification::name_of(a.judgement)), a.basis, a.reason});
   // Findings: blockage, spillage, steady state and the mass balance, each in one line of the text
   // report and a row of the findings table (text, JSON, HTML).
   Table findings("findings", "Findings (DEM)",
@@ -398,6 +476,10 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                     Cell(std::monostate{}), r.steady ? Cell(r.steady_from) : Cell(std::monostate{}),
                     r.steady_note});
   finding_lines.push_back(r.steady_note);
+  finding_lines.insert(finding_lines.begin(), r.agreement.headline);
+  findings.add_row({std::string(r.agreement.judged ? "agreement" : "agreement not judged"),
+                    std::string("-"), Cell(std::monostate{}), Cell(std::monostate{}),
+                    r.agreement.headline});
   if (!r.history.empty()) {
     const auto& last = r.history.back();
     findings.add_row({std::string("mass balance"), std::string("-"), last.balance_residual(),
@@ -423,12 +505,13 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     row("residual", last.balance_residual());
   }
   Report rep;
-  rep.tables = {findings, compare, parts, balance, stations, liner_loads};
+  rep.tables = {findings, agreement, compare, parts, balance, stations, liner_loads};
   rep.warnings = sim.warnings();
   for (const auto& line : finding_lines)
     rep.warnings.push_back(line);
   for (const std::string& w : material_warnings)
     rep.warnings.push_back(w);
+  rep.warnings.push_back(resolution_note);
   if (quick)
     rep.warnings.push_back(fmt::format("--quick: a SMOKE RUN of {:.3g} s that checks the set-up "
                                        "runs; it verifies nothing (run without --quick, "
@@ -453,6 +536,7 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                                     quick ? " (--quick: a smoke run)" : "", sim.contact_law_name(),
                                     sim.time_step(),
                                     r.blocked ? "the chute BLOCKS" : "the chute does not block"));
+  rep.summary.insert(rep.summary.begin(), r.agreement.headline);
   for (const auto& p : r.parts)
     rep.summary.push_back(fmt::format("{}: {}", p.part, p.verdict));
   for (const std::string& n : material_notes)
@@ -469,7 +553,26 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
       {std::string("particle species"), v.species, std::string("-"), std::string("INPUT")});
   for (const auto& sc : v.sizes)
     run_inputs.add_row({std::string("particle radius"), fmt::format("{:.4g}", 1e3 * sc.radius),
-                        std::string("mm"), std::string("INPUT")});
+                        std::string("mm"), std::string(sizes_from_rule ? "DER" : "INPUT")});
+  // The resolution (docs/verification.md "Resolution"): the rule, what it asks for, and what the
+  // run has, with the particle-count estimate beside the count the DEM ended with.
+  const auto row = [&](std::string q, double value, const char* unit, const char* tag) {
+    run_inputs.add_row(
+        {std::move(q), fmt::format("{:.4g}", value), std::string(unit), std::string(tag)});
+  };
+  row("design stream thickness at the spoon lip", 1e3 * d.exit_thickness, "mm", "DER");
+  row(fmt::format("particles across it (the rule: at least {:g})", v.particles_across),
+      r.particles_across_lip, "-", "DER");
+  row("diameter the rule asks for (thickness / N)", 1e3 * resolution.rule_diameter, "mm", "DER");
+  row("estimated ore in the domain at steady flow", hold_up.mass, "kg", "DER");
+  row("estimated particles at the rule's diameter", resolution.rule_particles, "-", "DER");
+  row("particle-count cap for the default size (verify.max_particles)", v.max_particles, "-",
+      c.verify->max_particles == verification::VerifySettings{}.max_particles ? "DER" : "INPUT");
+  row("estimated particles at this run's mean diameter", run_particles, "-", "DER");
+  row("estimated particle-steps of this run (particles x T / dt)",
+      run_particles * end_time / sim.time_step(), "-", "DER");
+  row("particles in the domain at the end (DEM)", static_cast<double>(run.final.particles), "-",
+      "DER");
   run_inputs.add_row(
       {std::string("contact law"), sim.contact_law_name(), std::string("-"), std::string("INPUT")});
   run_inputs.add_row({std::string("time step"), fmt::format("{:.4g}", sim.time_step()),
@@ -499,7 +602,39 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                     {"carried_back_kg", last.carried_back},
                     {"residual_kg", last.balance_residual()}};
   }
-  rep.extra_json = {{"verdicts", verdicts},
+  nlohmann::json judged = nlohmann::json::array();
+  const auto or_null = [](const std::optional<double>& x) {
+    return x ? nlohmann::json(*x) : nlohmann::json();
+  };
+  for (const auto& a : r.agreement.items)
+    judged.push_back({{"quantity", a.quantity},
+                      {"unit", a.unit},
+                      {"predicted", or_null(a.predicted)},
+                      {"simulated", or_null(a.simulated)},
+                      {"deviation_percent", or_null(a.deviation)},
+                      {"band_percent", a.band},
+                      {"judgement", verification::name_of(a.judgement)},
+                      {"basis", a.basis},
+                      {"reason", a.reason}});
+  rep.extra_json = {{"agreement",
+                     {{"headline", r.agreement.headline},
+                      {"judged", r.agreement.judged},
+                      {"quantities", judged}}},
+                    {"resolution",
+                     {{"particles_across_rule", v.particles_across},
+                      {"particles_across_lip", r.particles_across_lip},
+                      {"design_thickness_m", d.exit_thickness},
+                      {"rule_diameter_m", resolution.rule_diameter},
+                      {"rule_particles", resolution.rule_particles},
+                      {"max_particles", v.max_particles},
+                      {"sizes_from_rule", sizes_from_rule},
+                      {"capped", sizes_from_rule && resolution.capped},
+                      {"mean_diameter_m", mean_d},
+                      {"estimated_hold_up_kg", hold_up.mass},
+                      {"estimated_particles", run_particles},
+                      {"particles_at_end", run.final.particles},
+                      {"note", resolution_note}}},
+                    {"verdicts", verdicts},
                     {"spills", spills},
                     {"mass_balance", mass_balance},
                     {"blocked", r.blocked},
