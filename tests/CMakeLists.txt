@@ -382,6 +382,12 @@ add_test(NAME cli:verify_head_chute_quick_np2
                  -DCASE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_head_chute_np2 "-DEXTRA_ARGS=--np;2"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_verify.cmake)
+# The same verdicts on one rank and on two (issue 22 item 10).
+add_test(NAME cli:verify_np2_same_verdicts
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                 -DCASE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_np2_same_verdicts
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_verify_np_same.cmake)
 # Without verify.sizes: the resolution rule's size, capped by verify.max_particles (1000 here).
 add_test(NAME cli:verify_default_size_quick
          COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
@@ -395,9 +401,10 @@ add_test(NAME cli:verify_export_liggghts
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_verify_export.cmake)
 set_tests_properties(cli:verify_export_liggghts PROPERTIES LABELS "unit;cli")
 set_tests_properties(cli:verify_head_chute_quick cli:verify_head_chute_quick_np2
-                     cli:verify_default_size_quick PROPERTIES LABELS "verify" TIMEOUT 600)
-set_tests_properties(cli:verify_head_chute_quick_np2 PROPERTIES PROCESSORS 2
-                     ENVIRONMENT "OMPI_MCA_mpi_yield_when_idle=1")
+                     cli:verify_default_size_quick cli:verify_np2_same_verdicts
+                     PROPERTIES LABELS "verify" TIMEOUT 600)
+set_tests_properties(cli:verify_head_chute_quick_np2 cli:verify_np2_same_verdicts
+                     PROPERTIES PROCESSORS 2 ENVIRONMENT "OMPI_MCA_mpi_yield_when_idle=1")
 add_subdirectory(verification)
 
 # The command line itself: --version, help [COMMAND], a mistyped command, no command, bash
