@@ -281,7 +281,7 @@ struct VerificationProbes::State {
   std::vector<TimeSample> history;
   std::vector<SampleProbes> probes; ///< one per sample, aligned with history
   std::vector<double> thickness;    ///< per liner part at the last sample
-  std::vector<std::pair<double, double>> snapshot;
+  std::vector<VerificationResult::Particle> snapshot;
   double particle_diameter = 0.0;
   double largest_particle_mass = 0.0; ///< seen so far [kg]
   // Slip of the particles touching each wall triangle (the whole assembly's numbering) over the
@@ -442,6 +442,8 @@ void VerificationProbes::sample(const dem::Simulation& sim) {
   const double station_half = 0.05;
   double spilled_in = 0.0, carried_in = 0.0;
   s.snapshot.clear();
+  const std::size_t snapshot_stride = p.n_local / snapshot_limit + 1;
+  ts.lip_mass_flow = probes.lip.mass_flow;
   for (std::size_t i = 0; i < p.n_local; ++i) {
     const dem::Vec3& x = p.position[i];
     const dem::Vec3& v = p.velocity[i];
@@ -455,8 +457,8 @@ void VerificationProbes::sample(const dem::Simulation& sim) {
     const double gap = cp.distance - R;
     const bool touching = gap < 0.1 * R;
     const double speed = dem::norm(v);
-    if (i % 3 == 0)
-      s.snapshot.emplace_back(x.x, x.y);
+    if (i % snapshot_stride == 0)
+      s.snapshot.push_back({x.x, x.y, R, speed});
     // Ore at rest inside the chute, as a bulk volume at a random packing of 0.6.
     if (speed < s.rest_speed && std::abs(x.z) < 0.5 * s.in.chute_width &&
         geometry::inside_polygon(s.envelope.section, {x.x, x.y}))

@@ -59,6 +59,9 @@ struct TimeSample {
   /// Chute fill level: bulk volume of the ore at rest inside the chute's section over the chute's
   /// volume (side-wall outline area x width) [-].
   double fill = 0.0;
+  /// Mass flow past the spoon lip in this sample: the lip station's sum m (v . t) / slab length
+  /// over every moving particle of its slab [kg/s].
+  double lip_mass_flow = 0.0;
   double delivered = 0.0;    ///< left the domain without having escaped or been carried back [kg]
   double in_stream = 0.0;    ///< in the domain and in no other class (moving, on the belts) [kg]
   double spilled = 0.0;      ///< escaped the envelope: still in the domain or left since [kg]
@@ -103,8 +106,14 @@ struct VerificationResult {
     std::optional<double> lower, centroid, upper;
   };
   std::vector<Station> stations;
-  /// A late snapshot of particle centres in the x-y plane, for the plot.
-  std::vector<std::pair<double, double>> snapshot;
+  /// The particles of the last sample in the x-y plane with their speed, for the side view (all
+  /// of them up to snapshot_limit, every k-th beyond).
+  struct Particle {
+    double x = 0.0, y = 0.0; ///< centre [m]
+    double radius = 0.0;     ///< [m]
+    double speed = 0.0;      ///< [m/s]
+  };
+  std::vector<Particle> snapshot;
   /// Each prediction against the DEM with its band and judgement, and the headline
   /// (agreement.h); judged only over the steady window.
   AgreementSummary agreement;
@@ -116,6 +125,9 @@ struct VerificationResult {
 /// The liner loads and the slip for the wear indicator are integrated from this time: the second
 /// half of the run (the steady window is found only after it) [s].
 double liner_loads_from(double end_time);
+
+/// The side view keeps at most this many particles (an SVG of 20 000 dots is about 1.5 MB).
+constexpr std::size_t snapshot_limit = 20000;
 
 class VerificationProbes {
 public:

@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -40,13 +41,14 @@ Cell number_or_empty(const std::optional<double>& v) {
 
 std::string history_csv(const VerificationResult& r, const std::vector<PartVerdict>& parts) {
   std::ostringstream out;
-  out << "time [s],mass_inserted [kg],mass_out [kg],mass_in_domain [kg],fill [-]";
+  out << "time [s],mass_inserted [kg],mass_out [kg],mass_in_domain [kg],fill [-],"
+         "lip_mass_flow [kg/s]";
   for (const auto& p : parts)
     out << ",retained_" << p.part << " [kg]";
   out << ",delivered [kg],in_stream [kg],spilled [kg],carried_back [kg],balance_residual [kg]\n";
   for (const auto& h : r.history) {
-    out << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.6g}", h.t, h.mass_inserted, h.mass_out,
-                       h.mass_in_domain, h.fill);
+    out << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g}", h.t, h.mass_inserted,
+                       h.mass_out, h.mass_in_domain, h.fill, h.lip_mass_flow);
     for (const double m : h.retained)
       out << fmt::format(",{:.9g}", m);
     out << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.3g}\n", h.delivered, h.in_stream, h.spilled,
@@ -59,9 +61,9 @@ std::string profile_svg(const design::HeadChuteDesign& d, const VerificationResu
   SvgPlot plot("Designed chute, predicted stream and DEM particles", "x [m]", "y [m]");
   plot.equal_aspect();
   std::vector<double> px, py;
-  for (const auto& [x, y] : r.snapshot) {
-    px.push_back(x);
-    py.push_back(y);
+  for (const auto& p : r.snapshot) {
+    px.push_back(p.x);
+    py.push_back(p.y);
   }
   if (!px.empty())
     plot.markers("DEM particles (last sample)", px, py, plot_colour::dem);
@@ -112,6 +114,187 @@ std::string profile_svg(const design::HeadChuteDesign& d, const VerificationResu
     plot.markers("DEM envelope 95 %", sx, hi, 5 + 20);
   }
   return plot.render(900, 700);
+}
+
+/// Batch means of y(t) over `batch` samples (the steady-state detector's batches), at the
+/// batches' mean times.
+void batch_means(const std::vector<double>& t, const std::vector<double>& y, std::size_t batch,
+                 std::vector<double>& bt, std::vector<double>& by) {
+  for (std::size_t k = 0; k + batch <= t.size(); k += batch) {
+    double st = 0.0, sy = 0.0;
+    for (std::size_t j = k; j < k + batch; ++j) {
+      st += t[j];
+      sy += y[j];
+    }
+    bt.push_back(st / static_cast<double>(batch));
+    by.push_back(sy / static_cast<double>(batch));
+  }
+}
+
+/// Mass flow against time: the outflow and the flow past the spoon lip (0.1 s means, the
+/// steady-state detector's batches), the design throughput, and the averaging window marked.
+std::string flow_svg(const VerificationResult& r) {
+  SvgPlot plot("Mass flow against time, with the averaging window", "t [s]", "mass flow [kg/s]");
+  std::vector<double> t_out, q_out, t_lip, q_lip;
+  for (std::size_t k = 1; k < r.history.size(); ++k) {
+    const auto& a = r.history[k - 1];
+    const auto& b = r.history[k];
+    if (b.t > a.t) {
+      t_out.push_back(b.t);
+      q_out.push_back((b.mass_out - a.mass_out) / (b.t - a.t));
+    }
+  }
+  for (const auto& h : r.history) {
+    t_lip.push_back(h.t);
+    q_lip.push_back(h.lip_mass_flow);
+  }
+  std::vector<double> bt, bq, lt, lq;
+  batch_means(t_out, q_out, 5, bt, bq);
+  batch_means(t_lip, q_lip, 5, lt, lq);
+  const double t_end = r.history.empty() ? 0.0 : r.history.back().t;
+  plot.line("design throughput", {0.0, t_end}, {r.inflow_rate, r.inflow_rate}, plot_colour::stream,
+            true);
+  if (!bt.empty())
+    plot.line("out of the domain (0.1 s means)", bt, bq, plot_colour::receiving_belt);
+  if (!lt.empty())
+    plot.line("past the spoon lip (0.1 s means)", lt, lq, plot_colour::spoon);
+  double top = r.inflow_rate;
+  for (const double q : bq)
+    top = std::max(top, q);
+  for (const double q : lq)
+    top = std::max(top, q);
+  plot.line(r.steady ? "start of the steady window" : "start of the second half (NOT steady)",
+            {r.window_start, r.window_start}, {0.0, 1.05 * top}, plot_colour::dem, true);
+  plot.line("outflow over the window (slope of the mass out)", {r.window_start, t_end},
+            {r.outflow_rate, r.outflow_rate}, plot_colour::conveyor);
+  plot.note(r.window_start, 1.05 * top,
+            r.steady ? fmt::format("steady from {:.2f} s", r.window_start)
+                     : std::string("NOT steady: second half"));
+  plot.x_from_zero();
+  plot.y_from_zero();
+  return plot.render();
+}
+
+/// The stream in free flight from the discharge to the deflector: the design's lower, centroid
+/// and upper paths against the DEM's 5 %, mean and 95 % heights at the stations.
+std::string envelope_svg(const design::HeadChuteDesign& d, const VerificationResult& r) {
+  SvgPlot plot("Stream envelope in free flight: design against DEM", "x [m]", "y [m]");
+  plot.equal_aspect();
+  double x_lo = 1e30, x_hi = -1e30;
+  for (const auto& st : r.stations) {
+    x_lo = std::min(x_lo, st.x);
+    x_hi = std::max(x_hi, st.x);
+  }
+  if (r.stations.empty())
+    return plot.render();
+  x_lo -= 0.3;
+  x_hi += 0.3;
+  const auto path = [&](const std::optional<design::Trajectory>& t, const std::string& name,
+                        bool dashed) {
+    if (!t)
+      return;
+    std::vector<double> x, y;
+    for (const auto& s : t->stations) {
+      if (!x.empty() && s.x < x.back())
+        break; // the first pass only
+      if (s.x >= x_lo && s.x <= x_hi) {
+        x.push_back(s.x);
+        y.push_back(s.y);
+      }
+    }
+    if (!x.empty())
+      plot.line(name, x, y, plot_colour::stream, dashed);
+  };
+  path(d.envelopes.centroid, "design centroid", false);
+  path(d.envelopes.lower, "design lower and upper boundaries", true);
+  path(d.envelopes.upper, "", true);
+  std::vector<double> hx, hy;
+  for (const auto& p : d.hood_outline())
+    if (p.x >= x_lo && p.x <= x_hi) {
+      hx.push_back(p.x);
+      hy.push_back(p.y);
+    }
+  if (!hx.empty())
+    plot.line(d.deflector_name(), hx, hy, plot_colour::deflector);
+  std::vector<double> sx, lo, mid, hi;
+  for (const auto& st : r.stations)
+    if (st.sim_low && st.sim_mean && st.sim_high) {
+      sx.push_back(st.x);
+      lo.push_back(*st.sim_low);
+      mid.push_back(*st.sim_mean);
+      hi.push_back(*st.sim_high);
+    }
+  if (!sx.empty()) {
+    plot.markers("DEM 5 % height", sx, lo, plot_colour::dem + 10);
+    plot.markers("DEM mean height", sx, mid, plot_colour::dem);
+    plot.markers("DEM 95 % height", sx, hi, plot_colour::dem + 20);
+  }
+  return plot.render(900, 600);
+}
+
+/// Side view of the particles at the end, by speed: where ore rests, crawls and flies.
+std::string particles_svg(const design::HeadChuteDesign& d, const design::HeadChuteInput& in,
+                          const VerificationResult& r, double rest_speed, double feed_belt_length,
+                          std::vector<design::Point2> section) {
+  SvgPlot plot(fmt::format("Side view of the DEM particles at t = {:.2f} s, by speed",
+                           r.history.empty() ? 0.0 : r.history.back().t),
+               "x [m]", "y [m]");
+  plot.equal_aspect();
+  const auto outline = [&](const std::vector<design::Point2>& points, const std::string& name,
+                           int colour, bool dashed = false) {
+    std::vector<double> x, y;
+    for (const auto& p : points) {
+      x.push_back(p.x);
+      y.push_back(p.y);
+    }
+    plot.line(name, x, y, colour, dashed);
+  };
+  // Speed bands: at rest (the verdicts' rest speed), creeping, and three bands of moving ore.
+  struct Band {
+    double below;
+    std::string name;
+    int style;
+  };
+  const std::vector<Band> bands = {{rest_speed, fmt::format("at rest (< {:g} m/s)", rest_speed), 9},
+                                   {1.0, "below 1 m/s", 6},
+                                   {3.0, "1 to 3 m/s", 8},
+                                   {5.0, "3 to 5 m/s", 5},
+                                   {1e30, "5 m/s and faster", plot_colour::dem}};
+  std::vector<std::vector<double>> bx(bands.size()), by(bands.size());
+  for (const auto& p : r.snapshot)
+    for (std::size_t k = 0; k < bands.size(); ++k)
+      if (p.speed < bands[k].below) {
+        bx[k].push_back(p.x);
+        by[k].push_back(p.y);
+        break;
+      }
+  for (std::size_t k = 0; k < bands.size(); ++k)
+    if (!bx[k].empty())
+      plot.markers(bands[k].name, bx[k], by[k], bands[k].style);
+  // The chute over the particles, so that its parts show where the ore is; the side walls'
+  // outline (the chute's section) shows where ore outside it has escaped.
+  if (!section.empty()) {
+    section.push_back(section.front());
+    outline(section, "side walls (the chute's section)", plot_colour::conveyor, true);
+  }
+  outline(d.hood_outline(), d.deflector_name(), plot_colour::deflector);
+  outline(d.spoon_outline(), "spoon", plot_colour::spoon);
+  const double R_s = in.pulley.R_h + in.pulley.t_belt;
+  std::vector<design::Point2> pulley;
+  for (int k = 0; k <= 72; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 72.0;
+    pulley.push_back({R_s * std::cos(a), R_s * std::sin(a)});
+  }
+  outline(pulley, "head pulley", plot_colour::conveyor);
+  outline({{-feed_belt_length, R_s}, {0.0, R_s}}, "feed belt", plot_colour::conveyor);
+  double x_min = 0.0, x_max = d.spoon.x_end + 1.0;
+  for (const auto& p : r.snapshot) {
+    x_min = std::min(x_min, p.x);
+    x_max = std::max(x_max, p.x);
+  }
+  outline({{x_min, in.receiving.surface_y}, {x_max, in.receiving.surface_y}}, "receiving belt",
+          plot_colour::receiving_belt);
+  return plot.render(1100, 600);
 }
 
 std::string mass_svg(const VerificationResult& r) {
@@ -524,11 +707,20 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                           {"shear_Pa", stress.shear},
                           {"slip_speed_m_per_s", stress.slip_speed},
                           {"archard_p_vslip_W_per_m2", stress.archard}});
-  rep.files = {{"verify_profile.svg", profile_svg(d, r)},
-               {"verify_mass.svg", mass_svg(r)},
-               {"verify_history.csv", history_csv(r, r.parts)}};
-  rep.captions = {{"verify_profile.svg", "The designed chute, the predicted stream and the DEM"},
-                  {"verify_mass.svg", "Mass inserted, leaving and held in the chute"}};
+  rep.files = {
+      {"verify_profile.svg", profile_svg(d, r)},
+      {"verify_flow.svg", flow_svg(r)},
+      {"verify_envelope.svg", envelope_svg(d, r)},
+      {"verify_particles.svg", particles_svg(d, ctx.input, r, v.rest_speed, v.feed_belt_length,
+                                             geometry::side_wall_outline(d, ctx.input, mo, 0.02))},
+      {"verify_mass.svg", mass_svg(r)},
+      {"verify_history.csv", history_csv(r, r.parts)}};
+  rep.captions = {
+      {"verify_profile.svg", "The designed chute, the predicted stream and the DEM"},
+      {"verify_flow.svg", "Mass flow against time; the comparison averages over the window marked"},
+      {"verify_envelope.svg", "The stream in free flight: the design's envelope and the DEM's"},
+      {"verify_particles.svg", "The particles at the end of the run, by speed"},
+      {"verify_mass.svg", "Mass inserted, leaving and held in the chute"}};
   rep.html_title = fmt::format("Verification by DEM: {} on {} ({})", ctx.ore, ctx.liner, c.name);
   rep.summary.push_back(fmt::format("design {}; DEM of {:.0f} kg/s over {:.3g} s{}, {}, "
                                     "dt = {:.3g} s; {}",

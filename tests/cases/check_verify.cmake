@@ -7,12 +7,38 @@ execute_process(COMMAND ${CHUTE} verify ${CASE} --quick --json -o ${OUT} ${EXTRA
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "chute verify: exit code ${rc}\n${err}")
 endif()
-foreach(f verify.json verify.txt verify_profile.svg verify_mass.svg verify_history.csv series.csv
-          liner_loads.vtp)
+foreach(f verify.json verify.txt verify_profile.svg verify_mass.svg verify_flow.svg
+          verify_envelope.svg verify_particles.svg verify_history.csv series.csv liner_loads.vtp)
   if(NOT EXISTS ${OUT}/${f})
     message(FATAL_ERROR "missing output ${OUT}/${f}")
   endif()
 endforeach()
+# The plots (docs/verification.md "Plots") are not empty: each draws what it is for.
+foreach(plot_and_text "verify_flow.svg|out of the domain" "verify_flow.svg|start of the"
+        "verify_envelope.svg|design centroid" "verify_envelope.svg|DEM mean height"
+        "verify_particles.svg|5 m/s and faster" "verify_particles.svg|spoon")
+  string(REPLACE "|" ";" pair "${plot_and_text}")
+  list(GET pair 0 plot)
+  list(GET pair 1 needed)
+  file(READ ${OUT}/${plot} svg)
+  string(FIND "${svg}" "${needed}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "${plot} has no '${needed}'")
+  endif()
+endforeach()
+# Every SVG renders in librsvg (when installed): a real renderer, not only well-formed text.
+find_program(RSVG_CONVERT rsvg-convert)
+if(RSVG_CONVERT)
+  file(GLOB svgs ${OUT}/*.svg)
+  foreach(svg ${svgs})
+    execute_process(COMMAND ${RSVG_CONVERT} ${svg} -o ${svg}.png RESULT_VARIABLE rc
+                    ERROR_VARIABLE err)
+    file(SIZE ${svg}.png png_size)
+    if(NOT rc EQUAL 0 OR png_size LESS 1000)
+      message(FATAL_ERROR "rsvg-convert ${svg}: exit ${rc}, ${png_size} bytes\n${err}")
+    endif()
+  endforeach()
+endif()
 include(${CMAKE_CURRENT_LIST_DIR}/check_html_report.cmake)
 check_html_report(${OUT}/verify.html ${OUT})
 file(READ ${OUT}/verify.json json)
