@@ -821,8 +821,10 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
           "{:.2g} particles across the design's {:.1f} mm at the lip, fewer than the {:g} the "
           "resolution rule asks for",
           r.particles_across_lip, 1e3 * d.exit_thickness, s.particles_across);
-    judged.push_back({"thickness at the lip", "mm", 1e3 * d.exit_thickness,
-                      simulated(find("stream thickness at the spoon lip (from the flux)")),
+    const auto dem_thickness = simulated(find("stream thickness at the spoon lip (from the flux)"));
+    if (dem_thickness && s.mean_diameter > 0.0)
+      r.dem_particles_across_lip = 1e-3 * *dem_thickness / s.mean_diameter;
+    judged.push_back({"thickness at the lip", "mm", 1e3 * d.exit_thickness, dem_thickness,
                       std::nullopt, "of the design's thickness (the DEM's from its mass flux)",
                       thickness_unresolved});
     judged.push_back({"landing speed", "m/s", d.exit_speed_along_belt,

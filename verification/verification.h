@@ -120,6 +120,9 @@ struct VerificationResult {
   /// Particles across the design's stream at the lip: exit_thickness / the verification's mean
   /// particle diameter (resolution.h) [-].
   double particles_across_lip = 0.0;
+  /// The same for the DEM's stream: its thickness from the flux at the lip / the mean diameter;
+  /// nothing when the lip station saw no stream [-].
+  std::optional<double> dem_particles_across_lip;
 };
 
 /// The liner loads and the slip for the wear indicator are integrated from this time: the second

@@ -483,6 +483,22 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   // probes find afterwards is not known while it runs).
   const double steady_from = 0.5 * end_time;
   VerificationProbes probes(d, ctx.input, chute, mo, v, end_time);
+  // The run's cost before it starts (docs/verification.md "Resolution"), so a run too large for
+  // the machine can be stopped at once.
+  double mean_d = 0.0, fractions = 0.0;
+  for (const auto& sc : v.sizes) {
+    mean_d += sc.mass_fraction * 2.0 * sc.radius;
+    fractions += sc.mass_fraction;
+  }
+  mean_d = fractions > 0.0 ? mean_d / fractions : 0.0;
+  const double run_particles = verification::particle_count(hold_up.mass, ore_density, mean_d);
+  if (root)
+    std::cerr << fmt::format("verify: {:.1f} mm particles ({}), {:.2g} across the design's "
+                             "stream at the lip; about {:.3g} particles in the domain at steady "
+                             "flow, {:.3g} particle-steps\n",
+                             1e3 * mean_d, sizes_from_rule ? "the resolution rule" : "verify.sizes",
+                             d.exit_thickness / std::max(mean_d, 1e-12), run_particles,
+                             run_particles * end_time / sim.time_step());
   if (root)
     std::cerr << fmt::format("verify: DEM of {:.0f} kg/s over {:.3g} s, {}, dt = {:.3g} s{}\n",
                              ctx.input.load.mdot, end_time, sim.contact_law_name(), sim.time_step(),
@@ -512,13 +528,6 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     std::cerr << dem::decomposition_summary(run.final, comm->size()) << '\n';
   const VerificationResult r = probes.evaluate(
       ctx.carry_back ? std::optional<double>(ctx.carry_back->carry_back_rate) : std::nullopt);
-  double mean_d = 0.0, fractions = 0.0;
-  for (const auto& sc : v.sizes) {
-    mean_d += sc.mass_fraction * 2.0 * sc.radius;
-    fractions += sc.mass_fraction;
-  }
-  mean_d = fractions > 0.0 ? mean_d / fractions : 0.0;
-  const double run_particles = verification::particle_count(hold_up.mass, ore_density, mean_d);
   const std::string rule_asks = fmt::format(
       "the resolution rule asks for at least {:g} particles across the design's {:.1f} mm stream "
       "at the spoon lip: {:.1f} mm spheres, about {:.3g} particles in the domain",
@@ -755,6 +764,9 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   row("design stream thickness at the spoon lip", 1e3 * d.exit_thickness, "mm", "DER");
   row(fmt::format("particles across it (the rule: at least {:g})", v.particles_across),
       r.particles_across_lip, "-", "DER");
+  if (r.dem_particles_across_lip)
+    row("particles across the DEM's stream at the lip (its thickness from the flux)",
+        *r.dem_particles_across_lip, "-", "DER");
   row("diameter the rule asks for (thickness / N)", 1e3 * resolution.rule_diameter, "mm", "DER");
   row("estimated ore in the domain at steady flow", hold_up.mass, "kg", "DER");
   row("estimated particles at the rule's diameter", resolution.rule_particles, "-", "DER");
@@ -815,6 +827,9 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                     {"resolution",
                      {{"particles_across_rule", v.particles_across},
                       {"particles_across_lip", r.particles_across_lip},
+                      {"dem_particles_across_lip", r.dem_particles_across_lip
+                                                       ? nlohmann::json(*r.dem_particles_across_lip)
+                                                       : nlohmann::json()},
                       {"design_thickness_m", d.exit_thickness},
                       {"rule_diameter_m", resolution.rule_diameter},
                       {"rule_particles", resolution.rule_particles},

@@ -177,6 +177,19 @@ TEST_CASE("mass balance closes to round-off at every sample, spills found with m
   CHECK(r.blockage_place == "hood");
   CHECK(r.blockage_place_mass == doctest::Approx(7 * m).epsilon(1e-12));
   CHECK(r.parts[0].verdict == "blocks");
+  // The side view holds every particle of the last sample (14 in the domain, under the limit).
+  CHECK(r.snapshot.size() == 14);
+  for (const auto& p : r.snapshot)
+    CHECK(p.radius == R);
+  // Seven samples over 1.2 s are no steady flow: the agreement judges nothing and says why.
+  CHECK_FALSE(r.steady);
+  REQUIRE(r.agreement.items.size() == 5);
+  for (const auto& a : r.agreement.items) {
+    CHECK(a.judgement == verification::Judgement::not_judged);
+    CHECK(a.reason == "steady flow not reached");
+  }
+  CHECK(r.agreement.headline ==
+        "the analytic design is NOT JUDGED against the DEM: steady flow was not reached");
 }
 
 TEST_CASE("blockage with no ore at rest on any liner part names no part") {
