@@ -456,7 +456,17 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   std::vector<std::string> material_notes, material_warnings;
   on_every_rank([&] {
     CHUTE_REQUIRE(c.dem, "verify needs the dem section");
-    setup.emplace(verification::verification_setup(*c.dem, v, d, ctx.input, chute, end_time));
+    try {
+      setup.emplace(verification::verification_setup(*c.dem, v, d, ctx.input, chute, end_time));
+    } catch (const InputError& e) {
+      // Sizes from the rule are too coarse for the burden only through the particle-count cap.
+      if (!sizes_from_rule || e.key() != "verify.sizes")
+        throw;
+      throw InputError("verify.max_particles",
+                       fmt::format("= {:g} caps the default particle size at {:.0f} mm: {} (raise "
+                                   "verify.max_particles or give verify.sizes)",
+                                   v.max_particles, 1e3 * resolution.diameter, e.detail()));
+    }
     carry_over_materials(c, v.sizes, *setup, material_notes, material_warnings);
     // The step-count limit (dem/insertion/time_step.h) names the key the end time came from.
     setup->end_time_key = quick ? "verify.quick_end_time" : "verify.end_time";
