@@ -10,7 +10,9 @@ add_library(chute_verification
   stream_section.cpp
   chute_envelope.cpp
   liner_loads.cpp
-  dem_critical_angle.cpp)
+  dem_critical_angle.cpp
+  agreement.cpp
+  resolution.cpp)
 target_link_libraries(chute_verification
   PUBLIC chute_core chute_design chute_geometry chute_dem chute_dem_rigs
   PRIVATE chute_dem_parallel fmt::fmt)

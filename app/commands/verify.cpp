@@ -1,4 +1,5 @@
 #include "verification/liner_loads.h"
+#include "verification/resolution.h"
 #include "verification/verification.h"
 
 #include "app/case_file.h"
@@ -23,6 +24,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -39,13 +41,14 @@ Cell number_or_empty(const std::optional<double>& v) {
 
 std::string history_csv(const VerificationResult& r, const std::vector<PartVerdict>& parts) {
   std::ostringstream out;
-  out << "time [s],mass_inserted [kg],mass_out [kg],mass_in_domain [kg],fill [-]";
+  out << "time [s],mass_inserted [kg],mass_out [kg],mass_in_domain [kg],fill [-],"
+         "lip_mass_flow [kg/s]";
   for (const auto& p : parts)
     out << ",retained_" << p.part << " [kg]";
   out << ",delivered [kg],in_stream [kg],spilled [kg],carried_back [kg],balance_residual [kg]\n";
   for (const auto& h : r.history) {
-    out << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.6g}", h.t, h.mass_inserted, h.mass_out,
-                       h.mass_in_domain, h.fill);
+    out << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g}", h.t, h.mass_inserted,
+                       h.mass_out, h.mass_in_domain, h.fill, h.lip_mass_flow);
     for (const double m : h.retained)
       out << fmt::format(",{:.9g}", m);
     out << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.3g}\n", h.delivered, h.in_stream, h.spilled,
@@ -58,9 +61,9 @@ std::string profile_svg(const design::HeadChuteDesign& d, const VerificationResu
   SvgPlot plot("Designed chute, predicted stream and DEM particles", "x [m]", "y [m]");
   plot.equal_aspect();
   std::vector<double> px, py;
-  for (const auto& [x, y] : r.snapshot) {
-    px.push_back(x);
-    py.push_back(y);
+  for (const auto& p : r.snapshot) {
+    px.push_back(p.x);
+    py.push_back(p.y);
   }
   if (!px.empty())
     plot.markers("DEM particles (last sample)", px, py, plot_colour::dem);
@@ -113,6 +116,187 @@ std::string profile_svg(const design::HeadChuteDesign& d, const VerificationResu
   return plot.render(900, 700);
 }
 
+/// Batch means of y(t) over `batch` samples (the steady-state detector's batches), at the
+/// batches' mean times.
+void batch_means(const std::vector<double>& t, const std::vector<double>& y, std::size_t batch,
+                 std::vector<double>& bt, std::vector<double>& by) {
+  for (std::size_t k = 0; k + batch <= t.size(); k += batch) {
+    double st = 0.0, sy = 0.0;
+    for (std::size_t j = k; j < k + batch; ++j) {
+      st += t[j];
+      sy += y[j];
+    }
+    bt.push_back(st / static_cast<double>(batch));
+    by.push_back(sy / static_cast<double>(batch));
+  }
+}
+
+/// Mass flow against time: the outflow and the flow past the spoon lip (0.1 s means, the
+/// steady-state detector's batches), the design throughput, and the averaging window marked.
+std::string flow_svg(const VerificationResult& r) {
+  SvgPlot plot("Mass flow against time, with the averaging window", "t [s]", "mass flow [kg/s]");
+  std::vector<double> t_out, q_out, t_lip, q_lip;
+  for (std::size_t k = 1; k < r.history.size(); ++k) {
+    const auto& a = r.history[k - 1];
+    const auto& b = r.history[k];
+    if (b.t > a.t) {
+      t_out.push_back(b.t);
+      q_out.push_back((b.mass_out - a.mass_out) / (b.t - a.t));
+    }
+  }
+  for (const auto& h : r.history) {
+    t_lip.push_back(h.t);
+    q_lip.push_back(h.lip_mass_flow);
+  }
+  std::vector<double> bt, bq, lt, lq;
+  batch_means(t_out, q_out, 5, bt, bq);
+  batch_means(t_lip, q_lip, 5, lt, lq);
+  const double t_end = r.history.empty() ? 0.0 : r.history.back().t;
+  plot.line("design throughput", {0.0, t_end}, {r.inflow_rate, r.inflow_rate}, plot_colour::stream,
+            true);
+  if (!bt.empty())
+    plot.line("out of the domain (0.1 s means)", bt, bq, plot_colour::receiving_belt);
+  if (!lt.empty())
+    plot.line("past the spoon lip (0.1 s means)", lt, lq, plot_colour::spoon);
+  double top = r.inflow_rate;
+  for (const double q : bq)
+    top = std::max(top, q);
+  for (const double q : lq)
+    top = std::max(top, q);
+  plot.line(r.steady ? "start of the steady window" : "start of the second half (NOT steady)",
+            {r.window_start, r.window_start}, {0.0, 1.05 * top}, plot_colour::dem, true);
+  plot.line("outflow over the window (slope of the mass out)", {r.window_start, t_end},
+            {r.outflow_rate, r.outflow_rate}, plot_colour::conveyor);
+  plot.note(r.window_start, 1.05 * top,
+            r.steady ? fmt::format("steady from {:.2f} s", r.window_start)
+                     : std::string("NOT steady: second half"));
+  plot.x_from_zero();
+  plot.y_from_zero();
+  return plot.render();
+}
+
+/// The stream in free flight from the discharge to the deflector: the design's lower, centroid
+/// and upper paths against the DEM's 5 %, mean and 95 % heights at the stations.
+std::string envelope_svg(const design::HeadChuteDesign& d, const VerificationResult& r) {
+  SvgPlot plot("Stream envelope in free flight: design against DEM", "x [m]", "y [m]");
+  plot.equal_aspect();
+  double x_lo = 1e30, x_hi = -1e30;
+  for (const auto& st : r.stations) {
+    x_lo = std::min(x_lo, st.x);
+    x_hi = std::max(x_hi, st.x);
+  }
+  if (r.stations.empty())
+    return plot.render();
+  x_lo -= 0.3;
+  x_hi += 0.3;
+  const auto path = [&](const std::optional<design::Trajectory>& t, const std::string& name,
+                        bool dashed) {
+    if (!t)
+      return;
+    std::vector<double> x, y;
+    for (const auto& s : t->stations) {
+      if (!x.empty() && s.x < x.back())
+        break; // the first pass only
+      if (s.x >= x_lo && s.x <= x_hi) {
+        x.push_back(s.x);
+        y.push_back(s.y);
+      }
+    }
+    if (!x.empty())
+      plot.line(name, x, y, plot_colour::stream, dashed);
+  };
+  path(d.envelopes.centroid, "design centroid", false);
+  path(d.envelopes.lower, "design lower and upper boundaries", true);
+  path(d.envelopes.upper, "", true);
+  std::vector<double> hx, hy;
+  for (const auto& p : d.hood_outline())
+    if (p.x >= x_lo && p.x <= x_hi) {
+      hx.push_back(p.x);
+      hy.push_back(p.y);
+    }
+  if (!hx.empty())
+    plot.line(d.deflector_name(), hx, hy, plot_colour::deflector);
+  std::vector<double> sx, lo, mid, hi;
+  for (const auto& st : r.stations)
+    if (st.sim_low && st.sim_mean && st.sim_high) {
+      sx.push_back(st.x);
+      lo.push_back(*st.sim_low);
+      mid.push_back(*st.sim_mean);
+      hi.push_back(*st.sim_high);
+    }
+  if (!sx.empty()) {
+    plot.markers("DEM 5 % height", sx, lo, plot_colour::dem + 10);
+    plot.markers("DEM mean height", sx, mid, plot_colour::dem);
+    plot.markers("DEM 95 % height", sx, hi, plot_colour::dem + 20);
+  }
+  return plot.render(900, 600);
+}
+
+/// Side view of the particles at the end, by speed: where ore rests, crawls and flies.
+std::string particles_svg(const design::HeadChuteDesign& d, const design::HeadChuteInput& in,
+                          const VerificationResult& r, double rest_speed, double feed_belt_length,
+                          std::vector<design::Point2> section) {
+  SvgPlot plot(fmt::format("Side view of the DEM particles at t = {:.2f} s, by speed",
+                           r.history.empty() ? 0.0 : r.history.back().t),
+               "x [m]", "y [m]");
+  plot.equal_aspect();
+  const auto outline = [&](const std::vector<design::Point2>& points, const std::string& name,
+                           int colour, bool dashed = false) {
+    std::vector<double> x, y;
+    for (const auto& p : points) {
+      x.push_back(p.x);
+      y.push_back(p.y);
+    }
+    plot.line(name, x, y, colour, dashed);
+  };
+  // Speed bands: at rest (the verdicts' rest speed), creeping, and three bands of moving ore.
+  struct Band {
+    double below;
+    std::string name;
+    int style;
+  };
+  const std::vector<Band> bands = {{rest_speed, fmt::format("at rest (< {:g} m/s)", rest_speed), 9},
+                                   {1.0, "below 1 m/s", 6},
+                                   {3.0, "1 to 3 m/s", 8},
+                                   {5.0, "3 to 5 m/s", 5},
+                                   {1e30, "5 m/s and faster", plot_colour::dem}};
+  std::vector<std::vector<double>> bx(bands.size()), by(bands.size());
+  for (const auto& p : r.snapshot)
+    for (std::size_t k = 0; k < bands.size(); ++k)
+      if (p.speed < bands[k].below) {
+        bx[k].push_back(p.x);
+        by[k].push_back(p.y);
+        break;
+      }
+  for (std::size_t k = 0; k < bands.size(); ++k)
+    if (!bx[k].empty())
+      plot.markers(bands[k].name, bx[k], by[k], bands[k].style);
+  // The chute over the particles, so that its parts show where the ore is; the side walls'
+  // outline (the chute's section) shows where ore outside it has escaped.
+  if (!section.empty()) {
+    section.push_back(section.front());
+    outline(section, "side walls (the chute's section)", plot_colour::conveyor, true);
+  }
+  outline(d.hood_outline(), d.deflector_name(), plot_colour::deflector);
+  outline(d.spoon_outline(), "spoon", plot_colour::spoon);
+  const double R_s = in.pulley.R_h + in.pulley.t_belt;
+  std::vector<design::Point2> pulley;
+  for (int k = 0; k <= 72; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 72.0;
+    pulley.push_back({R_s * std::cos(a), R_s * std::sin(a)});
+  }
+  outline(pulley, "head pulley", plot_colour::conveyor);
+  outline({{-feed_belt_length, R_s}, {0.0, R_s}}, "feed belt", plot_colour::conveyor);
+  double x_min = 0.0, x_max = d.spoon.x_end + 1.0;
+  for (const auto& p : r.snapshot) {
+    x_min = std::min(x_min, p.x);
+    x_max = std::max(x_max, p.x);
+  }
+  outline({{x_min, in.receiving.surface_y}, {x_max, in.receiving.surface_y}}, "receiving belt",
+          plot_colour::receiving_belt);
+  return plot.render(1100, 600);
+}
+
 std::string mass_svg(const VerificationResult& r) {
   SvgPlot plot("Mass inserted, out and held in the chute", "t [s]", "mass [kg]");
   std::vector<double> t, in, out, held;
@@ -152,8 +336,9 @@ std::string mass_svg(const VerificationResult& r) {
 /// particles on rank 0, and rank 0 alone prints and writes. Input errors are collective.
 /// The DEM materials' provenance, and a calibrated block carried from its spheres to the
 /// verification's parcels by the rule it records (docs/calibration.md §6, §8).
-void carry_over_materials(const CaseFile& c, dem::SimulationSetup& setup,
-                          std::vector<std::string>& notes, std::vector<std::string>& warnings) {
+void carry_over_materials(const CaseFile& c, const std::vector<dem::SizeClass>& sizes,
+                          dem::SimulationSetup& setup, std::vector<std::string>& notes,
+                          std::vector<std::string>& warnings) {
   if (!c.dem_calibration) {
     warnings.push_back("the DEM materials are hand-set, not calibrated against this case's tests "
                        "(chute calibrate writes a calibrated dem.materials block; "
@@ -162,7 +347,7 @@ void carry_over_materials(const CaseFile& c, dem::SimulationSetup& setup,
   }
   const CalibratedMaterials& cal = *c.dem_calibration;
   double mass = 0.0, weighted = 0.0;
-  for (const dem::SizeClass& sc : c.verify->sizes) {
+  for (const dem::SizeClass& sc : sizes) {
     mass += sc.mass_fraction;
     weighted += sc.mass_fraction * 2.0 * sc.radius;
   }
@@ -208,26 +393,56 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     make_output_folder(options.output_dir);
   });
   const CaseFile& c = *read;
-  const VerifySection& v = *c.verify;
+  // A copy: without verify.sizes the resolution rule sets them below.
+  VerifySection v = *c.verify;
   std::optional<DesignContext> context;
   std::optional<design::HeadChuteDesign> designed;
   std::optional<geometry::MeshAssembly> meshed;
   geometry::HeadChuteMeshOptions mo;
+  const bool sizes_from_rule = v.sizes.empty();
+  verification::HoldUp hold_up;
+  verification::Resolution resolution;
+  double ore_density = 0.0;
   on_every_rank([&] {
     context.emplace(design_context(c));
     designed.emplace(design::design_head_chute(context->input));
     if (designed->status == design::HeadChuteDesign::Status::no_discharge)
       throw NoSolution(
           "the burden is carried back at the head pulley: there is no chute to verify");
-    double R_max = 0.0;
-    for (const auto& sc : v.sizes)
-      R_max = std::max(R_max, sc.radius);
-    mo.target_edge_length =
-        v.mesh_edge_length ? *v.mesh_edge_length : std::clamp(4.0 * R_max, 0.05, 0.15);
     mo.feed_belt_length = v.feed_belt_length;
     if (c.conveyor && !c.conveyor->belt_liner.empty())
       mo.belt_liner = c.conveyor->belt_liner;
+    const auto edge_length = [&] {
+      double R_max = 0.0;
+      for (const auto& sc : v.sizes)
+        R_max = std::max(R_max, sc.radius);
+      return v.mesh_edge_length ? *v.mesh_edge_length : std::clamp(4.0 * R_max, 0.05, 0.15);
+    };
+    mo.target_edge_length = edge_length();
     meshed.emplace(geometry::mesh_head_chute(*designed, context->input, mo));
+    // The resolution rule (docs/verification.md "Resolution"): the hold-up comes from the design
+    // and the mesh's receiving belt; meshing again at the chosen size costs milliseconds.
+    CHUTE_REQUIRE(c.dem, "verify needs the dem section");
+    const dem::Material* ore = nullptr;
+    for (const auto& sp : c.dem->properties.species)
+      if (sp.name == v.species && !sp.is_wall)
+        ore = &sp;
+    if (ore == nullptr)
+      throw InputError("verify.species",
+                       fmt::format("= '{}' is not a particle species of dem.species", v.species));
+    ore_density = ore->density;
+    hold_up =
+        verification::estimate_hold_up(*designed, context->input, *meshed, v.feed_belt_length);
+    resolution = verification::resolve_particle_size(designed->exit_thickness, v.particles_across,
+                                                     hold_up.mass, ore->density, v.max_particles);
+    if (sizes_from_rule) {
+      dem::SizeClass one;
+      one.radius = 0.5 * resolution.diameter;
+      one.mass_fraction = 1.0;
+      v.sizes = {one};
+      mo.target_edge_length = edge_length();
+      meshed.emplace(geometry::mesh_head_chute(*designed, context->input, mo));
+    }
   });
   const DesignContext& ctx = *context;
   const design::HeadChuteDesign& d = *designed;
@@ -241,8 +456,18 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   std::vector<std::string> material_notes, material_warnings;
   on_every_rank([&] {
     CHUTE_REQUIRE(c.dem, "verify needs the dem section");
-    setup.emplace(verification::verification_setup(*c.dem, v, d, ctx.input, chute, end_time));
-    carry_over_materials(c, *setup, material_notes, material_warnings);
+    try {
+      setup.emplace(verification::verification_setup(*c.dem, v, d, ctx.input, chute, end_time));
+    } catch (const InputError& e) {
+      // Sizes from the rule are too coarse for the burden only through the particle-count cap.
+      if (!sizes_from_rule || e.key() != "verify.sizes")
+        throw;
+      throw InputError("verify.max_particles",
+                       fmt::format("= {:g} caps the default particle size at {:.0f} mm: {} (raise "
+                                   "verify.max_particles or give verify.sizes)",
+                                   v.max_particles, 1e3 * resolution.diameter, e.detail()));
+    }
+    carry_over_materials(c, v.sizes, *setup, material_notes, material_warnings);
     // The step-count limit (dem/insertion/time_step.h) names the key the end time came from.
     setup->end_time_key = quick ? "verify.quick_end_time" : "verify.end_time";
   });
@@ -268,6 +493,22 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   // probes find afterwards is not known while it runs).
   const double steady_from = 0.5 * end_time;
   VerificationProbes probes(d, ctx.input, chute, mo, v, end_time);
+  // The run's cost before it starts (docs/verification.md "Resolution"), so a run too large for
+  // the machine can be stopped at once.
+  double mean_d = 0.0, fractions = 0.0;
+  for (const auto& sc : v.sizes) {
+    mean_d += sc.mass_fraction * 2.0 * sc.radius;
+    fractions += sc.mass_fraction;
+  }
+  mean_d = fractions > 0.0 ? mean_d / fractions : 0.0;
+  const double run_particles = verification::particle_count(hold_up.mass, ore_density, mean_d);
+  if (root)
+    std::cerr << fmt::format("verify: {:.1f} mm particles ({}), {:.2g} across the design's "
+                             "stream at the lip; about {:.3g} particles in the domain at steady "
+                             "flow, {:.3g} particle-steps\n",
+                             1e3 * mean_d, sizes_from_rule ? "the resolution rule" : "verify.sizes",
+                             d.exit_thickness / std::max(mean_d, 1e-12), run_particles,
+                             run_particles * end_time / sim.time_step());
   if (root)
     std::cerr << fmt::format("verify: DEM of {:.0f} kg/s over {:.3g} s, {}, dt = {:.3g} s{}\n",
                              ctx.input.load.mdot, end_time, sim.contact_law_name(), sim.time_step(),
@@ -297,6 +538,30 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     std::cerr << dem::decomposition_summary(run.final, comm->size()) << '\n';
   const VerificationResult r = probes.evaluate(
       ctx.carry_back ? std::optional<double>(ctx.carry_back->carry_back_rate) : std::nullopt);
+  const std::string rule_asks = fmt::format(
+      "the resolution rule asks for at least {:g} particles across the design's {:.1f} mm stream "
+      "at the spoon lip: {:.1f} mm spheres, about {:.3g} particles in the domain",
+      v.particles_across, 1e3 * d.exit_thickness, 1e3 * resolution.rule_diameter,
+      resolution.rule_particles);
+  std::string resolution_note;
+  if (sizes_from_rule)
+    resolution_note =
+        resolution.capped
+            ? fmt::format("particle size from the resolution rule CAPPED: {}; verify.max_particles "
+                          "= {:.3g} allows {:.1f} mm, {:.2g} particles across (the thickness is "
+                          "not judged)",
+                          rule_asks, v.max_particles, 1e3 * resolution.diameter,
+                          resolution.achieved_across)
+            : fmt::format("particle size from the resolution rule: {}", rule_asks);
+  else
+    resolution_note =
+        r.particles_across_lip >= v.particles_across
+            ? fmt::format("verify.sizes resolve the stream: {:.2g} particles across the design's "
+                          "{:.1f} mm at the spoon lip (the rule: at least {:g})",
+                          r.particles_across_lip, 1e3 * d.exit_thickness, v.particles_across)
+            : fmt::format("verify.sizes do NOT resolve the stream: {:.2g} particles across the "
+                          "design's {:.1f} mm at the spoon lip; {} (the thickness is not judged)",
+                          r.particles_across_lip, 1e3 * d.exit_thickness, rule_asks);
   // The walls are the chute's parts in order (verification_setup), so the probes' per-triangle
   // slip lines up with the loads.
   const verification::TriangleLoads stress =
@@ -359,6 +624,21 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                          or_empty(pl.archard_p99),
                          liner ? Cell(d.max_pressure) : Cell(std::monostate{})});
   }
+  // The agreement (docs/verification.md "Agreement"): each prediction's deviation from the DEM
+  // over the steady window, its band and judgement; the headline heads the summary.
+  Table agreement("agreement",
+                  "Agreement of the analytic design with the DEM (over the steady window)",
+                  {Column("quantity", "quantity"), Column("unit", "unit"),
+                   Column("predicted", "design", std::nullopt, "", Provenance::derived),
+                   Column("simulated", "DEM", std::nullopt, "", Provenance::derived),
+                   Column("deviation", "deviation [%]", std::nullopt, "", Provenance::derived),
+                   Column("band", "band +- [%]", std::nullopt, "", Provenance::derived),
+                   Column("judgement", "judgement"), Column("basis", "% of"),
+                   Column("reason", "not judged because")});
+  for (const auto& a : r.agreement.items)
+    agreement.add_row({a.quantity, a.unit, number_or_empty(a.predicted),
+                       number_or_empty(a.simulated), number_or_empty(a.deviation), a.band,
+                       std::string(verification::name_of(a.judgement)), a.basis, a.reason});
   // Findings: blockage, spillage, steady state and the mass balance, each in one line of the text
   // report and a row of the findings table (text, JSON, HTML).
   Table findings("findings", "Findings (DEM)",
@@ -398,6 +678,10 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                     Cell(std::monostate{}), r.steady ? Cell(r.steady_from) : Cell(std::monostate{}),
                     r.steady_note});
   finding_lines.push_back(r.steady_note);
+  finding_lines.insert(finding_lines.begin(), r.agreement.headline);
+  findings.add_row({std::string(r.agreement.judged ? "agreement" : "agreement not judged"),
+                    std::string("-"), Cell(std::monostate{}), Cell(std::monostate{}),
+                    r.agreement.headline});
   if (!r.history.empty()) {
     const auto& last = r.history.back();
     findings.add_row({std::string("mass balance"), std::string("-"), last.balance_residual(),
@@ -423,12 +707,13 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     row("residual", last.balance_residual());
   }
   Report rep;
-  rep.tables = {findings, compare, parts, balance, stations, liner_loads};
+  rep.tables = {findings, agreement, compare, parts, balance, stations, liner_loads};
   rep.warnings = sim.warnings();
   for (const auto& line : finding_lines)
     rep.warnings.push_back(line);
   for (const std::string& w : material_warnings)
     rep.warnings.push_back(w);
+  rep.warnings.push_back(resolution_note);
   if (quick)
     rep.warnings.push_back(fmt::format("--quick: a SMOKE RUN of {:.3g} s that checks the set-up "
                                        "runs; it verifies nothing (run without --quick, "
@@ -441,11 +726,20 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                           {"shear_Pa", stress.shear},
                           {"slip_speed_m_per_s", stress.slip_speed},
                           {"archard_p_vslip_W_per_m2", stress.archard}});
-  rep.files = {{"verify_profile.svg", profile_svg(d, r)},
-               {"verify_mass.svg", mass_svg(r)},
-               {"verify_history.csv", history_csv(r, r.parts)}};
-  rep.captions = {{"verify_profile.svg", "The designed chute, the predicted stream and the DEM"},
-                  {"verify_mass.svg", "Mass inserted, leaving and held in the chute"}};
+  rep.files = {
+      {"verify_profile.svg", profile_svg(d, r)},
+      {"verify_flow.svg", flow_svg(r)},
+      {"verify_envelope.svg", envelope_svg(d, r)},
+      {"verify_particles.svg", particles_svg(d, ctx.input, r, v.rest_speed, v.feed_belt_length,
+                                             geometry::side_wall_outline(d, ctx.input, mo, 0.02))},
+      {"verify_mass.svg", mass_svg(r)},
+      {"verify_history.csv", history_csv(r, r.parts)}};
+  rep.captions = {
+      {"verify_profile.svg", "The designed chute, the predicted stream and the DEM"},
+      {"verify_flow.svg", "Mass flow against time; the comparison averages over the window marked"},
+      {"verify_envelope.svg", "The stream in free flight: the design's envelope and the DEM's"},
+      {"verify_particles.svg", "The particles at the end of the run, by speed"},
+      {"verify_mass.svg", "Mass inserted, leaving and held in the chute"}};
   rep.html_title = fmt::format("Verification by DEM: {} on {} ({})", ctx.ore, ctx.liner, c.name);
   rep.summary.push_back(fmt::format("design {}; DEM of {:.0f} kg/s over {:.3g} s{}, {}, "
                                     "dt = {:.3g} s; {}",
@@ -453,6 +747,7 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                                     quick ? " (--quick: a smoke run)" : "", sim.contact_law_name(),
                                     sim.time_step(),
                                     r.blocked ? "the chute BLOCKS" : "the chute does not block"));
+  rep.summary.insert(rep.summary.begin(), r.agreement.headline);
   for (const auto& p : r.parts)
     rep.summary.push_back(fmt::format("{}: {}", p.part, p.verdict));
   for (const std::string& n : material_notes)
@@ -469,7 +764,29 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
       {std::string("particle species"), v.species, std::string("-"), std::string("INPUT")});
   for (const auto& sc : v.sizes)
     run_inputs.add_row({std::string("particle radius"), fmt::format("{:.4g}", 1e3 * sc.radius),
-                        std::string("mm"), std::string("INPUT")});
+                        std::string("mm"), std::string(sizes_from_rule ? "DER" : "INPUT")});
+  // The resolution (docs/verification.md "Resolution"): the rule, what it asks for, and what the
+  // run has, with the particle-count estimate beside the count the DEM ended with.
+  const auto row = [&](std::string q, double value, const char* unit, const char* tag) {
+    run_inputs.add_row(
+        {std::move(q), fmt::format("{:.4g}", value), std::string(unit), std::string(tag)});
+  };
+  row("design stream thickness at the spoon lip", 1e3 * d.exit_thickness, "mm", "DER");
+  row(fmt::format("particles across it (the rule: at least {:g})", v.particles_across),
+      r.particles_across_lip, "-", "DER");
+  if (r.dem_particles_across_lip)
+    row("particles across the DEM's stream at the lip (its thickness from the flux)",
+        *r.dem_particles_across_lip, "-", "DER");
+  row("diameter the rule asks for (thickness / N)", 1e3 * resolution.rule_diameter, "mm", "DER");
+  row("estimated ore in the domain at steady flow", hold_up.mass, "kg", "DER");
+  row("estimated particles at the rule's diameter", resolution.rule_particles, "-", "DER");
+  row("particle-count cap for the default size (verify.max_particles)", v.max_particles, "-",
+      c.verify->max_particles == verification::VerifySettings{}.max_particles ? "DER" : "INPUT");
+  row("estimated particles at this run's mean diameter", run_particles, "-", "DER");
+  row("estimated particle-steps of this run (particles x T / dt)",
+      run_particles * end_time / sim.time_step(), "-", "DER");
+  row("particles in the domain at the end (DEM)", static_cast<double>(run.final.particles), "-",
+      "DER");
   run_inputs.add_row(
       {std::string("contact law"), sim.contact_law_name(), std::string("-"), std::string("INPUT")});
   run_inputs.add_row({std::string("time step"), fmt::format("{:.4g}", sim.time_step()),
@@ -499,7 +816,42 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                     {"carried_back_kg", last.carried_back},
                     {"residual_kg", last.balance_residual()}};
   }
-  rep.extra_json = {{"verdicts", verdicts},
+  nlohmann::json judged = nlohmann::json::array();
+  const auto or_null = [](const std::optional<double>& x) {
+    return x ? nlohmann::json(*x) : nlohmann::json();
+  };
+  for (const auto& a : r.agreement.items)
+    judged.push_back({{"quantity", a.quantity},
+                      {"unit", a.unit},
+                      {"predicted", or_null(a.predicted)},
+                      {"simulated", or_null(a.simulated)},
+                      {"deviation_percent", or_null(a.deviation)},
+                      {"band_percent", a.band},
+                      {"judgement", verification::name_of(a.judgement)},
+                      {"basis", a.basis},
+                      {"reason", a.reason}});
+  rep.extra_json = {{"agreement",
+                     {{"headline", r.agreement.headline},
+                      {"judged", r.agreement.judged},
+                      {"quantities", judged}}},
+                    {"resolution",
+                     {{"particles_across_rule", v.particles_across},
+                      {"particles_across_lip", r.particles_across_lip},
+                      {"dem_particles_across_lip", r.dem_particles_across_lip
+                                                       ? nlohmann::json(*r.dem_particles_across_lip)
+                                                       : nlohmann::json()},
+                      {"design_thickness_m", d.exit_thickness},
+                      {"rule_diameter_m", resolution.rule_diameter},
+                      {"rule_particles", resolution.rule_particles},
+                      {"max_particles", v.max_particles},
+                      {"sizes_from_rule", sizes_from_rule},
+                      {"capped", sizes_from_rule && resolution.capped},
+                      {"mean_diameter_m", mean_d},
+                      {"estimated_hold_up_kg", hold_up.mass},
+                      {"estimated_particles", run_particles},
+                      {"particles_at_end", run.final.particles},
+                      {"note", resolution_note}}},
+                    {"verdicts", verdicts},
                     {"spills", spills},
                     {"mass_balance", mass_balance},
                     {"blocked", r.blocked},
