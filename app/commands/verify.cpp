@@ -3,6 +3,8 @@
 #include "verification/verification.h"
 
 #include "app/case_file.h"
+#include "app/report/columns.h"
+#include "verification/dem_critical_angle.h"
 #include "app/commands/commands.h"
 #include "app/commands/design_input.h"
 #include "app/commands/output.h"
@@ -706,8 +708,57 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     row("carried back", last.carried_back);
     row("residual", last.balance_residual());
   }
+  // The critical angle by DEM (issue 22 item 7): the plate rig with the calibrated ore on the
+  // design's liner, at the calibration's sphere size, around the design's critical angle.
+  Table critical("dem_critical_angle", "The critical liner angle by DEM: the plate rig around the "
+                                       "design's angle",
+                 {columns::angle("plate_angle", "beta", Provenance::derived),
+                  Column("retained", "m_1/A_ws", units::Dimension::areal_density, "kg/m^2",
+                         Provenance::derived),
+                  columns::text("state", "plate")});
+  std::string critical_line;
+  if (!quick && root && c.dem_calibration && c.liner_angle &&
+      ctx.input.liner.critical_angle > 0.0) {
+    verification::DemCriticalAngleInput ci;
+    const dem::ContactProperties& props = c.dem->properties;
+    std::size_t ore_species = 0, liner_species = 0;
+    for (std::size_t i = 0; i < props.species.size(); ++i) {
+      if (props.species[i].name == v.species)
+        ore_species = i;
+      if (props.species[i].name == ctx.liner)
+        liner_species = i;
+    }
+    ci.materials.particle = props.species[ore_species];
+    ci.materials.wall = props.species[liner_species];
+    ci.materials.particle_particle = props.interaction(ore_species, ore_species);
+    ci.materials.particle_wall = props.interaction(ore_species, liner_species);
+    ci.materials.model = c.dem->model;
+    ci.particle_radius = 0.5 * c.dem_calibration->particle_diameter;
+    ci.impact_velocity = c.liner_angle->impact_velocity;
+    ci.analytic_angle = ctx.input.liner.critical_angle;
+    std::cerr << "verify: the critical angle by DEM (plate rig, 7 angles)\n";
+    const verification::DemCriticalAngle ca = verification::dem_critical_angle(ci);
+    for (const auto& pt : ca.points)
+      critical.add_row({pt.plate_angle, pt.retained_mass_per_area,
+                        pt.retained_mass_per_area <= ca.clean_limit ? "clean" : "keeps ore"});
+    const double deg = 180.0 / std::numbers::pi;
+    critical_line = fmt::format(
+        "critical angle on {}: design {:.1f} deg; DEM {}; {}{}", ctx.liner,
+        ci.analytic_angle * deg,
+        ca.first_clean && ca.last_retaining
+            ? fmt::format("between {:.1f} and {:.1f} deg", *ca.last_retaining * deg,
+                          *ca.first_clean * deg)
+            : std::string("no bracket in the range tested"),
+        ca.verdict,
+        ca.disagreement > 0.0 ? fmt::format(" (by {:.1f} deg)", ca.disagreement * deg) : "");
+  }
   Report rep;
   rep.tables = {findings, agreement, compare, parts, balance, stations, liner_loads};
+  if (!critical.rows.empty()) {
+    rep.tables.push_back(critical);
+    if (critical_line.find("agrees") == std::string::npos)
+      rep.warnings.push_back(critical_line);
+  }
   rep.warnings = sim.warnings();
   for (const auto& line : finding_lines)
     rep.warnings.push_back(line);
@@ -748,6 +799,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                                     sim.time_step(),
                                     r.blocked ? "the chute BLOCKS" : "the chute does not block"));
   rep.summary.insert(rep.summary.begin(), r.agreement.headline);
+  if (!critical_line.empty())
+    rep.summary.push_back(critical_line);
   for (const auto& p : r.parts)
     rep.summary.push_back(fmt::format("{}: {}", p.part, p.verdict));
   for (const std::string& n : material_notes)
@@ -865,6 +918,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                     {"performance",
                      {{"wall_seconds", run.wall_seconds},
                       {"particle_steps_per_second", run.particle_steps_per_second}}}};
+  if (!critical_line.empty())
+    rep.extra_json["dem_critical_angle"] = critical_line;
   emit(rep, "verify", options,
        {{"command", "verify"},
         {"case_file", options.case_file},

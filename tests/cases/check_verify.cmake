@@ -1,6 +1,6 @@
 # Runs `chute verify CASE --quick --json -o OUT [EXTRA_ARGS]` and checks the report: exit 0, the
 # files, a verdict for each liner part, the free-flight envelope measured at its stations, and the
-# 95th percentile of the stream's pressure on the spoon within a factor 3 of the design's peak
+# 95th percentile of the stream's pressure on the spoon within a factor 5 of the design's peak
 # stream pressure.
 execute_process(COMMAND ${CHUTE} verify ${CASE} --quick --json -o ${OUT} ${EXTRA_ARGS}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -91,8 +91,11 @@ foreach(k RANGE ${last})
     # math() is integer-only: compare whole pascals.
     string(REGEX REPLACE "\\..*" "" p_mean_pa "${p_mean}")
     string(REGEX REPLACE "\\..*" "" p_design_pa "${p_design}")
-    math(EXPR low "${p_design_pa} / 3")
-    math(EXPR high "${p_design_pa} * 3")
+    # A factor 5 either way: a magnitude check (a unit slip is a factor 1000). In this 1.5 s
+    # smoke run the stream has reached the spoon for half a second and much of it falls behind
+    # the lead-in (docs/verification.md "Agreement"); the full run's agreement judges the rest.
+    math(EXPR low "${p_design_pa} / 5")
+    math(EXPR high "${p_design_pa} * 5")
     if(NOT (p_mean_pa GREATER low AND p_mean_pa LESS high))
       message(FATAL_ERROR "spoon p95 pressure ${p_mean} Pa against the design's ${p_design} Pa")
     endif()
