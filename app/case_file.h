@@ -2,6 +2,8 @@
 // YAML case file -> typed, validated inputs (docs/case-file.md). Only this file and yaml_reader
 // know YAML; the modules receive plain structs in SI units.
 
+#include "verification/verify_settings.h"
+
 #include "app/calibration_section.h"
 #include "app/dem_section.h"
 #include "app/yaml_reader.h"
@@ -11,7 +13,6 @@
 #include "design/material/characterisation.h"
 #include "design/uncertainty/liner_angle_uncertainty.h"
 #include "geometry/liner_regions.h"
-#include "verification/verify_settings.h"
 
 #include <string>
 

@@ -1,13 +1,13 @@
+#include "verification/dem_critical_angle.h"
 #include "verification/liner_loads.h"
 #include "verification/resolution.h"
 #include "verification/verification.h"
 
 #include "app/case_file.h"
-#include "app/report/columns.h"
-#include "verification/dem_critical_angle.h"
 #include "app/commands/commands.h"
 #include "app/commands/design_input.h"
 #include "app/commands/output.h"
+#include "app/report/columns.h"
 #include "app/report/input_tables.h"
 #include "app/report/quantity_table.h"
 #include "app/report/svg_plot.h"
@@ -710,8 +710,9 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   }
   // The critical angle by DEM (issue 22 item 7): the plate rig with the calibrated ore on the
   // design's liner, at the calibration's sphere size, around the design's critical angle.
-  Table critical("dem_critical_angle", "The critical liner angle by DEM: the plate rig around the "
-                                       "design's angle",
+  Table critical("dem_critical_angle",
+                 "The critical liner angle by DEM: the plate rig around the "
+                 "design's angle",
                  {columns::angle("plate_angle", "beta", Provenance::derived),
                   Column("retained", "m_1/A_ws", units::Dimension::areal_density, "kg/m^2",
                          Provenance::derived),
@@ -743,8 +744,7 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                         pt.retained_mass_per_area <= ca.clean_limit ? "clean" : "keeps ore"});
     const double deg = 180.0 / std::numbers::pi;
     critical_line = fmt::format(
-        "critical angle on {}: design {:.1f} deg; DEM {}; {}{}", ctx.liner,
-        ci.analytic_angle * deg,
+        "critical angle on {}: design {:.1f} deg; DEM {}; {}{}", ctx.liner, ci.analytic_angle * deg,
         ca.first_clean && ca.last_retaining
             ? fmt::format("between {:.1f} and {:.1f} deg", *ca.last_retaining * deg,
                           *ca.first_clean * deg)
