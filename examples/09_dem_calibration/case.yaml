@@ -2,13 +2,13 @@
 # Example 09: the DEM ore of example 05 calibrated against the case's own laboratory tests.
 # LCID at 12 % moisture (the sample example 05 designs for) on the ceramic liner and on the
 # receiving belt's rubber cover: for each pair the particle-wall friction and cohesion energy
-# density are varied over a box, two tilting coupons (a light and a heavy bed, as a wall test at
-# two normal loads) are run at every point of a 3 x 3 design, quadratic surfaces are fitted and
-# inverted for the slip angles the wall yield locus predicts at the coupons' stresses, and two
-# confirmation runs check the answer (docs/calibration.md §7-8).
+# density are varied over a box, the DEM wall shear test (a Jenike wall test) runs at 1 and 4 kPa
+# at every point of a 4 x 4 design, quadratic surfaces are fitted and inverted for the secant wall
+# friction angles the wall yield locus predicts there, a second design refines the box, and two
+# confirmation runs check the answer (docs/calibration.md §2a, §7-8; README.md beside this file).
 #
 # Run:  chute calibrate examples/09_dem_calibration/case.yaml -o out/09
-# (about N min on 2 cores; an interrupted run continues where it stopped). The result,
+# (about 4 min on one core; an interrupted run continues where it stopped). The result,
 # out/09/calibrated_dem.yaml, is the materials file examples/library/dem/lcid_calibrated.yaml
 # that example 05's verification includes.
 
