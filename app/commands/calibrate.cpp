@@ -6,6 +6,7 @@
 
 #include "app/case_file.h"
 #include "app/commands/commands.h"
+#include "app/commands/design_input.h"
 #include "app/commands/output.h"
 #include "app/report/calibration_report.h"
 #include "core/errors.h"
@@ -37,24 +38,6 @@ std::size_t species_index(const dem::SimulationSetup& s, const std::string& name
       return i;
     }
   throw InputError(key, fmt::format("= '{}' is not a species of dem.species", name));
-}
-
-/// The sample the calibration targets: the one named, else the wettest (the stickiest case).
-std::size_t sample_index(const design::Ore& ore, const CalibrationSection& cal) {
-  std::size_t s = 0;
-  for (std::size_t i = 0; i < ore.samples.size(); ++i) {
-    if (cal.moisture_content) {
-      if (std::abs(ore.samples[i].moisture_content - *cal.moisture_content) < 1e-9)
-        return i;
-    } else if (ore.samples[i].moisture_content > ore.samples[s].moisture_content) {
-      s = i;
-    }
-  }
-  if (cal.moisture_content)
-    throw InputError(
-        "calibration.moisture_content",
-        fmt::format("= {:g} % is not a sample of ore '{}'", 100 * *cal.moisture_content, ore.name));
-  return s;
 }
 
 /// A progress line on stderr: runs done, elapsed and time left at the mean rate so far.
@@ -203,7 +186,8 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     }
   if (ore == nullptr)
     throw InputError("calibration.ore", fmt::format("= '{}' is not an ore of the case", cal.ore));
-  const std::size_t sample = sample_index(*ore, cal);
+  const std::size_t sample =
+      select_sample(*ore, cal.moisture_content, "calibration.moisture_content");
   const design::MaterialResult characterised = design::characterise(*ore, c.material.liners);
   const design::SampleResult& lab_sample = characterised.samples.at(sample);
   const std::size_t particle =

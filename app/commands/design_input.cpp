@@ -12,6 +12,23 @@
 
 namespace chute::app {
 
+std::size_t select_sample(const design::Ore& ore, std::optional<double> moisture_content,
+                          const std::string& key) {
+  std::size_t s = 0;
+  for (std::size_t i = 0; i < ore.samples.size(); ++i) {
+    if (moisture_content) {
+      if (std::abs(ore.samples[i].moisture_content - *moisture_content) < 1e-9)
+        return i;
+    } else if (ore.samples[i].moisture_content > ore.samples[s].moisture_content) {
+      s = i;
+    }
+  }
+  if (moisture_content)
+    throw InputError(key, fmt::format("= {:.4g} % matches no sample of ore '{}'",
+                                      100 * *moisture_content, ore.name));
+  return s;
+}
+
 DesignContext design_context(const CaseFile& c) {
   if (!c.design)
     throw InputError("design", "is missing; chute design needs the design section (liner, "
@@ -40,21 +57,7 @@ DesignContext design_context(const CaseFile& c) {
       throw InputError("design.ore", fmt::format("= '{}' is not an ore of this case", ds.ore));
   }
   const design::Ore& ore = ores[o];
-  // The sample: the one named, else the wettest (the stickiest case).
-  std::size_t s = 0;
-  for (std::size_t i = 0; i < ore.samples.size(); ++i) {
-    if (ds.moisture_content) {
-      if (std::abs(ore.samples[i].moisture_content - *ds.moisture_content) < 1e-9)
-        s = i;
-    } else if (ore.samples[i].moisture_content > ore.samples[s].moisture_content) {
-      s = i;
-    }
-  }
-  if (ds.moisture_content &&
-      std::abs(ore.samples[s].moisture_content - *ds.moisture_content) >= 1e-9)
-    throw InputError("design.moisture_content",
-                     fmt::format("= {:.4g} % matches no sample of ore '{}'",
-                                 100 * *ds.moisture_content, ore.name));
+  const std::size_t s = select_sample(ore, ds.moisture_content, "design.moisture_content");
   // The liner, with the ore's wall data on it.
   bool liner_known = false;
   for (const auto& l : c.material.liners)

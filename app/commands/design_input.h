@@ -28,4 +28,9 @@ struct DesignContext {
 /// Throws InputError naming the missing or contradictory key.
 DesignContext design_context(const CaseFile& c);
 
+/// The ore's sample at `moisture_content`, else its wettest (the stickiest case); InputError
+/// naming `key` when no sample has that moisture content.
+std::size_t select_sample(const design::Ore& ore, std::optional<double> moisture_content,
+                          const std::string& key);
+
 } // namespace chute::app
