@@ -91,8 +91,8 @@ CalibrationPair pair(const YamlNode& node, const std::string& species) {
 
 CalibrationSection read_calibration_section(const YamlNode& node, const std::string& only_ore) {
   node.allow_only({"ore", "species", "moisture_content", "particle_diameter", "coarse_graining",
-                   "normal_stresses", "design", "confirmations", "refinements", "tolerances",
-                   "pairs", "output"});
+                   "normal_stresses", "design", "confirmations", "refinements", "threads",
+                   "tolerances", "pairs", "output"});
   CalibrationSection s;
   if (const auto o = node.optional("ore"))
     s.ore = o->text();
@@ -147,6 +147,8 @@ CalibrationSection read_calibration_section(const YamlNode& node, const std::str
     s.confirmations = whole_number(*c, 1, 20);
   if (const auto r = node.optional("refinements"))
     s.refinements = whole_number(*r, 0, 3);
+  if (const auto t = node.optional("threads"))
+    s.threads = static_cast<unsigned>(whole_number(*t, 0, 64));
   if (const auto t = node.optional("tolerances")) {
     t->allow_only({"slip_angle", "retained_mass"});
     if (const auto a = t->optional("slip_angle")) {

@@ -32,6 +32,7 @@ struct CalibrationSection {
   calibration::DesignPlan design;
   std::size_t confirmations = 2;
   std::size_t refinements = 1;             ///< designs in narrowed boxes while a target is missed
+  unsigned threads = 0;                    ///< rig runs at once; 0: one per core
   double slip_angle_tolerance = 0.0174533; ///< [rad]
   std::vector<double> normal_stresses = {1000.0, 4000.0}; ///< of the wall shear test [Pa]
   double retained_mass_tolerance = 0.3;                   ///< relative [-]

@@ -1,6 +1,7 @@
 #include "calibration/calibration.h"
 
 #include "core/errors.h"
+#include "design/uncertainty/sampling.h"
 
 #include <fmt/core.h>
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -210,14 +212,20 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RigSet& rigs) {
   CalibrationResult result;
   std::optional<EvaluationCache> cache_storage;
 
+  // Rig runs may run on several threads (plan.threads): the cache and the counters are shared.
+  std::mutex shared;
   const auto evaluate = [&](const std::vector<double>& p, std::size_t replicate) {
     PointKey key{p, replicate};
     EvaluationCache& cache = *cache_storage;
-    if (const std::vector<double>* cached = cache.find(key)) {
-      ++result.evaluations_cached;
-      return Evaluation{p, replicate, *cached};
+    {
+      const std::lock_guard<std::mutex> lock(shared);
+      if (const std::vector<double>* cached = cache.find(key)) {
+        ++result.evaluations_cached;
+        return Evaluation{p, replicate, *cached};
+      }
     }
     std::vector<double> responses = rigs.evaluate(p, replicate);
+    const std::lock_guard<std::mutex> lock(shared);
     ++result.evaluations_run;
     if (responses.size() != rigs.responses.size())
       throw InternalError(fmt::format("calibrate: the rigs returned {} responses (expected {})",
@@ -256,13 +264,19 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RigSet& rigs) {
   // Opened (and created) only once the plan and the box passed every check.
   cache_storage.emplace(plan, rigs);
   const std::size_t replicates = plan.design_replicates;
+  std::vector<std::pair<std::vector<double>, std::size_t>> design_runs;
   for (Eigen::Index i = 0; i < n; ++i) {
     std::vector<double> p(static_cast<std::size_t>(d));
     for (Eigen::Index j = 0; j < d; ++j)
       p[static_cast<std::size_t>(j)] = result.design(i, j);
     for (std::size_t r = 0; r < replicates; ++r)
-      result.experiments.push_back(evaluate(p, r));
+      design_runs.emplace_back(p, r);
   }
+  // Each run writes its own slot, so the matrix does not depend on the thread count.
+  result.experiments.resize(design_runs.size());
+  design::uncertainty::parallel_for(design_runs.size(), plan.threads, [&](std::size_t i) {
+    result.experiments[i] = evaluate(design_runs[i].first, design_runs[i].second);
+  });
 
   // One surface per response, in coded parameters, through every replicate.
   const Eigen::MatrixXd coded_design = coded_points(plan.parameters, result.design);
@@ -319,8 +333,10 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const RigSet& rigs) {
   if (!result.inverse.loose_direction.empty())
     result.warnings.push_back(result.inverse.loose_direction);
 
-  for (std::size_t r = 0; r < plan.confirmations; ++r)
-    result.confirmations.push_back(evaluate(result.inverse.parameters, r));
+  result.confirmations.resize(plan.confirmations);
+  design::uncertainty::parallel_for(plan.confirmations, plan.threads, [&](std::size_t r) {
+    result.confirmations[r] = evaluate(result.inverse.parameters, r);
+  });
 
   result.all_met = true;
   std::vector<std::string> problems;

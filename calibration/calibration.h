@@ -49,6 +49,10 @@ struct CalibrationPlan {
   /// Rig runs at the solution, replicates 0 .. confirmations − 1 (1 to 100); the achieved value
   /// is their mean.
   std::size_t confirmations = 1;
+  /// Threads the rig runs share (0: one per core). A run's result does not depend on it; the
+  /// rig set's evaluate must then be safe to call concurrently (each DEM rig run owns its
+  /// Simulation).
+  unsigned threads = 1;
   /// Append-only CSV of every evaluation, re-read on start so an interrupted calibration resumes
   /// without re-running a point (empty: in memory only).
   std::filesystem::path cache_file;

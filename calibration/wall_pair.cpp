@@ -71,6 +71,7 @@ WallPairOutcome calibrate_wall_pair(const WallPairStage& stage, const std::strin
   }
   plan.design = stage.design;
   plan.confirmations = stage.confirmations;
+  plan.threads = stage.threads;
   plan.cache_file = stage.cache_file;
   RigSet rigs = combined_rig_set(sets);
   if (after_run) {

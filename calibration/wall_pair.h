@@ -47,6 +47,7 @@ struct WallPairStage {
   /// Designs in narrowed boxes after the first while a target is missed (0 to 3): each a quarter
   /// of the previous width per side around the previous solution, inside the first box.
   std::size_t refinements = 1;
+  unsigned threads = 1;             ///< rig runs at once (0: one per core)
   std::filesystem::path cache_file; ///< empty: in memory
 };
 
@@ -81,8 +82,8 @@ dem::rigs::ResidualMassSetup stage_plate(const WallPairStage& stage);
 
 /// Builds the rigs and targets, runs the calibration and returns it with the calibrated
 /// interaction. InputError naming `key`.<field> for a bad stage (before any rig runs).
-/// `after_run`, when given, is called after every rig run (not for cached points): the caller's
-/// progress line.
+/// `after_run`, when given, is called after every rig run (not for cached points), from the
+/// thread that ran it: the caller's progress line, which must be safe to call concurrently.
 WallPairOutcome calibrate_wall_pair(const WallPairStage& stage, const std::string& key,
                                     const std::function<void()>& after_run = {});
 

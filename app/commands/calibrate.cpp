@@ -19,6 +19,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <numbers>
 
 namespace chute::app {
@@ -44,7 +45,9 @@ std::size_t species_index(const dem::SimulationSetup& s, const std::string& name
 class Progress {
 public:
   Progress(std::string what, std::size_t total) : what_(std::move(what)), total_(total) {}
+  /// Called from the rig threads.
   void step() {
+    const std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -59,6 +62,7 @@ public:
 private:
   std::string what_;
   std::size_t total_ = 0, done_ = 0;
+  std::mutex mutex_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
@@ -241,6 +245,7 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     stage.design = cal.design;
     stage.confirmations = cal.confirmations;
     stage.refinements = cal.refinements;
+    stage.threads = cal.threads;
     if (!options.output_dir.empty())
       stage.cache_file = std::filesystem::path(options.output_dir) /
                          fmt::format("calibration_runs_{}.csv", pair.liner);

@@ -8,6 +8,7 @@
 
 #include <doctest/doctest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -320,4 +321,33 @@ TEST_CASE("calibration: replicates per design point measure the rigs' scatter") 
   CHECK_THROWS_WITH_AS(calibrate(plan, rigs), doctest::Contains("calibration.design_replicates"),
                        chute::InputError);
   CHECK(count == 0);
+}
+
+TEST_CASE("calibration: rig runs on several threads give the same result as on one") {
+  // The closed-form rigs are safe to call concurrently once their counter is atomic.
+  std::atomic<std::size_t> runs{0};
+  std::size_t unused = 0;
+  RigSet rigs = closed_form_rigs(unused);
+  const auto serial_evaluate = rigs.evaluate;
+  rigs.evaluate = [&runs, serial_evaluate](const std::vector<double>& p, std::size_t r) {
+    ++runs;
+    return serial_evaluate(p, r);
+  };
+  CalibrationPlan plan = three_parameter_plan(rigs);
+  plan.confirmations = 3;
+  plan.threads = 1;
+  const CalibrationResult one = calibrate(plan, rigs);
+  plan.threads = 4;
+  const CalibrationResult four = calibrate(plan, rigs);
+  CHECK(runs.load() == 2 * (40 + 3));
+  REQUIRE(one.experiments.size() == four.experiments.size());
+  for (std::size_t i = 0; i < one.experiments.size(); ++i) {
+    CHECK(one.experiments[i].parameters == four.experiments[i].parameters);
+    CHECK(one.experiments[i].responses == four.experiments[i].responses);
+  }
+  CHECK(one.inverse.parameters == four.inverse.parameters);
+  REQUIRE(one.confirmations.size() == 3);
+  for (std::size_t r = 0; r < 3; ++r)
+    CHECK(one.confirmations[r].replicate == four.confirmations[r].replicate);
+  CHECK(four.evaluations_run == 43);
 }

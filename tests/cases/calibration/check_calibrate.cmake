@@ -52,6 +52,28 @@ execute_process(COMMAND ${CHUTE} calibrate ${case} -o ${OUT}/run RESULT_VARIABLE
 if(NOT rc2 EQUAL rc OR err2 MATCHES "rig run")
   message(FATAL_ERROR "the second run re-ran rigs (exit ${rc2}):\n${err2}")
 endif()
+# One rig run at a time gives the same calibrated values as one per core.
+string(REPLACE "  refinements: 0\n" "  refinements: 0\n  threads: 1\n" serial_case "${base}
+calibration:
+  ore: LCID
+  moisture_content: 12 %
+  particle_diameter: 10 mm
+  design: {levels: 3}
+  confirmations: 1
+  refinements: 0
+  pairs:
+  - liner: ceramic
+    vary: {friction: [0.3 -, 0.7 -]}
+")
+file(WRITE ${OUT}/serial_calibration.yaml "${serial_case}")
+file(REMOVE_RECURSE ${OUT}/serial)
+execute_process(COMMAND ${CHUTE} calibrate ${OUT}/serial_calibration.yaml -o ${OUT}/serial
+                RESULT_VARIABLE rc4 OUTPUT_VARIABLE out4 ERROR_VARIABLE err4)
+file(STRINGS ${OUT}/run/calibrated_dem.yaml parallel_pair REGEX "between: \\[LCID, ceramic\\]")
+file(STRINGS ${OUT}/serial/calibrated_dem.yaml serial_pair REGEX "between: \\[LCID, ceramic\\]")
+if(NOT rc4 EQUAL rc OR NOT parallel_pair STREQUAL serial_pair OR parallel_pair STREQUAL "")
+  message(FATAL_ERROR "threads: 1 gives another answer (exit ${rc4}):\n${parallel_pair}\n${serial_pair}")
+endif()
 # Example 05 with the calibrated materials: chute verify reads them (the set-up only).
 file(READ ${EXAMPLE05} e05)
 get_filename_component(e05_dir ${EXAMPLE05} DIRECTORY)
