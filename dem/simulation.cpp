@@ -170,6 +170,41 @@ void check_inserted_count(const SimulationSetup& s, double dt, double derived_dt
   }
 }
 
+/// The largest sphere the packs and streams insert [m] (0 without insertion).
+double largest_inserted_radius(const SimulationSetup& s) {
+  double r = 0.0;
+  for (const auto& pk : s.packs)
+    for (const auto& c : pk.sizes)
+      r = std::max(r, c.radius);
+  for (const auto& st : s.streams)
+    for (const auto& c : st.sizes)
+      r = std::max(r, c.radius);
+  return r;
+}
+
+/// The wall search grids, estimated before the run for every reach f_c R + skin its spheres can
+/// have (the grid re-bins with 10 % margin as larger spheres arrive, WallContacts::refresh_grids)
+/// and refused with the estimate past max_grid_entries (docs/dem/mesh-walls.md, cost limit): the
+/// first list build would otherwise exhaust memory after the output files were opened. A
+/// parallel run bins a rank's region only; the whole mesh bounds it.
+void check_wall_grid_cost(const SimulationSetup& cfg, const WallSet& walls, double f_c, double skin,
+                          bool distributed) {
+  const double r_hi = largest_inserted_radius(cfg);
+  if (cfg.meshes.empty() || !(r_hi > 0.0))
+    return; // no mesh, or particles the caller places (tests): TriangleGrid::build checks
+  const double reach_lo = f_c * smallest_radius(cfg) + skin;
+  const double reach_hi = 1.1 * (f_c * r_hi + skin);
+  if (!distributed) {
+    WallContacts::check_grid_cost(walls, reach_lo, reach_hi);
+    return;
+  }
+  WallSet whole = WallSet::build(cfg.meshes, cfg.planes);
+  for (std::size_t k = 0; k < cfg.meshes.size(); ++k)
+    if (const auto& m = cfg.meshes[k].motion)
+      whole.set_motion(k, RigidMotion{m->velocity, m->angular_velocity, m->centre});
+  WallContacts::check_grid_cost(whole, reach_lo, reach_hi);
+}
+
 } // namespace
 
 Simulation::Simulation(SimulationSetup setup) : Simulation(std::move(setup), nullptr) {}
@@ -243,6 +278,9 @@ void Simulation::init(SimulationSetup setup, bool insert_packs, bool distributed
   // The spheres are counted before any is made (the packs come after the time step, which does
   // not depend on them, so that the count can tell an endless run from too fine a stream).
   check_inserted_count(cfg, s.dt, s.rayleigh > 0.0 ? cfg.rayleigh_fraction * s.rayleigh : 0.0);
+  check_wall_grid_cost(
+      cfg, s.walls, std::visit([](const auto& e) { return e.contact_distance_factor; }, s.engine),
+      s.skin, distributed);
   // A restart takes its particles from the checkpoint instead.
   for (std::size_t k = 0; insert_packs && k < cfg.packs.size(); ++k) {
     const auto& pk = cfg.packs[k];

@@ -38,19 +38,9 @@ float float_above(double x) {
 
 } // namespace
 
-void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> ids, double reach) {
-  CHUTE_REQUIRE(reach > 0.0 && std::isfinite(reach), "a triangle grid needs a finite reach > 0");
-  CHUTE_REQUIRE(std::is_sorted(ids.begin(), ids.end()), "triangle grid ids must be ascending");
-  reach_ = reach;
-  triangles_ = ids.size();
-  entries_.clear();
-  dense_start_.clear();
-  key_.clear();
-  key_start_.clear();
-  dims_ = {0, 0, 0};
-  if (ids.empty())
-    return;
-
+TriangleGrid::Layout TriangleGrid::layout(const WallSet& walls, std::span<const std::uint32_t> ids,
+                                          double reach) {
+  Layout l;
   // No point outside the triangles' box grown by the reach comes within reach of one.
   Box all = bounding_box(walls.tri_corner[ids[0]][0], walls.tri_corner[ids[0]][1],
                          walls.tri_corner[ids[0]][2]);
@@ -65,7 +55,7 @@ void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> id
   }
   const auto mid = extent.begin() + static_cast<std::ptrdiff_t>(extent.size() / 2);
   std::nth_element(extent.begin(), mid, extent.end());
-  const double typical_extent = *mid;
+  l.typical_extent = *mid;
   all = grown(all, reach);
   const Vec3 span = all.hi - all.lo;
   const double widest = std::max({span.x, span.y, span.z});
@@ -75,40 +65,112 @@ void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> id
   // change of its wall subset; 2 reach listed 40 % more again for little further saving. Cells
   // of at least half the median triangle: triangles much larger than the reach (small ore on a
   // coarse mesh) would otherwise be binned in (L / 1.5 reach)² cells each.
-  cell_ = std::max({1.5 * reach, 0.5 * typical_extent, widest / max_cells_per_axis});
-  lo_ = all.lo;
-  dims_ = {static_cast<std::uint64_t>(span.x / cell_) + 1,
-           static_cast<std::uint64_t>(span.y / cell_) + 1,
-           static_cast<std::uint64_t>(span.z / cell_) + 1};
+  l.cell = std::max({1.5 * reach, 0.5 * l.typical_extent, widest / max_cells_per_axis});
+  l.lo = all.lo;
+  l.dims = {static_cast<std::uint64_t>(span.x / l.cell) + 1,
+            static_cast<std::uint64_t>(span.y / l.cell) + 1,
+            static_cast<std::uint64_t>(span.z / l.cell) + 1};
   // Listing radius: the reach, padded for the rounding of a query's cell index.
-  const double r = reach + 1e-9 * (widest + reach);
-  const double h = 0.5 * cell_;
-  // The cost, estimated before anything is binned: a triangle is listed in the cells of its
-  // area grown by g = r + cell (A + P g + π g²) over the 2 g / cell + 1 layers of its slab. One
-  // 2 km triangle among 0.1 m ones (cells of a few cm) would be ~10¹⁰ entries.
-  double estimate = 0.0;
+  l.listing_radius = reach + 1e-9 * (widest + reach);
+  return l;
+}
+
+GridCost TriangleGrid::estimate_cost(const WallSet& walls, std::span<const std::uint32_t> ids,
+                                     double reach) {
+  CHUTE_REQUIRE(reach > 0.0 && std::isfinite(reach), "a triangle grid needs a finite reach > 0");
+  GridCost cost;
+  cost.reach = reach;
+  cost.triangles = ids.size();
+  if (ids.empty())
+    return cost;
+  const Layout l = layout(walls, ids, reach);
+  cost.cell = l.cell;
+  cost.cells = static_cast<double>(l.dims[0]) * static_cast<double>(l.dims[1]) *
+               static_cast<double>(l.dims[2]);
+  // A triangle is listed in the cells of its area grown by g = r + cell (A + P g + π g²) over
+  // the 2 g / cell + 1 layers of its slab. One 2 km triangle among 0.1 m ones (cells of a few
+  // cm) would be ~10¹⁰ entries.
+  const double c = l.cell;
+  const double g = l.listing_radius + c;
   for (const std::uint32_t t : ids) {
     const auto& P = walls.tri_corner[t];
     const double area = 0.5 * norm(cross(P[1] - P[0], P[2] - P[0]));
     const double perimeter = norm(P[1] - P[0]) + norm(P[2] - P[1]) + norm(P[0] - P[2]);
-    const double g = r + cell_;
-    estimate += (area + perimeter * g + std::numbers::pi * g * g) / (cell_ * cell_) *
-                (2.0 * g / cell_ + 1.0);
+    cost.entries +=
+        (area + perimeter * g + std::numbers::pi * g * g) / (c * c) * (2.0 * g / c + 1.0);
+    cost.longest_edge =
+        std::max({cost.longest_edge, norm(P[1] - P[0]), norm(P[2] - P[1]), norm(P[0] - P[2])});
   }
-  if (!(estimate <= max_grid_entries)) {
-    double largest = 0.0;
-    for (const std::uint32_t t : ids) {
-      const auto& P = walls.tri_corner[t];
-      largest = std::max({largest, norm(P[1] - P[0]), norm(P[2] - P[1]), norm(P[0] - P[2])});
-    }
-    throw InputError(
-        "dem.walls",
-        fmt::format("the wall search grid would bin about {:.3g} (cell, triangle) entries in "
-                    "cells of {:.4g} m (the longest triangle edge is {:.4g} m among {} triangles); "
-                    "allowed: at most {:.0e} (docs/dem/mesh-walls.md, cost limit): split large "
-                    "triangles to the size of the others or use a plane wall",
-                    estimate, cell_, largest, ids.size(), max_grid_entries));
+  // While binning: a (cell key, triangle) pair and an entry for each, a box for every triangle
+  // of the set, and the table of cells (with its fill cursors) where it is dense.
+  cost.bytes =
+      static_cast<double>(sizeof(std::pair<std::uint64_t, std::uint32_t>) + sizeof(Entry)) *
+          cost.entries +
+      static_cast<double>(sizeof(Entry)) * static_cast<double>(walls.triangle_count()) +
+      2.0 * sizeof(std::uint32_t) * std::min(cost.cells, 4.0 * cost.entries + 4096.0);
+  return cost;
+}
+
+GridCost TriangleGrid::worst_cost(const WallSet& walls, std::span<const std::uint32_t> ids,
+                                  double reach_lo, double reach_hi) {
+  CHUTE_REQUIRE(reach_lo > 0.0 && reach_hi >= reach_lo && std::isfinite(reach_hi),
+                "a triangle grid's reach range must be finite, > 0 and ordered");
+  if (ids.empty())
+    return estimate_cost(walls, ids, reach_lo);
+  // While the cell is half the median triangle (reach below a third of it) the estimate grows
+  // with the reach; once the cell is 1.5 reach it falls (about A / reach² per triangle). Its
+  // largest value over the range is at the turn, clamped to the range; both ends are checked
+  // too, since the cell-per-axis cap and the rounding shift the turn a little.
+  const double turn =
+      std::clamp(layout(walls, ids, reach_lo).typical_extent / 3.0, reach_lo, reach_hi);
+  GridCost worst = estimate_cost(walls, ids, reach_lo);
+  for (const double r : {turn, reach_hi}) {
+    const GridCost c = estimate_cost(walls, ids, r);
+    if (c.entries > worst.entries)
+      worst = c;
   }
+  return worst;
+}
+
+void refuse_costly_grid(const GridCost& cost) {
+  if (cost.entries <= max_grid_entries)
+    return;
+  throw InputError(
+      "dem.walls",
+      fmt::format("the wall search grid would bin about {:.3g} (cell, triangle) entries in {:.3g} "
+                  "cells of {:.4g} m, about {:.3g} GB (the longest triangle edge is {:.4g} m "
+                  "among {} triangles, searched {:.4g} m around each particle); allowed: at most "
+                  "{:.0e} entries, about {:.2g} GB (docs/dem/mesh-walls.md, cost limit): split "
+                  "large triangles to the size of the others or use a plane wall",
+                  cost.entries, cost.cells, cost.cell, cost.bytes / 1e9, cost.longest_edge,
+                  cost.triangles, cost.reach, max_grid_entries,
+                  max_grid_entries *
+                      static_cast<double>(sizeof(std::pair<std::uint64_t, std::uint32_t>) +
+                                          sizeof(TriangleGrid::Entry)) /
+                      1e9));
+}
+
+void TriangleGrid::build(const WallSet& walls, std::span<const std::uint32_t> ids, double reach) {
+  CHUTE_REQUIRE(reach > 0.0 && std::isfinite(reach), "a triangle grid needs a finite reach > 0");
+  CHUTE_REQUIRE(std::is_sorted(ids.begin(), ids.end()), "triangle grid ids must be ascending");
+  reach_ = reach;
+  triangles_ = ids.size();
+  entries_.clear();
+  dense_start_.clear();
+  key_.clear();
+  key_start_.clear();
+  dims_ = {0, 0, 0};
+  if (ids.empty())
+    return;
+  // The cost, estimated and refused before anything is binned (Simulation checks it before the
+  // run for the reaches its particles can have; this is the same check for any other caller).
+  refuse_costly_grid(estimate_cost(walls, ids, reach));
+  const Layout l = layout(walls, ids, reach);
+  cell_ = l.cell;
+  lo_ = l.lo;
+  dims_ = l.dims;
+  const double r = l.listing_radius;
+  const double h = 0.5 * cell_;
   const auto support = [h](const Vec3& m) {
     return h * (std::abs(m.x) + std::abs(m.y) + std::abs(m.z));
   };

@@ -24,6 +24,21 @@ namespace chute::dem {
 /// verification's grid holds of order 10⁶ (about 50 per triangle).
 inline constexpr double max_grid_entries = 3.0e7;
 
+/// What binning a set of triangles would cost, estimated without binning them.
+struct GridCost {
+  double reach = 0.0;        ///< the query radius it was estimated for [m]
+  std::size_t triangles = 0; ///< triangles binned
+  double cell = 0.0;         ///< cell edge [m]
+  double cells = 0.0;        ///< cells of the grid's box (most of them empty)
+  double entries = 0.0;      ///< (cell, triangle) entries, an upper estimate
+  double bytes = 0.0;        ///< memory while binning [B]
+  double longest_edge = 0.0; ///< of the triangles binned [m]
+};
+
+/// Throws InputError("dem.walls") naming the entries, cells, memory and the limit when `cost`
+/// exceeds max_grid_entries.
+void refuse_costly_grid(const GridCost& cost);
+
 class TriangleGrid {
 public:
   /// Bins the triangles `ids` of `walls` for queries of radius up to `reach` (> 0, finite;
@@ -31,6 +46,14 @@ public:
   /// median triangle extent). Throws InputError("dem.walls") with the estimate when the binning
   /// would exceed max_grid_entries, before it allocates.
   void build(const WallSet& walls, std::span<const std::uint32_t> ids, double reach);
+
+  /// The cost build(walls, ids, reach) would have (docs/dem/mesh-walls.md, cost limit).
+  static GridCost estimate_cost(const WallSet& walls, std::span<const std::uint32_t> ids,
+                                double reach);
+  /// The largest estimate over every reach in [reach_lo, reach_hi]: a run whose particles grow
+  /// re-bins somewhere in that range.
+  static GridCost worst_cost(const WallSet& walls, std::span<const std::uint32_t> ids,
+                             double reach_lo, double reach_hi);
 
   /// A listed triangle with its bounding box, rounded outwards to float: the first rejection
   /// needs no access to the triangle's own data.
@@ -80,6 +103,16 @@ public:
   std::size_t entry_count() const { return entries_.size(); }
 
 private:
+  /// The grid's box, cells and listing radius for a reach.
+  struct Layout {
+    Vec3 lo;
+    std::array<std::uint64_t, 3> dims{0, 0, 0};
+    double cell = 0.0;
+    double listing_radius = 0.0;
+    double typical_extent = 0.0; ///< the median triangle's largest box side [m]
+  };
+  static Layout layout(const WallSet& walls, std::span<const std::uint32_t> ids, double reach);
+
   double reach_ = 0.0;
   double cell_ = 0.0;
   Vec3 lo_;

@@ -43,6 +43,30 @@ void WallContacts::refresh_grids(const WallSet& walls, double reach_max) {
   grid_triangles_ = nt;
 }
 
+void WallContacts::check_grid_cost(const WallSet& walls, double reach_lo, double reach_hi) {
+  std::vector<std::uint32_t> fixed, moving;
+  for (std::size_t t = 0; t < walls.triangle_count(); ++t)
+    (walls.part_moving[walls.tri_part[t]] != 0 ? moving : fixed)
+        .push_back(static_cast<std::uint32_t>(t));
+  GridCost both = TriangleGrid::worst_cost(walls, fixed, reach_lo, reach_hi);
+  if (!moving.empty()) {
+    const GridCost m = TriangleGrid::worst_cost(walls, moving, reach_lo, reach_hi);
+    if (fixed.empty()) {
+      both = m;
+    } else {
+      // One message for the pair: the totals, the finer grid's cell.
+      both.entries += m.entries;
+      both.bytes += m.bytes;
+      both.cells += m.cells;
+      both.triangles += m.triangles;
+      both.cell = std::min(both.cell, m.cell);
+      both.reach = std::max(both.reach, m.reach);
+      both.longest_edge = std::max(both.longest_edge, m.longest_edge);
+    }
+  }
+  refuse_costly_grid(both);
+}
+
 namespace {
 
 /// The largest float <= v (v >= 0 finite): a float lower bound on a distance.

@@ -57,6 +57,12 @@ public:
   void build(const ParticleStore& p, const WallSet& walls, double contact_distance_factor,
              double skin, std::optional<double> horizon = std::nullopt);
 
+  /// Refuses, before a run, the triangle search grids that would exceed max_grid_entries for
+  /// any particle reach f_c R + skin in [reach_lo, reach_hi] (InputError("dem.walls") with the
+  /// estimate; docs/dem/mesh-walls.md, cost limit). The still and the moving parts are binned
+  /// apart and held together, so their estimates add.
+  static void check_grid_cost(const WallSet& walls, double reach_lo, double reach_hi);
+
   /// True before the first build, when the owned count changed, or when the largest particle
   /// displacement since the build plus the walls' travel since then exceeds the horizon (the
   /// relative motion the lists cover). The pair list's skin/2 trigger covers a horizon of skin/2

@@ -14,7 +14,9 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <random>
 #include <string>
 #include <tuple>
@@ -145,6 +147,107 @@ TEST_SUITE("dem.wall.search") {
     for (std::size_t t = 0; t < some.size(); ++t)
       some[t] = static_cast<std::uint32_t>(t);
     CHECK_NOTHROW(grid.build(small, some, 0.01));
+  }
+
+  TEST_CASE("the grid's cost estimate: a hand calculation, an upper bound, the worst reach") {
+    // One right triangle with 1 m legs in the plane y = 0, searched for r = 10 mm. Its box side
+    // is 1 m, so the cell is max(1.5 r, 0.5 · 1 m) = 0.5 m; g = r + cell = 0.51 m (the listing
+    // radius's 1e-9 padding is below the tolerance). A = 0.5 m², P = 2 + √2 m:
+    //   entries = (A + P g + π g²) / c² · (2 g / c + 1)
+    //           = (0.5 + 3.41421 · 0.51 + π · 0.2601) / 0.25 · 3.04 = 37.19
+    // Cells: the box grown by r is 1.02 x 0.02 x 1.02 m: (⌊1.02/0.5⌋+1)² · 1 = 9.
+    chute::geometry::TriMesh one;
+    one.vertices = {{0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}};
+    one.triangles = {{0, 1, 2}};
+    const WallSet single = WallSet::build({wall_of(one)}, {});
+    const std::vector<std::uint32_t> first{0};
+    const GridCost c = TriangleGrid::estimate_cost(single, first, 0.01);
+    CHECK(c.cell == doctest::Approx(0.5));
+    CHECK(c.cells == 9.0);
+    const double g = 0.51, A = 0.5, P = 2.0 + std::sqrt(2.0);
+    CHECK(c.entries ==
+          doctest::Approx((A + P * g + std::numbers::pi * g * g) / 0.25 * (2.0 * g / 0.5 + 1.0))
+              .epsilon(1e-6));
+    CHECK(c.entries == doctest::Approx(37.19).epsilon(1e-3));
+    CHECK(c.longest_edge == doctest::Approx(std::sqrt(2.0)));
+    CHECK(c.triangles == 1);
+    CHECK(c.bytes > 44.0 * c.entries);
+
+    // An upper bound on what build() bins, over reaches where the cell is set by the triangles
+    // (small reach) and by the reach (large), on a plate and on a faceted trough.
+    for (const auto& mesh :
+         {plate({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 2.0, 2.0, 8, 8, 0.0),
+          trough(24, 12)}) {
+      const WallSet w = WallSet::build({wall_of(mesh)}, {});
+      std::vector<std::uint32_t> all(w.triangle_count());
+      for (std::size_t t = 0; t < all.size(); ++t)
+        all[t] = static_cast<std::uint32_t>(t);
+      for (const double reach : {0.002, 0.01, 0.05, 0.1, 0.3, 1.0}) {
+        CAPTURE(reach);
+        TriangleGrid grid;
+        grid.build(w, all, reach);
+        const GridCost e = TriangleGrid::estimate_cost(w, all, reach);
+        CHECK(e.cell == grid.cell_size());
+        CHECK(static_cast<double>(grid.entry_count()) <= e.entries);
+        // Not a gross overestimate either: within a factor of 8 of the entries binned (the
+        // estimate counts every cell of the grown triangle's slab, the binning's plane and edge
+        // tests keep fewer: 5.6 times fewer at most on these meshes).
+        CHECK(e.entries <= 8.0 * static_cast<double>(grid.entry_count()));
+      }
+      // The worst reach of a range is at least the estimate at any reach in it (the sweep), and
+      // equals one of them.
+      const double lo = 0.005, hi = 0.5;
+      const GridCost worst = TriangleGrid::worst_cost(w, all, lo, hi);
+      double largest = 0.0;
+      for (double r = lo; r <= hi; r *= 1.05) {
+        const double at = TriangleGrid::estimate_cost(w, all, r).entries;
+        CHECK(at <= worst.entries * (1.0 + 1e-9));
+        largest = std::max(largest, at);
+      }
+      CHECK(worst.entries >= largest);
+      CHECK(worst.entries <= 1.2 * largest); // the sweep's 5 % steps come close to the turn
+      CHECK(worst.reach >= lo);
+      CHECK(worst.reach <= hi);
+    }
+  }
+
+  TEST_CASE("a moving 2 km triangle is refused by the wall lists' check, with the totals") {
+    // check_grid_cost adds the still and the moving grids: the plate alone passes, the plate
+    // beside a moving 2 km triangle (its own part, so its own grid, cells of 1.5 reach or of the
+    // triangle) does not.
+    const auto plate_wall = [] {
+      return wall_of(plate({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 2.0, 2.0, 8, 8, 0.0));
+    };
+    CHECK_NOTHROW(WallContacts::check_grid_cost(WallSet::build({plate_wall()}, {}), 0.01, 0.05));
+    chute::geometry::TriMesh big;
+    big.vertices = {{0.0, -1.0, 0.0}, {0.0, -1.0, 2000.0}, {2000.0, -1.0, 0.0}};
+    big.triangles = {{0, 1, 2}};
+    // Alone in its grid the big triangle's cell is 1000 m: cheap. Beside 0.25 m triangles in one
+    // still grid, expensive (the test above); in a moving part of its own, cheap again.
+    WallSet moving = WallSet::build({plate_wall(), wall_of(big)}, {});
+    moving.set_motion(1, RigidMotion{{0.0, 0.0, 0.0}, {0.0, 0.1, 0.0}, {0.0, 0.0, 0.0}});
+    CHECK_NOTHROW(WallContacts::check_grid_cost(moving, 0.01, 0.05));
+    // The big triangle among the plate's still ones: refused, naming the quantity, the
+    // estimate's memory and the limit.
+    chute::geometry::TriMesh joined =
+        plate({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 2.0, 2.0, 8, 8, 0.0);
+    const auto base = static_cast<std::uint32_t>(joined.vertices.size());
+    for (const auto& v : big.vertices)
+      joined.vertices.push_back(v);
+    joined.triangles.push_back({base, base + 1, base + 2});
+    WallSet still_and_moving = WallSet::build({wall_of(joined), plate_wall()}, {});
+    still_and_moving.set_motion(1, RigidMotion{{0.0, 0.0, 0.1}, {}, {}});
+    try {
+      WallContacts::check_grid_cost(still_and_moving, 0.01, 0.05);
+      FAIL("a still 2 km triangle among 0.25 m ones passed");
+    } catch (const chute::InputError& e) {
+      CHECK(e.key() == "dem.walls");
+      const std::string m = e.what();
+      CHECK_MESSAGE(m.find("entries") != std::string::npos, m);
+      CHECK_MESSAGE(m.find("GB") != std::string::npos, m);
+      CHECK_MESSAGE(m.find("at most 3e+07 entries") != std::string::npos, m);
+      CHECK_MESSAGE(m.find("among 257 triangles") != std::string::npos, m); // 129 + 128
+    }
   }
 
   TEST_CASE("triangles much larger than the reach are binned in a bounded number of cells") {
