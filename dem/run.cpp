@@ -1,8 +1,10 @@
 #include "dem/run.h"
 
 #include "core/errors.h"
+#include "core/partial_files.h"
 #include "dem/io/time_series.h"
 #include "dem/io/vtk.h"
+#include "dem/parallel/communicator.h"
 #include "dem/step_count.h"
 
 #include <fmt/format.h>
@@ -76,7 +78,7 @@ std::filesystem::path checkpoint_file(const std::filesystem::path& out_dir) {
 
 RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir,
                            std::ostream* progress, const RunObserver& observer,
-                           std::span<const double> resumed) {
+                           std::span<const double> resumed, RunSummary* so_far) {
   using clock = std::chrono::steady_clock;
   const SimulationSetup& setup = sim.setup();
   const double end = setup.end_time;
@@ -147,6 +149,7 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
     sim.write_checkpoint(checkpoint_file(out_dir), cadence); // collective
   };
 
+  std::optional<Diagnostics> last_row; // the state of the last series row
   const auto write_due = [&] {
     const double t = sim.time();
     if (observer.sample && observer.interval > 0.0 && t + 0.5 * dt >= next_sample) {
@@ -154,9 +157,9 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
       next_sample += observer.interval;
     }
     if (write_series && t + 0.5 * dt >= next_series) {
-      const auto row = series_row(sim.diagnostics()); // collective in a parallel run
+      last_row = sim.diagnostics(); // collective in a parallel run
       if (series)
-        series->row(row);
+        series->row(series_row(*last_row));
       next_series += series_every;
     }
     if (write_vtk && t + 0.5 * dt >= next_vtk) {
@@ -184,39 +187,79 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
   auto last_report = start;
   const std::uint64_t first_step = sim.steps();
   double particle_steps = 0.0;
-  write_due();
-  while (sim.time() + 0.5 * dt < end) {
-    sim.step();
-    particle_steps += static_cast<double>(sim.particle_count());
-    write_due();
-    const auto now = clock::now();
-    if (progress != nullptr && std::chrono::duration<double>(now - last_report).count() >=
-                                   setup.output.progress_interval) {
-      last_report = now;
-      const double elapsed = std::chrono::duration<double>(now - start).count();
-      const double rate = static_cast<double>(sim.steps() - first_step) / elapsed;
-      const double left = (end - sim.time()) / dt / rate;
-      *progress << fmt::format("dem: t = {:.4g} / {:.4g} s ({:.0f} %), step {}, {:.3g} steps/s, "
-                               "{} particles, {:.3g} particle-steps/s, about {} left\n",
-                               sim.time(), end, 100.0 * sim.time() / end, sim.steps(), rate,
-                               sim.particle_count(), particle_steps / elapsed, duration(left));
-      progress->flush();
+  // The rates and the snapshots written, also for a run that stops early.
+  const auto account = [&] {
+    summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+    const double steps = static_cast<double>(sim.steps() - first_step);
+    if (summary.wall_seconds > 0.0) {
+      summary.steps_per_second = steps / summary.wall_seconds;
+      summary.particle_steps_per_second = particle_steps / summary.wall_seconds;
     }
+    if (write_vtk)
+      for (std::size_t k = resuming ? static_cast<std::size_t>(resumed[snapshots]) : 0;
+           k < snapshot; ++k)
+        summary.files.push_back(std::filesystem::path("particles") /
+                                fmt::format("particles_{:05d}.vtu", k));
+  };
+  // A deferred signal (core/partial_files.h), agreed by every rank so that all stop at one step.
+  const auto signalled = [&] {
+    const int local = chute::stop_signal();
+    if (sim.communicator() == nullptr)
+      return local;
+    return static_cast<int>(sim.communicator()->max(static_cast<std::uint64_t>(local)));
+  };
+  try {
+    write_due();
+    while (sim.time() + 0.5 * dt < end) {
+      sim.step();
+      particle_steps += static_cast<double>(sim.particle_count());
+      write_due();
+      if (const int sig = signalled(); sig != 0) {
+        // The step under way is complete and its outputs written; the series keeps its cadence
+        // (an extra row would make a restart's series differ from an uninterrupted run's).
+        summary.stop_signal = sig;
+        summary.stopped_because =
+            fmt::format("stopped by {} at t = {:.6g} s of {:.6g} s (step {})",
+                        chute::signal_name(sig), sim.time(), end, sim.steps());
+        break;
+      }
+      const auto now = clock::now();
+      if (progress != nullptr && std::chrono::duration<double>(now - last_report).count() >=
+                                     setup.output.progress_interval) {
+        last_report = now;
+        const double elapsed = std::chrono::duration<double>(now - start).count();
+        const double rate = static_cast<double>(sim.steps() - first_step) / elapsed;
+        const double left = (end - sim.time()) / dt / rate;
+        *progress << fmt::format("dem: t = {:.4g} / {:.4g} s ({:.0f} %), step {}, {:.3g} steps/s, "
+                                 "{} particles, {:.3g} particle-steps/s, about {} left\n",
+                                 sim.time(), end, 100.0 * sim.time() / end, sim.steps(), rate,
+                                 sim.particle_count(), particle_steps / elapsed, duration(left));
+        progress->flush();
+      }
+    }
+    if (write_checkpoints)
+      checkpoint(); // the end state (or the stop's), to extend or resume the run later
+  } catch (const std::exception& e) {
+    if (so_far != nullptr) {
+      account();
+      summary.stopped_because = e.what();
+      // The state at the failure where it can be read without the other ranks (which may not
+      // reach a collective call again); otherwise the last series row's.
+      if (sim.communicator() == nullptr) {
+        try {
+          summary.final = sim.diagnostics();
+        } catch (const std::exception&) {
+          summary.final = last_row.value_or(Diagnostics{});
+        }
+      } else {
+        summary.final = last_row.value_or(Diagnostics{});
+      }
+      *so_far = std::move(summary);
+    }
+    throw;
   }
-  if (write_checkpoints)
-    checkpoint(); // the end state, to extend the run later with a larger end_time
-  summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
   summary.final = sim.diagnostics();
-  const double steps = static_cast<double>(sim.steps() - first_step);
-  if (summary.wall_seconds > 0.0) {
-    summary.steps_per_second = steps / summary.wall_seconds;
-    summary.particle_steps_per_second = particle_steps / summary.wall_seconds;
-  }
-  if (write_vtk)
-    for (std::size_t k = resuming ? static_cast<std::size_t>(resumed[snapshots]) : 0; k < snapshot;
-         ++k)
-      summary.files.push_back(std::filesystem::path("particles") /
-                              fmt::format("particles_{:05d}.vtu", k));
+  account();
   return summary;
 }
 

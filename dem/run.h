@@ -19,6 +19,11 @@ struct RunSummary {
   double steps_per_second = 0.0;
   double particle_steps_per_second = 0.0;
   std::vector<std::filesystem::path> files; ///< written, relative to the output folder
+  /// Empty when the run reached its end time; otherwise why it stopped early (the error's
+  /// message, or the signal), and `final` is the state when it stopped.
+  std::string stopped_because;
+  int stop_signal = 0; ///< the deferred signal that stopped it (core/partial_files.h), or 0
+  bool completed() const { return stopped_because.empty(); }
 };
 
 /// Something that samples the run as it goes (a probe), every `interval` of simulated time.
@@ -37,9 +42,17 @@ struct RunObserver {
 /// every interval of simulated time and at the end. `resumed` is the caller state
 /// Simulation::restart returned for such a checkpoint: the run then continues the cadence of the
 /// interrupted one, keeping its series.csv rows and .pvd entries up to the restart time.
+///
+/// A run that dies keeps its outputs whole (docs/dem/output-and-export.md "A run that stops
+/// early"): series.csv holds complete rows only, the .pvd lists the snapshots written. When a
+/// step, a writer or the observer throws, `*so_far` (if given) is filled with the run up to
+/// there (stopped_because = the error's message) and the exception propagates. When a signal
+/// deferred by core/partial_files.h's DeferSignals arrives, the run stops after the step under
+/// way, writes a last series row and (with checkpoints) a checkpoint there, and returns with
+/// stop_signal set: the caller writes its summary and calls end_by_signal.
 RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir,
                            std::ostream* progress, const RunObserver& observer = {},
-                           std::span<const double> resumed = {});
+                           std::span<const double> resumed = {}, RunSummary* so_far = nullptr);
 
 /// One line on how a parallel run shared its work: ranks, load imbalance, decompositions and the
 /// wall triangles the fullest rank held (docs/dem/parallel.md §5, §6).

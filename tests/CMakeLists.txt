@@ -147,6 +147,11 @@ if(NOT CHUTE_SANITIZE) # three runs of a few seconds each; the unit tests cover 
                    ${CMAKE_CURRENT_BINARY_DIR}/dem_restart_after_kill)
   set_tests_properties(cli:dem_restart_after_kill PROPERTIES LABELS "unit;cli" TIMEOUT 300)
 endif()
+# A run stopped by SIGTERM or by a failed series write: whole rows, a summary saying why (item 9).
+add_test(NAME cli:dem_stopped_run
+         COMMAND bash ${dem_cases}/check_stopped_run.sh $<TARGET_FILE:chute>
+                 ${dem_cases}/malformed_dem_base.yaml ${CMAKE_CURRENT_BINARY_DIR}/dem_stopped_run)
+set_tests_properties(cli:dem_stopped_run PROPERTIES LABELS "unit;cli" TIMEOUT 120)
 add_test(NAME cli:dem_restart_not_a_checkpoint
          COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCASE=${dem_cases}/settle_box.yaml
                  -DCOMMAND=simulate "-DEXTRA_ARGS=--restart;${dem_cases}/inclined_plate.stl"

@@ -3,6 +3,7 @@
 #include "app/commands/output.h"
 #include "app/report/quantity_table.h"
 #include "core/errors.h"
+#include "core/partial_files.h"
 #include "dem/io/liggghts_export.h"
 #include "dem/parallel/communicator.h"
 #include "dem/run.h"
@@ -44,7 +45,7 @@ Report run_report(const dem::Simulation& sim, const dem::RunSummary& run) {
                  sim.rayleigh_time() > 0.0 ? Cell(sim.rayleigh_time()) : Cell(std::monostate{}),
                  static_cast<double>(d.step)});
   Table end(
-      "final", "State at the end time",
+      "final", run.completed() ? "State at the end time" : "State when the run stopped",
       {Column("time", "t", Dimension::time, "s", Provenance::standard),
        Column("particles", "particles", std::nullopt, "", Provenance::standard, 9),
        Column("mass_in_domain", "mass in domain", Dimension::mass, "kg", Provenance::standard),
@@ -66,8 +67,32 @@ Report run_report(const dem::Simulation& sim, const dem::RunSummary& run) {
   speed.add_row({run.wall_seconds, run.steps_per_second, run.particle_steps_per_second});
   Report rep;
   rep.tables = {setup, end, speed};
-  rep.warnings = sim.warnings();
+  if (!run.completed())
+    // First, so that nobody reads the state below as the end time's.
+    rep.warnings.push_back(fmt::format(
+        "the run stopped early: {}; the state below is at t = {:.6g} s, not the end time {:.6g} "
+        "s, and series.csv holds the rows written up to then",
+        run.stopped_because, d.time, sim.setup().end_time));
+  for (const auto& w : sim.warnings())
+    rep.warnings.push_back(w);
   return rep;
+}
+
+/// The summary of a run that stopped early (a failure, or a signal), written like a finished
+/// run's but saying so. A summary that cannot be written itself does not hide the run's own
+/// error: it is reported on one line and the caller goes on with that error.
+void emit_stopped_run(const dem::Simulation& sim, const dem::RunSummary& run,
+                      const CommonOptions& options, const CaseFile& c) noexcept {
+  try {
+    emit(run_report(sim, run), "simulate", options,
+         {{"command", "simulate"},
+          {"case_file", options.case_file},
+          {"case_name", c.name},
+          {"completed", false},
+          {"stopped_because", run.stopped_because}});
+  } catch (const std::exception& e) {
+    std::cerr << "warning: the stopped run's summary could not be written: " << e.what() << '\n';
+  }
 }
 
 } // namespace
@@ -112,20 +137,44 @@ int run_simulate_on(const CommonOptions& options, const std::string& restart, So
     std::cerr << fmt::format("dem: {} particles, {}, dt = {:.4g} s, end time {:.4g} s ({} steps)\n",
                              sim.particle_count(), sim.contact_law_name(), sim.time_step(),
                              sim.setup().end_time, dem::planned_steps(sim));
+  // SIGTERM, SIGINT and SIGHUP stop the run after the step under way instead of killing it, so
+  // that it closes its series and writes a summary saying where it stopped; a second signal
+  // kills at once (core/partial_files.h).
+  const chute::DeferSignals stop_cleanly;
   dem::RunSummary run;
-  if (comm == nullptr)
-    run = dem::run_with_output(sim, options.output_dir, &std::cerr, {}, resumed);
-  else
+  if (comm == nullptr) {
+    // A run that dies (an error in a step or a writer) still writes its summary, then fails.
+    dem::RunSummary so_far;
+    try {
+      run = dem::run_with_output(sim, options.output_dir, &std::cerr, {}, resumed, &so_far);
+    } catch (const std::exception&) {
+      if (!so_far.completed())
+        emit_stopped_run(sim, so_far, options, c);
+      throw;
+    }
+  } else {
+    // An error on one rank aborts the job (the other ranks may wait in a collective call).
     comm->abort_on_error([&] {
       run = dem::run_with_output(sim, options.output_dir, root ? &std::cerr : nullptr, {}, resumed);
     });
+  }
+  if (root && comm != nullptr)
+    std::cerr << dem::decomposition_summary(run.final, comm->size()) << '\n';
+  if (!run.completed()) {
+    if (root) {
+      std::cerr << "dem: " << run.stopped_because << "; writing the summary\n";
+      emit_stopped_run(sim, run, options, c);
+    }
+    chute::end_by_signal(run.stop_signal); // the status a shell reports for the signal
+  }
   if (!root)
     return 0;
-  if (comm != nullptr)
-    std::cerr << dem::decomposition_summary(run.final, comm->size()) << '\n';
   Report rep = run_report(sim, run);
   emit(rep, "simulate", options,
-       {{"command", "simulate"}, {"case_file", options.case_file}, {"case_name", c.name}});
+       {{"command", "simulate"},
+        {"case_file", options.case_file},
+        {"case_name", c.name},
+        {"completed", true}});
   return 0;
 }
 

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <system_error>
 
 namespace chute::dem {
 
@@ -63,6 +64,7 @@ TimeSeriesCsv::TimeSeriesCsv(const std::filesystem::path& file, std::vector<Colu
   if (std::fputs(header.c_str(), out_.get()) < 0 || std::fputs(kept.c_str(), out_.get()) < 0 ||
       std::fflush(out_.get()) != 0)
     cannot_write(file_, errno);
+  whole_size_ = header.size() + kept.size();
 }
 
 void TimeSeriesCsv::row(std::span<const double> values) {
@@ -74,8 +76,19 @@ void TimeSeriesCsv::row(std::span<const double> values) {
     fmt::format_to(std::back_inserter(line_), "{:.10g}", values[k]);
   }
   line_ += '\n';
-  if (std::fputs(line_.c_str(), out_.get()) < 0 || std::fflush(out_.get()) != 0)
-    cannot_write(file_, errno);
+  if (!out_)
+    throw InputError("output",
+                     fmt::format("cannot write '{}': an earlier row failed", file_.string()));
+  if (std::fputs(line_.c_str(), out_.get()) < 0 || std::fflush(out_.get()) != 0) {
+    // Part of the row may have reached the file (a file-size limit, a full disk): cut the file
+    // back to its complete rows, and stop writing to it (the buffered rest must not follow).
+    const int error = errno;
+    out_.reset();
+    std::error_code ignored;
+    std::filesystem::resize_file(file_, whole_size_, ignored);
+    cannot_write(file_, error);
+  }
+  whole_size_ += line_.size();
 }
 
 } // namespace chute::dem

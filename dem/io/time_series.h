@@ -1,6 +1,7 @@
 #pragma once
 // A CSV time series (docs/dem/output-and-export.md): one header line "name [unit],...", then one
-// row per call, each flushed at once so a running or killed simulation leaves a readable file.
+// row per call, each flushed at once so a running or killed simulation leaves a readable file; a
+// row that cannot be written whole is cut off again, so the file holds complete rows only.
 // Values are written with 10 significant digits (%.10g).
 
 #include <cstddef>
@@ -30,7 +31,9 @@ public:
   /// starts afresh when there is no such file.
   TimeSeriesCsv(const std::filesystem::path& file, std::vector<Column> columns, double keep_until);
 
-  /// Writes one row; `values` has one entry per column.
+  /// Writes one row; `values` has one entry per column. Throws InputError("output", ...) if it
+  /// cannot be written whole, after cutting the file back to its complete rows; every later row
+  /// throws too.
   void row(std::span<const double> values);
 
   const std::vector<Column>& columns() const { return columns_; }
@@ -44,6 +47,7 @@ private:
   std::vector<Column> columns_;
   std::unique_ptr<std::FILE, Closer> out_;
   std::string line_;
+  std::size_t whole_size_ = 0; ///< bytes of the header and the complete rows written
 };
 
 } // namespace chute::dem

@@ -6,8 +6,13 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <numbers>
 #include <sstream>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace chute::dem;
 using namespace chute::testing;
@@ -70,5 +75,51 @@ TEST_SUITE("dem.io.time_series") {
   TEST_CASE("a csv that cannot be created is an InputError on the output") {
     const auto file = scratch_dir("csv_missing") / "missing" / "series.csv";
     CHECK_THROWS_AS(TimeSeriesCsv(file, {{"time", "s"}}), chute::InputError);
+  }
+
+  TEST_CASE("a row that does not fit under a file-size limit is cut off: complete rows only") {
+    // Issue 17 item 9. Under RLIMIT_FSIZE = 1000 B a write past the limit is cut short (the part
+    // up to the limit lands in the file, then EFBIG). The header "a [s],b [-]\n" is 12 B; rows
+    // "1234.567891,7\n" are 14 B: 70 rows fit (12 + 70 · 14 = 992 B), the 71st is cut at 1000 B
+    // and must be removed again, leaving 992 B. A forked child sets the limit (SIGXFSZ ignored,
+    // so the write fails instead of killing it) and reports how many rows were written.
+    const auto file = scratch_dir("csv_limit") / "series.csv";
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+      std::signal(SIGXFSZ, SIG_IGN);
+      const rlimit limit{1000, 1000};
+      if (::setrlimit(RLIMIT_FSIZE, &limit) != 0)
+        std::_Exit(100);
+      int rows = 0;
+      TimeSeriesCsv csv(file, {{"a", "s"}, {"b", "-"}});
+      try {
+        for (; rows < 200; ++rows)
+          csv.row(std::vector<double>{1234.567891, 7.0});
+        std::_Exit(102);
+      } catch (const chute::InputError& e) {
+        if (std::string(e.key()) != "output")
+          std::_Exit(101);
+      }
+      // A later row fails too, and leaves the file as it was.
+      try {
+        csv.row(std::vector<double>{1.0, 2.0});
+        std::_Exit(103);
+      } catch (const chute::InputError&) {
+      }
+      std::_Exit(rows);
+    }
+    int status = 0;
+    REQUIRE(::waitpid(child, &status, 0) == child);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 70);
+    const std::string text = read_file(file);
+    CHECK(text.size() == 992);
+    REQUIRE(!text.empty());
+    CHECK(text.back() == '\n');
+    const auto all = lines(text);
+    REQUIRE(all.size() == 71);
+    for (std::size_t k = 1; k < all.size(); ++k)
+      CHECK(all[k] == "1234.567891,7");
   }
 }
