@@ -3,6 +3,8 @@
 #include "app/dem_section.h"
 #include "app/uncertainty_section.h"
 #include "core/errors.h"
+#include "dem/insertion/size_distribution.h"
+#include "design/physical_ranges.h"
 
 #include <fmt/format.h>
 
@@ -70,15 +72,37 @@ design::GivenYieldLocus given_locus(const YamlNode& node) {
 design::ResidualMassTests residual_mass_tests(const YamlNode& node) {
   node.allow_only({"sample_area", "impact_velocity", "tests"});
   design::ResidualMassTests r;
-  r.sample_area = node.required("sample_area").quantity(Dimension::area);
+  // Checked here, where each value still has its key and line: the study reads them only for
+  // the ore and liner it calibrates, and a slip (1e300 deg) surfaced there as an unnamed angle.
+  const YamlNode area = node.required("sample_area");
+  r.sample_area = area.quantity(Dimension::area);
+  if (!(r.sample_area > 0.0 && r.sample_area <= design::ranges::max_sample_area))
+    throw InputError(area.path(), fmt::format("= {:.6g} m^2 is out of range (expected > 0 m^2 and "
+                                              "<= {:.3g} m^2)",
+                                              r.sample_area, design::ranges::max_sample_area));
   r.impact_velocity = node.optional_quantity("impact_velocity", Dimension::velocity);
+  if (r.impact_velocity &&
+      !(*r.impact_velocity >= 0.0 && *r.impact_velocity <= design::ranges::max_stream_speed))
+    throw InputError(node.path() + ".impact_velocity",
+                     fmt::format("= {:.6g} m/s is out of range (expected 0 m/s to {:.3g} m/s)",
+                                 *r.impact_velocity, design::ranges::max_stream_speed));
   for (const auto& item : node.required("tests").items(1)) {
     const auto pair = item.items();
     if (pair.size() != 2)
       throw InputError(item.path(), fmt::format("has {} value(s); a residual-mass test is "
                                                 "[liner angle, residual mass], e.g. [40 deg, 12 g]",
                                                 pair.size()));
-    r.tests.emplace_back(pair[0].quantity(Dimension::angle), pair[1].quantity(Dimension::mass));
+    const double beta = pair[0].quantity(Dimension::angle);
+    const double mass = pair[1].quantity(Dimension::mass);
+    if (!(beta >= 0.0 && beta <= std::numbers::pi / 2.0))
+      throw InputError(pair[0].path(), fmt::format("= {:.6g} deg is out of range (expected a "
+                                                   "liner angle of 0 deg to 90 deg)",
+                                                   beta * 180.0 / std::numbers::pi));
+    if (!(mass >= 0.0 && mass <= design::ranges::max_residual_mass))
+      throw InputError(pair[1].path(),
+                       fmt::format("= {:.6g} kg is out of range (expected 0 kg to {:.3g} kg)", mass,
+                                   design::ranges::max_residual_mass));
+    r.tests.emplace_back(beta, mass);
   }
   return r;
 }
@@ -581,6 +605,9 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
     VerifySection vs;
     vs.species = v->required("species").text();
     vs.sizes = read_size_classes(v->required("sizes"));
+    // Checked here for every command, as the dem section is (a negative diameter passed
+    // `design`); the verification's stream checks them again.
+    (void)dem::SizeSampler(vs.sizes, "verify.sizes");
     const auto positive_time = [&](const char* key, double& out) {
       if (const auto t = v->optional_quantity(key, units::Dimension::time)) {
         if (!(*t > 0.0))

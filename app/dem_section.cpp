@@ -2,6 +2,7 @@
 
 #include "core/errors.h"
 #include "dem/contact/registry.h"
+#include "dem/physical_ranges.h"
 #include "geometry/mesh_io.h"
 
 #include <fmt/format.h>
@@ -15,9 +16,31 @@ namespace {
 
 using units::Dimension;
 
+/// A vector read with its unit, each within the DEM's physical ranges (dem/physical_ranges.h):
+/// beyond them a position or speed is a slip, and would overflow the set-up's geometry (a pack
+/// region of 1e300 m crashed the placement grid).
 dem::Vec3 vec3(const YamlNode& node, Dimension dimension) {
   const auto v = node.quantity3(dimension);
-  return {v[0], v[1], v[2]};
+  const dem::Vec3 x{v[0], v[1], v[2]};
+  if (dimension == Dimension::length) {
+    for (const double c : v)
+      if (!(std::abs(c) <= dem::ranges::max_coordinate))
+        throw InputError(node.path(),
+                         fmt::format("= ({:.6g}, {:.6g}, {:.6g}) m is out of range (expected every "
+                                     "coordinate within +-{:.0e} m)",
+                                     x.x, x.y, x.z, dem::ranges::max_coordinate));
+  } else if (dimension == Dimension::velocity) {
+    if (!(dem::norm(x) <= dem::ranges::max_wall_speed))
+      throw InputError(node.path(), fmt::format("= ({:.6g}, {:.6g}, {:.6g}) m/s is out of range "
+                                                "(expected a speed <= {:.3g} m/s)",
+                                                x.x, x.y, x.z, dem::ranges::max_wall_speed));
+  } else if (dimension == Dimension::angular_velocity) {
+    if (!(dem::norm(x) <= dem::ranges::max_angular_velocity))
+      throw InputError(node.path(), fmt::format("= ({:.6g}, {:.6g}, {:.6g}) rad/s is out of range "
+                                                "(expected a rate <= {:.3g} rad/s)",
+                                                x.x, x.y, x.z, dem::ranges::max_angular_velocity));
+  }
+  return x;
 }
 
 /// A direction: three plain numbers, normalised.
@@ -235,7 +258,13 @@ void walls(const YamlNode& node, const SpeciesNames& names, const std::string& c
         r->allow_only({"axis_point", "axis", "angular_velocity"});
         const dem::Vec3 p = vec3(r->required("axis_point"), Dimension::length);
         const dem::Vec3 axis = direction(r->required("axis"));
-        const double w_rate = r->required("angular_velocity").quantity(Dimension::angular_velocity);
+        const YamlNode rate = r->required("angular_velocity");
+        const double w_rate = rate.quantity(Dimension::angular_velocity);
+        if (!(std::abs(w_rate) <= dem::ranges::max_angular_velocity))
+          throw InputError(rate.path(),
+                           fmt::format("= {:.6g} rad/s is out of range (expected |rate| <= {:.3g} "
+                                       "rad/s)",
+                                       w_rate, dem::ranges::max_angular_velocity));
         geometry::SurfaceVelocity sv =
             w.mesh.surface_velocity.value_or(geometry::SurfaceVelocity{});
         sv.angular = {w_rate * axis.x, w_rate * axis.y, w_rate * axis.z};
@@ -399,6 +428,10 @@ dem::SimulationSetup read_dem_section(const YamlNode& node, const std::string& c
       s.output.checkpoint_interval = *v;
     }
   }
+  // The materials and interactions are checked as they are read, for every command: `chute
+  // design` and `chute trajectory` do not run the DEM, but a case they accept should be one
+  // `chute simulate` and `chute verify` accept (a negative restitution passed `design`).
+  dem::validate(s.properties, s.model);
   return s;
 }
 

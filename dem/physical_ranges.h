@@ -22,5 +22,15 @@ constexpr double max_domain_extent = 1000.0;
 constexpr double max_speed = 100.0;
 /// The neighbour skin [m].
 constexpr double max_skin = 1.0;
+/// Any coordinate of the DEM set-up (domain, walls, insertion, axes) [m]: the mesh importer's
+/// limit (docs/geometry.md); beyond it a chute-sized extent is lost in rounding.
+constexpr double max_coordinate = 1e6;
+/// A wall's speed (a belt surface, a moving mesh) [m/s], as inserted speeds.
+constexpr double max_wall_speed = max_speed;
+/// A wall's rotation rate (a pulley surface, a turning mesh) [rad/s]: a 1 m pulley at 100 m/s
+/// turns at 200 rad/s.
+constexpr double max_angular_velocity = 1000.0;
+/// Densities of DEM particle species [kg/m^3], as the design's (design/physical_ranges.h).
+constexpr double min_density = 100.0, max_density = 20000.0;
 
 } // namespace chute::dem::ranges

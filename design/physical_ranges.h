@@ -25,5 +25,11 @@ constexpr double max_throughput = 1e8 / 3600.0;
 constexpr double max_stream_speed = 50.0;
 /// Stream thicknesses [m].
 constexpr double max_stream_thickness = 2.0;
+/// Lengths of a test rig: pull-off separations and sample heights [m] (a few mm to cm in a
+/// tester's cell).
+constexpr double max_test_length = 1.0;
+/// Residual-mass tests: the wall sample's area [m^2] and the mass left on it [kg] (grams on a
+/// sample of a few hundred cm^2).
+constexpr double max_sample_area = 10.0, max_residual_mass = 1000.0;
 
 } // namespace chute::design::ranges

@@ -104,6 +104,24 @@ foreach(case ${malformed_dem_cases})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
   set_tests_properties(malformed_dem:${case_name} PROPERTIES LABELS "unit;cli")
 endforeach()
+# The malformed-input corpus (tests/corpus/malformed_corpus.py, issue 17): seeded mutations of
+# every shipped example run through their subcommand; no crash, hang, wrongly accepted case or
+# partial output, and >= 99 % of refusals clear. 700 sampled cases, about 20 s in Release; the
+# sanitizer build, where each run is several times slower, samples 120.
+find_program(CHUTE_PYTHON3 python3)
+if(CHUTE_PYTHON3)
+  if(CHUTE_SANITIZE)
+    set(corpus_cases 120)
+  else()
+    set(corpus_cases 700)
+  endif()
+  add_test(NAME cli:malformed_corpus
+           COMMAND ${CHUTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/malformed_corpus.py
+                   $<TARGET_FILE:chute> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/malformed_corpus --cases ${corpus_cases})
+  set_tests_properties(cli:malformed_corpus PROPERTIES LABELS "unit;cli" TIMEOUT 300
+                       SKIP_RETURN_CODE 77)
+endif()
 # Valid dem cases run through the CLI (tests/cases/dem/check_outputs.cmake checks the outputs).
 set(dem_cases ${CMAKE_CURRENT_SOURCE_DIR}/cases/dem)
 set(dem_check -P ${dem_cases}/check_outputs.cmake)

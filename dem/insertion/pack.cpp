@@ -3,6 +3,7 @@
 #include "core/errors.h"
 #include "dem/insertion/placement_grid.h"
 #include "dem/insertion/size_distribution.h"
+#include "dem/physical_ranges.h"
 
 #include <fmt/format.h>
 
@@ -57,6 +58,12 @@ std::size_t insert_pack(ParticleStore& store, const PackInsertion& pack, double 
     throw InputError(key + ".velocity", fmt::format("= {} m/s is out of range (expected finite)",
                                                     show(pack.velocity)));
   const Vec3 extent = box.hi - box.lo;
+  // A region wider than any domain (1e300 m) overflowed the placement grid's cell count.
+  if (!(std::max({extent.x, extent.y, extent.z}) <= ranges::max_domain_extent))
+    throw InputError(key + ".region",
+                     fmt::format("= {} to {} m is out of range (expected at most {:.3g} m along "
+                                 "each axis, the largest domain)",
+                                 show(box.lo), show(box.hi), ranges::max_domain_extent));
   const double R_max = sizes.largest_radius();
   const double shortest = std::min({extent.x, extent.y, extent.z});
   if (2.0 * R_max > shortest)

@@ -1,11 +1,13 @@
 #include "dem/insertion/stream.h"
 
 #include "core/errors.h"
+#include "dem/physical_ranges.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace chute::dem {
 namespace {
@@ -37,6 +39,13 @@ StreamInserter::StreamInserter(const StreamInsertion& stream, double density,
   const double R_max = sizes_.largest_radius();
   half_u_ = norm(stream.half_u);
   half_v_ = norm(stream.half_v);
+  // Wider than any domain (1e300 m) overflowed the rectangle's area and gave NaN speeds.
+  for (const auto& [side, length] : {std::pair{".half_u", half_u_}, std::pair{".half_v", half_v_}})
+    if (!(length <= 0.5 * ranges::max_domain_extent))
+      throw InputError(key + side,
+                       fmt::format("= {:.6g} m long is out of range (expected <= {:.3g} m, half "
+                                   "the largest domain)",
+                                   length, 0.5 * ranges::max_domain_extent));
   const double area = 4.0 * norm(cross(stream.half_u, stream.half_v));
   if (!(finite(stream.half_u) && finite(stream.half_v) && area > 0.0))
     throw InputError(key + ".half_v",

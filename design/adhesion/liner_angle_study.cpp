@@ -416,6 +416,20 @@ LinerAngleRow make_row(const Ore& ore, const MaterialResult& r, std::size_t s,
   row.moisture_content = sample.moisture_content;
   row.props = adhesion_properties(ore, sample, wall, settings);
   const LevelResult& level = reference_level(sample, r.reference_consolidation);
+  // Scattered shear points can fit a linear locus through a negative cohesion (a point of
+  // 1e-300 kPa did): the bond model needs b >= 0, and the fault is the data's, so it is named
+  // where the data are.
+  if (level.linear && !(level.linear->b >= 0.0)) {
+    std::size_t t = 0;
+    while (t + 1 < sample.levels.size() && &sample.levels[t] != &level)
+      ++t;
+    throw InputError(
+        fmt::format("{}.samples[{}].shear_tests[{}].shear_points", ore.key, s, t),
+        fmt::format("fit a linear yield locus with cohesion b = {:.6g} Pa < 0 (the reference "
+                    "consolidation's test, used for the liner-angle study): the points fall "
+                    "more steeply than a yield locus can; check them",
+                    level.linear->b));
+  }
   row.props.bulk = bulk_locus(level);
   row.mu_int = settings.stream_friction_angle ? std::tan(*settings.stream_friction_angle)
                                               : internal_friction(level);

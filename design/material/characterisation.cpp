@@ -48,12 +48,13 @@ void validate_pull_off(const PullOffTest& t, const std::string& key) {
   if (t.consolidation)
     require(*t.consolidation > 0.0 && *t.consolidation <= ranges::max_test_stress,
             key + ".consolidation", pa(*t.consolidation), stress_range("> 0 Pa"));
+  const std::string lengths = fmt::format("> 0 m and <= {:.3g} m", ranges::max_test_length);
   if (t.separation)
-    require(*t.separation > 0.0, key + ".separation", fmt::format("{:.6g} m", *t.separation),
-            "> 0 m");
+    require(*t.separation > 0.0 && *t.separation <= ranges::max_test_length, key + ".separation",
+            fmt::format("{:.6g} m", *t.separation), lengths);
   if (t.sample_height)
-    require(*t.sample_height > 0.0, key + ".sample_height",
-            fmt::format("{:.6g} m", *t.sample_height), "> 0 m");
+    require(*t.sample_height > 0.0 && *t.sample_height <= ranges::max_test_length,
+            key + ".sample_height", fmt::format("{:.6g} m", *t.sample_height), lengths);
 }
 
 void validate_points(const std::vector<StressPoint>& points, const std::string& key,
@@ -261,15 +262,18 @@ void validate_ore(const Ore& ore, const std::set<std::string>& liner_names) {
       if (given) {
         require(*wall.given_phi_w >= 0.0 && *wall.given_phi_w < 90.0 * deg,
                 wk + ".wall_friction_angle", degrees(*wall.given_phi_w), "0 deg <= phi_w < 90 deg");
-        require(wall.given_tau_wa.value_or(-1.0) >= 0.0, wk + ".wall_adhesion",
-                pa(wall.given_tau_wa.value_or(-1.0)), ">= 0 Pa");
+        require(wall.given_tau_wa.value_or(-1.0) >= 0.0 &&
+                    wall.given_tau_wa.value_or(-1.0) <= ranges::max_test_stress,
+                wk + ".wall_adhesion", pa(wall.given_tau_wa.value_or(-1.0)),
+                stress_range(">= 0 Pa"));
       }
       for (std::size_t t = 0; t < wall.tests.size(); ++t) {
         const std::string tk = fmt::format("{}.tests[{}]", wk, t);
         validate_points(wall.tests[t].points, tk + ".shear_points", 2, false);
         if (wall.tests[t].consolidation)
-          require(*wall.tests[t].consolidation > 0.0, tk + ".consolidation",
-                  pa(*wall.tests[t].consolidation), "> 0 Pa");
+          require(*wall.tests[t].consolidation > 0.0 &&
+                      *wall.tests[t].consolidation <= ranges::max_test_stress,
+                  tk + ".consolidation", pa(*wall.tests[t].consolidation), stress_range("> 0 Pa"));
       }
       if (wall.tensile_adhesion)
         validate_pull_off(*wall.tensile_adhesion, wk + ".tensile_adhesion");

@@ -141,10 +141,15 @@ TEST_CASE("a DEM error keyed by species name points at the line of the bad value
   const std::string file =
       std::string(CHUTE_SOURCE_DIR) + "/tests/cases/malformed_dem/05_poisson_ratio_0_6.yaml";
   chute::app::SourceMap source;
-  const chute::app::CaseFile c = chute::app::read_case_file(file, source);
-  // The key the DEM checks use, and the line of `poisson_ratio: 0.6 -` in that file.
+  // The dem section's materials are checked as it is read (for every command, issue 17): the
+  // key the DEM checks use, and the line of `poisson_ratio: 0.6 -` in that file.
+  try {
+    (void)chute::app::read_case_file(file, source);
+    FAIL("a Poisson ratio of 0.6 was read");
+  } catch (const chute::InputError& e) {
+    CHECK(e.key() == "dem.species[ore].poisson_ratio");
+  }
   CHECK(source.line_of("dem.species[ore].poisson_ratio") == 17);
   CHECK(source.line_of("dem.interactions[ore,steel].friction") ==
         source.line_of("dem.interactions[steel,ore].friction"));
-  CHECK(c.dem.has_value());
 }

@@ -218,5 +218,14 @@ TEST_SUITE("dem.insertion.pack") {
     p.velocity.x = std::nan("");
     CHECK(key_of(p) == "dem.packs[0].velocity");
     CHECK(key_of(good, 0.0) == "dem.packs[0].species");
+    // Wider than the largest domain (1 km): a 1e300 m side overflowed the placement grid's cell
+    // count (SIGSEGV, issue 17 corpus); 2 km is refused by the same check, 1 km is not.
+    p = good;
+    p.region.hi.x = 1e300;
+    CHECK(key_of(p) == "dem.packs[0].region");
+    p.region.hi.x = 2000.0;
+    CHECK(key_of(p) == "dem.packs[0].region");
+    p.region.hi.x = 1000.0;
+    CHECK(key_of(p).empty());
   }
 }

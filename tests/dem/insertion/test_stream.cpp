@@ -318,5 +318,13 @@ TEST_SUITE("dem.insertion.stream") {
     s.centre.x = std::nan("");
     CHECK(key_of(s) == "dem.streams[0].centre");
     CHECK(key_of(good, -1.0) == "dem.streams[0].species");
+    // Sides longer than half the largest domain (1 km): 1e300 m overflowed the area into NaN
+    // speeds in the message (issue 17 corpus).
+    s = good;
+    s.half_u = {1e300, 0.0, 0.0};
+    CHECK(key_of(s) == "dem.streams[0].half_u");
+    s = good;
+    s.half_v = {0.0, 0.0, 600.0};
+    CHECK(key_of(s) == "dem.streams[0].half_v");
   }
 }
