@@ -608,11 +608,16 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
     // Checked here for every command, as the dem section is (a negative diameter passed
     // `design`); the verification's stream checks them again.
     (void)dem::SizeSampler(vs.sizes, "verify.sizes");
+    // At most 1e6 s (11 days) of plant time: a chute verification simulates seconds, and `chute
+    // verify` refuses more than 1e9 steps itself; beyond it a time is a slip every command
+    // refuses.
+    constexpr double max_verify_time = 1e6;
     const auto positive_time = [&](const char* key, double& out) {
       if (const auto t = v->optional_quantity(key, units::Dimension::time)) {
-        if (!(*t > 0.0))
+        if (!(*t > 0.0 && *t <= max_verify_time))
           throw InputError(v->path() + "." + key,
-                           fmt::format("= {} s is out of range (expected > 0 s)", *t));
+                           fmt::format("= {} s is out of range (expected > 0 s and <= {:.0f} s)",
+                                       *t, max_verify_time));
         out = *t;
       }
     };

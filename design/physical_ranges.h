@@ -25,6 +25,9 @@ constexpr double max_throughput = 1e8 / 3600.0;
 constexpr double max_stream_speed = 50.0;
 /// Stream thicknesses [m].
 constexpr double max_stream_thickness = 2.0;
+/// A chute's width [m]: chutes are about as wide as their belts (0.3 to 5 m); a width of
+/// 1e-300 m reached the flow ODE (a CVODE failure).
+constexpr double min_chute_width = 0.1, max_chute_width = 10.0;
 /// Lengths of a test rig: pull-off separations and sample heights [m] (a few mm to cm in a
 /// tester's cell).
 constexpr double max_test_length = 1.0;

@@ -200,14 +200,22 @@ add_test(NAME cli:dem_export_liggghts_end_time_1e300
                  "-DCOMMAND=export;liggghts"
                  "-DEXTRA_ARGS=-o;${CMAKE_CURRENT_BINARY_DIR}/dem_export_liggghts_end_time_1e300"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
+# 1e300 s is beyond the section's range (read by every command); 1e6 s is within it but beyond
+# the step limit of verify's run.
 add_test(NAME cli:verify_quick_end_time_1e300
          COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
                  -DCASE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
-                 "-DVALUE=1e300 s" "-DEXPECT=would take"
+                 "-DVALUE=1e300 s" "-DEXPECT=is out of range"
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_quick_end_time_1e300
                  -P ${dem_cases}/check_verify_end_time.cmake)
+add_test(NAME cli:verify_quick_end_time_1e6
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                 -DCASE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
+                 "-DVALUE=1e6 s" "-DEXPECT=would take"
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_quick_end_time_1e6
+                 -P ${dem_cases}/check_verify_end_time.cmake)
 set_tests_properties(cli:dem_export_liggghts_end_time_1e300 cli:verify_quick_end_time_1e300
-                     PROPERTIES LABELS "unit;cli" TIMEOUT 120)
+                     cli:verify_quick_end_time_1e6 PROPERTIES LABELS "unit;cli" TIMEOUT 120)
 # ---- end of the dem CLI block ----
 
 # The base those cases were cut from is valid.

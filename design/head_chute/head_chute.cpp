@@ -828,7 +828,9 @@ void validate(const HeadChuteInput& in) {
   require(r.x_max > 0.0, "receiving_belt.loading_zone",
           fmt::format("[{}, {}]", metres(r.x_min), metres(r.x_max)),
           "ahead of the head pulley (x_max > 0 m)");
-  require(in.chute_width > 0.0, "design.chute_width", metres(in.chute_width), "> 0 m");
+  require(in.chute_width >= ranges::min_chute_width && in.chute_width <= ranges::max_chute_width,
+          "design.chute_width", metres(in.chute_width),
+          fmt::format("{:.3g} m to {:.3g} m", ranges::min_chute_width, ranges::max_chute_width));
   if (in.adhesion)
     validate(*in.adhesion);
   if (in.stream_width)

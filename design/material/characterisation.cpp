@@ -227,8 +227,10 @@ void validate_ore(const Ore& ore, const std::set<std::string>& liner_names) {
         require(l.tan_phi > 0.0, lk + ".internal_friction_angle", degrees(std::atan(l.tan_phi)),
                 "0 deg < phi_t < 90 deg");
       } else {
-        require(l.C > 0.0, lk + ".cohesion", pa(l.C), "> 0 Pa");
-        require(l.T > 0.0, lk + ".tensile_strength", pa(l.T), "> 0 Pa");
+        require(l.C > 0.0 && l.C <= ranges::max_test_stress, lk + ".cohesion", pa(l.C),
+                stress_range("> 0 Pa"));
+        require(l.T > 0.0 && l.T <= ranges::max_test_stress, lk + ".tensile_strength", pa(l.T),
+                stress_range("> 0 Pa"));
         require(l.n >= 1.0 && l.n <= 2.0, lk + ".shear_index", fmt::format("{:.6g}", l.n),
                 "1 <= n <= 2");
       }
@@ -236,8 +238,10 @@ void validate_ore(const Ore& ore, const std::set<std::string>& liner_names) {
         throw InputError(lk + ".pre_shear", "is missing; a yield locus belongs to a consolidation "
                                             "state, give its pre-shear point [sigma_P, tau_P]");
       const StressPoint P = *sample.given_locus->pre_shear;
-      require(P.sigma > 0.0 && P.tau > 0.0, lk + ".pre_shear",
-              fmt::format("({}, {})", pa(P.sigma), pa(P.tau)), "normal and shear stress > 0 Pa");
+      require(P.sigma > 0.0 && P.tau > 0.0 && P.sigma <= ranges::max_test_stress &&
+                  P.tau <= ranges::max_test_stress,
+              lk + ".pre_shear", fmt::format("({}, {})", pa(P.sigma), pa(P.tau)),
+              stress_range("normal and shear stress > 0 Pa"));
     }
     if (sample.inter_particle_adhesion)
       validate_pull_off(*sample.inter_particle_adhesion, key + ".inter_particle_adhesion");

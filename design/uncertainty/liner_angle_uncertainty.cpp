@@ -303,10 +303,29 @@ SampledStudy sampled_study(const LinerAngleInput& input, const LinerAngleStudy& 
     }
     m->samples.push_back(std::move(smp));
   }
-  for (auto& m : s.models)
+  for (auto& m : s.models) {
     std::stable_sort(m.samples.begin(), m.samples.end(), [](const auto& a, const auto& b) {
       return a.base.moisture_content < b.base.moisture_content;
     });
+    // validate() holds the range inside the ore's tested samples; an ore without wall data on
+    // this liner at its driest or wettest sample has a narrower range here, and beyond it the
+    // rows would be extrapolated (a bulk cohesion of -431 Pa, reported under no key).
+    const auto [lo, hi] = support(*m.moisture);
+    const double first = m.samples.front().base.moisture_content;
+    const double last = m.samples.back().base.moisture_content;
+    if (lo < first - 1e-12 || hi > last + 1e-12) {
+      std::string key = "uncertainty.moisture_content";
+      for (const auto& [name, distribution] : u.moisture_content)
+        if (&distribution == m.moisture && !name.empty())
+          key += "." + name;
+      throw InputError(key, fmt::format("= {} reaches outside the moisture contents at which ore "
+                                        "'{}' has wall data on liner '{}' ({:.4g} % ... {:.4g} "
+                                        "%); the loci are not extrapolated: give that liner's "
+                                        "wall tests at every sample, or narrow the distribution",
+                                        m.moisture->describe("%", 100.0), m.ore, m.liner,
+                                        100 * first, 100 * last));
+    }
+  }
   if (u.throughput)
     s.common.throughput = take(1);
   if (u.belt_speed)

@@ -300,6 +300,15 @@ def judge(mut, rc, err, out_dir, timed_out):
     line = errors[0]
     if "internal error" in line:
         return "unclear", line[:300]
+    if mut.kind == "deleted" and mut.path:
+        # Data deleted from an included file can be missed where the case refers to it (design.liner
+        # = 'ceramic': ore 'LCID' has no wall data on it): clear when the message has a location
+        # and names the deleted key or its name.
+        located = re.match(r"^error: \S+?:\d+: ", line) is not None
+        named = names_key(line, mut.path) or re.search(
+            r"\b" + re.escape(leaf_key(mut.path)) + r"\b", line) is not None
+        if located and named:
+            return "clear", line[:200]
     if os.path.basename(mut.file_rel) not in line:
         return "unclear", f"does not name {os.path.basename(mut.file_rel)}: {line[:300]}"
     if mut.path is not None and mut.path and not names_key(line, mut.path):

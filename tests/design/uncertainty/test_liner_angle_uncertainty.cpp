@@ -183,4 +183,26 @@ TEST_SUITE("design.uncertainty.liner_angle") {
                                 settings_with(Distribution::normal(0.09, 0.01), FitScatter::none)),
         chute::InputError); // untruncated normal reaches beyond the tested range
   }
+
+  TEST_CASE("a liner tested at fewer moisture contents than its ore bounds the range too") {
+    // Issue 17 corpus: the ore is tested at 6 % and 12 %, but has wall data on 'steel' at 6 %
+    // only. A range of 8-10 % lies inside the ore's samples, and was extrapolated from the
+    // steel rows (a bulk cohesion of -431 Pa under the key "sample.bulk.b" on example 08); it
+    // must be refused naming the moisture key, the ore and the liner.
+    chute::design::MaterialInput m = chute::testing::scattered_ore();
+    m.liners.push_back({"steel", "", std::nullopt});
+    WallData steel = m.ores[0].samples[0].walls[0];
+    steel.liner = "steel";
+    m.ores[0].samples[0].walls.push_back(steel);
+    const Case c(m);
+    try {
+      liner_angle_uncertainty(c.input, c.study,
+                              settings_with(Distribution::uniform(0.08, 0.10), FitScatter::none));
+      FAIL("a range beyond the liner's tested moisture contents was accepted");
+    } catch (const chute::InputError& e) {
+      const std::string what = e.what();
+      CHECK(e.key() == "uncertainty.moisture_content");
+      CHECK_MESSAGE(what.find("liner 'steel' (6 % ... 6 %)") != std::string::npos, what);
+    }
+  }
 }
