@@ -240,6 +240,19 @@ void validate(const LinerAngleInput& input) {
     require(*s.stream_thickness > 0.0 && *s.stream_thickness <= ranges::max_stream_thickness,
             "liner_angle.stream_thickness", fmt::format("{:.6g} m", *s.stream_thickness),
             fmt::format("> 0 m and <= {:.3g} m", ranges::max_stream_thickness));
+  // A derived stream thickness h = Q / (rho v b_w) (stream_thickness) must be a stream's: a slow
+  // impact speed (1e-300 m/s) spread the feed into an infinite layer, reported as sigma_n = inf.
+  if (!s.stream_thickness && s.feed_throughput && s.feed_belt_width)
+    for (const auto& ore : input.material->ores)
+      for (const auto& sample : ore.samples) {
+        const double h = *stream_thickness(s, s.stream_density.value_or(sample.bulk_density));
+        require(h <= ranges::max_stream_thickness, "liner_angle.impact_velocity",
+                fmt::format("{:.6g} m/s", s.impact_velocity),
+                fmt::format("a speed that carries the feed in a stream at most {:.3g} m thick "
+                            "(Q / (rho v b) = {:.3g} m for ore '{}'; or give "
+                            "liner_angle.stream_thickness)",
+                            ranges::max_stream_thickness, h, ore.name));
+      }
   if (!s.reference_thickness && !s.agglomerate_size)
     for (const auto& ore : input.material->ores)
       if (!ore.d50)

@@ -50,6 +50,12 @@ except ImportError:  # python3-yaml (scripts/setup) is not installed
 
 # The examples and the subcommand each one is read by: (name, command, case file, weight). The
 # weight is the share of the sampled cases a target gets (the slow ones fewer).
+#
+# `chute liner-angle` and `chute trajectory` do not read the `design` and `receiving_belt`
+# sections (chute design checks them, on examples 05 and 07): a mutation there may pass them, and
+# is judged only if they refuse it.
+NOT_READ = {"04": {"design", "receiving_belt"}, "05t": {"design", "receiving_belt"},
+            "08": {"design", "receiving_belt"}}
 TARGETS = [
     ("01", ["material"], "examples/01_ucid_characterisation/case.yaml", 1.0),
     ("02", ["material"], "examples/02_lcid_characterisation/case.yaml", 0.7),
@@ -130,9 +136,8 @@ def walk(node, path, out, include_values):
 
 
 def wrong_dimension(unit):
-    if unit in ("kg",) or (unit.startswith("kg") and "/" not in unit):
-        return "m"
-    return "kg"
+    """A unit of another dimension: a length for a mass, a mass otherwise."""
+    return "m" if unit in ("mg", "g", "kg", "t") else "kg"
 
 
 def misspelt(key, rng):
@@ -245,6 +250,9 @@ def corpus(repo, rng):
             m, includes = case_mutations(name, rel, text, rng, root_path)
             muts += m
             todo += [(os.path.join(os.path.dirname(rel), inc), at) for inc, at in includes]
+        for m in muts:
+            if m.path and m.path[0] in NOT_READ.get(name, ()):
+                m.must_refuse = False
         by_target[name] = muts
     return by_target
 
