@@ -10,6 +10,7 @@ target_link_libraries(chute_geometry_types INTERFACE chute_core)
 add_library(chute_geometry
   mesh.cpp
   mesh_io.cpp
+  mesh_read.cpp
   liner_regions.cpp
   head_chute_mesh.cpp
   rock_box_mesh.cpp

@@ -39,6 +39,11 @@ struct PolygonSoup {
 /// chosen by the extension. Throws InvalidMesh(part, "read", ...) for a missing, empty, truncated
 /// or malformed file, non-finite coordinates or coordinates beyond 1e6 m.
 PolygonSoup read_polygon_soup(const std::filesystem::path& path, const std::string& part);
+/// The same for a file's content `data`, its format by `extension` (".stl" or ".off", lower
+/// case); `name` is what the messages call the file (geometry/mesh_read.cpp, also the fuzz
+/// target's entry, tests/fuzz).
+PolygonSoup parse_polygon_soup(const std::string& data, const std::string& extension,
+                               const std::string& part, const std::string& name);
 
 struct ImportOptions {
   std::string part;  ///< the part name; empty: the file's stem

@@ -122,6 +122,29 @@ if(CHUTE_PYTHON3)
   set_tests_properties(cli:malformed_corpus PROPERTIES LABELS "unit;cli" TIMEOUT 300
                        SKIP_RETURN_CODE 77)
 endif()
+# Fuzz targets for the YAML reader and the STL/OFF readers (tests/fuzz, libFuzzer): built by
+# clang++ as a project of their own when one is found (not in the sanitizer build, whose compiler
+# flags they would not share), each run for 20 s from its seed corpus.
+find_program(CHUTE_CLANGXX NAMES clang++ clang++-14)
+if(CHUTE_CLANGXX AND NOT CHUTE_SANITIZE)
+  include(ExternalProject)
+  set(fuzz_dir ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+  ExternalProject_Add(chute_fuzz
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+    BINARY_DIR ${fuzz_dir}
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${CHUTE_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
+               -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON)
+  foreach(target yaml_reader mesh_reader)
+    string(REPLACE "_reader" "" seeds ${target})
+    add_test(NAME fuzz:${target}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${fuzz_dir}/fuzz_${target}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${seeds} ${fuzz_dir}/run_${target} 20)
+    set_tests_properties(fuzz:${target} PROPERTIES LABELS "unit;fuzz" TIMEOUT 120
+                         SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
 # Valid dem cases run through the CLI (tests/cases/dem/check_outputs.cmake checks the outputs).
 set(dem_cases ${CMAKE_CURRENT_SOURCE_DIR}/cases/dem)
 set(dem_check -P ${dem_cases}/check_outputs.cmake)
