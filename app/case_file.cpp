@@ -302,7 +302,20 @@ std::pair<double, double> length_range(const YamlNode& node) {
   if (items.size() != 2)
     throw InputError(node.path(),
                      fmt::format("has {} value(s); expected [min, max]", items.size()));
-  return {items[0].quantity(Dimension::length), items[1].quantity(Dimension::length)};
+  // The design's search ranges (hood entry and radius, spoon radius, plate entry) are chute
+  // dimensions: beyond 100 m a value is a slip (1e300 m ran the search to "no solution").
+  constexpr double max_chute_dimension = 100.0;
+  std::pair<double, double> r;
+  double* ends[] = {&r.first, &r.second};
+  for (std::size_t k = 0; k < 2; ++k) {
+    *ends[k] = items[k].quantity(Dimension::length);
+    if (!(std::abs(*ends[k]) <= max_chute_dimension))
+      throw InputError(items[k].path(),
+                       fmt::format("= {:.6g} m is out of range (expected within +-{:.0f} m, a "
+                                   "chute's dimensions)",
+                                   *ends[k], max_chute_dimension));
+  }
+  return r;
 }
 
 std::pair<double, double> angle_range(const YamlNode& node) {

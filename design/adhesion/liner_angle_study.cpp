@@ -242,7 +242,9 @@ void validate(const LinerAngleInput& input) {
             fmt::format("> 0 m and <= {:.3g} m", ranges::max_stream_thickness));
   // A derived stream thickness h = Q / (rho v b_w) (stream_thickness) must be a stream's: a slow
   // impact speed (1e-300 m/s) spread the feed into an infinite layer, reported as sigma_n = inf.
-  if (!s.stream_thickness && s.feed_throughput && s.feed_belt_width)
+  // (A throughput or belt width out of its own range is named by validate(BeltSettings).)
+  if (!s.stream_thickness && s.feed_throughput && s.feed_belt_width &&
+      *s.feed_throughput <= ranges::max_throughput && *s.feed_belt_width <= ranges::max_belt_width)
     for (const auto& ore : input.material->ores)
       for (const auto& sample : ore.samples) {
         const double h = *stream_thickness(s, s.stream_density.value_or(sample.bulk_density));

@@ -1,6 +1,7 @@
 #include "design/uncertainty/liner_angle_uncertainty.h"
 
 #include "core/errors.h"
+#include "design/physical_ranges.h"
 
 #include <fmt/format.h>
 
@@ -194,6 +195,13 @@ void validate(const UncertaintySettings& u, const LinerAngleInput& input) {
       throw InputError("uncertainty.throughput",
                        fmt::format("= {} can reach zero or below; give a range above 0 t/h",
                                    u.throughput->describe("t/h", 3.6)));
+    // conveyor.throughput's own range (a draw of 1e300 t/h gave sigma_n = inf under no key).
+    if (!(support(*u.throughput).second <= ranges::max_throughput))
+      throw InputError("uncertainty.throughput",
+                       fmt::format("= {} reaches beyond {:.3g} t/h (the range of "
+                                   "conveyor.throughput)",
+                                   u.throughput->describe("t/h", 3.6),
+                                   3.6 * ranges::max_throughput));
   }
   for (const auto& [d, key] : {std::pair{&u.belt_speed, "uncertainty.belt_speed"},
                                std::pair{&u.impact_velocity, "uncertainty.impact_velocity"}}) {
