@@ -30,7 +30,9 @@ constexpr double max_wall_speed = max_speed;
 /// A wall's rotation rate (a pulley surface, a turning mesh) [rad/s]: a 1 m pulley at 100 m/s
 /// turns at 200 rad/s.
 constexpr double max_angular_velocity = 1000.0;
-/// Densities of DEM particle species [kg/m^3], as the design's (design/physical_ranges.h).
-constexpr double min_density = 100.0, max_density = 20000.0;
+/// Densities of DEM particle species [kg/m^3]: wider than the design's bulk-solid range, for
+/// density scaling and for the heavy bodies that stand in for a fixed wall (1e6 kg/m^3 in
+/// Chung & Ooi's test 8).
+constexpr double min_density = 10.0, max_density = 1e8;
 
 } // namespace chute::dem::ranges

@@ -138,8 +138,8 @@ void validate(const ContactProperties& props, const ContactModelSpec& spec) {
     if (props.species[a].is_wall)
       continue;
     ++particles;
-    // The design's density range (docs/case-file.md "Physical ranges"): 1e300 kg/m^3 gave a
-    // time step of 1e144 s and an end-time error, 1e-300 an internal assertion.
+    // docs/case-file.md "Physical ranges": 1e300 kg/m^3 gave a time step of 1e144 s and an
+    // end-time error, 1e-300 an internal assertion.
     contact_checks::closed_range(
         props.species[a].density, ranges::min_density, ranges::max_density,
         contact_checks::species_key(props, static_cast<std::uint32_t>(a), "density"), "kg/m^3",
