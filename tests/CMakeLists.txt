@@ -130,6 +130,47 @@ foreach(case ${malformed_dem_cases})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
   set_tests_properties(malformed_dem:${case_name} PROPERTIES LABELS "unit;cli")
 endforeach()
+# The malformed-input corpus (tests/corpus/malformed_corpus.py, issue 17): seeded mutations of
+# every shipped example run through their subcommand; no crash, hang, wrongly accepted case or
+# partial output, and >= 99 % of refusals clear. 700 sampled cases, about 20 s in Release; the
+# sanitizer build, where each run is several times slower, samples 120.
+find_program(CHUTE_PYTHON3 python3)
+if(CHUTE_PYTHON3)
+  if(CHUTE_SANITIZE)
+    set(corpus_cases 120)
+  else()
+    set(corpus_cases 700)
+  endif()
+  add_test(NAME cli:malformed_corpus
+           COMMAND ${CHUTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/malformed_corpus.py
+                   $<TARGET_FILE:chute> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/malformed_corpus --cases ${corpus_cases})
+  set_tests_properties(cli:malformed_corpus PROPERTIES LABELS "unit;cli" TIMEOUT 300
+                       SKIP_RETURN_CODE 77)
+endif()
+# Fuzz targets for the YAML reader and the STL/OFF readers (tests/fuzz, libFuzzer): built by
+# clang++ as a project of their own when one is found (not in the sanitizer build, whose compiler
+# flags they would not share), each run for 20 s from its seed corpus.
+find_program(CHUTE_CLANGXX NAMES clang++ clang++-14)
+if(CHUTE_CLANGXX AND NOT CHUTE_SANITIZE)
+  include(ExternalProject)
+  set(fuzz_dir ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+  ExternalProject_Add(chute_fuzz
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+    BINARY_DIR ${fuzz_dir}
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${CHUTE_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
+               -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON)
+  foreach(target yaml_reader mesh_reader)
+    string(REPLACE "_reader" "" seeds ${target})
+    add_test(NAME fuzz:${target}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${fuzz_dir}/fuzz_${target}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${seeds} ${fuzz_dir}/run_${target} 20)
+    set_tests_properties(fuzz:${target} PROPERTIES LABELS "unit;fuzz" TIMEOUT 120
+                         SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
 # Valid dem cases run through the CLI (tests/cases/dem/check_outputs.cmake checks the outputs).
 set(dem_cases ${CMAKE_CURRENT_SOURCE_DIR}/cases/dem)
 set(dem_check -P ${dem_cases}/check_outputs.cmake)
@@ -173,6 +214,11 @@ if(NOT CHUTE_SANITIZE) # three runs of a few seconds each; the unit tests cover 
                    ${CMAKE_CURRENT_BINARY_DIR}/dem_restart_after_kill)
   set_tests_properties(cli:dem_restart_after_kill PROPERTIES LABELS "unit;cli" TIMEOUT 300)
 endif()
+# A run stopped by SIGTERM or by a failed series write: whole rows, a summary saying why (item 9).
+add_test(NAME cli:dem_stopped_run
+         COMMAND bash ${dem_cases}/check_stopped_run.sh $<TARGET_FILE:chute>
+                 ${dem_cases}/malformed_dem_base.yaml ${CMAKE_CURRENT_BINARY_DIR}/dem_stopped_run)
+set_tests_properties(cli:dem_stopped_run PROPERTIES LABELS "unit;cli" TIMEOUT 120)
 add_test(NAME cli:dem_restart_not_a_checkpoint
          COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCASE=${dem_cases}/settle_box.yaml
                  -DCOMMAND=simulate "-DEXTRA_ARGS=--restart;${dem_cases}/inclined_plate.stl"
@@ -203,14 +249,22 @@ add_test(NAME cli:dem_export_liggghts_end_time_1e300
                  "-DCOMMAND=export;liggghts"
                  "-DEXTRA_ARGS=-o;${CMAKE_CURRENT_BINARY_DIR}/dem_export_liggghts_end_time_1e300"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
+# 1e300 s is beyond the section's range (read by every command); 1e6 s is within it but beyond
+# the step limit of verify's run.
 add_test(NAME cli:verify_quick_end_time_1e300
          COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
                  -DCASE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
-                 "-DVALUE=1e300 s" "-DEXPECT=would take"
+                 "-DVALUE=1e300 s" "-DEXPECT=is out of range"
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_quick_end_time_1e300
                  -P ${dem_cases}/check_verify_end_time.cmake)
+add_test(NAME cli:verify_quick_end_time_1e6
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                 -DCASE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
+                 "-DVALUE=1e6 s" "-DEXPECT=would take"
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_quick_end_time_1e6
+                 -P ${dem_cases}/check_verify_end_time.cmake)
 set_tests_properties(cli:dem_export_liggghts_end_time_1e300 cli:verify_quick_end_time_1e300
-                     PROPERTIES LABELS "unit;cli" TIMEOUT 120)
+                     cli:verify_quick_end_time_1e6 PROPERTIES LABELS "unit;cli" TIMEOUT 120)
 # ---- end of the dem CLI block ----
 
 # The base those cases were cut from is valid.

@@ -240,6 +240,21 @@ void validate(const LinerAngleInput& input) {
     require(*s.stream_thickness > 0.0 && *s.stream_thickness <= ranges::max_stream_thickness,
             "liner_angle.stream_thickness", fmt::format("{:.6g} m", *s.stream_thickness),
             fmt::format("> 0 m and <= {:.3g} m", ranges::max_stream_thickness));
+  // A derived stream thickness h = Q / (rho v b_w) (stream_thickness) must be a stream's: a slow
+  // impact speed (1e-300 m/s) spread the feed into an infinite layer, reported as sigma_n = inf.
+  // (A throughput or belt width out of its own range is named by validate(BeltSettings).)
+  if (!s.stream_thickness && s.feed_throughput && s.feed_belt_width &&
+      *s.feed_throughput <= ranges::max_throughput && *s.feed_belt_width <= ranges::max_belt_width)
+    for (const auto& ore : input.material->ores)
+      for (const auto& sample : ore.samples) {
+        const double h = *stream_thickness(s, s.stream_density.value_or(sample.bulk_density));
+        require(h <= ranges::max_stream_thickness, "liner_angle.impact_velocity",
+                fmt::format("{:.6g} m/s", s.impact_velocity),
+                fmt::format("a speed that carries the feed in a stream at most {:.3g} m thick "
+                            "(Q / (rho v b) = {:.3g} m for ore '{}'; or give "
+                            "liner_angle.stream_thickness)",
+                            ranges::max_stream_thickness, h, ore.name));
+      }
   if (!s.reference_thickness && !s.agglomerate_size)
     for (const auto& ore : input.material->ores)
       if (!ore.d50)
@@ -416,6 +431,20 @@ LinerAngleRow make_row(const Ore& ore, const MaterialResult& r, std::size_t s,
   row.moisture_content = sample.moisture_content;
   row.props = adhesion_properties(ore, sample, wall, settings);
   const LevelResult& level = reference_level(sample, r.reference_consolidation);
+  // Scattered shear points can fit a linear locus through a negative cohesion (a point of
+  // 1e-300 kPa did): the bond model needs b >= 0, and the fault is the data's, so it is named
+  // where the data are.
+  if (level.linear && !(level.linear->b >= 0.0)) {
+    std::size_t t = 0;
+    while (t + 1 < sample.levels.size() && &sample.levels[t] != &level)
+      ++t;
+    throw InputError(
+        fmt::format("{}.samples[{}].shear_tests[{}].shear_points", ore.key, s, t),
+        fmt::format("fit a linear yield locus with cohesion b = {:.6g} Pa < 0 (the reference "
+                    "consolidation's test, used for the liner-angle study): the points fall "
+                    "more steeply than a yield locus can; check them",
+                    level.linear->b));
+  }
   row.props.bulk = bulk_locus(level);
   row.mu_int = settings.stream_friction_angle ? std::tan(*settings.stream_friction_angle)
                                               : internal_friction(level);

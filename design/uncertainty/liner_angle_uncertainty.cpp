@@ -1,6 +1,7 @@
 #include "design/uncertainty/liner_angle_uncertainty.h"
 
 #include "core/errors.h"
+#include "design/physical_ranges.h"
 
 #include <fmt/format.h>
 
@@ -194,6 +195,13 @@ void validate(const UncertaintySettings& u, const LinerAngleInput& input) {
       throw InputError("uncertainty.throughput",
                        fmt::format("= {} can reach zero or below; give a range above 0 t/h",
                                    u.throughput->describe("t/h", 3.6)));
+    // conveyor.throughput's own range (a draw of 1e300 t/h gave sigma_n = inf under no key).
+    if (!(support(*u.throughput).second <= ranges::max_throughput))
+      throw InputError("uncertainty.throughput",
+                       fmt::format("= {} reaches beyond {:.3g} t/h (the range of "
+                                   "conveyor.throughput)",
+                                   u.throughput->describe("t/h", 3.6),
+                                   3.6 * ranges::max_throughput));
   }
   for (const auto& [d, key] : {std::pair{&u.belt_speed, "uncertainty.belt_speed"},
                                std::pair{&u.impact_velocity, "uncertainty.impact_velocity"}}) {
@@ -303,10 +311,29 @@ SampledStudy sampled_study(const LinerAngleInput& input, const LinerAngleStudy& 
     }
     m->samples.push_back(std::move(smp));
   }
-  for (auto& m : s.models)
+  for (auto& m : s.models) {
     std::stable_sort(m.samples.begin(), m.samples.end(), [](const auto& a, const auto& b) {
       return a.base.moisture_content < b.base.moisture_content;
     });
+    // validate() holds the range inside the ore's tested samples; an ore without wall data on
+    // this liner at its driest or wettest sample has a narrower range here, and beyond it the
+    // rows would be extrapolated (a bulk cohesion of -431 Pa, reported under no key).
+    const auto [lo, hi] = support(*m.moisture);
+    const double first = m.samples.front().base.moisture_content;
+    const double last = m.samples.back().base.moisture_content;
+    if (lo < first - 1e-12 || hi > last + 1e-12) {
+      std::string key = "uncertainty.moisture_content";
+      for (const auto& [name, distribution] : u.moisture_content)
+        if (&distribution == m.moisture && !name.empty())
+          key += "." + name;
+      throw InputError(key, fmt::format("= {} reaches outside the moisture contents at which ore "
+                                        "'{}' has wall data on liner '{}' ({:.4g} % ... {:.4g} "
+                                        "%); the loci are not extrapolated: give that liner's "
+                                        "wall tests at every sample, or narrow the distribution",
+                                        m.moisture->describe("%", 100.0), m.ore, m.liner,
+                                        100 * first, 100 * last));
+    }
+  }
   if (u.throughput)
     s.common.throughput = take(1);
   if (u.belt_speed)
