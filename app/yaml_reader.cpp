@@ -3,6 +3,8 @@
 #include "core/errors.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include <algorithm>
 #include <cmath>
@@ -80,7 +82,45 @@ std::string key_text(const YAML::Node& key, const std::string& parent) {
 
 // The line (from 1) where the second YAML document of `content` starts: its `---` marker, or its
 // first content after a `...` end marker; else where yaml-cpp put its root node (0 if unknown).
-int second_document_line(const std::string& content, const YAML::Node& second) {
+/// Counts the documents of a YAML text without building them, and stops where yaml-cpp 0.7's
+/// LoadAll never returns: a token no rule consumes (a ',' outside a flow collection) makes every
+/// further document begin at the same mark, empty, forever, each one allocating (yaml-cpp issue
+/// 1040, fixed upstream in 0.8 by pull request 1319; Debian 12 ships 0.7). Such a text is refused
+/// as invalid YAML at that mark.
+class DocumentCounter : public YAML::EventHandler {
+public:
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  std::vector<YAML::Mark> starts;
+};
+
+/// The marks where the text's documents begin (the first 64); throws YAML::ParserException at
+/// a token that would hang yaml-cpp (two documents beginning at one mark), or at a syntax error.
+std::vector<YAML::Mark> document_starts(const std::string& content) {
+  std::istringstream in(content);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  while (counter.starts.size() < 64 && parser.HandleNextDocument(counter)) {
+    const std::size_t n = counter.starts.size();
+    if (n >= 2 && counter.starts[n - 1].pos == counter.starts[n - 2].pos)
+      throw YAML::ParserException(counter.starts[n - 1],
+                                  "unexpected character (a ',' or another flow indicator outside "
+                                  "a [...] or {...} collection?)");
+  }
+  return counter.starts;
+}
+
+int second_document_line(const std::string& content, const YAML::Mark& second) {
   const auto marker = [](const std::string& line, const char* m) {
     return line.starts_with(m) &&
            (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
@@ -107,7 +147,7 @@ int second_document_line(const std::string& content, const YAML::Node& second) {
       return number;
     content_seen = true;
   }
-  return line_of(second);
+  return second.line >= 0 ? second.line + 1 : 0;
 }
 
 } // namespace
@@ -426,17 +466,18 @@ YAML::Node read_yaml_file(const std::string& file, const std::string& key, int f
                                   : subject + " is a binary file, not YAML");
   }
   try {
-    // Every document is parsed, so that a second one is refused rather than silently ignored.
-    const std::vector<YAML::Node> documents = YAML::LoadAll(content);
-    if (documents.size() > 1) {
-      const int line = second_document_line(content, documents[1]);
+    // The documents are counted (not built: yaml-cpp 0.7's LoadAll can loop forever), so that a
+    // second one is refused rather than silently ignored; then the first is loaded.
+    const std::vector<YAML::Mark> starts = document_starts(content);
+    if (starts.size() > 1) {
+      const int line = second_document_line(content, starts[1]);
       source.record_replacing(key, {file_index, line});
       const std::string what = is_case ? "a case file holds" : subject + " holds";
       throw InputError(
           key, line > 0 ? fmt::format("{} one YAML document; found a second at line {}", what, line)
                         : what + " one YAML document; found a second");
     }
-    return documents.empty() ? YAML::Node() : documents.front();
+    return starts.empty() ? YAML::Node() : YAML::Load(content);
   } catch (const YAML::Exception& e) {
     const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
     source.record_replacing(key, {file_index, line});
