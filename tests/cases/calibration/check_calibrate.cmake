@@ -9,7 +9,7 @@ string(FIND "${base}" "\ncalibration:" at)
 string(SUBSTRING "${base}" 0 ${at} base)
 file(MAKE_DIRECTORY ${OUT})
 set(case ${OUT}/small_calibration.yaml)
-file(WRITE ${case} "${base}
+set(small_case "${base}
 calibration:
   ore: LCID
   moisture_content: 12 %
@@ -21,6 +21,7 @@ calibration:
   - liner: ceramic
     vary: {friction: [0.3 -, 0.7 -]}
 ")
+file(WRITE ${case} "${small_case}")
 file(REMOVE_RECURSE ${OUT}/run)
 execute_process(COMMAND ${CHUTE} calibrate ${case} -o ${OUT}/run RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -53,18 +54,7 @@ if(NOT rc2 EQUAL rc OR err2 MATCHES "rig run")
   message(FATAL_ERROR "the second run re-ran rigs (exit ${rc2}):\n${err2}")
 endif()
 # One rig run at a time gives the same calibrated values as one per core.
-string(REPLACE "  refinements: 0\n" "  refinements: 0\n  threads: 1\n" serial_case "${base}
-calibration:
-  ore: LCID
-  moisture_content: 12 %
-  particle_diameter: 10 mm
-  design: {levels: 3}
-  confirmations: 1
-  refinements: 0
-  pairs:
-  - liner: ceramic
-    vary: {friction: [0.3 -, 0.7 -]}
-")
+string(REPLACE "  refinements: 0\n" "  refinements: 0\n  threads: 1\n" serial_case "${small_case}")
 file(WRITE ${OUT}/serial_calibration.yaml "${serial_case}")
 file(REMOVE_RECURSE ${OUT}/serial)
 execute_process(COMMAND ${CHUTE} calibrate ${OUT}/serial_calibration.yaml -o ${OUT}/serial
