@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs one libFuzzer target for a bounded time (issue 17): its seed corpus (tests/fuzz/corpus/...,
+# Runs one libFuzzer target for a bounded number of inputs and time (issue 17): its seed corpus (tests/fuzz/corpus/...,
 # read only) plus a scratch corpus it grows, inputs up to 4 kB, 5 s per input, 2 GB. Exit 0 when
 # nothing was found; otherwise libFuzzer's report and the crashing input (saved in WORK) fail the
 # test. 77 (ctest skips) when the target was not built (no clang with libFuzzer).
@@ -12,7 +12,11 @@ if [[ ! -x $fuzzer ]]; then
 fi
 rm -rf "$work" && mkdir -p "$work/corpus" || exit 1
 cd "$work" || exit 1
-"$fuzzer" -max_total_time="$seconds" -max_len=4096 -timeout=5 -rss_limit_mb=2048 \
+# A fixed seed and run count make the test repeatable: the same inputs on every machine, found
+# faults reproduce and a passing tree stays passing. FUZZ_SEED=0 (libFuzzer's random seed) and a
+# larger FUZZ_RUNS explore further; SECONDS caps the time either way.
+"$fuzzer" -seed="${FUZZ_SEED:-1}" -runs="${FUZZ_RUNS:-10000}" -max_total_time="$seconds" \
+  -max_len=4096 -timeout=5 -rss_limit_mb=2048 \
   -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" "$seeds" >"$work/log" 2>&1
 rc=$?
 tail -n 25 "$work/log"
