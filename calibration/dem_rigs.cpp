@@ -123,6 +123,15 @@ const std::vector<std::string>& rig_material_fields() {
   return fields;
 }
 
+double rig_material(const RigMaterials& materials, const std::string& field,
+                    const std::string& key) {
+  RigMaterials copy = materials;
+  const double* value = material_field(copy, field);
+  if (value == nullptr)
+    set_rig_material(copy, field, 0.0, key); // throws, naming the fields there are
+  return *value;
+}
+
 void set_rig_material(RigMaterials& materials, const std::string& field, double value,
                       const std::string& key) {
   double* target = material_field(materials, field);

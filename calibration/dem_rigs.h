@@ -29,6 +29,11 @@ const std::vector<std::string>& rig_material_fields();
 void set_rig_material(dem::rigs::RigMaterials& materials, const std::string& field, double value,
                       const std::string& key = "calibration.rig_fields");
 
+/// The value of `field` in `materials` (a field of rig_material_fields(); InputError naming
+/// `key` otherwise).
+double rig_material(const dem::rigs::RigMaterials& materials, const std::string& field,
+                    const std::string& key = "calibration.rig_fields");
+
 /// The tilting coupon (§2): one response, `coupon.slip_angle` [deg]. fields[j] is the field the
 /// plan's parameter j sets. Replicate r runs with seed base.seed + r. When start_below > 0 the
 /// tilt starts that far below the Coulomb angle atan(min(μ_pw, μ_r,pw)) of each point (a

@@ -100,7 +100,6 @@ WallPairOutcome calibrate_wall_pair(const WallPairStage& stage, const std::strin
     out.result = calibrate(plan, rigs);
   }
   out.boxes = plan.parameters;
-  out.calibrated = stage.materials.particle_wall;
   dem::rigs::RigMaterials solved = stage.materials;
   for (std::size_t j = 0; j < rig_fields.size(); ++j)
     set_rig_material(solved, rig_fields[j], out.result.inverse.parameters[j]);

@@ -88,26 +88,6 @@ std::string interaction_yaml(const std::string& a, const std::string& b,
   return s + "}\n";
 }
 
-const char* cohesion_word(dem::CohesionModel m) {
-  switch (m) {
-  case dem::CohesionModel::none:
-    return "none";
-  case dem::CohesionModel::sjkr:
-    return "sjkr";
-  case dem::CohesionModel::sjkr2:
-    return "sjkr2";
-  case dem::CohesionModel::easo:
-    return "easo";
-  case dem::CohesionModel::sjkr_easo:
-    return "sjkr+easo";
-  }
-  return "none";
-}
-
-const char* rolling_word(dem::RollingModel m) {
-  return m == dem::RollingModel::cdt ? "cdt" : m == dem::RollingModel::epsd2 ? "epsd2" : "none";
-}
-
 /// The `dem.materials` file: the case's contact law and species with the calibrated
 /// interactions, and where they came from (read back by read_dem_calibration).
 std::string materials_yaml(const CaseFile& c, const dem::SimulationSetup& calibrated,
@@ -136,8 +116,8 @@ std::string materials_yaml(const CaseFile& c, const dem::SimulationSetup& calibr
   const dem::ContactModelSpec& m = calibrated.model;
   y += fmt::format("contact: {{normal: {}, cohesion: {}, rolling: {}, limit_force: {}, "
                    "tangential_damping: {}, tangential_reduce: {}}}\n",
-                   m.normal == dem::NormalModel::eepa ? "eepa" : "hertz", cohesion_word(m.cohesion),
-                   rolling_word(m.rolling), p.options.limit_force ? "true" : "false",
+                   dem::case_file_word(m.normal), dem::case_file_word(m.cohesion),
+                   dem::case_file_word(m.rolling), p.options.limit_force ? "true" : "false",
                    p.options.tangential_damping ? "true" : "false",
                    p.options.tangential_reduce ? "true" : "false");
   y += "species:\n";

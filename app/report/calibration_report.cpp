@@ -1,5 +1,7 @@
 #include "app/report/calibration_report.h"
 
+#include "calibration/dem_rigs.h"
+
 #include "app/report/columns.h"
 #include "app/report/svg_plot.h"
 
@@ -66,17 +68,8 @@ Table parameters_table(const std::vector<CalibratedPair>& pairs) {
     for (std::size_t j = 0; j < p.stage.parameters.size(); ++j) {
       const calibration::Parameter& par = p.outcome.boxes.at(j);
       const auto [unit, scale] = parameter_unit(p.stage.fields[j]);
-      dem::rigs::RigMaterials before = p.stage.materials;
-      double was = 0.0;
-      const std::string& f = p.stage.fields[j];
-      const dem::Interaction& in = before.particle_wall;
-      was = f == "friction"                  ? in.friction
-            : f == "rolling_friction"        ? in.rolling_friction
-            : f == "restitution"             ? in.restitution
-            : f == "cohesion_energy_density" ? in.cohesion_energy_density
-            : f == "pull_off_force"          ? in.pull_off_force
-            : f == "surface_energy"          ? in.surface_energy
-                                             : in.unloading_stiffness_ratio;
+      const double was =
+          calibration::rig_material(p.stage.materials, "particle_wall." + p.stage.fields[j]);
       const double v = p.outcome.result.inverse.parameters.at(j);
       const double span = par.upper - par.lower;
       const bool at_bound = std::min(v - par.lower, par.upper - v) <= 1e-6 * span;

@@ -116,6 +116,16 @@ std::string describe(const ContactModelSpec& spec) {
   return s;
 }
 
+std::string_view case_file_word(NormalModel model) {
+  return word_of(normal_words, model);
+}
+std::string_view case_file_word(CohesionModel model) {
+  return word_of(cohesion_words, model);
+}
+std::string_view case_file_word(RollingModel model) {
+  return word_of(rolling_words, model);
+}
+
 ContactModelSpec parse_contact_model(const std::string& normal, const std::string& cohesion,
                                      const std::string& rolling, const std::string& key_prefix) {
   ContactModelSpec s;

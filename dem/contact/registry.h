@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -82,6 +83,11 @@ std::vector<std::string> supported_contact_laws();
 /// is an InputError keyed key_prefix + ".cohesion".
 ContactModelSpec parse_contact_model(const std::string& normal, const std::string& cohesion,
                                      const std::string& rolling, const std::string& key_prefix);
+
+/// The case-file words parse_contact_model reads, for writing a contact law back out.
+std::string_view case_file_word(NormalModel model);
+std::string_view case_file_word(CohesionModel model);
+std::string_view case_file_word(RollingModel model);
 
 /// Every species and species-pair value the chosen law reads is in range, the interaction table
 /// is symmetric and there is at least one particle species. InputError keys:
