@@ -42,7 +42,7 @@ for np in 1 2; do
   /usr/bin/time -f "%e" -o "$work/chute.$np.time" \
     "$chute" verify "$case_file" "${quick[@]}" --np "$np" --json >"$work/chute.$np.json" 2>/dev/null
   t_chute[$np]=$(cat "$work/chute.$np.time")
-  loop_chute[$np]=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["performance"]["wall_seconds"])' "$work/chute.$np.json")
+  loop_chute[$np]=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["performance"]["wall_time_s"])' "$work/chute.$np.json")
 done
 # table TITLE_LIG TITLE_CHUTE DECIMALS EFFICIENCY_LABEL LIG_1 LIG_2 CHUTE_1 CHUTE_2 [NOTE]: seconds
 # at 1 and 2 ranks, their ratios and each code's efficiency.

@@ -480,3 +480,30 @@ set_tests_properties(cli:version cli:help cli:typo cli:no_command cli:completion
                      cli:init PROPERTIES LABELS "unit;cli")
 # JSON of tables with a unit per row: SI numbers with the SI unit (issue 16, item 6).
 target_sources(test_app PRIVATE app/test_quantity_table.cpp)
+
+# Every command's JSON against the documented schema (docs/json.md, docs/chute-output.schema.json),
+# on the outputs the tests above write (their fixture: `ctest -R json:` re-runs them first), and
+# the checker's own self-test on spoiled documents. Release only: verify and calibrate are.
+if(CHUTE_PYTHON3 AND NOT CHUTE_SANITIZE)
+  set(json_producers cli:verify_head_chute_quick cli:mesh_head_chute cli:dem_settle_box
+                     cli:calibrate_small)
+  foreach(example ${example_cases})
+    get_filename_component(dir ${example} DIRECTORY)
+    get_filename_component(name ${dir} NAME)
+    list(APPEND json_producers example:${name})
+  endforeach()
+  set_tests_properties(${json_producers} PROPERTIES FIXTURES_SETUP json_outputs)
+  add_test(NAME json:schema
+           COMMAND ${CHUTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/json/check_json_schema.py
+                   ${PROJECT_SOURCE_DIR}/docs/chute-output.schema.json
+                   ${CMAKE_CURRENT_BINARY_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/verify_head_chute
+                   ${CMAKE_CURRENT_BINARY_DIR}/mesh_head_chute
+                   ${CMAKE_CURRENT_BINARY_DIR}/dem_settle_box
+                   ${CMAKE_CURRENT_BINARY_DIR}/calibrate_small/run --expect material liner-angle
+                   design trajectory mesh simulate verify calibrate)
+  set_tests_properties(json:schema PROPERTIES LABELS "cli" FIXTURES_REQUIRED json_outputs)
+  add_test(NAME json:schema_self_test
+           COMMAND ${CHUTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/json/check_json_schema.py
+                   --self-test ${PROJECT_SOURCE_DIR}/docs/chute-output.schema.json)
+  set_tests_properties(json:schema_self_test PROPERTIES LABELS "unit;cli")
+endif()

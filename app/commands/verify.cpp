@@ -718,6 +718,7 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                          Provenance::derived),
                   columns::text("state", "plate")});
   std::string critical_line;
+  nlohmann::json critical_json;
   if (!quick && root && c.dem_calibration && c.liner_angle &&
       ctx.input.liner.critical_angle > 0.0) {
     verification::DemCriticalAngleInput ci;
@@ -751,15 +752,25 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
             : std::string("no bracket in the range tested"),
         ca.verdict,
         ca.disagreement > 0.0 ? fmt::format(" (by {:.1f} deg)", ca.disagreement * deg) : "");
+    const auto angle = [](const std::optional<double>& a) {
+      return a ? nlohmann::json(*a) : nlohmann::json();
+    };
+    critical_json = {{"liner", ctx.liner},
+                     {"design_angle_rad", ci.analytic_angle},
+                     {"dem_last_retaining_rad", angle(ca.last_retaining)},
+                     {"dem_first_clean_rad", angle(ca.first_clean)},
+                     {"verdict", ca.verdict},
+                     {"disagreement_rad", ca.disagreement},
+                     {"summary", critical_line}};
   }
   Report rep;
   rep.tables = {findings, agreement, compare, parts, balance, stations, liner_loads};
+  rep.warnings = sim.warnings();
   if (!critical.rows.empty()) {
     rep.tables.push_back(critical);
     if (critical_line.find("agrees") == std::string::npos)
       rep.warnings.push_back(critical_line);
   }
-  rep.warnings = sim.warnings();
   for (const auto& line : finding_lines)
     rep.warnings.push_back(line);
   for (const std::string& w : material_warnings)
@@ -873,16 +884,25 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   const auto or_null = [](const std::optional<double>& x) {
     return x ? nlohmann::json(*x) : nlohmann::json();
   };
-  for (const auto& a : r.agreement.items)
-    judged.push_back({{"quantity", a.quantity},
-                      {"unit", a.unit},
-                      {"predicted", or_null(a.predicted)},
-                      {"simulated", or_null(a.simulated)},
+  for (const auto& a : r.agreement.items) {
+    // In SI, as every JSON number (docs/json.md); the display unit stays beside it.
+    const auto si = si_conversion(a.unit);
+    const double factor = si ? si->to_si : 1.0;
+    const auto in_si = [&](const std::optional<double>& x) {
+      return x ? nlohmann::json(*x * factor) : nlohmann::json();
+    };
+    judged.push_back({{"key", machine_key(a.quantity)},
+                      {"quantity", a.quantity},
+                      {"unit", si ? si->si_symbol : a.unit},
+                      {"display_unit", a.unit},
+                      {"predicted", in_si(a.predicted)},
+                      {"simulated", in_si(a.simulated)},
                       {"deviation_percent", or_null(a.deviation)},
                       {"band_percent", a.band},
                       {"judgement", verification::name_of(a.judgement)},
                       {"basis", a.basis},
                       {"reason", a.reason}});
+  }
   rep.extra_json = {{"agreement",
                      {{"headline", r.agreement.headline},
                       {"judged", r.agreement.judged},
@@ -911,15 +931,15 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                     {"blockage_cause", r.blockage_cause},
                     {"blockage_place", r.blockage_place},
                     {"steady", r.steady},
-                    {"steady_from", r.steady ? nlohmann::json(r.steady_from) : nlohmann::json()},
-                    {"averaging_window_start", r.window_start},
+                    {"steady_from_s", r.steady ? nlohmann::json(r.steady_from) : nlohmann::json()},
+                    {"averaging_window_start_s", r.window_start},
                     {"smoke_run", quick},
-                    {"peak_fill", r.peak_fill},
+                    {"peak_fill_fraction", r.peak_fill},
                     {"performance",
-                     {{"wall_seconds", run.wall_seconds},
+                     {{"wall_time_s", run.wall_seconds},
                       {"particle_steps_per_second", run.particle_steps_per_second}}}};
-  if (!critical_line.empty())
-    rep.extra_json["dem_critical_angle"] = critical_line;
+  if (!critical_json.is_null())
+    rep.extra_json["dem_critical_angle"] = critical_json;
   emit(rep, "verify", options,
        {{"command", "verify"},
         {"case_file", options.case_file},

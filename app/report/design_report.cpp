@@ -2,6 +2,7 @@
 
 #include "app/report/dxf.h"
 #include "app/report/svg_plot.h"
+#include "core/errors.h"
 #include "design/rock_box/rock_box_design.h"
 
 #include <fmt/format.h>
@@ -42,14 +43,30 @@ void add(Table& t, const std::string& name, const std::string& symbol, double si
   t.add_row({name, symbol, shown, unit, std::string(tag(p))});
 }
 
-// Summary rows in JSON: SI value, SI unit, provenance.
-nlohmann::json
-summary_json(const std::vector<std::tuple<std::string, double, Dimension, Provenance>>& q) {
+// A summary quantity: its machine key (snake_case, stable across releases: docs/json.md), the
+// prose name and symbol the tables show, and its SI value.
+struct SummaryQuantity {
+  std::string key;
+  std::string name;
+  std::string symbol;
+  double si;
+  Dimension dimension;
+  Provenance provenance;
+};
+
+// Summary rows in JSON, keyed by machine key: SI value (null where it does not exist), SI unit,
+// provenance, and the symbol and name of the text table.
+nlohmann::json summary_json(const std::vector<SummaryQuantity>& q) {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [name, si, dim, p] : q)
-    j[name] = {{"value", std::isfinite(si) ? nlohmann::json(si) : nlohmann::json(nullptr)},
-               {"unit", std::string(units::si_symbol(dim))},
-               {"provenance", std::string(tag(p))}};
+  for (const auto& e : q) {
+    if (j.contains(e.key))
+      throw InternalError(fmt::format("design summary key '{}' used twice", e.key));
+    j[e.key] = {{"value", std::isfinite(e.si) ? nlohmann::json(e.si) : nlohmann::json(nullptr)},
+                {"unit", std::string(units::si_symbol(e.dimension))},
+                {"provenance", std::string(tag(e.provenance))},
+                {"symbol", e.symbol},
+                {"quantity", e.name}};
+  }
   return j;
 }
 
@@ -128,91 +145,111 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
   const auto spoon = [&](double v) { return d.spoon_built ? v : none; };
   const auto built = [&](double v) { return d.deflector_built ? v : none; };
   const auto lip = [&](double v) { return d.lip_required_angle ? v : none; };
-  std::vector<std::tuple<std::string, double, Dimension, Provenance>> q;
-  auto put = [&](const std::string& name, const std::string& sym, double si, Dimension dim,
-                 const std::string& unit, Provenance p) {
+  std::vector<SummaryQuantity> q;
+  auto put = [&](const std::string& key, const std::string& name, const std::string& sym, double si,
+                 Dimension dim, const std::string& unit, Provenance p) {
     add(summary, name, sym, si, dim, unit, p);
-    q.emplace_back(name, si, dim, p);
+    q.push_back({key, name, sym, si, dim, p});
   };
   const auto& c = d.discharge.centroid;
-  put("discharge angle from top dead centre", "theta_d", c.theta_d, Dimension::angle, "deg", STD);
-  put("discharge speed", "V_d", c.V_d, Dimension::velocity, "m/s", STD);
-  put("burden height (rectangular equivalent)", "h_b", d.discharge.burden.h_b, Dimension::length,
-      "mm", STD);
-  put("critical liner angle, liner study (vertical-stream screening; does not govern)", "beta_crit",
+  put("discharge_angle", "discharge angle from top dead centre", "theta_d", c.theta_d,
+      Dimension::angle, "deg", STD);
+  put("discharge_speed", "discharge speed", "V_d", c.V_d, Dimension::velocity, "m/s", STD);
+  put("burden_height", "burden height (rectangular equivalent)", "h_b", d.discharge.burden.h_b,
+      Dimension::length, "mm", STD);
+  put("critical_liner_angle",
+      "critical liner angle, liner study (vertical-stream screening; does not govern)", "beta_crit",
       in.liner.critical_angle, Dimension::angle, "deg", DER);
-  put("free fall of the upper boundary before the deflector", "H_ff", opt(d.free_fall_to_deflector),
-      Dimension::length, "m", STD);
+  put("free_fall_to_deflector", "free fall of the upper boundary before the deflector", "H_ff",
+      opt(d.free_fall_to_deflector), Dimension::length, "m", STD);
   if (const auto& ip = d.impact_plate) {
-    put("impact plate slope", "psi_p", ip->slope, Dimension::angle, "deg", DER);
-    put("impact plate entry (upper boundary), ahead of the pulley centre", "x_1", ip->entry.x,
-        Dimension::length, "m", DER);
-    put("impact point (centroid), ahead of the pulley centre", "x_P", ip->impact.x,
-        Dimension::length, "m", STD);
-    put("impact point height", "y_P", ip->impact.y, Dimension::length, "m", STD);
-    put("stream slope at the impact", "alpha_p", ip->stream_slope, Dimension::angle, "deg", STD);
-    put("impact angle", "phi_imp", ip->phi_imp, Dimension::angle, "deg", STD);
-    put("stream speed at the impact", "v_in", ip->v_in, Dimension::velocity, "m/s", STD);
-    put("stream speed leaving the plate (impact model, used)", "v_out", ip->v_out,
-        Dimension::velocity, "m/s", PUBR);
-    put("stream speed leaving the plate (flow-round model, gravity-free)", "v_a",
-        ip->v_out_flow_round, Dimension::velocity, "m/s", DER);
-    put("impact pressure on the plate", "p_imp", ip->pressure, Dimension::stress, "kPa", PUBR);
-    put("impact plate lip, ahead of the pulley centre", "x_2", ip->lip.x, Dimension::length, "m",
+    put("impact_plate_slope", "impact plate slope", "psi_p", ip->slope, Dimension::angle, "deg",
         DER);
-    put("impact plate lip height", "y_2", ip->lip.y, Dimension::length, "m", DER);
-  } else {
-    put("hood radius", "R_1", built(d.hood.radius), Dimension::length, "m", DER);
-    put("hood entry, ahead of the pulley centre", "x_1", built(d.hood.x_start), Dimension::length,
-        "m", DER);
-    put("hood entry slope", "psi_1", built(d.hood.psi_start), Dimension::angle, "deg", DER);
-    put("hood lip slope", "psi_2", built(d.hood.psi_end), Dimension::angle, "deg", DER);
-    put("stream speed entering the hood", "v_1", built(d.hood_entry_speed), Dimension::velocity,
-        "m/s", PUBR);
-    put("stream speed at the hood lip", "v_2", lip(d.hood_exit_speed), Dimension::velocity, "m/s",
-        PUBR);
-  }
-  put("spoon radius", "R_2", spoon(d.spoon.radius), Dimension::length, "m", DER);
-  put("spoon entry slope", "psi_3", spoon(d.spoon.psi_start), Dimension::angle, "deg", DER);
-  put("spoon lip slope", "beta_exit", spoon(d.exit_angle), Dimension::angle, "deg", DER);
-  put("spoon lip: normal stress of the stream's weight rho_s g h cos beta", "p_lip",
-      opt(d.lip_normal_stress), Dimension::stress, "kPa", DER);
-  put("spoon lip: flattest slope that slides with adhesion at p_lip", "beta_req",
-      opt(d.lip_required_angle), Dimension::angle, "deg", DER);
-  put("spoon lip, ahead of the pulley centre", "x_lip", spoon(d.spoon.x_end), Dimension::length,
-      "m", DER);
-  put("spoon lip height below the pulley centre", "y_lip", spoon(d.spoon.y_end), Dimension::length,
-      "m", DER);
-  if (d.fall.hit) {
-    put("impact point on the spoon, x", "x_imp", d.fall.hit->at.x, Dimension::length, "m", STD);
-    put("impact point on the spoon, y", "y_imp", d.fall.hit->at.y, Dimension::length, "m", STD);
-    put("impact speed on the spoon", "v_imp", d.fall.hit->at.speed, Dimension::velocity, "m/s",
+    put("impact_plate_entry_x", "impact plate entry (upper boundary), ahead of the pulley centre",
+        "x_1", ip->entry.x, Dimension::length, "m", DER);
+    put("impact_point_x", "impact point (centroid), ahead of the pulley centre", "x_P",
+        ip->impact.x, Dimension::length, "m", STD);
+    put("impact_point_y", "impact point height", "y_P", ip->impact.y, Dimension::length, "m", STD);
+    put("stream_slope_at_impact", "stream slope at the impact", "alpha_p", ip->stream_slope,
+        Dimension::angle, "deg", STD);
+    put("impact_angle", "impact angle", "phi_imp", ip->phi_imp, Dimension::angle, "deg", STD);
+    put("impact_speed", "stream speed at the impact", "v_in", ip->v_in, Dimension::velocity, "m/s",
         STD);
-    put("impingement angle on the spoon", "phi_imp", d.fall.hit->impingement, Dimension::angle,
-        "deg", STD);
+    put("plate_exit_speed", "stream speed leaving the plate (impact model, used)", "v_out",
+        ip->v_out, Dimension::velocity, "m/s", PUBR);
+    put("plate_exit_speed_flow_round",
+        "stream speed leaving the plate (flow-round model, gravity-free)", "v_a",
+        ip->v_out_flow_round, Dimension::velocity, "m/s", DER);
+    put("impact_pressure", "impact pressure on the plate", "p_imp", ip->pressure, Dimension::stress,
+        "kPa", PUBR);
+    put("impact_plate_lip_x", "impact plate lip, ahead of the pulley centre", "x_2", ip->lip.x,
+        Dimension::length, "m", DER);
+    put("impact_plate_lip_y", "impact plate lip height", "y_2", ip->lip.y, Dimension::length, "m",
+        DER);
+  } else {
+    put("hood_radius", "hood radius", "R_1", built(d.hood.radius), Dimension::length, "m", DER);
+    put("hood_entry_x", "hood entry, ahead of the pulley centre", "x_1", built(d.hood.x_start),
+        Dimension::length, "m", DER);
+    put("hood_entry_slope", "hood entry slope", "psi_1", built(d.hood.psi_start), Dimension::angle,
+        "deg", DER);
+    put("hood_lip_slope", "hood lip slope", "psi_2", built(d.hood.psi_end), Dimension::angle, "deg",
+        DER);
+    put("hood_entry_speed", "stream speed entering the hood", "v_1", built(d.hood_entry_speed),
+        Dimension::velocity, "m/s", PUBR);
+    put("hood_exit_speed", "stream speed at the hood lip", "v_2", lip(d.hood_exit_speed),
+        Dimension::velocity, "m/s", PUBR);
   }
-  put("stream speed entering the spoon", "v_3", lip(d.spoon_entry_speed), Dimension::velocity,
-      "m/s", PUBR);
-  put("exit speed", "v_exit", lip(d.exit_speed), Dimension::velocity, "m/s", PUBR);
-  put("exit speed along the receiving belt", "v_exit cos beta", lip(d.exit_speed_along_belt),
+  put("spoon_radius", "spoon radius", "R_2", spoon(d.spoon.radius), Dimension::length, "m", DER);
+  put("spoon_entry_slope", "spoon entry slope", "psi_3", spoon(d.spoon.psi_start), Dimension::angle,
+      "deg", DER);
+  put("spoon_lip_slope", "spoon lip slope", "beta_exit", spoon(d.exit_angle), Dimension::angle,
+      "deg", DER);
+  put("spoon_lip_normal_stress",
+      "spoon lip: normal stress of the stream's weight rho_s g h cos beta", "p_lip",
+      opt(d.lip_normal_stress), Dimension::stress, "kPa", DER);
+  put("spoon_lip_required_slope", "spoon lip: flattest slope that slides with adhesion at p_lip",
+      "beta_req", opt(d.lip_required_angle), Dimension::angle, "deg", DER);
+  put("spoon_lip_x", "spoon lip, ahead of the pulley centre", "x_lip", spoon(d.spoon.x_end),
+      Dimension::length, "m", DER);
+  put("spoon_lip_y", "spoon lip height below the pulley centre", "y_lip", spoon(d.spoon.y_end),
+      Dimension::length, "m", DER);
+  if (d.fall.hit) {
+    put("spoon_impact_x", "impact point on the spoon, x", "x_imp", d.fall.hit->at.x,
+        Dimension::length, "m", STD);
+    put("spoon_impact_y", "impact point on the spoon, y", "y_imp", d.fall.hit->at.y,
+        Dimension::length, "m", STD);
+    put("spoon_impact_speed", "impact speed on the spoon", "v_imp", d.fall.hit->at.speed,
+        Dimension::velocity, "m/s", STD);
+    put("spoon_impingement_angle", "impingement angle on the spoon", "phi_imp",
+        d.fall.hit->impingement, Dimension::angle, "deg", STD);
+  }
+  put("spoon_entry_speed", "stream speed entering the spoon", "v_3", lip(d.spoon_entry_speed),
       Dimension::velocity, "m/s", PUBR);
-  put("landing speed normal to the receiving belt (with the lip-to-belt fall)", "v_n",
+  put("exit_speed", "exit speed", "v_exit", lip(d.exit_speed), Dimension::velocity, "m/s", PUBR);
+  put("exit_speed_along_belt", "exit speed along the receiving belt", "v_exit cos beta",
+      lip(d.exit_speed_along_belt), Dimension::velocity, "m/s", PUBR);
+  put("landing_normal_speed",
+      "landing speed normal to the receiving belt (with the lip-to-belt fall)", "v_n",
       opt(d.landing_normal_speed), Dimension::velocity, "m/s", STD);
-  put("along-belt speed over the belt speed", "r", opt(d.landing_speed_ratio), Dimension::fraction,
-      "-", STD);
-  put("receiving belt speed", "V_b2", in.receiving.speed, Dimension::velocity, "m/s", IN);
-  put("stream width on deflector and spoon", "b_s", d.stream.b_s, Dimension::length, "m", DER);
+  put("landing_speed_ratio", "along-belt speed over the belt speed", "r",
+      opt(d.landing_speed_ratio), Dimension::fraction, "-", STD);
+  put("receiving_belt_speed", "receiving belt speed", "V_b2", in.receiving.speed,
+      Dimension::velocity, "m/s", IN);
+  put("stream_width", "stream width on deflector and spoon", "b_s", d.stream.b_s, Dimension::length,
+      "m", DER);
   summary.add_row({std::string("stream width from"), std::string("-"),
                    fmt::format("{}{}", design::name_of(d.stream.source),
                                d.stream.confined ? ", on the side walls" : ", free flanks"),
                    std::string("-"), std::string("DER")});
-  put("exit stream thickness", "h_exit", lip(d.exit_thickness), Dimension::length, "mm", STD);
-  put(d.impact_plate ? "largest normal pressure on impact plate and spoon"
+  put("exit_thickness", "exit stream thickness", "h_exit", lip(d.exit_thickness), Dimension::length,
+      "mm", STD);
+  put("max_pressure",
+      d.impact_plate ? "largest normal pressure on impact plate and spoon"
                      : "largest normal pressure on hood and spoon",
       "p_max", lip(d.max_pressure), Dimension::stress, "kPa", PUBR);
   if (d.spoon_build_up) {
-    put("build-up height where the stream lands on the spoon", "H_b", d.spoon_build_up->H_b,
-        Dimension::length, "mm", DER);
+    put("spoon_build_up_height", "build-up height where the stream lands on the spoon", "H_b",
+        d.spoon_build_up->H_b, Dimension::length, "mm", DER);
     summary.add_row({std::string("build-up on the spoon"), std::string("-"),
                      std::string(design::name_of(d.spoon_build_up->status)), std::string("-"),
                      std::string("DER")});
@@ -225,25 +262,28 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
     const auto text_row = [&](const std::string& name, const std::string& value, const char* p) {
       summary.add_row({name, std::string("-"), value, std::string("-"), std::string(p)});
     };
-    put("belt carry-back film", "t_bc", cb.carry_back.t_bc, Dimension::length, "mm", DER);
+    put("carry_back_film", "belt carry-back film", "t_bc", cb.carry_back.t_bc, Dimension::length,
+        "mm", DER);
     text_row("failure at the belt surface", design::name_of(cl.failure_mode), "DER");
-    put("carry-back, uncleaned", "q_0", cl.uncleaned.q, Dimension::areal_density, "g/m^2", DER);
-    put("carry-back rate, uncleaned", "m_cb,0", cl.uncleaned.rate, Dimension::mass_flow, "t/h",
-        DER);
+    put("carry_back_uncleaned", "carry-back, uncleaned", "q_0", cl.uncleaned.q,
+        Dimension::areal_density, "g/m^2", DER);
+    put("carry_back_rate_uncleaned", "carry-back rate, uncleaned", "m_cb,0", cl.uncleaned.rate,
+        Dimension::mass_flow, "t/h", DER);
     if (cl.uncleaned.fraction)
-      put("carry-back, uncleaned, of the throughput", "m_cb,0/mdot", *cl.uncleaned.fraction,
-          Dimension::fraction, "%", DER);
+      put("carry_back_fraction_uncleaned", "carry-back, uncleaned, of the throughput",
+          "m_cb,0/mdot", *cl.uncleaned.fraction, Dimension::fraction, "%", DER);
     text_row("carry-back level, uncleaned", design::name_of(cl.uncleaned.level), "PUB");
     text_row("belt cleaning system", design::name_of(cl.system), "INPUT");
     if (cl.system != design::CleaningSystem::none) {
-      put("fraction removed by the cleaners", "1 - prod(1 - eta)", cl.removed, Dimension::fraction,
-          "%", PUB);
-      put("carry-back after cleaning", "q", cl.cleaned.q, Dimension::areal_density, "g/m^2", DER);
-      put("carry-back rate after cleaning", "m_cb", cl.cleaned.rate, Dimension::mass_flow, "t/h",
-          DER);
+      put("cleaner_removal_fraction", "fraction removed by the cleaners", "1 - prod(1 - eta)",
+          cl.removed, Dimension::fraction, "%", PUB);
+      put("carry_back_cleaned", "carry-back after cleaning", "q", cl.cleaned.q,
+          Dimension::areal_density, "g/m^2", DER);
+      put("carry_back_rate_cleaned", "carry-back rate after cleaning", "m_cb", cl.cleaned.rate,
+          Dimension::mass_flow, "t/h", DER);
       if (cl.cleaned.fraction)
-        put("carry-back after cleaning, of the throughput", "m_cb/mdot", *cl.cleaned.fraction,
-            Dimension::fraction, "%", DER);
+        put("carry_back_fraction_cleaned", "carry-back after cleaning, of the throughput",
+            "m_cb/mdot", *cl.cleaned.fraction, Dimension::fraction, "%", DER);
       text_row("carry-back level after cleaning", design::name_of(cl.cleaned.level), "PUB");
     }
     rep.extra_json["carry_back"] = {
@@ -269,8 +309,8 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
     };
     if (a.worst_station) {
       if (std::isfinite(a.worst_t_b))
-        put("thickest running layer along the chute", "t_b,max", a.worst_t_b, Dimension::length,
-            "mm", DER);
+        put("thickest_running_layer", "thickest running layer along the chute", "t_b,max",
+            a.worst_t_b, Dimension::length, "mm", DER);
       text_row("thickest running layer, where", std::isfinite(a.worst_t_b)
                                                     ? where(*a.worst_station)
                                                     : "builds up at " + where(*a.worst_station));
@@ -278,7 +318,8 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
     if (a.sliding_station) {
       const auto& st = a.stations[*a.sliding_station];
       if (st.sliding_slope)
-        put("slope the stream needs to slide with adhesion, governing station", "psi_sl",
+        put("sliding_slope_required",
+            "slope the stream needs to slide with adhesion, governing station", "psi_sl",
             *st.sliding_slope, Dimension::angle, "deg", DER);
       text_row("sliding with adhesion governs at",
                st.sliding_slope ? where(*a.sliding_station)
@@ -563,11 +604,11 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
     const auto& r = rock_box->result;
     const auto& rbi = ctx.rock_box;
     Table box = summary_table("rock_box", "Rock-box alternative: " + rock_box->reason);
-    std::vector<std::tuple<std::string, double, Dimension, Provenance>> qb;
-    auto putb = [&](const std::string& name, const std::string& sym, double si, Dimension dim,
-                    const std::string& unit, Provenance p) {
+    std::vector<SummaryQuantity> qb;
+    auto putb = [&](const std::string& key, const std::string& name, const std::string& sym,
+                    double si, Dimension dim, const std::string& unit, Provenance p) {
       add(box, name, sym, si, dim, unit, p);
-      qb.emplace_back(name, si, dim, p);
+      qb.push_back({key, name, sym, si, dim, p});
     };
     auto textb = [&](const std::string& name, const std::string& value) {
       box.add_row({name, std::string("-"), value, std::string("-"), std::string("DER")});
@@ -581,48 +622,60 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
                       std::isfinite(rbi.ff_c) ? fmt::format("ff_c {:.2f}", rbi.ff_c)
                                               : std::string("no unconfined strength")));
     if (rock_box->sized) {
-      putb("lip, ahead of the pulley centre", "x_lip", rock_box->lip_x, Dimension::length, "m",
-           DER);
-      putb("box width, lip to back wall", "W_rb", rock_box->width, Dimension::length, "m", DER);
-      putb("box floor height", "y_floor", rbi.floor_y, Dimension::length, "m", IN);
-      putb("lip height", "h_s", rbi.lip_height, Dimension::length, "m", IN);
-      putb(rock_box->static_angle_estimated ? "static shear angle (ESTIMATED atan mu_int + 5 deg)"
+      putb("lip_x", "lip, ahead of the pulley centre", "x_lip", rock_box->lip_x, Dimension::length,
+           "m", DER);
+      putb("box_width", "box width, lip to back wall", "W_rb", rock_box->width, Dimension::length,
+           "m", DER);
+      putb("floor_y", "box floor height", "y_floor", rbi.floor_y, Dimension::length, "m", IN);
+      putb("lip_height", "lip height", "h_s", rbi.lip_height, Dimension::length, "m", IN);
+      putb("static_shear_angle",
+           rock_box->static_angle_estimated ? "static shear angle (ESTIMATED atan mu_int + 5 deg)"
                                             : "static shear angle (measured)",
            "gamma_s", rbi.static_angle, Dimension::angle, "deg",
            rock_box->static_angle_estimated ? DER : IN);
-      putb("static zone width", "W_s", r.zone.W_s, Dimension::length, "m", DER);
+      putb("static_zone_width", "static zone width", "W_s", r.zone.W_s, Dimension::length, "m",
+           DER);
       if (r.impact_point.status != design::ImpactPointStatus::misses) {
-        putb("impact on the static zone, from the lip", "x_imp", r.impact_point.x,
-             Dimension::length, "m", DER);
-        putb("impact speed", "v_imp", r.impact_point.v, Dimension::velocity, "m/s", STD);
+        putb("impact_x_from_lip", "impact on the static zone, from the lip", "x_imp",
+             r.impact_point.x, Dimension::length, "m", DER);
+        putb("impact_speed", "impact speed", "v_imp", r.impact_point.v, Dimension::velocity, "m/s",
+             STD);
         textb("dynamic layer (h_d, v_lip fixed point)", design::name_of(r.layer.status));
         if (r.h_d) {
-          putb("dynamic layer depth (consistent)", "h_d", *r.h_d, Dimension::length, "m", DER);
-          putb("speed over the lip", "v_lip", r.v_lip, Dimension::velocity, "m/s", DER);
-          putb("drain angle atan(mu_eff)", "", r.drain_angle, Dimension::angle, "deg", DER);
-          putb("drain margin gamma_s - atan(mu_eff)", "", r.zone.gamma_s - r.drain_angle,
-               Dimension::angle, "deg", DER);
-          putb("top of the flowing layer above the floor", "", r.top_of_dynamic_layer.value_or(0),
+          putb("dynamic_layer_depth", "dynamic layer depth (consistent)", "h_d", *r.h_d,
                Dimension::length, "m", DER);
-          putb("room above the floor", "H_clear", r.zone.H_avail, Dimension::length, "m", DER);
-          putb("room over the lip crest, under the incoming stream", "", r.lip_room,
+          putb("lip_speed", "speed over the lip", "v_lip", r.v_lip, Dimension::velocity, "m/s",
+               DER);
+          putb("drain_angle", "drain angle atan(mu_eff)", "", r.drain_angle, Dimension::angle,
+               "deg", DER);
+          putb("drain_margin", "drain margin gamma_s - atan(mu_eff)", "",
+               r.zone.gamma_s - r.drain_angle, Dimension::angle, "deg", DER);
+          putb("dynamic_layer_top", "top of the flowing layer above the floor", "",
+               r.top_of_dynamic_layer.value_or(0), Dimension::length, "m", DER);
+          putb("room_above_floor", "room above the floor", "H_clear", r.zone.H_avail,
                Dimension::length, "m", DER);
-          putb("lip discharge capacity", "m_cap", r.lip_capacity, Dimension::mass_flow, "t/h", DER);
-          putb("throughput", "m", rbi.mdot, Dimension::mass_flow, "t/h", IN);
+          putb("room_over_lip", "room over the lip crest, under the incoming stream", "",
+               r.lip_room, Dimension::length, "m", DER);
+          putb("lip_capacity", "lip discharge capacity", "m_cap", r.lip_capacity,
+               Dimension::mass_flow, "t/h", DER);
+          putb("throughput", "throughput", "m", rbi.mdot, Dimension::mass_flow, "t/h", IN);
         } else if (r.s_stop) {
-          putb("the layer stops after", "s_stop", *r.s_stop, Dimension::length, "m", DER);
+          putb("layer_stop_distance", "the layer stops after", "s_stop", *r.s_stop,
+               Dimension::length, "m", DER);
         }
       }
       if (rock_box->landing) {
         const auto& l = *rock_box->landing;
-        putb("fall from the lip crest to the belt", "", l.drop, Dimension::length, "m", STD);
-        putb("landing speed normal to the belt", "v_n", l.v_normal, Dimension::velocity, "m/s",
-             STD);
-        putb("landing speed along the belt (+ with it)", "v_t", l.v_along, Dimension::velocity,
-             "m/s", STD);
-        putb("belt speed minus the along-belt speed", "", l.slip, Dimension::velocity, "m/s", STD);
-        putb("landing point, ahead of the pulley centre", "x_land", l.x, Dimension::length, "m",
-             STD);
+        putb("fall_to_belt", "fall from the lip crest to the belt", "", l.drop, Dimension::length,
+             "m", STD);
+        putb("landing_normal_speed", "landing speed normal to the belt", "v_n", l.v_normal,
+             Dimension::velocity, "m/s", STD);
+        putb("landing_along_speed", "landing speed along the belt (+ with it)", "v_t", l.v_along,
+             Dimension::velocity, "m/s", STD);
+        putb("belt_slip_speed", "belt speed minus the along-belt speed", "", l.slip,
+             Dimension::velocity, "m/s", STD);
+        putb("landing_x", "landing point, ahead of the pulley centre", "x_land", l.x,
+             Dimension::length, "m", STD);
       }
     }
     rep.tables.push_back(box);
@@ -725,23 +778,27 @@ Report trajectory_report(const DesignContext& ctx, const design::PulleyDischarge
   Report rep;
   Table summary = summary_table("summary", fmt::format("Discharge and trajectory: {} ({})", ctx.ore,
                                                        design::name_of(dis.status)));
-  std::vector<std::tuple<std::string, double, Dimension, Provenance>> q;
-  auto put = [&](const std::string& name, const std::string& sym, double si, Dimension dim,
-                 const std::string& unit, Provenance p) {
+  std::vector<SummaryQuantity> q;
+  auto put = [&](const std::string& key, const std::string& name, const std::string& sym, double si,
+                 Dimension dim, const std::string& unit, Provenance p) {
     add(summary, name, sym, si, dim, unit, p);
-    q.emplace_back(name, si, dim, p);
+    q.push_back({key, name, sym, si, dim, p});
   };
-  put("burden cross-section", "A_b", dis.burden.A_b, Dimension::area, "m^2", STD);
-  put("burden height (rectangular equivalent)", "h_b", dis.burden.h_b, Dimension::length, "mm",
+  put("burden_area", "burden cross-section", "A_b", dis.burden.A_b, Dimension::area, "m^2", STD);
+  put("burden_height", "burden height (rectangular equivalent)", "h_b", dis.burden.h_b,
+      Dimension::length, "mm", STD);
+  put("burden_centroid_radius", "burden-centroid radius", "R_b", dis.R_b, Dimension::length, "m",
       STD);
-  put("burden-centroid radius", "R_b", dis.R_b, Dimension::length, "m", STD);
   for (const auto& [name, layer] :
        {std::pair{"lower", &dis.lower}, std::pair{"centroid", &dis.centroid},
         std::pair{"upper", &dis.upper}}) {
-    put(fmt::format("{} layer: discharge angle from TDC", name), "theta_d", layer->theta_d,
+    put(fmt::format("{}_discharge_angle", name),
+        fmt::format("{} layer: discharge angle from TDC", name), "theta_d", layer->theta_d,
         Dimension::angle, "deg", STD);
-    put(fmt::format("{} layer: speed", name), "V_d", layer->V_d, Dimension::velocity, "m/s", STD);
-    put(fmt::format("{} layer: own discharge parameter V_d^2/(g R)", name), "X", layer->X,
+    put(fmt::format("{}_speed", name), fmt::format("{} layer: speed", name), "V_d", layer->V_d,
+        Dimension::velocity, "m/s", STD);
+    put(fmt::format("{}_discharge_parameter", name),
+        fmt::format("{} layer: own discharge parameter V_d^2/(g R)", name), "X", layer->X,
         Dimension::fraction, "-", STD);
     // §3.2: classical kinematics sends every layer off with the burden block.
     summary.add_row({fmt::format("{} layer: leaves", name), std::string("-"),

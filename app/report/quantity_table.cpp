@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -44,19 +45,33 @@ constexpr std::array all_dimensions{units::Dimension::length,
                                     units::Dimension::angular_velocity,
                                     units::Dimension::areal_density};
 
-/// The unit a row names, as far as core/units knows it: its dimension and SI factor.
-struct RowUnit {
-  std::string si_symbol;
-  double to_si = 1.0;
-};
+} // namespace
 
-std::optional<RowUnit> row_unit(const std::string& symbol) {
+std::string machine_key(const std::string& name) {
+  std::string key;
+  bool gap = false;
+  for (const char ch : name) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c) != 0) {
+      if (gap && !key.empty())
+        key += '_';
+      key += static_cast<char>(std::tolower(c));
+      gap = false;
+    } else
+      gap = true;
+  }
+  return key;
+}
+
+std::optional<SiConversion> si_conversion(const std::string& symbol) {
   for (const auto dimension : all_dimensions)
     for (const auto& u : units::units_of(dimension))
       if (u.symbol == symbol)
-        return RowUnit{std::string(units::si_symbol(dimension)), u.to_si};
+        return SiConversion{std::string(units::si_symbol(dimension)), u.to_si};
   return std::nullopt;
 }
+
+namespace {
 
 /// A whole string that is a finite number ("4.5", "-0.46", "1.116e+04"), else nothing.
 std::optional<double> number_in(const std::string& text) {
@@ -144,11 +159,11 @@ nlohmann::json Table::to_json() const {
   for (const auto& row : rows) {
     // This row's unit: SI symbol and factor, or the symbol as given when core/units lacks it.
     std::optional<std::string> unit_given;
-    std::optional<RowUnit> unit;
+    std::optional<SiConversion> unit;
     if (unit_column)
       if (const auto* u = std::get_if<std::string>(&row[*unit_column])) {
         unit_given = *u;
-        unit = row_unit(*u);
+        unit = si_conversion(*u);
       }
     const std::string row_unit_symbol = unit ? unit->si_symbol : unit_given.value_or("-");
 

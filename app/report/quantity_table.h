@@ -59,6 +59,18 @@ struct Table {
   nlohmann::json to_json() const;
 };
 
+/// A display unit's SI symbol and factor, as far as core/units knows the unit ("deg": "rad",
+/// pi/180); nothing for a unit outside its table.
+struct SiConversion {
+  std::string si_symbol;
+  double to_si = 1.0;
+};
+std::optional<SiConversion> si_conversion(const std::string& symbol);
+
+/// A JSON key from a name: lower case, every run of other characters one underscore ("exit
+/// speed" -> "exit_speed", "thickness at the lip" -> "thickness_at_the_lip").
+std::string machine_key(const std::string& name);
+
 /// Convenience: an optional SI value as a cell.
 inline Cell cell(const std::optional<double>& v) {
   return v ? Cell(*v) : Cell(std::monostate{});
