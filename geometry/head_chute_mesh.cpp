@@ -79,11 +79,15 @@ TriMesh finish(const TriMesh& coarse, const HeadChuteMeshOptions& o) {
   r.flat_angle = o.flat_angle;
   TriMesh m = remesh(coarse, r);
   check(m, {coarse.closed, o.max_edge_factor * o.target_edge_length});
+  if (o.on_part)
+    o.on_part(m);
   return m;
 }
 
 TriMesh checked(TriMesh m, const HeadChuteMeshOptions& o) {
   check(m, {m.closed, o.max_edge_factor * o.target_edge_length});
+  if (o.on_part)
+    o.on_part(m);
   return m;
 }
 

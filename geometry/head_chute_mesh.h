@@ -6,6 +6,7 @@
 #include "geometry/mesh.h"
 #include "geometry/tri_mesh.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,8 @@ struct HeadChuteMeshOptions {
   double skirt_height = 0.6;     ///< top of the skirts above the receiving belt [m, DER]
   double skirt_seal_gap = 0.025; ///< bottom of the skirts above the belt (a rubber seal) [m]
   double skirt_overlap = 0.1;    ///< skirts start this far behind the spoon lip [m]
+  /// Called with each part once it is meshed and checked, for a progress line (may be empty).
+  std::function<void(const TriMesh& part)> on_part;
 };
 
 /// Parts, in this order: hood, spoon (with its lead-in back plate), side_wall_left (z = -w/2,

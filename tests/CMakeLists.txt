@@ -276,6 +276,12 @@ set_tests_properties(cli:liner_angle_base PROPERTIES LABELS "unit;cli")
 add_test(NAME cli:mesh_head_chute COMMAND chute mesh
          ${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/head_chute_coarse.yaml -o
          ${CMAKE_CURRENT_BINARY_DIR}/mesh_head_chute)
+# Meshing shows its progress: a line per part with its triangle count (issue 16 item 7).
+add_test(NAME cli:mesh_progress COMMAND chute mesh
+         ${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/head_chute_coarse.yaml -o
+         ${CMAKE_CURRENT_BINARY_DIR}/mesh_progress)
+set_tests_properties(cli:mesh_progress PROPERTIES LABELS "unit;cli"
+                     PASS_REGULAR_EXPRESSION "mesh: hood \\([0-9]+ triangles\\), part 1, [0-9.]+ s.*mesh: head_pulley \\([0-9]+ triangles\\), part 9")
 add_test(NAME cli:mesh_import_plate COMMAND chute mesh
          ${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/import_plate.yaml -o
          ${CMAKE_CURRENT_BINARY_DIR}/mesh_import_plate)

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -168,6 +169,17 @@ int run_mesh(const CommonOptions& options, const std::string& edge_length, Sourc
                               : std::clamp(10.0 * d50, 0.02, 0.1);
   if (c.conveyor && !c.conveyor->belt_liner.empty())
     mo.belt_liner = c.conveyor->belt_liner;
+  // Meshing takes seconds to minutes (finer edges): a line per part as it is done.
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t parts_done = 0;
+  mo.on_part = [&](const geometry::TriMesh& part) {
+    ++parts_done;
+    std::cerr << fmt::format(
+        "mesh: {} ({} triangles), part {}, {:.1f} s\n", part.part, part.size(), parts_done,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  };
+  std::cerr << fmt::format("mesh: the head chute ({} and spoon, walls, belts) at {:.0f} mm\n",
+                           d.deflector_part(), 1e3 * mo.target_edge_length);
   const geometry::MeshAssembly assembly = geometry::mesh_head_chute(d, ctx.input, mo);
   const geometry::MeshReport mesh_report = geometry::report(assembly);
 
