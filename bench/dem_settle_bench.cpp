@@ -1,10 +1,16 @@
 // The peer benchmark's settle case (../shared/bench/liggghts/settle.in) in chute: N cohesive
 // spheres (R = 5 mm, Hertz + Mindlin history + SJKR + EPSD2) poured as a loose pack into a
 // W x W x 0.46 m box and settled; two timed phases, collapse and dense. Prints particle-timesteps
-// per second per phase and the peak memory, for bench/dem_vs_liggghts.sh to compare. Under
-// mpirun it runs domain-decomposed over the ranks and prints the halo traffic as well.
+// per second per phase and the peak memory, for bench/dem_vs_liggghts.sh and bench/dem_vs_peers.sh
+// to compare. Under mpirun it runs domain-decomposed over the ranks and prints the halo traffic.
 //
-//   [mpirun -np P] bench_dem_settle [N=10000] [NCOLL=25000] [NDENSE=10000]
+//   [mpirun -np P] bench_dem_settle [N=10000] [NCOLL=25000] [NDENSE=10000] [LAW=full] [PACK]
+//
+// LAW: full (Hertz + Mindlin + SJKR + EPSD2, settle.in's law), hertz_mindlin (the same without
+// cohesion and rolling resistance: LAMMPS' gran/hertz/history and granular hertz/material +
+// mindlin), hertz_mindlin_rolling (with EPSD2: LAMMPS' granular + rolling sds). PACK: write the
+// pack after the set-up step as a LAMMPS data file (atom_style sphere), so that LAMMPS, whose
+// create_atoms does not avoid overlaps, starts from the same spheres.
 
 #include "dem/parallel/communicator.h"
 #include "dem/simulation.h"
@@ -16,6 +22,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
 
@@ -24,7 +31,7 @@ namespace {
 using namespace chute::dem;
 using Clock = std::chrono::steady_clock;
 
-SimulationSetup settle_case(std::uint64_t n) {
+SimulationSetup settle_case(std::uint64_t n, const std::string& law) {
   SimulationSetup s;
   Material ore;
   ore.name = "ore";
@@ -40,11 +47,11 @@ SimulationSetup settle_case(std::uint64_t n) {
   in.restitution = 0.3;
   in.friction = 0.5;
   in.rolling_friction = 0.3;
-  in.cohesion_energy_density = 5.0e4;
+  in.cohesion_energy_density = law == "full" ? 5.0e4 : 0.0;
   s.properties.interactions.assign(4, in);
   s.model.normal = NormalModel::hertz;
-  s.model.cohesion = CohesionModel::sjkr;
-  s.model.rolling = RollingModel::epsd2;
+  s.model.cohesion = law == "full" ? CohesionModel::sjkr : CohesionModel::none;
+  s.model.rolling = law == "hertz_mindlin" ? RollingModel::none : RollingModel::epsd2;
   const double W = 0.2 * std::sqrt(static_cast<double>(n) / 10000.0);
   const double H = 0.46;
   s.gravity = {0.0, 0.0, -9.81};
@@ -74,6 +81,25 @@ double peak_memory_mib() {
   return 0.0;
 }
 
+// The pack as a LAMMPS data file (atom_style sphere: id type diameter density x y z), the box
+// being chute's domain; velocities are left out (zero), as the set-up step barely moved them.
+void write_lammps_pack(const Simulation& sim, const std::string& path) {
+  const ParticleStore& p = sim.particles();
+  const auto& dom = sim.setup().domain;
+  std::ofstream out(path);
+  out << fmt::format("chute settle pack, {} spheres\n\n{} atoms\n1 atom types\n\n", p.n_local,
+                     p.n_local);
+  out << fmt::format("{:.9g} {:.9g} xlo xhi\n{:.9g} {:.9g} ylo yhi\n{:.9g} {:.9g} zlo zhi\n\n",
+                     dom.lo.x, dom.hi.x, dom.lo.y, dom.hi.y, dom.lo.z, dom.hi.z);
+  out << "Atoms # sphere\n\n";
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    const double m = p.mass[i], R = p.radius[i];
+    const double rho = m / (4.0 / 3.0 * std::numbers::pi * R * R * R);
+    out << fmt::format("{} 1 {:.9g} {:.9g} {:.12g} {:.12g} {:.12g}\n", i + 1, 2.0 * R, rho,
+                       p.position[i].x, p.position[i].y, p.position[i].z);
+  }
+}
+
 double timed_phase(Simulation& sim, std::uint64_t steps) {
   if (sim.communicator() != nullptr)
     sim.communicator()->barrier();
@@ -91,6 +117,15 @@ int main(int argc, char** argv) {
   const std::uint64_t n = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 10000;
   const std::uint64_t n_collapse = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 25000;
   const std::uint64_t n_dense = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 10000;
+  const std::string law = argc > 4 ? argv[4] : "full";
+  const std::string pack_path = argc > 5 ? argv[5] : "";
+  if (law != "full" && law != "hertz_mindlin" && law != "hertz_mindlin_rolling") {
+    fmt::print(stderr,
+               "bench_dem_settle: LAW = '{}' (expected full, hertz_mindlin or "
+               "hertz_mindlin_rolling)\n",
+               law);
+    return 2;
+  }
 
   std::optional<parallel::MpiEnvironment> mpi;
   std::unique_ptr<parallel::Communicator> comm;
@@ -99,11 +134,13 @@ int main(int argc, char** argv) {
     comm = std::make_unique<parallel::Communicator>(parallel::Communicator::world());
   }
   const auto t0 = Clock::now();
-  std::unique_ptr<Simulation> made = comm ? std::make_unique<Simulation>(settle_case(n), *comm)
-                                          : std::make_unique<Simulation>(settle_case(n));
+  std::unique_ptr<Simulation> made = comm ? std::make_unique<Simulation>(settle_case(n, law), *comm)
+                                          : std::make_unique<Simulation>(settle_case(n, law));
   Simulation& sim = *made;
   sim.step(); // the set-up step (lists, first forces), untimed as LIGGGHTS' "run 1"
   const double t_setup = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!pack_path.empty() && !comm)
+    write_lammps_pack(sim, pack_path);
   const double N = static_cast<double>(sim.particle_count());
 
   const double t_collapse = timed_phase(sim, n_collapse);
