@@ -191,8 +191,15 @@ design::Liner liner(const YamlNode& node, CaseFile& c) {
   node.allow_only({"name", "description", "roughness_ra", "installed_angle"});
   design::Liner l;
   l.name = node.required("name").text();
-  if (const auto beta = node.optional_quantity("installed_angle", Dimension::angle))
+  if (const auto beta = node.optional_quantity("installed_angle", Dimension::angle)) {
+    // Checked here, not only by the liner-angle study: every command refuses a bad value.
+    if (!(*beta >= 0.0 && *beta <= 0.5 * std::numbers::pi))
+      throw InputError(node.path() + ".installed_angle",
+                       fmt::format("= {:.6g} deg is out of range (expected 0 deg <= angle <= "
+                                   "90 deg)",
+                                   *beta * 180.0 / std::numbers::pi));
     c.installed_angles.emplace_back(l.name, *beta);
+  }
   if (const auto d = node.optional("description"))
     l.description = d->text();
   l.roughness_Ra = node.optional_quantity("roughness_ra", Dimension::length);

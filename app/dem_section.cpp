@@ -10,6 +10,8 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <numbers>
+#include <string_view>
 
 namespace chute::app {
 namespace {
@@ -99,9 +101,10 @@ std::vector<dem::SizeClass> sizes(const YamlNode& node) {
     dem::SizeClass c;
     if (item.has("radius") && item.has("diameter"))
       throw InputError(item.path(), "gives both radius and diameter; give one");
-    if (const auto d = item.optional_quantity("diameter", Dimension::length))
+    if (const auto d = item.optional_quantity("diameter", Dimension::length)) {
       c.radius = 0.5 * *d;
-    else
+      c.given_as_diameter = true;
+    } else
       c.radius = item.required("radius").quantity(Dimension::length);
     c.mass_fraction = fraction(item, "mass_fraction", 1.0);
     out.push_back(c);
@@ -316,7 +319,25 @@ std::optional<CalibratedMaterials> read_dem_calibration(const YamlNode& dem_node
   if (const auto t = c->optional("targets"))
     for (const auto& item : t->items()) {
       item.allow_only({"name", "measured", "achieved", "tolerance", "status"});
-      m.targets.push_back({item.required("name").text(), item.required("measured").text(),
+      // Kept as written for the report, but checked as the quantities chute calibrate wrote: a
+      // wall-friction angle, or a retained mass per area.
+      const std::string name = item.required("name").text();
+      const Dimension d =
+          name.rfind("wall friction", 0) == 0 ? Dimension::angle : Dimension::areal_density;
+      const bool angle = d == Dimension::angle;
+      const double upper = angle ? 0.5 * std::numbers::pi : 1e3; // 90 deg; 1 t/m^2 of ore
+      for (const char* key : {"measured", "achieved", "tolerance"}) {
+        const double v = item.required(key).quantity(d);
+        const bool positive = std::string_view(key) == "tolerance";
+        if (!((positive ? v > 0.0 : v >= 0.0) && v <= upper))
+          throw InputError(item.path() + "." + key,
+                           fmt::format("= {:.6g} {} is out of range (expected {} to {})",
+                                       angle ? v * 180.0 / std::numbers::pi : v,
+                                       angle ? "deg" : "kg/m^2", positive ? "> 0" : "0",
+                                       angle ? "90 deg" : "1000 kg/m^2"));
+      }
+      item.required("status").choice({"met", "not met", "out of reach"});
+      m.targets.push_back({name, item.required("measured").text(),
                            item.required("achieved").text(), item.required("tolerance").text(),
                            item.required("status").text()});
     }

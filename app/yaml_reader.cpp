@@ -306,7 +306,10 @@ void YamlNode::resolve_includes() {
       }
       source_->cache(canonical, root);
     }
-    node_ = root;
+    // Rebind, not assign: a YAML::Node assigned to writes through into the parent's tree, which
+    // would inline the included file there, and a second read of the key would take its keys
+    // for the including file's.
+    node_.reset(root);
     file_ = included;
     source_->record_replacing(path_, {file_, app::line_of(node_)});
   }

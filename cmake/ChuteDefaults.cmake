@@ -4,7 +4,10 @@ function(chute_target_defaults target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wold-style-cast
     -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
-    -Wimplicit-fallthrough -Wduplicated-cond -Wlogical-op)
+    -Wimplicit-fallthrough -Wduplicated-cond -Wlogical-op
+    # No code of ours reads errno after a math call; without this every std::sqrt in the DEM
+    # pair loop is followed by a compare and a branch to the libm call that would set it.
+    -fno-math-errno)
   set_target_properties(${target} PROPERTIES COMPILE_WARNING_AS_ERROR ON)
 endfunction()
 

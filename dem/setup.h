@@ -51,6 +51,8 @@ inline bool contains(const Box& outer, const Box& inner) {
 struct SizeClass {
   double radius = 0.0;        ///< R [m]
   double mass_fraction = 1.0; ///< [-], the classes of one distribution sum to 1
+  /// The case file gave the diameter: errors name `diameter` with 2R, as the user wrote it.
+  bool given_as_diameter = false;
 };
 
 /// A loose random pack: `count` spheres placed without overlap in `region`, at rest (or

@@ -25,6 +25,12 @@ namespace fs = std::filesystem;
   throw InvalidMesh(part, "read", detail);
 }
 
+// A fault inside the file, named with the file it is in.
+[[noreturn]] void fail_in(const std::string& part, const std::string& name,
+                          const std::string& detail) {
+  fail(part, fmt::format("'{}': {}", name, detail));
+}
+
 bool parse_double(const std::string& token, double& x) {
   if (token.empty())
     return false;
@@ -43,11 +49,13 @@ bool parse_size(const std::string& token, std::size_t& n) {
 
 constexpr double max_coordinate = 1e6; // [m]
 
-std::size_t add_point(PolygonSoup& soup, const Vec3& p, const std::string& part) {
+std::size_t add_point(PolygonSoup& soup, const Vec3& p, const std::string& part,
+                      const std::string& name) {
   for (const double x : p)
     if (!std::isfinite(x) || std::abs(x) > max_coordinate)
-      fail(part, fmt::format("a vertex coordinate ({}) is not finite or beyond {:g} m", x,
-                             max_coordinate));
+      fail_in(part, name,
+              fmt::format("a vertex coordinate ({}) is not finite or beyond {:g} m", x,
+                          max_coordinate));
   soup.points.push_back(p);
   return soup.points.size() - 1;
 }
@@ -57,7 +65,8 @@ void add_polygon(PolygonSoup& soup, const std::vector<std::size_t>& f) {
     soup.triangles.push_back({f[0], f[i], f[i + 1]});
 }
 
-PolygonSoup read_stl_binary(const std::string& data, const std::string& part) {
+PolygonSoup read_stl_binary(const std::string& data, const std::string& part,
+                            const std::string& name) {
   std::uint32_t n = 0;
   std::memcpy(&n, data.data() + 80, 4);
   PolygonSoup soup;
@@ -69,14 +78,15 @@ PolygonSoup read_stl_binary(const std::string& data, const std::string& part) {
     for (std::size_t k = 0; k < 3; ++k) {
       float xyz[3];
       std::memcpy(xyz, rec + 12 + 12 * k, 12);
-      f.push_back(add_point(soup, {xyz[0], xyz[1], xyz[2]}, part));
+      f.push_back(add_point(soup, {xyz[0], xyz[1], xyz[2]}, part, name));
     }
     add_polygon(soup, f);
   }
   return soup;
 }
 
-PolygonSoup read_stl_ascii(const std::string& data, const std::string& part) {
+PolygonSoup read_stl_ascii(const std::string& data, const std::string& part,
+                           const std::string& name) {
   std::istringstream in(data);
   std::string tok;
   in >> tok; // "solid"
@@ -92,37 +102,39 @@ PolygonSoup read_stl_ascii(const std::string& data, const std::string& part) {
     std::string a, b;
     double x = 0.0;
     if (!(in >> a) || a != "normal")
-      fail(part, fmt::format("facet {}: expected 'normal'", soup.triangles.size()));
+      fail_in(part, name, fmt::format("facet {}: expected 'normal'", soup.triangles.size()));
     for (int k = 0; k < 3; ++k)
       if (!(in >> a) || !parse_double(a, x))
-        fail(part,
-             fmt::format("facet {}: a normal component is not a number", soup.triangles.size()));
+        fail_in(part, name,
+                fmt::format("facet {}: a normal component is not a number", soup.triangles.size()));
     if (!(in >> a >> b) || a != "outer" || b != "loop")
-      fail(part, fmt::format("facet {}: expected 'outer loop'", soup.triangles.size()));
+      fail_in(part, name, fmt::format("facet {}: expected 'outer loop'", soup.triangles.size()));
     std::vector<std::size_t> f;
     while (in >> a && a == "vertex") {
       Vec3 p{};
       for (double& c : p)
         if (!(in >> b) || !parse_double(b, c))
-          fail(part,
-               fmt::format("facet {}: a vertex coordinate is not a number", soup.triangles.size()));
-      f.push_back(add_point(soup, p, part));
+          fail_in(
+              part, name,
+              fmt::format("facet {}: a vertex coordinate is not a number", soup.triangles.size()));
+      f.push_back(add_point(soup, p, part, name));
     }
     if (a != "endloop")
-      fail(part, fmt::format("facet {}: expected 'vertex' or 'endloop', got '{}'",
-                             soup.triangles.size(), a.substr(0, 40)));
+      fail_in(part, name,
+              fmt::format("facet {}: expected 'vertex' or 'endloop', got '{}'",
+                          soup.triangles.size(), a.substr(0, 40)));
     if (f.size() < 3)
-      fail(part, fmt::format("facet {}: fewer than 3 vertices", soup.triangles.size()));
+      fail_in(part, name, fmt::format("facet {}: fewer than 3 vertices", soup.triangles.size()));
     if (!(in >> a) || a != "endfacet")
-      fail(part, fmt::format("facet {}: expected 'endfacet'", soup.triangles.size()));
+      fail_in(part, name, fmt::format("facet {}: expected 'endfacet'", soup.triangles.size()));
     add_polygon(soup, f);
   }
   if (!ended)
-    fail(part, "ASCII STL without 'endsolid' (truncated?)");
+    fail_in(part, name, "ASCII STL without 'endsolid' (truncated?)");
   return soup;
 }
 
-PolygonSoup read_off(const std::string& data, const std::string& part) {
+PolygonSoup read_off(const std::string& data, const std::string& part, const std::string& name) {
   std::istringstream in(data);
   std::vector<std::vector<std::string>> lines;
   std::string line;
@@ -137,38 +149,39 @@ PolygonSoup read_off(const std::string& data, const std::string& part) {
       lines.push_back(std::move(tokens));
   }
   if (lines.empty() || lines[0][0] != "OFF")
-    fail(part, "an OFF file must start with 'OFF'");
+    fail_in(part, name, "an OFF file must start with 'OFF'");
   std::size_t li = 0;
   std::vector<std::string> counts(lines[0].begin() + 1, lines[0].end());
   if (counts.empty()) {
     if (lines.size() < 2)
-      fail(part, "OFF without vertex and face counts");
+      fail_in(part, name, "OFF without vertex and face counts");
     counts = lines[++li];
   }
   std::size_t nv = 0, nf = 0;
   if (counts.size() < 2 || !parse_size(counts[0], nv) || !parse_size(counts[1], nf))
-    fail(part, "OFF counts are not non-negative integers");
+    fail_in(part, name, "OFF counts are not non-negative integers");
   if (nv + nf > lines.size() - li - 1 || nv > lines.size() || nf > lines.size())
-    fail(part, fmt::format("OFF declares {} vertices and {} faces but has {} lines (truncated?)",
-                           nv, nf, lines.size() - li - 1));
+    fail_in(part, name,
+            fmt::format("OFF declares {} vertices and {} faces but has {} lines (truncated?)", nv,
+                        nf, lines.size() - li - 1));
   PolygonSoup soup;
   for (std::size_t i = 0; i < nv; ++i) {
     const auto& t = lines[++li];
     Vec3 p{};
     if (t.size() < 3 || !parse_double(t[0], p[0]) || !parse_double(t[1], p[1]) ||
         !parse_double(t[2], p[2]))
-      fail(part, fmt::format("OFF vertex {} is not three numbers", i));
-    add_point(soup, p, part);
+      fail_in(part, name, fmt::format("OFF vertex {} is not three numbers", i));
+    add_point(soup, p, part, name);
   }
   for (std::size_t i = 0; i < nf; ++i) {
     const auto& t = lines[++li];
     std::size_t k = 0;
     if (!parse_size(t[0], k) || k < 3 || t.size() < k + 1)
-      fail(part, fmt::format("OFF face {} is not a polygon of 3 or more vertices", i));
+      fail_in(part, name, fmt::format("OFF face {} is not a polygon of 3 or more vertices", i));
     std::vector<std::size_t> f(k);
     for (std::size_t j = 0; j < k; ++j)
       if (!parse_size(t[j + 1], f[j]) || f[j] >= nv)
-        fail(part, fmt::format("OFF face {} uses a vertex index out of range", i));
+        fail_in(part, name, fmt::format("OFF face {} uses a vertex index out of range", i));
     add_polygon(soup, f);
   }
   return soup;
@@ -195,15 +208,15 @@ PolygonSoup parse_polygon_soup(const std::string& data, const std::string& ext,
       std::memcpy(&n, data.data() + 80, 4);
     const bool binary = data.size() >= 84 && data.size() == 84 + 50 * std::size_t{n};
     if (binary)
-      soup = read_stl_binary(data, part);
+      soup = read_stl_binary(data, part, name);
     else if (data.compare(0, 5, "solid") == 0)
-      soup = read_stl_ascii(data, part);
+      soup = read_stl_ascii(data, part, name);
     else
       fail(part, fmt::format("'{}' is neither ASCII STL ('solid ...') nor binary STL (84 + 50 n "
                              "bytes; it has {} bytes)",
                              name, data.size()));
   } else if (ext == ".off") {
-    soup = read_off(data, part);
+    soup = read_off(data, part, name);
   } else {
     fail(part, fmt::format("'{}': unknown mesh format (expected .stl or .off)", name));
   }

@@ -148,9 +148,9 @@ if(CHUTE_PYTHON3)
   set_tests_properties(cli:malformed_corpus PROPERTIES LABELS "unit;cli" TIMEOUT 300
                        SKIP_RETURN_CODE 77)
 endif()
-# Fuzz targets for the YAML reader and the STL/OFF readers (tests/fuzz, libFuzzer): built by
-# clang++ as a project of their own when one is found (not in the sanitizer build, whose compiler
-# flags they would not share), each run for 20 s from its seed corpus.
+# Fuzz targets for the YAML reader, the STL/OFF readers and the checkpoint reader (tests/fuzz,
+# libFuzzer): built by clang++ as a project of their own when one is found (not in the sanitizer
+# build, whose compiler flags they would not share), each run for 20 s from its seed corpus.
 find_program(CHUTE_CLANGXX NAMES clang++ clang++-14)
 if(CHUTE_CLANGXX AND NOT CHUTE_SANITIZE)
   include(ExternalProject)
@@ -162,11 +162,16 @@ if(CHUTE_CLANGXX AND NOT CHUTE_SANITIZE)
                -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     INSTALL_COMMAND ""
     BUILD_ALWAYS ON)
-  foreach(target yaml_reader mesh_reader)
+  foreach(target yaml_reader mesh_reader checkpoint_reader)
     string(REPLACE "_reader" "" seeds ${target})
+    set(max_len 4096)
+    if(target STREQUAL "checkpoint_reader")
+      set(max_len 16384) # a payload of the 8-sphere case is about 8 kB
+    endif()
     add_test(NAME fuzz:${target}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${fuzz_dir}/fuzz_${target}
-                     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${seeds} ${fuzz_dir}/run_${target} 20)
+                     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${seeds} ${fuzz_dir}/run_${target} 20
+                     ${max_len})
     set_tests_properties(fuzz:${target} PROPERTIES LABELS "unit;fuzz" TIMEOUT 120
                          SKIP_RETURN_CODE 77)
   endforeach()

@@ -66,6 +66,7 @@ int run_trajectory(const CommonOptions& options, SourceMap& source) {
   const CaseFile c = read_case_file(options.case_file, source);
   require_material(c);
   const DesignContext ctx = design_context(c);
+  design::validate(ctx.input); // the hood, spoon and receiving belt too, though not used here
   const design::PulleyDischarge dis =
       design::head_pulley_discharge(ctx.input.load, ctx.input.pulley, ctx.input.g);
   design::TrajectoryOptions topt;

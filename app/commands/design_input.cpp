@@ -23,9 +23,14 @@ std::size_t select_sample(const design::Ore& ore, std::optional<double> moisture
       s = i;
     }
   }
-  if (moisture_content)
-    throw InputError(key, fmt::format("= {:.4g} % matches no sample of ore '{}'",
-                                      100 * *moisture_content, ore.name));
+  if (moisture_content) {
+    std::string tested;
+    for (const auto& sample : ore.samples)
+      tested += fmt::format("{}{:.4g} %", tested.empty() ? "" : ", ", 100 * sample.moisture_content);
+    throw InputError(key, fmt::format("= {:.4g} % matches no sample of ore '{}' (its "
+                                      "{}.samples[].moisture_content: {})",
+                                      100 * *moisture_content, ore.name, ore.key, tested));
+  }
   return s;
 }
 
@@ -87,10 +92,17 @@ DesignContext design_context(const CaseFile& c) {
   for (const auto& row : study.rows)
     if (row.ore == ore.name && row.liner == ds.liner && row.sample == s)
       ctx.liner_row = row;
-  if (!ctx.liner_row)
+  if (!ctx.liner_row) {
+    // Name the data that is missing too: it often lives in an included ore file.
+    std::string on;
+    for (const auto& w : ore.samples[s].walls)
+      on += (on.empty() ? "" : ", ") + w.liner;
     throw InputError("design.liner",
-                     fmt::format("= '{}': ore '{}' has no wall data on it at {:.4g} % moisture",
-                                 ds.liner, ore.name, 100 * ore.samples[s].moisture_content));
+                     fmt::format("= '{}': ore '{}' has no wall data on it at {:.4g} % moisture "
+                                 "({}.samples[{}].wall_tests has {})",
+                                 ds.liner, ore.name, 100 * ore.samples[s].moisture_content, ore.key,
+                                 s, on.empty() ? "no liner" : "only " + on));
+  }
   for (const auto& b : study.belt)
     if (b.ore == ore.name && std::abs(b.moisture_content - ore.samples[s].moisture_content) < 1e-12)
       ctx.carry_back = b;

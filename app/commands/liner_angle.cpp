@@ -1,5 +1,6 @@
 #include "app/case_file.h"
 #include "app/commands/commands.h"
+#include "app/commands/design_input.h"
 #include "app/commands/output.h"
 #include "app/report/input_tables.h"
 #include "app/report/liner_angle_report.h"
@@ -22,6 +23,10 @@ int run_liner_angle(const CommonOptions& options, SourceMap& source) {
   input.installed_angles = c.installed_angles;
   input.residual_mass = c.residual_mass;
   design::validate(input);
+  // A case is refused for a bad value anywhere in it, also in the sections this command does not
+  // use: the design and receiving belt are checked as chute design checks them.
+  if (c.design || c.receiving)
+    design::validate(design_context(c).input);
   for (const auto& ore : c.material.ores)
     input.characterised.push_back(design::characterise(ore, c.material.liners));
   const design::LinerAngleStudy study = design::liner_angle_study(input);

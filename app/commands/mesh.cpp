@@ -150,6 +150,10 @@ int run_mesh(const CommonOptions& options, const std::string& edge_length, Sourc
                        "keeps its own triangles");
     return run_mesh_import(c, options);
   }
+  if (!c.design)
+    throw InputError(c.mesh ? "mesh.import" : "design",
+                     "is missing; chute mesh meshes the chute the design section designs, or the "
+                     "files mesh.import names");
   require_material(c);
   const DesignContext ctx = design_context(c);
   const design::HeadChuteDesign d = design::design_head_chute(ctx.input);
@@ -178,8 +182,6 @@ int run_mesh(const CommonOptions& options, const std::string& edge_length, Sourc
         "mesh: {} ({} triangles), part {}, {:.1f} s\n", part.part, part.size(), parts_done,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   };
-  std::cerr << fmt::format("mesh: the head chute ({} and spoon, walls, belts) at {:.0f} mm\n",
-                           d.deflector_part(), 1e3 * mo.target_edge_length);
   const geometry::MeshAssembly assembly = geometry::mesh_head_chute(d, ctx.input, mo);
   const geometry::MeshReport mesh_report = geometry::report(assembly);
 

@@ -17,10 +17,12 @@ SizeSampler::SizeSampler(const std::vector<SizeClass>& classes, const std::strin
   for (std::size_t k = 0; k < classes.size(); ++k) {
     const SizeClass& c = classes[k];
     const std::string at = fmt::format("{}[{}]", key, k);
-    if (!(c.radius >= ranges::min_radius && c.radius <= ranges::max_radius))
-      throw InputError(at + ".radius",
+    if (!(c.radius >= ranges::min_radius && c.radius <= ranges::max_radius)) {
+      const double f = c.given_as_diameter ? 2.0 : 1.0;
+      throw InputError(at + (c.given_as_diameter ? ".diameter" : ".radius"),
                        fmt::format("= {:.6g} m is out of range (expected {:.3g} m to {:.3g} m)",
-                                   c.radius, ranges::min_radius, ranges::max_radius));
+                                   f * c.radius, f * ranges::min_radius, f * ranges::max_radius));
+    }
     if (!(std::isfinite(c.mass_fraction) && c.mass_fraction > 0.0 && c.mass_fraction <= 1.0))
       throw InputError(
           at + ".mass_fraction",

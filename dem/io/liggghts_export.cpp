@@ -93,7 +93,10 @@ void check_sizes(const std::vector<SizeClass>& sizes, const std::string& key) {
     throw InputError(key, "is empty; give at least one size class");
   double sum = 0.0;
   for (std::size_t c = 0; c < sizes.size(); ++c) {
-    cc::positive(sizes[c].radius, fmt::format("{}[{}].radius", key, c), "m");
+    if (sizes[c].given_as_diameter)
+      cc::positive(2.0 * sizes[c].radius, fmt::format("{}[{}].diameter", key, c), "m");
+    else
+      cc::positive(sizes[c].radius, fmt::format("{}[{}].radius", key, c), "m");
     cc::positive(sizes[c].mass_fraction, fmt::format("{}[{}].mass_fraction", key, c), "");
     sum += sizes[c].mass_fraction;
   }

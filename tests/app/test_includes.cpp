@@ -153,6 +153,33 @@ TEST_SUITE("app.includes") {
     CHECK(contains(error_of(own), own + ":15: liner_angle.impact_velocity is missing"));
   }
 
+  TEST_CASE("a key of an included file read a second time still names that file") {
+    // dem.materials is read twice (the materials, then their calibration record): the second
+    // read must resolve the include again, not find the file's keys inlined into the case.
+    TempFolder t;
+    const std::string materials = t.write("library/materials.yaml",
+                                          "# calibrated materials\n"
+                                          "calibration:\n"
+                                          "  provenance: calibrated\n"
+                                          "  ore: test ore\n"
+                                          "  particle_diameter: 10\n" // line 5: no unit
+                                          "contact: {normal: hertz}\n"
+                                          "species:\n"
+                                          "  - {name: ore, youngs_modulus: 5 MPa, poisson_ratio: "
+                                          "0.3 -, density: 2500 kg/m^3}\n"
+                                          "interactions:\n"
+                                          "  - {between: [ore, ore], restitution: 0.3 -, "
+                                          "friction: 0.5 -}\n");
+    const std::string file =
+        t.write("cases/case.yaml", inline_case() + "dem:\n  materials: {include: ../library/"
+                                                   "materials.yaml}\n");
+    const std::string error = error_of(file);
+    CAPTURE(error);
+    CHECK(contains(error, fs::path(materials).lexically_normal().string() +
+                              ":5: dem.materials.calibration.particle_diameter = 10 has no unit"));
+    CHECK(contains(error, "(included from " + file + ":16)"));
+  }
+
   TEST_CASE("a missing, empty or malformed included file is an error naming it") {
     TempFolder t;
     t.write("library/liners.yaml", "- name: ceramic\n");

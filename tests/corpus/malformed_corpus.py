@@ -4,7 +4,11 @@ subcommand that reads it, judged as a user would judge the answer.
 
 Every numeric value of a case file (and of the library files it includes) is negated, zeroed, set
 to NaN, inf, 1e300 and 1e-300, given an unknown unit, a unit of the wrong dimension or none; every
-key is deleted and misspelt; every file is truncated, emptied and replaced by binary bytes. Each
+key is deleted and misspelt; every file is truncated, emptied and replaced by binary bytes. An
+imported STL mesh is forged (coordinates NaN, inf or huge, facets cut short, a binary file whose
+triangle count disagrees with its size), and a DEM checkpoint given to `--restart` is truncated,
+emptied, has a byte flipped, or is forged with a valid checksum (forge_checkpoint.py: an
+impossible radius, mass, position, species, count, duplicate id or time). Each
 mutated case runs in a scratch copy of the examples with `-o` into a fresh folder and a time limit,
 and is classed:
 
@@ -38,9 +42,13 @@ import os
 import random
 import re
 import shutil
+import struct
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cases", "dem"))
+from forge_checkpoint import forge  # noqa: E402  (the forged-checkpoint test's own forger)
 
 try:
     import yaml
@@ -49,13 +57,11 @@ except ImportError:  # python3-yaml (scripts/setup) is not installed
     sys.exit(77)
 
 # The examples and the subcommand each one is read by: (name, command, case file, weight). The
-# weight is the share of the sampled cases a target gets (the slow ones fewer).
-#
-# `chute liner-angle` and `chute trajectory` do not read the `design` and `receiving_belt`
-# sections (chute design checks them, on examples 05 and 07): a mutation there may pass them, and
-# is judged only if they refuse it.
-NOT_READ = {"04": {"design", "receiving_belt"}, "05t": {"design", "receiving_belt"},
-            "08": {"design", "receiving_belt"}}
+# weight is the share of the sampled cases a target gets (the slow ones fewer). "{tree}" in a
+# command stands for the scratch copy the case runs in. Every command checks every section of the
+# case, also those it does not use (chute liner-angle the design and receiving belt).
+RESTART_CASE = "tests/cases/dem/restart/longer.yaml"
+RESTART_FILE = "tests/cases/dem/restart/checkpoint.bin"
 TARGETS = [
     ("01", ["material"], "examples/01_ucid_characterisation/case.yaml", 1.0),
     ("02", ["material"], "examples/02_lcid_characterisation/case.yaml", 0.7),
@@ -68,7 +74,19 @@ TARGETS = [
     ("08", ["liner-angle"], "examples/08_design_under_uncertainty/case.yaml", 0.4),
     # The dem corpus's base case (20 spheres for 10 ms): `chute simulate` itself, in a second.
     ("dem", ["simulate"], "tests/cases/dem/malformed_dem_base.yaml", 1.0),
+    # The designed chute meshed coarse, a mesh imported from an STL file (the STL forged too), the
+    # quick verification, and a restart from a (forged) checkpoint of the dem case.
+    ("mesh", ["mesh"], "tests/cases/mesh/head_chute_coarse.yaml", 0.4),
+    ("import", ["mesh"], "tests/cases/mesh/import_plate.yaml", 0.5),
+    ("verify", ["verify", "--quick"], "examples/05_head_chute_design/case.yaml", 0.25),
+    ("restart", ["simulate", "--restart", "{tree}/" + RESTART_FILE], RESTART_CASE, 0.5),
 ]
+# Binary or non-YAML files a target reads, mutated by their own rules (stl_mutations,
+# checkpoint_mutations) instead of as case files.
+EXTRA_FILES = {"import": [("tests/cases/mesh/plate.stl", "stl")],
+               "restart": [(RESTART_FILE, "checkpoint")]}
+# Only these targets' case files are mutated as YAML (restart's case is the dem target's own).
+YAML_MUTATED = {name for name, _, _, _ in TARGETS} - {"restart"}
 
 # Keys whose values may be negative in a valid case: coordinates, directions, signed velocities and
 # angles, elevations. A negated value of any other key is a negative magnitude and must be refused.
@@ -184,6 +202,76 @@ def file_mutations(target, file_rel, text, rng):
     return muts
 
 
+def stl_mutations(target, file_rel, text, rng):
+    """Forged STL files: each vertex coordinate NaN, inf or 1e300 in turn (a sample), a facet cut
+    short, the end missing, and binary files with a triangle count that disagrees with the size or
+    NaN coordinates."""
+    muts = []
+    lines = text.splitlines(keepends=True)
+    vertex_lines = [k for k, line in enumerate(lines) if line.strip().startswith("vertex")]
+    for value in ("nan", "inf", "-inf", "1e300"):
+        k = rng.choice(vertex_lines)
+        parts = lines[k].split()
+        parts[1 + rng.randrange(3)] = value
+        forged = lines[:k] + [" ".join(parts) + "\n"] + lines[k + 1:]
+        muts.append(Mutation(target, file_rel, "stl_coordinate", None, "".join(forged).encode(),
+                             True, f" ({value} at line {k + 1})"))
+    k = vertex_lines[len(vertex_lines) // 2]
+    muts.append(Mutation(target, file_rel, "stl_facet_cut", None,
+                         "".join(lines[:k] + lines[k + 1:]).encode(), True))
+    muts.append(Mutation(target, file_rel, "stl_no_end", None,
+                         "".join(line for line in lines if not line.startswith("endsolid")).encode(),
+                         True))
+    triangles = []
+    for k in range(0, len(vertex_lines) - 2, 3):
+        triangles.append([[float(x) for x in lines[vertex_lines[k + j]].split()[1:4]]
+                          for j in range(3)])
+
+    def binary(tris, count):
+        out = b"binary STL forged by the malformed corpus".ljust(80, b" ")
+        out += struct.pack("<I", count)
+        for t in tris:
+            out += struct.pack("<3f", 0.0, 0.0, 1.0)
+            for v in t:
+                out += struct.pack("<3f", *v)
+            out += struct.pack("<H", 0)
+        return out
+
+    muts.append(Mutation(target, file_rel, "stl_binary_count", None,
+                         binary(triangles, len(triangles) + 5), True, " (count too high)"))
+    muts.append(Mutation(target, file_rel, "stl_binary_count", None,
+                         binary(triangles, 0xFFFFFFFF), True, " (count 2^32 - 1)"))
+    nan_tris = [list(map(list, t)) for t in triangles]
+    nan_tris[0][1][2] = float("nan")
+    muts.append(Mutation(target, file_rel, "stl_binary_nan", None,
+                         binary(nan_tris, len(nan_tris)), True))
+    muts.append(Mutation(target, file_rel, "empty", None, b"", True))
+    return muts
+
+
+def checkpoint_mutations(target, file_rel, data, rng):
+    """A checkpoint truncated, emptied, with a byte flipped (the frame's checksum refuses those),
+    and forged with a valid checksum (forge_checkpoint.py: only the validation of the restored
+    state can refuse those)."""
+    muts = []
+    cut = rng.randrange(1, len(data) - 1)
+    muts.append(Mutation(target, file_rel, "truncated", None, data[:cut], True, f"@{cut}"))
+    muts.append(Mutation(target, file_rel, "empty", None, b"", True))
+    for _ in range(3):
+        at = rng.randrange(len(data))
+        flipped = bytearray(data)
+        flipped[at] ^= 1 << rng.randrange(8)
+        muts.append(Mutation(target, file_rel, "byte_flipped", None, bytes(flipped), True,
+                             f"@{at}"))
+    for field, value in [("radius", "1.0"), ("radius", "nan"), ("radius", "-0.005"),
+                         ("radius", "0"), ("mass", "0"), ("mass", "inf"), ("position", "nan"),
+                         ("position", "1e300"), ("species", "99"), ("duplicate_id", "0"),
+                         ("count", "1000000000000000000"), ("time", "0.00997")]:
+        muts.append(Mutation(target, file_rel, "forged", None, forge(data, field, value), True,
+                             f" ({field} = {value})"))
+    return muts
+
+
 def case_mutations(target, file_rel, text, rng, root_path):
     """Every mutation of one YAML file whose root stands at `root_path` of the case (an included
     file's at its include), and the files it includes (relative to it) with their paths."""
@@ -233,12 +321,17 @@ def case_mutations(target, file_rel, text, rng, root_path):
     return muts, includes
 
 
-def corpus(repo, rng):
+def corpus(repo, rng, seeds):
     """{target: [mutations]}, each target's files read from the repository."""
     by_target = {}
     for name, command, case_rel, weight in TARGETS:
         muts = []
-        todo, seen = [(case_rel, [])], set()
+        for rel, kind in EXTRA_FILES.get(name, []):
+            with open(os.path.join(seeds if kind == "checkpoint" else repo, rel), "rb") as f:
+                data = f.read()
+            muts += (stl_mutations(name, rel, data.decode(), rng) if kind == "stl"
+                     else checkpoint_mutations(name, rel, data, rng))
+        todo, seen = ([(case_rel, [])] if name in YAML_MUTATED else []), set()
         while todo:
             rel, root_path = todo.pop()
             rel = os.path.normpath(rel)
@@ -250,9 +343,6 @@ def corpus(repo, rng):
             m, includes = case_mutations(name, rel, text, rng, root_path)
             muts += m
             todo += [(os.path.join(os.path.dirname(rel), inc), at) for inc, at in includes]
-        for m in muts:
-            if m.path and m.path[0] in NOT_READ.get(name, ()):
-                m.must_refuse = False
         by_target[name] = muts
     return by_target
 
@@ -394,7 +484,8 @@ def run_case(mut, chute, command, case_rel, tree, n, timeout):
     try:
         with open(target_file, "wb") as f:
             f.write(mut.new_text)
-        args = [chute] + command + [os.path.join(tree, case_rel), "-o", out_dir]
+        args = ([chute] + [c.replace("{tree}", tree) for c in command] +
+                [os.path.join(tree, case_rel), "-o", out_dir])
         started = time.monotonic()
         timed_out = False
         try:
@@ -413,14 +504,38 @@ def run_case(mut, chute, command, case_rel, tree, n, timeout):
     return verdict, reason, seconds
 
 
-def make_tree(repo, scratch, k):
+def make_tree(repo, scratch, k, seeds):
     tree = os.path.join(scratch, f"tree_{k}")
     shutil.rmtree(tree, ignore_errors=True)
     shutil.copytree(os.path.join(repo, "examples"), os.path.join(tree, "examples"))
     os.makedirs(os.path.join(tree, "tests", "cases", "dem"))
     shutil.copy(os.path.join(repo, "tests/cases/dem/malformed_dem_base.yaml"),
                 os.path.join(tree, "tests/cases/dem"))
+    shutil.copytree(os.path.join(repo, "tests/cases/mesh"), os.path.join(tree, "tests/cases/mesh"))
+    shutil.copytree(os.path.join(seeds, "tests/cases/dem/restart"),
+                    os.path.join(tree, "tests/cases/dem/restart"))
     return tree
+
+
+def make_seeds(chute, repo, scratch):
+    """The restart target's case and checkpoint: the dem base case run with a checkpoint at its
+    end (5 ms interval), and the same case ending later, which the restart extends it to."""
+    seeds = os.path.join(scratch, "seeds")
+    folder = os.path.join(seeds, "tests/cases/dem/restart")
+    shutil.rmtree(seeds, ignore_errors=True)
+    os.makedirs(folder)
+    with open(os.path.join(repo, "tests/cases/dem/malformed_dem_base.yaml"), encoding="utf-8") as f:
+        base = "".join(line for line in f if not line.startswith("#"))
+    base += "  output: {checkpoint_interval: 5 ms}\n"
+    with open(os.path.join(folder, "case.yaml"), "w", encoding="utf-8") as f:
+        f.write(base)
+    with open(os.path.join(seeds, RESTART_CASE), "w", encoding="utf-8") as f:
+        f.write(base.replace("end_time: 0.01 s", "end_time: 0.02 s"))
+    run = os.path.join(seeds, "run")
+    subprocess.run([chute, "simulate", os.path.join(folder, "case.yaml"), "-o", run], check=True,
+                   capture_output=True, timeout=120)
+    shutil.copy(os.path.join(run, "checkpoint.bin"), os.path.join(seeds, RESTART_FILE))
+    return seeds
 
 
 def main():
@@ -438,7 +553,9 @@ def main():
     a = ap.parse_args()
 
     rng = random.Random(a.seed)
-    by_target = corpus(a.repo, rng)
+    os.makedirs(a.scratch, exist_ok=True)
+    seeds = make_seeds(a.chute, a.repo, a.scratch)
+    by_target = corpus(a.repo, rng, seeds)
     if a.only:
         keep = set(a.only.split(","))
         by_target = {k: v for k, v in by_target.items() if k in keep}
@@ -447,7 +564,7 @@ def main():
     commands = {name: (command, case_rel) for name, command, case_rel, _ in TARGETS}
 
     os.makedirs(a.scratch, exist_ok=True)
-    trees = [make_tree(a.repo, a.scratch, k) for k in range(a.jobs)]
+    trees = [make_tree(a.repo, a.scratch, k, seeds) for k in range(a.jobs)]
     started = time.monotonic()
     results = [None] * len(cases)
 

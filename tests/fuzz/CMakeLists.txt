@@ -37,3 +37,11 @@ chute_fuzz_target(fuzz_yaml_reader fuzz_yaml_reader.cpp ${chute_root}/app/yaml_r
 target_link_libraries(fuzz_yaml_reader PRIVATE yaml-cpp)
 # The STL (ASCII and binary) and OFF readers (geometry/mesh_read.cpp).
 chute_fuzz_target(fuzz_mesh_reader fuzz_mesh_reader.cpp ${chute_root}/geometry/mesh_read.cpp)
+# The checkpoint reader (dem/checkpoint.cpp): the DEM core built from its sources, with MPI for
+# dem/parallel (a serial restart never calls it).
+find_package(MPI REQUIRED COMPONENTS CXX)
+file(GLOB dem_sources ${chute_root}/dem/*.cpp ${chute_root}/dem/contact/*.cpp
+     ${chute_root}/dem/neighbour/*.cpp ${chute_root}/dem/wall/*.cpp ${chute_root}/dem/io/*.cpp
+     ${chute_root}/dem/insertion/*.cpp ${chute_root}/dem/parallel/*.cpp ${chute_root}/core/*.cpp)
+chute_fuzz_target(fuzz_checkpoint_reader fuzz_checkpoint_reader.cpp ${dem_sources})
+target_link_libraries(fuzz_checkpoint_reader PRIVATE MPI::MPI_CXX)

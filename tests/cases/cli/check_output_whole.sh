@@ -19,8 +19,10 @@ trap '' XFSZ
 run_limited() {
   local limit=$1
   shift
+  # Progress lines (mesh: part by part) are not messages; the error must be the one line left.
   err=$( (ulimit -f "$limit" && "$chute" "$@" >/dev/null) 2>&1)
   rc=$?
+  err=$(printf '%s\n' "$err" | grep -v -E '^(mesh|dem|verify): ' || true)
 }
 no_part_files() { # dir, what
   local left

@@ -7,7 +7,7 @@ execute_process(COMMAND ${CHUTE} design ${CASE} -o ${OUT}/design --json RESULT_V
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "chute design: exit code ${rc}\n${err}")
 endif()
-string(JSON phi ERROR_VARIABLE e GET "${json}" design "impact angle" value)
+string(JSON phi ERROR_VARIABLE e GET "${json}" design impact_angle value)
 if(e OR NOT phi GREATER 0.0 OR phi GREATER 0.5236)
   message(FATAL_ERROR "impact angle ${phi} rad is not in (0, 30 deg]: ${e}")
 endif()
