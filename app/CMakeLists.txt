@@ -21,6 +21,8 @@ add_library(chute_app
   report/uncertainty_report.cpp
   report/design_report.cpp
   report/dxf.cpp
+  report/drawing.cpp
+  report/chute_drawing.cpp
   report/html_page.cpp
   report/input_tables.cpp
   report/svg_plot.cpp)

@@ -188,7 +188,7 @@ design::Ore ore(const YamlNode& node, std::vector<design::ResidualMassData>& res
 }
 
 design::Liner liner(const YamlNode& node, CaseFile& c) {
-  node.allow_only({"name", "description", "roughness_ra", "installed_angle"});
+  node.allow_only({"name", "description", "roughness_ra", "installed_angle", "thickness"});
   design::Liner l;
   l.name = node.required("name").text();
   if (const auto beta = node.optional_quantity("installed_angle", Dimension::angle))
@@ -196,6 +196,13 @@ design::Liner liner(const YamlNode& node, CaseFile& c) {
   if (const auto d = node.optional("description"))
     l.description = d->text();
   l.roughness_Ra = node.optional_quantity("roughness_ra", Dimension::length);
+  // The liner's thickness only draws it (the drawing's liner bands); a plate thicker than the
+  // largest allowed is a unit slip (300 mm, not 300 m).
+  l.thickness = node.optional_quantity("thickness", Dimension::length);
+  if (l.thickness && !(*l.thickness > 0.0 && *l.thickness <= design::ranges::max_liner_thickness))
+    throw InputError(node.path() + ".thickness",
+                     fmt::format("= {:.6g} mm is out of range (expected > 0 mm and <= {:.3g} mm)",
+                                 1e3 * *l.thickness, 1e3 * design::ranges::max_liner_thickness));
   return l;
 }
 

@@ -15,6 +15,9 @@ constexpr double min_density = 100.0, max_density = 20000.0;
 constexpr double max_particle_size = 1.0;
 /// Liner roughness R_a [m].
 constexpr double max_roughness = 1e-3;
+/// Liner thickness as installed [m]: wear liners run 6 to 100 mm (ceramic tiles on rubber, AR
+/// plate, UHMWPE sheet); 300 mm leaves room for cast blocks.
+constexpr double max_liner_thickness = 0.3;
 /// Conveyor belt speeds, feed and receiving [m/s]: the fastest overland belts run about 10 m/s.
 constexpr double max_belt_speed = 20.0;
 /// Belt widths and pulley diameters [m]: the widest belts are about 3.2 m.

@@ -3,6 +3,7 @@
 #include "app/commands/design_input.h"
 #include "app/commands/output.h"
 #include "app/report/design_report.h"
+#include "app/report/html_page.h"
 #include "app/report/input_tables.h"
 #include "app/report/uncertainty_report.h"
 #include "design/uncertainty/design_uncertainty.h"
@@ -51,7 +52,8 @@ int run_design(const CommonOptions& options, SourceMap& source) {
   std::optional<design::RockBoxDesign> box;
   if (d.envelopes.centroid)
     box = design::design_rock_box(ctx.rock_box, *d.envelopes.centroid);
-  Report report = design_report(ctx, d, box, extra);
+  Report report =
+      design_report(ctx, d, box, extra, {c.name, options.case_file, options.version, utc_now()});
   report.inputs = {conveyor_inputs(ctx), ore_inputs(c.material), liner_inputs(c.material)};
   report.case_files = source.files();
   emit(report, "design", options,

@@ -60,8 +60,12 @@ DesignContext design_context(const CaseFile& c) {
   const std::size_t s = select_sample(ore, ds.moisture_content, "design.moisture_content");
   // The liner, with the ore's wall data on it.
   bool liner_known = false;
+  std::optional<double> liner_thickness;
   for (const auto& l : c.material.liners)
-    liner_known = liner_known || l.name == ds.liner;
+    if (l.name == ds.liner) {
+      liner_known = true;
+      liner_thickness = l.thickness;
+    }
   if (!liner_known)
     throw InputError("design.liner", fmt::format("= '{}' is not in the liners section", ds.liner));
 
@@ -197,6 +201,7 @@ DesignContext design_context(const CaseFile& c) {
   in.impact_plate = ds.impact_plate;
   ctx.ore = ore.name;
   ctx.liner = ds.liner;
+  ctx.liner_thickness = liner_thickness;
   ctx.liner_angle_input = std::move(la);
   ctx.moisture_content = ore.samples[s].moisture_content;
   if (ds.chute_width > belt.belt_width * 1.5 || ds.chute_width < 0.5 * belt.belt_width)

@@ -14,6 +14,7 @@ namespace chute::app {
 struct DesignContext {
   design::HeadChuteInput input;
   std::string ore, liner;
+  std::optional<double> liner_thickness; ///< liners[j].thickness of the design's liner [m]
   double moisture_content = 0.0;
   std::optional<design::LinerAngleRow> liner_row; ///< the critical-angle row used
   std::optional<design::BeltRow> carry_back;      ///< with conveyor.belt_liner

@@ -1,11 +1,12 @@
 #include "app/report/design_report.h"
 
-#include "app/report/dxf.h"
+#include "app/report/chute_drawing.h"
 #include "app/report/svg_plot.h"
 #include "design/rock_box/rock_box_design.h"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -78,11 +79,11 @@ std::vector<design::TrajectoryStation> clip(const std::vector<design::Trajectory
   return out;
 }
 
-/// A freely flown path up to where it meets a chute outline (the deflector it is designed to
-/// strike), ending on the crossing point; clipped at x_max and y_min when it does not meet it.
-std::vector<design::TrajectoryStation> up_to(const design::Trajectory& t,
-                                             const std::vector<design::Point2>& outline,
-                                             double x_max, double y_min) {
+} // namespace
+
+std::vector<design::TrajectoryStation> flight_up_to(const design::Trajectory& t,
+                                                    const std::vector<design::Point2>& outline,
+                                                    double x_max, double y_min) {
   const auto hit = design::first_crossing(t, outline);
   if (!hit)
     return clip(t.stations, x_max, y_min);
@@ -94,6 +95,8 @@ std::vector<design::TrajectoryStation> up_to(const design::Trajectory& t,
   out.push_back(end);
   return out;
 }
+
+namespace {
 
 void draw_conveyor(SvgPlot& p, const DesignContext& ctx, const design::PulleyDischarge& dis) {
   const double R_h = ctx.input.pulley.R_h, R_s = dis.R_s;
@@ -114,7 +117,8 @@ void draw_conveyor(SvgPlot& p, const DesignContext& ctx, const design::PulleyDis
 } // namespace
 
 Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
-                     const std::optional<design::RockBoxDesign>& rock_box, const Report& extra) {
+                     const std::optional<design::RockBoxDesign>& rock_box, const Report& extra,
+                     const DrawingInfo& info) {
   Report rep;
   const auto& in = ctx.input;
   // A failed design shows its least-bad candidate, marked, and writes no drawing of it.
@@ -395,7 +399,7 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
   int k = 0;
   for (const auto* t : {&d.envelopes.lower, &d.envelopes.centroid, &d.envelopes.upper}) {
     if (*t) {
-      const auto st = up_to(**t, d.hood_outline(), entry.x + 0.3, entry.y - 0.5);
+      const auto st = flight_up_to(**t, d.hood_outline(), entry.x + 0.3, entry.y - 0.5);
       draw.line(names[k], xs(st), ys(st), plot_colour::stream, k != 1);
     }
     ++k;
@@ -510,37 +514,14 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
     rep.files.emplace_back("pressure.svg", pp);
   }
 
-  // DXF for CAD, metres, one layer per part.
-  DxfWriter dxf;
-  dxf.layer("PULLEY", 7);
-  const char* deflector_layer = d.impact_plate ? "IMPACT_PLATE" : "HOOD";
-  dxf.layer(deflector_layer, 1);
-  dxf.layer("SPOON", 3);
-  dxf.layer("STREAM", 5);
-  dxf.layer("BELT", 4);
-  dxf.layer("NOTES", 2);
-  dxf.circle("PULLEY", 0, 0, in.pulley.R_h);
-  auto to_pairs = [](const std::vector<design::Point2>& pts) {
-    std::vector<std::pair<double, double>> v;
-    for (const auto& p : pts)
-      v.emplace_back(p.x, p.y);
-    return v;
-  };
-  dxf.polyline(deflector_layer, to_pairs(d.hood_outline()));
-  dxf.polyline("SPOON", to_pairs(d.spoon_outline()));
-  if (d.envelopes.centroid) {
-    std::vector<std::pair<double, double>> st;
-    for (const auto& s :
-         up_to(*d.envelopes.centroid, d.hood_outline(), d.deflector_entry().x + 0.3, y_floor))
-      st.emplace_back(s.x, s.y);
-    if (st.size() >= 2)
-      dxf.polyline("STREAM", st);
+  // The engineering drawing (app/report/chute_drawing.h), beside the plot: SVG and DXF.
+  if (designed) {
+    const Drawing sheet = chute_drawing(ctx, d, info);
+    const auto plot = std::find_if(rep.files.begin(), rep.files.end(),
+                                   [](const auto& f) { return f.first == "design.svg"; });
+    rep.files.insert(plot == rep.files.end() ? plot : plot + 1, {"drawing.svg", sheet.svg()});
+    rep.files.emplace_back("chute.dxf", sheet.dxf());
   }
-  dxf.line("BELT", in.receiving.x_min, y_floor, in.receiving.x_max, y_floor);
-  dxf.text("NOTES", 0.0, 0.5 + in.pulley.R_h, 0.08,
-           fmt::format("chute: {} on {}, units m", ctx.ore, ctx.liner));
-  if (designed)
-    rep.files.emplace_back("chute.dxf", dxf.str());
 
   // A parameter on a bound of its search range: physical (said why), or a range that a wider
   // one may beat.
@@ -704,6 +685,7 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
   rep.files.insert(rep.files.end(), extra.files.begin(), extra.files.end());
   rep.extra_json.update(extra.extra_json);
   rep.captions = {{"design.svg", "The head chute to scale"},
+                  {"drawing.svg", "Engineering drawing: side elevation with dimensions"},
                   {"velocity.svg", "Stream speed along the chute"},
                   {"thickness.svg", "Stream thickness along the chute"},
                   {"pressure.svg", "Normal pressure along the chute"},
