@@ -198,11 +198,13 @@ design::Liner liner(const YamlNode& node, CaseFile& c) {
   l.roughness_Ra = node.optional_quantity("roughness_ra", Dimension::length);
   // The liner's thickness only draws it (the drawing's liner bands); a plate thicker than the
   // largest allowed is a unit slip (300 mm, not 300 m).
-  l.thickness = node.optional_quantity("thickness", Dimension::length);
-  if (l.thickness && !(*l.thickness > 0.0 && *l.thickness <= design::ranges::max_liner_thickness))
-    throw InputError(node.path() + ".thickness",
-                     fmt::format("= {:.6g} mm is out of range (expected > 0 mm and <= {:.3g} mm)",
-                                 1e3 * *l.thickness, 1e3 * design::ranges::max_liner_thickness));
+  if (const auto t = node.optional_quantity("thickness", Dimension::length)) {
+    if (!(*t > 0.0 && *t <= design::ranges::max_liner_thickness))
+      throw InputError(node.path() + ".thickness",
+                       fmt::format("= {:.6g} mm is out of range (expected > 0 mm and <= {:.3g} mm)",
+                                   1e3 * *t, 1e3 * design::ranges::max_liner_thickness));
+    c.liner_thicknesses.emplace_back(l.name, *t);
+  }
   return l;
 }
 

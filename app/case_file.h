@@ -64,6 +64,7 @@ struct CaseFile {
   /// The `liner_angle` section (with `conveyor` for carry-back); required by `chute liner-angle`.
   std::optional<design::LinerAngleSettings> liner_angle;
   std::vector<std::pair<std::string, double>> installed_angles;     ///< liners[j].installed_angle
+  std::vector<std::pair<std::string, double>> liner_thicknesses;    ///< liners[j].thickness [m]
   std::vector<std::vector<design::ResidualMassData>> residual_mass; ///< per ore
   std::optional<design::BeltSettings> conveyor;   ///< `conveyor`; belt_liner may be empty
   std::optional<design::TroughedBelt> trough;     ///< `conveyor.trough`: CEMA troughed burden

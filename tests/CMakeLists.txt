@@ -30,8 +30,23 @@ chute_add_test_executable(test_design
 set(CHUTE_TEST_LIBS chute_app)
 chute_add_test_executable(test_app app/test_case_file.cpp app/test_includes.cpp
                           app/test_report.cpp
-                          app/test_html_report.cpp)
+                          app/test_html_report.cpp
+                          app/test_drawing.cpp)
 target_compile_definitions(test_app PRIVATE CHUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The drawing's DXF read back by an independent reader, ezdxf (python3-ezdxf, scripts/setup), for
+# examples 05 and 07: audit, units, layers, DIMENSION kinds and their measurements against
+# design.json. Debian's interpreter first: apt installs python3-ezdxf for it, not for a
+# user-installed python3 earlier on PATH. Skipped (77) without ezdxf.
+find_program(CHUTE_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(CHUTE_SYSTEM_PYTHON3 python3)
+if(CHUTE_SYSTEM_PYTHON3)
+  add_test(NAME cli:drawing_dxf_ezdxf
+           COMMAND ${CHUTE_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/app/check_drawing_dxf.py
+                   $<TARGET_FILE:chute> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/drawing_dxf_ezdxf)
+  set_tests_properties(cli:drawing_dxf_ezdxf PROPERTIES LABELS "unit;cli" TIMEOUT 120
+                       SKIP_RETURN_CODE 77)
+endif()
 
 # The malformed-case corpus: each file must be rejected with exit code 2 and a message naming the
 # key in its first line (# expect: ...).

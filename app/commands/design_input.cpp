@@ -60,12 +60,12 @@ DesignContext design_context(const CaseFile& c) {
   const std::size_t s = select_sample(ore, ds.moisture_content, "design.moisture_content");
   // The liner, with the ore's wall data on it.
   bool liner_known = false;
-  std::optional<double> liner_thickness;
   for (const auto& l : c.material.liners)
-    if (l.name == ds.liner) {
-      liner_known = true;
-      liner_thickness = l.thickness;
-    }
+    liner_known = liner_known || l.name == ds.liner;
+  std::optional<double> liner_thickness;
+  for (const auto& [name, t] : c.liner_thicknesses)
+    if (name == ds.liner)
+      liner_thickness = t;
   if (!liner_known)
     throw InputError("design.liner", fmt::format("= '{}' is not in the liners section", ds.liner));
 

@@ -164,7 +164,7 @@ Drawing chute_drawing(const DesignContext& ctx, const design::HeadChuteDesign& d
       box.push_back(at(top.x, floor));
     }
     dw.path("HEAD_BOX", box, true);
-    dw.label({"HEAD BOX", at(back_x, roof), 0.0, 3.0});
+    dw.label({"HEAD BOX", at(back_x, floor), -4.0, -7.0, true});
   }
 
   // The stream: upper and lower boundaries flown to the deflector, its free surface on the
@@ -242,11 +242,11 @@ Drawing chute_drawing(const DesignContext& ctx, const design::HeadChuteDesign& d
   angle(lip, d.exit_angle);
 
   // Part names.
-  dw.label(
-      {fmt::format("HEAD PULLEY Ø{}", millimetres(2 * R_h)), at(-R_s * 0.7, R_s * 0.7), -3.0, 3.0});
-  dw.label({plate ? "IMPACT PLATE" : "HOOD", at(hood[hood.size() / 2]), 4.0, 3.0});
-  dw.label({"SPOON", at(mid_point(d.spoon)), -4.0, -4.0});
-  dw.label({"RECEIVING BELT", at(belt_end, y_belt), -2.0, -5.0});
+  dw.label({fmt::format("HEAD PULLEY Ø{}", millimetres(2 * R_h)),
+            at(R_h * std::cos(135 * deg), R_h * std::sin(135 * deg)), -14.0, 20.0, true});
+  dw.label({plate ? "IMPACT PLATE" : "HOOD", at(hood[hood.size() / 2]), 7.0, 5.0, true});
+  dw.label({"SPOON", at(mid_point(d.spoon)), -16.0, 6.0, true});
+  dw.label({"RECEIVING BELT", at(in.receiving.x_min - 0.3, y_belt), 2.0, 2.0});
 
   // Notes.
   dw.note("Dimensions in mm, angles in degrees below the horizontal; x forward along the feed "

@@ -165,6 +165,7 @@ struct Drawing::Layout {
   DxfPoint model(SheetPoint p) const { return {(p.x - ox) * N, (oy - p.y) * N}; }
   std::vector<DrawnDimension> dimensions;
   std::vector<SheetText> labels;
+  std::vector<std::vector<SheetPoint>> label_lines;
   std::vector<SheetText> block_texts;
   std::vector<std::vector<SheetPoint>> block_lines;
 };
@@ -407,17 +408,30 @@ Drawing::Layout Drawing::layout() const {
       out.lines.push_back({a, b});
       const double len = std::hypot(b.x - a.x, b.y - a.y);
       const double ux = (b.x - a.x) / len, uy = (b.y - a.y) / len;
-      out.arrows.push_back(arrow(b, ux, uy));
       out.lines.push_back({{a.x - 2.0, a.y}, {a.x + 2.0, a.y}});
       out.lines.push_back({{a.x, a.y - 2.0}, {a.x, a.y + 2.0}});
-      double nx = -uy, ny = ux; // normal to the leader, upward on the sheet
-      if (ny > 0)
-        nx = -nx, ny = -ny;
       const double w = text_width(d.text, dim_text);
-      const double clear = std::abs(nx) * w / 2 + std::abs(ny) * 0.5 * dim_text + 1.0;
-      const double mid = std::max(0.6 * len, len - 8.0 - w / 2);
-      out.text.x = a.x + ux * mid + nx * clear;
-      out.text.y = a.y + uy * mid + ny * clear + 0.3 * dim_text;
+      if (len < 25.0) {
+        // A small arc has no room inside: the leader goes on through the arc to a shoulder
+        // outside it, the arrowhead on the arc pointing to the centre.
+        out.arrows.push_back(arrow(b, -ux, -uy));
+        const SheetPoint elbow{b.x + 7.0 * ux, b.y + 7.0 * uy};
+        const double side = ux >= 0 ? 1.0 : -1.0;
+        const SheetPoint end{elbow.x + 4.0 * side, elbow.y};
+        out.lines.push_back({b, elbow, end});
+        out.text.anchor = side > 0 ? Anchor::start : Anchor::end;
+        out.text.x = end.x + side;
+        out.text.y = end.y + 0.35 * dim_text;
+      } else {
+        out.arrows.push_back(arrow(b, ux, uy));
+        double nx = -uy, ny = ux; // normal to the leader, upward on the sheet
+        if (ny > 0)
+          nx = -nx, ny = -ny;
+        const double clear = std::abs(nx) * w / 2 + std::abs(ny) * 0.5 * dim_text + 1.0;
+        const double mid = std::max(0.6 * len, len - 8.0 - w / 2);
+        out.text.x = a.x + ux * mid + nx * clear;
+        out.text.y = a.y + uy * mid + ny * clear + 0.3 * dim_text;
+      }
       out.definition.kind = DxfDimension::Kind::radius;
       out.definition.p10 = {d.a.x, d.a.y};
       out.definition.p15 = {d.b.x, d.b.y};
@@ -470,6 +484,13 @@ Drawing::Layout Drawing::layout() const {
     t.y = p.y - l.dy;
     t.anchor = l.dx > 0 ? Anchor::start : l.dx < 0 ? Anchor::end : Anchor::middle;
     place(t, false);
+    if (l.leader) {
+      // To the nearest point of the text's box, stopping 1 mm short of it.
+      const Box b = t.box();
+      const SheetPoint to{std::clamp(p.x, b.x0 - 1.0, b.x1 + 1.0),
+                          std::clamp(p.y, b.y0 - 1.0, b.y1 + 1.0)};
+      L.label_lines.push_back({p, to});
+    }
     L.labels.push_back(t);
   }
 
@@ -593,6 +614,9 @@ std::string Drawing::svg() const {
                        number(a[0].x), number(a[0].y), number(a[1].x), number(a[1].y),
                        number(a[2].x), number(a[2].y));
   }
+  for (const auto& line : L.label_lines)
+    s += fmt::format("<polyline points=\"{},{} {},{}\"/>\n", number(line[0].x), number(line[0].y),
+                     number(line[1].x), number(line[1].y));
   s += "</g>\n<g fill=\"#000\">\n";
   for (std::size_t i = 0; i < L.dimensions.size(); ++i)
     s += text(L.dimensions[i].text,
@@ -658,6 +682,8 @@ std::string Drawing::dxf() const {
   }
   for (const auto& t : L.labels)
     put_text(w, t);
+  for (const auto& line : L.label_lines)
+    put_line(w, "LABELS", line);
   put_line(w, "TITLE",
            {{frame_x0, frame_y0},
             {frame_x1, frame_y0},

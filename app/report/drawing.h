@@ -52,6 +52,7 @@ struct DrawingLabel {
   std::string text;
   DrawPoint at;
   double dx = 0.0, dy = 0.0; ///< [sheet mm, y up]
+  bool leader = false;       ///< a thin line from `at` to the text
 };
 
 struct DrawingDimension {
@@ -101,6 +102,8 @@ public:
   std::string dxf() const;
 
   const std::vector<DrawingDimension>& dimensions() const { return dimensions_; }
+  const std::vector<DrawingPath>& paths() const { return paths_; }
+  const std::vector<std::string>& notes() const { return notes_; }
 
 private:
   std::vector<DrawingLayer> layers_;

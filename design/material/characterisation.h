@@ -78,7 +78,6 @@ struct Liner {
   std::string name;
   std::string description;
   std::optional<double> roughness_Ra; ///< R_a [m]
-  std::optional<double> thickness;    ///< as installed, for the drawing [m]
 };
 
 struct MaterialInput {
