@@ -1,5 +1,5 @@
 #pragma once
-// The engineering drawing of a designed head chute (docs/outputs.md "The engineering drawing"):
+// The engineering drawing of a designed head chute (docs/drawing.md):
 // side elevation to scale with the head pulley and belts, the hood (or impact plate) and spoon
 // with their liner bands, the side-wall section and skirts, the head box, the stream envelope,
 // dimensions (entry and lip positions, heights, the drop, radii, lip angles), notes and a title
