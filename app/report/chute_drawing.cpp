@@ -119,7 +119,10 @@ Drawing chute_drawing(const DesignContext& ctx, const design::HeadChuteDesign& d
 
   // Receiving belt along its loading zone and half a metre beyond.
   const double y_belt = in.receiving.surface_y;
-  const double belt_end = in.receiving.x_max + 0.5;
+  const geometry::HeadChuteMeshOptions mesh_options;
+  const auto skirt = geometry::skirt_outline(d, in, mesh_options);
+  // Past the loading zone and the skirts.
+  const double belt_end = std::max(in.receiving.x_max, skirt[1].x) + 0.5;
   dw.path("BELT", {at(in.receiving.x_min - 0.5, y_belt), at(belt_end, y_belt)});
 
   // The designed surfaces (the liners' wear faces) and the liner bands behind them.
@@ -134,10 +137,9 @@ Drawing chute_drawing(const DesignContext& ctx, const design::HeadChuteDesign& d
   }
 
   // The side walls: the chute's vertical section as `chute mesh` builds it, and the skirts.
-  const geometry::HeadChuteMeshOptions mesh_options;
   const auto wall = geometry::side_wall_outline(d, in, mesh_options, 0.02);
   dw.path("SIDE_WALL", polyline(wall), true);
-  dw.path("SIDE_WALL", polyline(geometry::skirt_outline(d, in, mesh_options)), true);
+  dw.path("SIDE_WALL", polyline(skirt), true);
 
   // The head box round the pulley: a roof over the burden, a back wall behind the belt and a
   // floor below it, closed by the side wall's back edge and the pulley's face.

@@ -17,7 +17,7 @@ namespace {
 constexpr double sheet_w = 420.0, sheet_h = 297.0;
 constexpr double frame_x0 = 20.0, frame_y0 = 10.0, frame_x1 = 410.0, frame_y1 = 287.0;
 constexpr double block_w = 180.0, block_row = 10.0;
-constexpr int block_rows = 5;
+constexpr int block_rows = 6;
 constexpr double block_x0 = frame_x1 - block_w, block_y0 = frame_y1 - block_rows * block_row;
 constexpr double note_size = 2.5, note_pitch = 4.0;
 // Dimensions (ISO 129-1): 3.5 mm text, 3 mm arrowheads, extension lines 1 mm clear of the part
@@ -521,14 +521,14 @@ Drawing::Layout Drawing::layout() const {
   const std::vector<Cell> cells = {
       {0, c1, c5, "TITLE", title.title, 5.0, true},
       {1, c1, c5, "", title.subtitle, 3.5, false},
-      {2, c1, c1 + 2 * q, "CASE", title.case_name, 3.5, false},
-      {2, c1 + 2 * q, c5, "CASE FILE", title.case_file, 3.0, false},
-      {3, c1, c1 + q, "SCALE", fmt::format("1:{:g}", L.N), 3.5, false},
-      {3, c1 + q, c1 + 2 * q, "UNITS", "mm, deg", 3.5, false},
-      {3, c1 + 2 * q, c1 + 3 * q, "SHEET", "1 of 1 (A3)", 3.5, false},
-      {3, c1 + 3 * q, c5, "DRAWING No.", title.drawing_number, 3.0, false},
-      {4, c1, c1 + 3 * q, "DRAWN BY", title.revision, 3.0, false},
-      {4, c1 + 3 * q, c5, "DATE", title.date, 3.0, false},
+      {2, c1, c5, "CASE", title.case_name, 3.0, false},
+      {3, c1, c1 + 3 * q, "CASE FILE", title.case_file, 3.0, false},
+      {3, c1 + 3 * q, c5, "FILES", title.drawing_number, 2.5, false},
+      {4, c1, c1 + q, "SCALE", fmt::format("1:{:g}", L.N), 3.5, false},
+      {4, c1 + q, c1 + 2 * q, "UNITS", "mm, deg", 3.5, false},
+      {4, c1 + 2 * q, c1 + 3 * q, "SHEET", "1 of 1 (A3)", 3.5, false},
+      {4, c1 + 3 * q, c5, "DATE", title.date, 2.5, false},
+      {5, c1, c5, "DRAWN BY", title.revision, 3.0, false},
   };
   for (int r = 1; r < block_rows; ++r)
     L.block_lines.push_back(

@@ -76,13 +76,13 @@ struct DrawingDimension {
 
 /// The title block's fields (ISO 7200).
 struct TitleBlock {
-  std::string title;     ///< "Head chute: side elevation"
-  std::string subtitle;  ///< "LCID on ceramic, hood and spoon"
-  std::string case_name; ///< the case file's `name`
-  std::string case_file; ///< its path as given
-  std::string revision;  ///< `chute --version`
-  std::string date;      ///< UTC
-  std::string drawing_number;
+  std::string title;          ///< "Head chute: side elevation"
+  std::string subtitle;       ///< "LCID on ceramic, hood and spoon"
+  std::string case_name;      ///< the case file's `name`
+  std::string case_file;      ///< its path as given
+  std::string revision;       ///< `chute --version`
+  std::string date;           ///< UTC
+  std::string drawing_number; ///< here: the drawing's files
 };
 
 class Drawing {

@@ -198,8 +198,10 @@ TEST_SUITE("app.drawing") {
       dw.dimension(r);
     }
     dw.label({"A PART NAME LONG ENOUGH TO REACH THE RADII", {350, 350}, 0.0, 0.0});
-    // 1 m square: 1:5 leaves it 200 mm on a 230 mm high view area; 1:2 would not fit.
-    CHECK(dw.scale() == 5.0);
+    // A 1 m square with 8 mm of room for labels on each side is 216 mm at 1:5: taller than the
+    // frame above the title block (287 - 60 - 2 - 10 = 215 mm) and wider than the frame left of
+    // it (230 - 2 - 20 = 208 mm), so the next ISO 5455 scale, 1:10.
+    CHECK(dw.scale() == 10.0);
     check_texts(dw.svg());
   }
 }
