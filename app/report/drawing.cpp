@@ -92,7 +92,9 @@ std::string escape(const std::string& s) {
   return out;
 }
 
-// DXF R12 text is code page text: degree and diameter signs as %%d and %%c.
+// DXF R12 text is code page text: degree and diameter signs as %%d and %%c, other non-ASCII
+// characters as '?', and a control character (a line break in a case's name would end the
+// group's value line) as a space.
 std::string dxf_text(const std::string& s) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -105,6 +107,8 @@ std::string dxf_text(const std::string& s) {
     } else if (s.compare(i, 3, "—") == 0) {
       out += "-";
       i += 2;
+    } else if (static_cast<unsigned char>(s[i]) < 0x20) {
+      out += ' ';
     } else if (static_cast<unsigned char>(s[i]) < 0x80) {
       out += s[i];
     } else {

@@ -198,10 +198,13 @@ TEST_SUITE("app.drawing") {
       dw.dimension(r);
     }
     dw.label({"A PART NAME LONG ENOUGH TO REACH THE RADII", {350, 350}, 0.0, 0.0});
+    // A line break in a title-block value must not break the DXF's group structure.
+    dw.title.case_name = "two\nlines";
     // A 1 m square with 8 mm of room for labels on each side is 216 mm at 1:5: taller than the
     // frame above the title block (287 - 60 - 2 - 10 = 215 mm) and wider than the frame left of
     // it (230 - 2 - 20 = 208 mm), so the next ISO 5455 scale, 1:10.
     CHECK(dw.scale() == 10.0);
     check_texts(dw.svg());
+    CHECK(dw.dxf().find("\n  1\ntwo lines\n") != std::string::npos);
   }
 }
