@@ -42,7 +42,8 @@ def check(ok, message):
 
 
 def design_value(design, names, symbol):
-    """A design quantity [SI] from design.json by its name (prose or snake_case) or its symbol."""
+    """A design quantity [SI] from design.json by its key (the machine key or the prose name of
+    earlier versions, compared as snake_case) or, failing that, its symbol."""
     norm = lambda s: re.sub(r"[^a-z0-9]+", "_", s.lower()).strip("_")
     wanted = {norm(n) for n in names}
     for key, entry in design.items():
@@ -124,15 +125,15 @@ def check_example(chute, source, out, example, plate):
               f"{example}: no hood radius {1e3 * hood_r:.1f} in {radii}")
     check(near(linear, -1e3 * belt_y, MM_TOL),
           f"{example}: no drop {-1e3 * belt_y:.1f} mm in {linear}")
-    x_lip = design_value(design, ["spoon lip, ahead of the pulley centre"], "x_lip")
-    y_lip = design_value(design, ["spoon lip height below the pulley centre"], "y_lip")
+    x_lip = design_value(design, ["spoon_lip_x", "spoon lip, ahead of the pulley centre"], "x_lip")
+    y_lip = design_value(design, ["spoon_lip_y", "spoon lip height below the pulley centre"], "y_lip")
     check(near(linear, 1e3 * x_lip, MM_TOL), f"{example}: no x_lip {1e3 * x_lip:.1f} in {linear}")
     check(near(linear, 1e3 * abs(y_lip), MM_TOL),
           f"{example}: no y_lip {1e3 * abs(y_lip):.1f} in {linear}")
     beta = math.degrees(design_value(design, ["spoon lip slope"], "beta_exit"))
     check(near(angles, beta, DEG_TOL), f"{example}: no spoon lip angle {beta:.2f} in {angles}")
-    upper = math.degrees(design_value(design, ["impact plate slope"], "psi_p") if plate else
-                         design_value(design, ["hood lip slope"], "psi_2"))
+    upper = math.degrees(design_value(design, ["impact_plate_slope", "impact plate slope"], "psi_p") if plate else
+                         design_value(design, ["hood_lip_slope", "hood lip slope"], "psi_2"))
     check(near(angles, upper, DEG_TOL), f"{example}: no {deflector} angle {upper:.2f} in {angles}")
 
     title = [e.dxf.text for e in msp.query('TEXT[layer=="TITLE"]')]
