@@ -174,21 +174,21 @@ struct Drawing::Layout {
   std::vector<std::vector<SheetPoint>> block_lines;
 };
 
+bool Drawing::declared(const std::string& layer) const {
+  return std::any_of(layers_.begin(), layers_.end(),
+                     [&](const DrawingLayer& l) { return l.name == layer; });
+}
+
 void Drawing::path(std::string layer, std::vector<DrawPoint> points, bool closed) {
+  // The SVG draws layer by layer: a part on an undeclared layer would be missing from it.
+  CHUTE_REQUIRE(declared(layer), "drawing layer " + layer + " is not declared");
   if (points.size() >= 2)
     paths_.push_back({std::move(layer), std::move(points), closed});
 }
 
 void Drawing::circle(std::string layer, DrawPoint centre, double radius) {
+  CHUTE_REQUIRE(declared(layer), "drawing layer " + layer + " is not declared");
   circles_.push_back({std::move(layer), centre, radius});
-}
-
-const DrawingLayer& Drawing::style(const std::string& layer) const {
-  for (const auto& l : layers_)
-    if (l.name == layer)
-      return l;
-  CHUTE_REQUIRE(false, "drawing layer " + layer + " is not declared");
-  return layers_.front();
 }
 
 namespace {

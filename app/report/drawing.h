@@ -13,7 +13,6 @@
 
 #include "app/report/dxf.h"
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -114,7 +113,7 @@ private:
   std::vector<std::string> notes_;
   struct Layout;
   Layout layout() const;
-  const DrawingLayer& style(const std::string& layer) const;
+  bool declared(const std::string& layer) const;
 };
 
 } // namespace chute::app
