@@ -82,12 +82,13 @@ Drawing chute_drawing(const DesignContext& ctx, const design::HeadChuteDesign& d
   const std::string deflector = plate ? "IMPACT_PLATE" : "HOOD";
   Drawing dw;
   // Layers: fills first (the SVG draws them in this order), outlines over them. Line widths on
-  // the sheet after ISO 128-20: 0.7 mm the designed surfaces, 0.5 mm pulley and belts, 0.35 mm
-  // the side walls and head box, 0.25 mm the stream, 0.18 mm centre lines.
+  // the sheet after ISO 128-20: 0.5 mm the designed surfaces, pulley and belts, 0.35 mm
+  // the side walls and head box, 0.25 mm the stream, 0.18 mm centre lines and the liner bands'
+  // outlines (their grey fill shows the liner).
   const bool lined = ctx.liner_thickness.has_value();
   if (lined) {
-    dw.layer({fmt::format("LINER_{}", deflector), 6, "CONTINUOUS", "#000", 0.25, "", "#c8c8c8"});
-    dw.layer({"LINER_SPOON", 6, "CONTINUOUS", "#000", 0.25, "", "#c8c8c8"});
+    dw.layer({fmt::format("LINER_{}", deflector), 6, "CONTINUOUS", "#000", 0.18, "", "#8c8c8c"});
+    dw.layer({"LINER_SPOON", 6, "CONTINUOUS", "#000", 0.18, "", "#8c8c8c"});
   }
   dw.layer({"SIDE_WALL", 8, "CONTINUOUS", "#555", 0.35, "", "none"});
   dw.layer({"HEAD_BOX", 30, "CONTINUOUS", "#000", 0.35, "", "none"});
@@ -95,8 +96,8 @@ Drawing chute_drawing(const DesignContext& ctx, const design::HeadChuteDesign& d
   dw.layer({"PULLEY", 7, "CONTINUOUS", "#000", 0.5, "", "none"});
   dw.layer({"BELT", 4, "CONTINUOUS", "#000", 0.5, "", "none"});
   dw.layer({"STREAM", 5, "DASHED", "#1f5fbf", 0.25, "3 1.5", "none"});
-  dw.layer({deflector, 1, "CONTINUOUS", "#000", 0.7, "", "none"});
-  dw.layer({"SPOON", 3, "CONTINUOUS", "#000", 0.7, "", "none"});
+  dw.layer({deflector, 1, "CONTINUOUS", "#000", 0.5, "", "none"});
+  dw.layer({"SPOON", 3, "CONTINUOUS", "#000", 0.5, "", "none"});
 
   // Head pulley and belt: the belt's surface (radius R_s) from the tangent point, where the
   // inclined carrying run meets it, over the pulley's face to the horizontal return run.
