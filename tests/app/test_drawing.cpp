@@ -118,6 +118,15 @@ TEST_SUITE("app.drawing") {
     CHECK(dw.scale() == 50.0);
     const std::string svg = dw.svg();
     check_texts(svg);
+    // The sheet writes each dimension's text, tagged with its value.
+    for (std::size_t i = 0; i < dims.size(); ++i) {
+      const std::regex tagged(
+          fmt::format("data-dimension=\"{}\" data-value=\"([-0-9.e+]+)\">([^<]*)<", i));
+      std::smatch m;
+      REQUIRE_MESSAGE(std::regex_search(svg, m, tagged), "dimension " << i);
+      CHECK(std::stod(m[1].str()) == doctest::Approx(expected[i]).epsilon(1e-5));
+      CHECK(m[2].str() == dims[i].text);
+    }
     CHECK(svg.find(">1:50<") != std::string::npos);
     CHECK(svg.find(">HEAD CHUTE: SIDE ELEVATION<") != std::string::npos);
     CHECK(svg.find(">chute 0.0.0 (revision test)<") != std::string::npos);
