@@ -67,6 +67,10 @@ DesignContext design_context(const CaseFile& c) {
   bool liner_known = false;
   for (const auto& l : c.material.liners)
     liner_known = liner_known || l.name == ds.liner;
+  std::optional<double> liner_thickness;
+  for (const auto& [name, t] : c.liner_thicknesses)
+    if (name == ds.liner)
+      liner_thickness = t;
   if (!liner_known)
     throw InputError("design.liner", fmt::format("= '{}' is not in the liners section", ds.liner));
 
@@ -209,6 +213,7 @@ DesignContext design_context(const CaseFile& c) {
   in.impact_plate = ds.impact_plate;
   ctx.ore = ore.name;
   ctx.liner = ds.liner;
+  ctx.liner_thickness = liner_thickness;
   ctx.liner_angle_input = std::move(la);
   ctx.moisture_content = ore.samples[s].moisture_content;
   if (ds.chute_width > belt.belt_width * 1.5 || ds.chute_width < 0.5 * belt.belt_width)
