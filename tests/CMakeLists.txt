@@ -116,7 +116,9 @@ if(NOT CHUTE_SANITIZE)
                    -DEXAMPLE05=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/calibrate_small
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/calibration/check_calibrate.cmake)
-  set_tests_properties(cli:calibrate_small PROPERTIES LABELS "cli" TIMEOUT 300)
+  set_tests_properties(cli:calibrate_small PROPERTIES LABELS "cli" TIMEOUT 300
+                                                      FIXTURES_SETUP html_reports)
+  add_subdirectory(browser) # its reports in headless chromium
 endif()
 # ---- chute simulate / export liggghts (the case file's dem section) ----
 # The malformed dem corpus: each file is tests/cases/dem/malformed_dem_base.yaml with one defect;
@@ -394,7 +396,7 @@ foreach(case ${example_cases})
            COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCASE=${case}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/examples/${example}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/examples/run_example.cmake)
-  set_tests_properties(example:${example} PROPERTIES LABELS example)
+  set_tests_properties(example:${example} PROPERTIES LABELS example FIXTURES_SETUP html_reports)
 endforeach()
 
 set(CHUTE_TEST_LIBS chute_design)
