@@ -2,6 +2,7 @@
 
 #include "core/errors.h"
 #include "core/partial_files.h"
+#include "dem/io/paraview_script.h"
 #include "dem/io/time_series.h"
 #include "dem/io/vtk.h"
 #include "dem/parallel/communicator.h"
@@ -134,6 +135,9 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
         pvd.emplace(out_dir / "particles.pvd");
       summary.files.emplace_back("particles.pvd");
     }
+    // A 3-D look without writing code: the ParaView script finds the files beside it.
+    if (!setup.meshes.empty() || setup.output.vtk_interval > 0.0)
+      summary.files.push_back(write_paraview_script(out_dir));
   }
   const double series_every =
       setup.output.series_interval > 0.0 ? setup.output.series_interval : 100.0 * dt;

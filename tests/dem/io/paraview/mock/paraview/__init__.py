@@ -1,0 +1,1 @@
+# A stand-in for ParaView's Python package: see simple.py.
