@@ -12,7 +12,7 @@ foreach(needed "text \"leaves the right edge\" leaves the SVG"
                "text \"cut by the frame\" is cut by its clip path"
                "an empty plot"
                "print: table \"a_table_cell"
-               "console: an error logged by the page"
+               "console: an error logged by the page" "no title or no <h1> heading"
                "screenshot ${OUT}/defects.png")
   string(FIND "${out}" "${needed}" at)
   if(at LESS 0)

@@ -6,13 +6,14 @@
 For each report, in chromium's own layout engine (the DevTools protocol over
 --remote-debugging-pipe, python3 standard library only):
 
-  * the page loads and logs no console error, uncaught exception or failed resource;
+  * the page loads, has a title and an <h1>, and logs no console error, uncaught exception or
+    failed resource;
   * every <text> of every inline <svg> lies inside that SVG's viewport, and inside the clip
     rectangle of any clip-path around it (clipped text is lost text);
   * no two <text> elements of one SVG overlap: their boxes (getBoundingClientRect, the glyph
     cells at the font's ascent and descent) may touch or share up to OVERLAP_TOLERANCE_PX in
-    either direction, as stacked lines and neighbouring tick labels do; a larger intersection in
-    both directions is an overlap;
+    either direction; a larger intersection in both directions is an overlap (the tolerance
+    is a margin for sub-pixel font rounding: no two texts of today's reports intersect at all);
   * every SVG draws data: at least one polyline, path, polygon, line, circle, ellipse or rect (the
     white background excepted) with non-empty geometry inside the plot's clip rectangle when the
     SVG has one, anywhere in the SVG otherwise;
@@ -129,6 +130,9 @@ CHECK_JS = r"""
       problems.push(name + ': an empty plot (' + shapes.length + ' shapes, none with geometry' +
                     (plotArea ? ' inside the plot frame)' : ')'));
   });
+  const h1 = document.querySelector('h1');
+  if (!document.title.trim() || !h1 || !h1.textContent.trim())
+    problems.push('the page has no title or no <h1> heading: it did not render as a report');
   return {problems: problems, svgs: svgs.length,
           texts: svgs.reduce((n, s) => n + s.querySelectorAll('text').length, 0)};
 })()
@@ -315,7 +319,8 @@ def check_report(browser, report, png):
     metrics = browser.call("Page.getLayoutMetrics")
     height = int(min(MAX_SCREENSHOT_HEIGHT_PX, max(900, metrics["cssContentSize"]["height"])))
     set_viewport(browser, SCREEN_WIDTH_PX, height)
-    shot = browser.call("Page.captureScreenshot", {"format": "png"})
+    # optimizeForSpeed: a faster PNG encoder (larger files); a tall page takes seconds otherwise.
+    shot = browser.call("Page.captureScreenshot", {"format": "png", "optimizeForSpeed": True})
     png.write_bytes(base64.b64decode(shot["data"]))
     browser.call("Emulation.setEmulatedMedia", {"media": "print"})
     set_viewport(browser, PRINT_WIDTH_PX, 1000)
@@ -351,6 +356,7 @@ def main():
     browser = None
     failed = 0
     for report in args.reports:
+        started = time.monotonic()
         for attempt in (1, 2):
             try:
                 if browser is None:
@@ -370,7 +376,9 @@ def main():
             for p in problems:
                 print("FAIL: %s: %s" % (report, p))
         verdict = "bad " if problems else "ok  "
-        print("%s %s (%s), screenshot %s" % (verdict, report, counts, shot_names[report]))
+        print("%s %s (%s, %.1f s), screenshot %s" % (verdict, report, counts,
+                                                     time.monotonic() - started,
+                                                     shot_names[report]))
     if browser is not None:
         browser.close()
     print("%d passed, %d failed" % (len(args.reports) - failed, failed))
