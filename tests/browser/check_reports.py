@@ -310,7 +310,9 @@ def check_report(browser, report, png):
     browser.events.clear()
     browser.call("Emulation.setEmulatedMedia", {"media": "screen"})
     set_viewport(browser, SCREEN_WIDTH_PX, 900)
-    browser.call("Page.navigate", {"url": report.resolve().as_uri()})
+    navigated = browser.call("Page.navigate", {"url": report.resolve().as_uri()})
+    if navigated.get("errorText"):
+        return ["chromium cannot open it: %s" % navigated["errorText"]], "not loaded"
     browser.wait_for_event("Page.loadEventFired")
     browser.evaluate("document.fonts.ready.then(() => true)")
     measured = browser.evaluate(CHECK_JS)
