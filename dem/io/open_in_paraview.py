@@ -17,12 +17,30 @@ import sys
 
 import paraview.simple as pv
 
-# The folder of the run: this script's own; the working folder when ParaView does not say
-# (an older paraview --script).
-try:
-    RUN = os.path.dirname(os.path.abspath(__file__))
-except NameError:
-    RUN = os.getcwd()
+
+
+def run_folder():
+    """The folder of the run: this script's own. pvpython and pvbatch set __file__; the ParaView
+    window's --script does not (5.11), so its command line is read (Linux); else the working
+    folder."""
+    try:
+        return os.path.dirname(os.path.abspath(__file__))
+    except NameError:
+        pass
+    try:
+        with open("/proc/self/cmdline", "rb") as f:
+            args = f.read().decode("utf-8", "replace").split("\0")
+        for k, arg in enumerate(args):
+            script = arg[len("--script="):] if arg.startswith("--script=") else (
+                args[k + 1] if arg == "--script" and k + 1 < len(args) else None)
+            if script and os.path.isfile(script):
+                return os.path.dirname(os.path.abspath(script))
+    except OSError:
+        pass
+    return os.getcwd()
+
+
+RUN = run_folder()
 
 # Parts seen through: they stand across the line of sight of the side view.
 SEE_THROUGH = ("side_wall", "skirt")
@@ -126,9 +144,10 @@ if particles_file:
     particles = pv.PVDReader(registrationName="particles", FileName=particles_file)
     times = list(particles.TimestepValues or [])
     last = times[-1] if times else 0.0
-    scene = pv.GetAnimationScene()
-    scene.UpdateAnimationUsingDataTimeSteps()
-    scene.AnimationTime = last
+    # The last snapshot, set on the time keeper: setting the animation scene's time from a
+    # --script hangs the ParaView 5.11 window (seen under Xvfb); the window steps through the
+    # data's time steps by itself.
+    pv.GetTimeKeeper().Time = last
     particles.UpdatePipeline(last)
     # Spheres of the particle's radius: the glyph sphere has diameter 1, scaled by 2 R.
     spheres = pv.Glyph(registrationName="particles as spheres", Input=particles, GlyphType="Sphere")

@@ -4,7 +4,8 @@
 
     check_paraview_script.py RUN_DIR                 against the mock paraview.simple (mock/)
     check_paraview_script.py RUN_DIR --pvbatch PNG   in Debian's ParaView: xvfb-run -a pvbatch,
-                                                     writing the picture PNG
+                                                     writing the picture PNG, and the ParaView
+                                                     window (paraview --script --exit)
 
 Both run the script from another working folder, so it must find the files beside itself.
 The mock run checks what the script asked of ParaView against the files, with the expected
@@ -19,7 +20,7 @@ values computed here from the files themselves (vtk_xml.py):
     last snapshot's time;
   * a side view with y up (the chute frame's), fitted to the scene; the screenshot asked for.
 The ParaView run checks that pvbatch ends with exit 0 and writes a picture of the asked size
-that is not blank. Exit 0 when every check holds, 1 otherwise, naming the check.
+that is not blank, and that the ParaView window runs the script without an error or a hang. Exit 0 when every check holds, 1 otherwise, naming the check.
 """
 
 import json
@@ -180,6 +181,20 @@ def pvbatch_run(run, png):
     check((width, height) == (1200, 800), "picture %d x %d, asked 1200 x 800" % (width, height))
     check(distinct > 50, "a blank picture (%d distinct byte values)" % distinct)
     print("ParaView picture: %s" % png)
+    # The ParaView window: paraview --script=... --exit runs the script and ends, from another
+    # folder (the window sets no __file__, so the script reads its command line). A hang here
+    # is how setting the animation scene's time failed in 5.11.
+    gui = shutil.which("paraview")
+    if gui:
+        with tempfile.TemporaryDirectory() as elsewhere:
+            try:
+                p = subprocess.run([xvfb, "-a", "-s", "-screen 0 1920x1200x24", gui,
+                                    "--script=" + str(run / "open_in_paraview.py"), "--exit"],
+                                   cwd=elsewhere, capture_output=True, text=True, timeout=180)
+                check(p.returncode == 0 and "Traceback" not in p.stdout + p.stderr,
+                      "paraview --script: exit %d\n%s" % (p.returncode, p.stderr[-3000:]))
+            except subprocess.TimeoutExpired:
+                check(False, "paraview --script did not end within 180 s")
 
 
 def main():

@@ -233,21 +233,18 @@ def LoadPalette(name):
     RECORD["palette"] = name
 
 
-class AnimationScene(Proxy):
-    def UpdateAnimationUsingDataTimeSteps(self):
-        self.props["data_time_steps"] = True
-
+class TimeKeeper(Proxy):
     def __setattr__(self, key, value):
         super().__setattr__(key, value)
-        if key == "AnimationTime":
+        if key == "Time":
             RECORD["animation_time"] = value
 
 
-_SCENE = AnimationScene("AnimationScene")
+_TIME_KEEPER = TimeKeeper("TimeKeeper")
 
 
-def GetAnimationScene():
-    return _SCENE
+def GetTimeKeeper():
+    return _TIME_KEEPER
 
 
 def Render(view=None):
