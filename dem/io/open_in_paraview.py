@@ -61,7 +61,8 @@ def part_names(vtp):
         head = f.read(8192).decode("utf-8", "replace")
     comment = re.search(r"<!--(.*?)-->", head, re.S)
     names = {}
-    for index, name in re.findall(r"(\d+): ([^;]+?)\s*(?=;|$)", comment.group(1) if comment else ""):
+    text = comment.group(1) if comment else ""
+    for index, name in re.findall(r"(\d+): ([^;]+?)\s*(?=;|$)", text):
         names[int(index)] = name.strip()
     return names
 
@@ -90,11 +91,12 @@ def scalar_bar(lut, title, x):
 walls_file = in_run("liner_loads.vtp") or in_run("walls.vtp")
 particles_file = in_run("particles.pvd")
 if not walls_file and not particles_file:
-    raise SystemExit("open_in_paraview.py: no liner_loads.vtp, walls.vtp or particles.pvd in " + RUN)
+    raise SystemExit("open_in_paraview.py: no liner_loads.vtp, walls.vtp or particles.pvd in "
+                     + RUN)
 
 if walls_file:
     walls = pv.XMLPolyDataReader(registrationName=os.path.basename(walls_file),
-                              FileName=[walls_file])
+                                 FileName=[walls_file])
     by_pressure = os.path.basename(walls_file) == "liner_loads.vtp"
     names = part_names(walls_file)
     colour_array = "part"
@@ -150,7 +152,8 @@ if particles_file:
     pv.GetTimeKeeper().Time = last
     particles.UpdatePipeline(last)
     # Spheres of the particle's radius: the glyph sphere has diameter 1, scaled by 2 R.
-    spheres = pv.Glyph(registrationName="particles as spheres", Input=particles, GlyphType="Sphere")
+    spheres = pv.Glyph(registrationName="particles as spheres", Input=particles,
+                       GlyphType="Sphere")
     spheres.ScaleArray = ["POINTS", "radius"]
     spheres.ScaleFactor = 2.0
     spheres.OrientationArray = ["POINTS", "No orientation array"]

@@ -20,13 +20,15 @@ values computed here from the files themselves (vtk_xml.py):
     last snapshot's time;
   * a side view with y up (the chute frame's), fitted to the scene; the screenshot asked for.
 The ParaView run checks that pvbatch ends with exit 0 and writes a picture of the asked size
-that is not blank, and that the ParaView window runs the script without an error or a hang. Exit 0 when every check holds, 1 otherwise, naming the check.
+that is not blank, and that the ParaView window runs the script without an error or a hang.
+Exit 0 when every check holds, 1 otherwise, naming the check.
 """
 
 import json
 import math
 import os
 import pathlib
+import re
 import shutil
 import struct
 import subprocess
@@ -74,7 +76,7 @@ def mock_run(run):
         check(str(walls_file) in opened, "the walls %s are not opened" % walls_file.name)
         walls = vtk_xml.read(walls_file)
         parts = {int(i): n.strip() for i, n in
-                 __import__("re").findall(r"(\d+): ([^;]+)", walls["comment"])}
+                 re.findall(r"(\d+): ([^;]+)", walls["comment"])}
         check(parts, "%s names no parts in its comment" % walls_file.name)
         thresholds = [s for s in sources if s["kind"] == "Threshold"]
         check(len(thresholds) == len(parts), "%d thresholds for %d parts"
