@@ -11,6 +11,7 @@ foreach(needed "text \"leaves the right edge\" leaves the SVG"
                "text \"first label\" overlaps \"second label\""
                "text \"cut by the frame\" is cut by its clip path"
                "an empty plot"
+               "HTML text cut off: <p> \"a_caption_cut_off_by_its_box\""
                "print: table \"a_table_cell"
                "console: an error logged by the page" "no title or no <h1> heading"
                "screenshot ${OUT}/defects.png")

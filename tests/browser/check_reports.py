@@ -10,6 +10,7 @@ For each report, in chromium's own layout engine (the DevTools protocol over
     failed resource;
   * every <text> of every inline <svg> lies inside that SVG's viewport, and inside the clip
     rectangle of any clip-path around it (clipped text is lost text);
+  * no HTML element that hides its overflow (overflow hidden or clip) has more content than room;
   * no two <text> elements of one SVG overlap: their boxes (getBoundingClientRect, the glyph
     cells at the font's ascent and descent) may touch or share up to OVERLAP_TOLERANCE_PX in
     either direction; a larger intersection in both directions is an overlap (the tolerance
@@ -129,6 +130,16 @@ CHECK_JS = r"""
     if (drawn.length === 0)
       problems.push(name + ': an empty plot (' + shapes.length + ' shapes, none with geometry' +
                     (plotArea ? ' inside the plot frame)' : ')'));
+  });
+  // HTML text cut off by a box that hides its overflow (a table cell, a caption, a warning).
+  document.querySelectorAll('body *:not(svg):not(svg *)').forEach(e => {
+    const style = getComputedStyle(e);
+    const hides = (o) => o === 'hidden' || o === 'clip';
+    if ((hides(style.overflowX) && e.scrollWidth > e.clientWidth + 1) ||
+        (hides(style.overflowY) && e.scrollHeight > e.clientHeight + 1))
+      problems.push('HTML text cut off: <' + e.tagName.toLowerCase() + '> ' +
+                    shown(e.textContent.trim()) + ' needs ' + e.scrollWidth + ' x ' +
+                    e.scrollHeight + ' px, shows ' + e.clientWidth + ' x ' + e.clientHeight);
   });
   const h1 = document.querySelector('h1');
   if (!document.title.trim() || !h1 || !h1.textContent.trim())
