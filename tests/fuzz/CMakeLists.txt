@@ -43,5 +43,10 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 file(GLOB dem_sources ${chute_root}/dem/*.cpp ${chute_root}/dem/contact/*.cpp
      ${chute_root}/dem/neighbour/*.cpp ${chute_root}/dem/wall/*.cpp ${chute_root}/dem/io/*.cpp
      ${chute_root}/dem/insertion/*.cpp ${chute_root}/dem/parallel/*.cpp ${chute_root}/core/*.cpp)
-chute_fuzz_target(fuzz_checkpoint_reader fuzz_checkpoint_reader.cpp ${dem_sources})
+# The ParaView script built in as text, as dem/io/CMakeLists.txt does.
+file(READ ${chute_root}/dem/io/open_in_paraview.py PARAVIEW_SCRIPT)
+configure_file(${chute_root}/dem/io/paraview_script.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/paraview_script.cpp @ONLY)
+chute_fuzz_target(fuzz_checkpoint_reader fuzz_checkpoint_reader.cpp ${dem_sources}
+                  ${CMAKE_CURRENT_BINARY_DIR}/paraview_script.cpp)
 target_link_libraries(fuzz_checkpoint_reader PRIVATE MPI::MPI_CXX)
