@@ -2,6 +2,7 @@
 
 #include "app/report/svg_plot.h"
 #include "core/errors.h"
+#include "core/xml_escape.h"
 
 #include <fmt/format.h>
 
@@ -67,29 +68,6 @@ struct DrawnDimension {
 
 std::string number(double v) {
   return fmt::format("{:.2f}", v == 0.0 ? 0.0 : v);
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-    case '&':
-      out += "&amp;";
-      break;
-    case '<':
-      out += "&lt;";
-      break;
-    case '>':
-      out += "&gt;";
-      break;
-    case '"':
-      out += "&quot;";
-      break;
-    default:
-      out += c;
-    }
-  }
-  return out;
 }
 
 // DXF R12 text is code page text: degree and diameter signs as %%d and %%c, other non-ASCII
@@ -602,7 +580,7 @@ std::string Drawing::svg() const {
             : fmt::format("x=\"{}\" y=\"{}\"", number(t.x), number(t.y));
     return fmt::format("<text {} font-size=\"{}\" text-anchor=\"{}\"{}{}>{}</text>\n", place,
                        t.size, anchor, t.bold ? " font-weight=\"bold\"" : "", extra,
-                       escape(t.text));
+                       xml_escape(t.text));
   };
   s += "<g data-layer=\"DIMENSIONS\" stroke=\"#000\" stroke-width=\"0.18\" fill=\"none\">\n";
   for (std::size_t i = 0; i < L.dimensions.size(); ++i) {
