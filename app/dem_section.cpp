@@ -337,9 +337,8 @@ std::optional<CalibratedMaterials> read_dem_calibration(const YamlNode& dem_node
                                        angle ? "90 deg" : "1000 kg/m^2"));
       }
       item.required("status").choice({"met", "not met", "out of reach"});
-      m.targets.push_back({name, item.required("measured").text(),
-                           item.required("achieved").text(), item.required("tolerance").text(),
-                           item.required("status").text()});
+      m.targets.push_back({name, item.required("measured").text(), item.required("achieved").text(),
+                           item.required("tolerance").text(), item.required("status").text()});
     }
   return m;
 }

@@ -26,7 +26,8 @@ std::size_t select_sample(const design::Ore& ore, std::optional<double> moisture
   if (moisture_content) {
     std::string tested;
     for (const auto& sample : ore.samples)
-      tested += fmt::format("{}{:.4g} %", tested.empty() ? "" : ", ", 100 * sample.moisture_content);
+      tested +=
+          fmt::format("{}{:.4g} %", tested.empty() ? "" : ", ", 100 * sample.moisture_content);
     throw InputError(key, fmt::format("= {:.4g} % matches no sample of ore '{}' (its "
                                       "{}.samples[].moisture_content: {})",
                                       100 * *moisture_content, ore.name, ore.key, tested));
