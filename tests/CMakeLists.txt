@@ -153,15 +153,17 @@ endforeach()
 # sanitizer build, where each run is several times slower, samples 120.
 find_program(CHUTE_PYTHON3 python3)
 if(CHUTE_PYTHON3)
+  # Under the sanitizers a mesh of the designed chute and verify --quick take longer than the
+  # corpus' 20 s per case: those targets run in the Release build only.
   if(CHUTE_SANITIZE)
-    set(corpus_cases 120)
+    set(corpus_args --cases 120 --skip mesh,verify)
   else()
-    set(corpus_cases 700)
+    set(corpus_args --cases 700)
   endif()
   add_test(NAME cli:malformed_corpus
            COMMAND ${CHUTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/malformed_corpus.py
                    $<TARGET_FILE:chute> ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/malformed_corpus --cases ${corpus_cases})
+                   ${CMAKE_CURRENT_BINARY_DIR}/malformed_corpus ${corpus_args})
   set_tests_properties(cli:malformed_corpus PROPERTIES LABELS "unit;cli" TIMEOUT 300
                        SKIP_RETURN_CODE 77)
 endif()

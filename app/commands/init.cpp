@@ -175,7 +175,8 @@ const char* const library_ore = R"(ores:                         # one item per 
 const char* const liners =
     R"(# The liners the ore was tested on (ceramic at its installed 70 deg, uhmwpe, steel_400, and
 # belt_rubber, the belt's top cover). Each item: name (what wall_tests refer to), description,
-# roughness_ra (length, R_a) and optionally installed_angle (angle the liner is laid at).
+# roughness_ra (length, R_a), optionally installed_angle (angle the liner is laid at, 0-90 deg)
+# and thickness (the liner plate, 0-300 mm; the drawing shows it behind the wear face).
 liners: {include: @LIB@/liners.yaml}
 )";
 

@@ -818,9 +818,11 @@ Report trajectory_report(const DesignContext& ctx, const design::PulleyDischarge
   rep.files.emplace_back("trajectory.svg", draw.render(900, 720));
   rep.captions.emplace_back("trajectory.svg", "The stream leaving the head pulley, to scale");
   rep.html_title = summary.title;
-  rep.summary.push_back(
-      fmt::format("{}: the centroid leaves at {:.1f} deg from top dead centre at {:.2f} m/s",
-                  design::name_of(dis.status), dis.centroid.theta_d / deg, dis.centroid.V_d));
+  rep.summary.push_back(fmt::format(
+      "{}: the centroid leaves at {:.1f} deg from top dead centre at {:.2f} m/s",
+      design::name_of(dis.status),
+      std::abs(dis.centroid.theta_d) < 5e-4 ? 0.0 : dis.centroid.theta_d / deg, // no "-0.0"
+      dis.centroid.V_d));
   rep.tables = {summary, path};
   rep.extra_json["discharge"] = summary_json(q);
   rep.warnings = ctx.notes;

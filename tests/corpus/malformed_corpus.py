@@ -550,6 +550,7 @@ def main():
     ap.add_argument("--timeout", type=float, default=20.0, help="seconds per case")
     ap.add_argument("--report", help="write every case's verdict here (JSON)")
     ap.add_argument("--only", help="targets to run, comma-separated (default all)")
+    ap.add_argument("--skip", help="targets not to run, comma-separated")
     a = ap.parse_args()
 
     rng = random.Random(a.seed)
@@ -559,6 +560,9 @@ def main():
     if a.only:
         keep = set(a.only.split(","))
         by_target = {k: v for k, v in by_target.items() if k in keep}
+    if a.skip:
+        drop = set(a.skip.split(","))
+        by_target = {k: v for k, v in by_target.items() if k not in drop}
     total = sum(len(v) for v in by_target.values())
     cases = [m for v in by_target.values() for m in v] if a.all else sample(by_target, a.cases, rng)
     commands = {name: (command, case_rel) for name, command, case_rel, _ in TARGETS}
