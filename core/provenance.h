@@ -1,6 +1,6 @@
 #pragma once
-// Provenance tags (analytical-models.md §0.1). Every number a report prints carries one, so a
-// reader can tell established results from this project's derivations.
+// Provenance tags (docs/models.md, opening paragraph). Every number a report prints carries one, so
+// a reader can tell established results from this project's derivations.
 
 #include <string_view>
 

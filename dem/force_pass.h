@@ -23,7 +23,8 @@ struct ContactCounts {
   std::size_t wall = 0; ///< particle-wall contacts that exert a force
 };
 
-/// Kinematics of the pair (i, j) at centre distance r along d = x_i − x_j (dem-models.md §0, §1.3).
+/// Kinematics of the pair (i, j) at centre distance r along d = x_i − x_j (docs/dem/contact-laws.md
+/// §0, §3.2).
 CHUTE_DEM_HOT ContactGeometry pair_geometry(const ParticleStore& p, std::size_t i, std::size_t j,
                                             const Vec3& d, double r, double dt) {
   ContactGeometry g;

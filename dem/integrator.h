@@ -1,6 +1,7 @@
 #pragma once
-// Velocity Verlet for translation and rotation of the owned particles (dem-models.md §1.9): a half
-// kick with the old forces, a drift, new forces, a half kick. Spheres: I = (2/5) m R².
+// Velocity Verlet for translation and rotation of the owned particles (docs/dem/solver.md, Time
+// integration): a half kick with the old forces, a drift, new forces, a half kick. Spheres: I =
+// (2/5) m R².
 
 #include "dem/particles.h"
 

@@ -38,7 +38,7 @@ target_link_libraries(chute_design PRIVATE
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 
-# Impact plate, flow-round zone, build-up and rock boxes (analytical-models.md §4.4-4.7, §5).
+# Impact plate, flow-round zone, build-up and rock boxes (docs/models.md §4.4-4.7, §5).
 target_sources(chute_design PRIVATE
   impact/impact_plate.cpp
   impact/flow_round.cpp

@@ -1,8 +1,8 @@
 #pragma once
 // What a contact law sees of one contact (particle-particle or particle-wall), computed once per
-// pair by the pair or wall routine, and what it returns. Conventions: docs/models.md §6.0 and
-// ../shared/reference/dem-models.md §0 — the normal n points from the partner j (or the wall)
-// towards particle i; delta_n > 0 means the surfaces overlap; forces are those on i.
+// pair by the pair or wall routine, and what it returns. Conventions: docs/dem/contact-laws.md §0 —
+// the normal n points from the partner j (or the wall) towards particle i; delta_n > 0 means the
+// surfaces overlap; forces are those on i.
 
 #include "dem/vec3.h"
 
@@ -31,8 +31,8 @@ struct ContactGeometry {
   bool touching() const { return delta_n > 0.0; }
 };
 
-/// The outcome of one contact evaluation. Torques follow dem-models.md §1.4 (tangential) and §1.8
-/// (rolling); liquid moves only when a bridge ruptures (§3.7) and is a volume [m³].
+/// The outcome of one contact evaluation. Torques follow docs/dem/contact-laws.md §3.2 (tangential)
+/// and §3.3 (rolling); liquid moves only when a bridge ruptures (§3.5) and is a volume [m³].
 struct ContactForce {
   Vec3 force;               ///< on i; j receives −force [N]
   Vec3 torque_i;            ///< on i [N m]

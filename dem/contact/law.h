@@ -1,10 +1,10 @@
 #pragma once
 // A contact law composed at compile time from a normal model, Mindlin tangential friction, a
 // cohesion term and a rolling-resistance model (style-anchors §3.4). evaluate() calls the slots
-// in a fixed order: normal → cohesion → tangential → rolling (dem-models.md §0), and applies the
-// project's reset rule: a contact that is neither touching nor held by a live liquid bridge
-// returns ContactForce{} (active = false) with its whole history zeroed. A rupture step is the one
-// exception: it also returns the liquid moved (liquid_to_i/j), still with active = false.
+// in a fixed order: normal → cohesion → tangential → rolling (docs/dem/contact-laws.md §0), and
+// applies the project's reset rule: a contact that is neither touching nor held by a live liquid
+// bridge returns ContactForce{} (active = false) with its whole history zeroed. A rupture step is
+// the one exception: it also returns the liquid moved (liquid_to_i/j), still with active = false.
 //
 // History layout (history_size doubles, zero for a new contact):
 //   [normal | tangential ξ (3) | cohesion | rolling]
@@ -135,7 +135,8 @@ template <NormalSlot N, CohesionSlot C = NoCohesion, RollingSlot R = NoRolling> 
     return out;
   }
 
-  /// Undamped impact duration of the normal model (dem-models.md §5.1) for the time-step check.
+  /// Undamped impact duration of the normal model (docs/dem/contact-laws.md §3.1) for the time-step
+  /// check.
   static double collision_time(const Params& p, double m_star, double R_star, double v_impact) {
     return N::collision_time(p.normal, m_star, R_star, v_impact);
   }

@@ -1,6 +1,6 @@
 #pragma once
-// Mixing rules shared by the normal models (dem-models.md §1.1, §1.2) and the contact-duration
-// estimate (§5.1). Free functions, evaluated once per species pair at set-up.
+// Mixing rules shared by the normal models (docs/dem/contact-laws.md §3.1) and the contact-duration
+// estimate (same section). Free functions, evaluated once per species pair at set-up.
 
 #include "dem/contact/properties.h"
 

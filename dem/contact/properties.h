@@ -2,8 +2,8 @@
 // The physical properties a case file gives, before mixing: per species (particles and wall
 // liners), per species pair, and global liquid and option settings. Contact laws mix them into
 // their own per-pair parameters once at set-up (contact/params.h). Names follow the seed
-// nomenclature; the LIGGGHTS property each maps to is given for the export (dem-models.md §1.6,
-// §3.9, §4.2).
+// nomenclature; the LIGGGHTS property each maps to is given for the export
+// (docs/dem/output-and-export.md §6.2).
 
 #include <cstddef>
 #include <string>
@@ -28,13 +28,13 @@ struct Interaction {
   double friction = 0.5;                ///< μ [-] (coefficientFriction)
   double rolling_friction = 0.0;        ///< μ_r [-] (coefficientRollingFriction)
   double cohesion_energy_density = 0.0; ///< k: Ω_CED (pairs) or Ω_AED (walls) [J/m³]
-  // EEPA (dem-models.md §4.2)
+  // EEPA (docs/dem/contact-laws.md §3.7)
   double unloading_stiffness_ratio = 1.0; ///< k_2/k_1 >= 1 (UnloadingStiffness)
   double pull_off_force = 0.0;            ///< f_o [N], negative = attractive (pullOffForce)
   double surface_energy = 0.0;            ///< Δγ [J/m²] (surfaceEnergy)
 };
 
-/// Global liquid-bridge (Easo) settings (dem-models.md §3.9).
+/// Global liquid-bridge (Easo) settings (docs/dem/contact-laws.md §3.5).
 struct LiquidBridge {
   double surface_tension = 0.072;     ///< γ [N/m]
   double viscosity = 1.0e-3;          ///< μ_f [Pa s]
@@ -48,7 +48,7 @@ struct EepaExponents {
   double adhesion = 1.5; ///< x (adhesionExponent)
 };
 
-/// Switches that mirror LIGGGHTS' model options (dem-models.md §8.2).
+/// Switches that mirror LIGGGHTS' model options (docs/dem/contact-laws.md §2).
 struct ContactOptions {
   bool limit_force = false;       ///< clip F_n >= 0 (no tensile damping); EEPA: on in LIGGGHTS
   bool tangential_damping = true; ///< dashpot on the tangential spring
@@ -76,9 +76,9 @@ struct ContactProperties {
 
 namespace chute::dem {
 
-/// The contact law a case chooses (dem-models.md §8.1): one normal model, one cohesion term (or the
-/// SJKR + Easo sum the research used), one rolling-resistance model. The tangential model is always
-/// Mindlin with history and a Coulomb limit.
+/// The contact law a case chooses (docs/dem/contact-laws.md §4): one normal model, one cohesion
+/// term (or the SJKR + Easo sum the research used), one rolling-resistance model. The tangential
+/// model is always Mindlin with history and a Coulomb limit.
 enum class NormalModel { hertz, eepa };
 enum class CohesionModel { none, sjkr, sjkr2, easo, sjkr_easo };
 enum class RollingModel { none, cdt, epsd2 };

@@ -1,8 +1,8 @@
 #pragma once
-// The time step (dem-models.md §7.1, project decision: the exact Rayleigh expression with a safety
-// fraction, and walls checked): Δt from the Rayleigh time of the smallest particle, checked
-// against the shortest Hertz contact time of every particle-particle and particle-wall pairing
-// in the run.
+// The time step (docs/dem/insertion-and-time-step.md §4, project decision: the exact Rayleigh
+// expression with a safety fraction, and walls checked): Δt from the Rayleigh time of the smallest
+// particle, checked against the shortest Hertz contact time of every particle-particle and
+// particle-wall pairing in the run.
 
 #include "dem/setup.h"
 

@@ -104,7 +104,8 @@ void check_sizes(const std::vector<SizeClass>& sizes, const std::string& key) {
     throw InputError(key, fmt::format("mass fractions sum to {:.6g} (expected 1)", sum));
 }
 
-/// Rayleigh time of a sphere (dem-models.md §7.1): π R √(ρ/G) / (0.1631 ν + 0.8766).
+/// Rayleigh time of a sphere (docs/dem/insertion-and-time-step.md §4): π R √(ρ/G) / (0.1631 ν +
+/// 0.8766).
 double rayleigh_time(const Material& m, double R) {
   const double G = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
   return std::numbers::pi * R * std::sqrt(m.density / G) / (0.1631 * m.poisson_ratio + 0.8766);
@@ -422,7 +423,8 @@ LiggghtsModel liggghts_model(const ContactModelSpec& spec, const ContactOptions&
     cohesion = wall ? nullptr : "easo/capillary/viscous";
     break;
   case CohesionModel::sjkr_easo:
-    // One cohesion model per style in LIGGGHTS (dem-models.md §2.5): the nearest is SJKR.
+    // One cohesion model per style in LIGGGHTS (docs/dem/output-and-export.md §6.5): the nearest is
+    // SJKR.
     cohesion = "sjkr";
     m.exact = false;
     break;
@@ -476,7 +478,7 @@ LiggghtsExport write_liggghts_case(const SimulationSetup& s, const fs::path& dir
                                         "rayleigh time to derive it from)");
     dt = s.rayleigh_fraction * rayleigh;
     dt_note = fmt::format("{} x the Rayleigh time {:.6g} s of the finest particles "
-                          "(dem-models.md §7.1)",
+                          "(docs/dem/output-and-export.md §6.3)",
                           s.rayleigh_fraction, rayleigh);
   }
   const double skin = s.skin > 0.0 ? s.skin : (inserts ? 0.4 * smallest_radius : 1e-3);
@@ -504,7 +506,8 @@ LiggghtsExport write_liggghts_case(const SimulationSetup& s, const fs::path& dir
   const LiggghtsModel wall = liggghts_model(s.model, p.options, true);
   if (!pair.exact)
     warn("cohesion SJKR + Easo has no LIGGGHTS equivalent (one cohesion model per pair style, "
-         "dem-models.md §2.5); exported as SJKR alone, the liquid bridge is left out");
+         "docs/dem/output-and-export.md §6.5); exported as SJKR alone, the liquid bridge is left "
+         "out");
   if (s.model.cohesion == CohesionModel::easo && (!s.meshes.empty() || !s.planes.empty()))
     warn("easo/capillary/viscous acts between particles only in LIGGGHTS (dry walls); the walls "
          "get no liquid bridge");
@@ -757,10 +760,11 @@ LiggghtsExport write_liggghts_case(const SimulationSetup& s, const fs::path& dir
     easo += scalar("m_lmin", "minSeparationDistanceRatio", num(p.liquid.min_separation_ratio));
     easo += scalar("m_lmax", "maxSeparationDistanceRatio", num(p.liquid.max_separation_ratio));
     // A volume fraction of the solid volume: LIGGGHTS' code reads it so, its doc says percent
-    // (dem-models.md §3.2).
+    // (docs/dem/output-and-export.md §6.2).
     easo += scalar("m_s0", "surfaceLiquidContentInitial", num(s0));
     if (!pair.exact) {
-      materials += "# Easo liquid bridge (dem-models.md §3.9): not used by the SJKR export above; "
+      materials += "# Easo liquid bridge (docs/dem/output-and-export.md §6.2): not used by the "
+                   "SJKR export above; "
                    "kept for\n# a switch to cohesion easo/capillary/viscous by hand.\n";
       std::string commented;
       for (std::size_t a = 0, b = 0; a < easo.size(); a = b + 1) {
@@ -769,13 +773,15 @@ LiggghtsExport write_liggghts_case(const SimulationSetup& s, const fs::path& dir
       }
       materials += commented;
     } else {
-      materials += "# Easo liquid bridge (dem-models.md §3.9), contact angles in degrees\n";
+      materials +=
+          "# Easo liquid bridge (docs/dem/output-and-export.md §6.2), contact angles in degrees\n";
       materials += easo;
     }
   }
   if (s.model.normal == NormalModel::eepa) {
-    materials += "# EEPA (LIGGGHTS model edinburgh, dem-models.md §4.2); fixKc off, so the "
-                 "adhesion stiffness\n# table is not read but must exist\n";
+    materials +=
+        "# EEPA (LIGGGHTS model edinburgh, docs/dem/contact-laws.md §3.7); fixKc off, so the "
+        "adhesion stiffness\n# table is not read but must exist\n";
     materials += per_pair("m_k2k1", "UnloadingStiffness", p,
                           [](const Interaction& x) { return x.unloading_stiffness_ratio; });
     materials += per_pair("m_kadh", "coefficientAdhesionStiffness", p,

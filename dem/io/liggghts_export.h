@@ -1,7 +1,7 @@
 #pragma once
 // Export of a DEM run setup to a LIGGGHTS-PUBLIC 3.8 case (docs/dem/output-and-export.md): the
 // input script dir/in.chute and the STL files it reads (dir/meshes/). Property and model names
-// follow ../shared/reference/dem-models.md §1.6-1.7 (Hertz-Mindlin, SJKR, walls), §3.9 (Easo) and
+// follow docs/dem/output-and-export.md §6.2 (Hertz-Mindlin, SJKR, walls, Easo) and
 // §4.2 (EEPA = LIGGGHTS `model edinburgh`). What LIGGGHTS cannot express is written as the nearest
 // equivalent with a comment in the script and returned as a warning.
 

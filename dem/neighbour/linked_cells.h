@@ -1,5 +1,5 @@
 #pragma once
-// Linked cells for the DEM neighbour search (docs/dem/neighbour-search.md, dem-models.md §7.2).
+// Linked cells for the DEM neighbour search (docs/dem/neighbour-search.md).
 //
 // The grid spans the bounding box of the binned particles; every cell edge is at least the cell
 // size asked for (the largest pair cut-off), so all partners of a particle lie in its own cell or

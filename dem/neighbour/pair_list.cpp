@@ -276,7 +276,8 @@ void PairList::find_pairs(const ParticleStore& p, double fc, double skin) {
 }
 
 // New entries start with zero history and inactive; an old active entry with the same (id, id)
-// hands its history over if the pair is still within interaction range (dem-models.md §7.2).
+// hands its history over if the pair is still within interaction range
+// (docs/dem/neighbour-search.md §5).
 void PairList::attach_history(const ParticleStore& p, double fc) {
   const std::size_t pairs = pairs_;
   history_.assign(pairs * history_size_, 0.0);

@@ -1,6 +1,6 @@
 #pragma once
 // Verlet pair list with a skin and contact history that survives rebuilds
-// (docs/dem/neighbour-search.md; dem-models.md §7.2).
+// (docs/dem/neighbour-search.md).
 //
 // Storage is structure-of-arrays, one entry per pair k: first/second store indices (32 bit),
 // their global ids, history_size doubles of contact history and an active flag. Pairs come out

@@ -1,6 +1,6 @@
 #pragma once
 // Weighted recursive coordinate bisection (RCB) of the domain into one brick per rank
-// (docs/dem/parallel.md §2; dem-models.md §7.3), and the load-imbalance measure that decides when
+// (docs/dem/parallel.md §2), and the load-imbalance measure that decides when
 // to cut again. A chute stream fills a small part of the box, so equal bricks would leave most
 // ranks idle: cuts follow the weight (particle count or measured cost per particle).
 

@@ -1,7 +1,7 @@
 #pragma once
 // Ghost (halo) particles: the communication plan that copies every owned particle within the
 // ghost cut-off of another rank's brick to that rank, and the per-step forward update of those
-// copies (docs/dem/parallel.md §3; dem-models.md §7.3). With newton off each rank then computes
+// copies (docs/dem/parallel.md §3). With newton off each rank then computes
 // every pair that touches one of its owned particles; no forces travel back.
 
 #include "dem/parallel/communicator.h"

@@ -1,6 +1,6 @@
 #pragma once
 // Migration of owned particles to the rank whose brick holds them, with all per-particle state
-// and with their contact history (docs/dem/parallel.md §4; dem-models.md §7.3). Called on
+// and with their contact history (docs/dem/parallel.md §4). Called on
 // re-neighbouring steps only, before the halo and the contact lists are rebuilt:
 //
 //   plan    = plan_migration(comm, d, p);

@@ -1,5 +1,5 @@
 # dem/wall: particle-wall contact on triangle-mesh and plane walls (docs/dem/mesh-walls.md,
-# dem-models.md §1.7). WallSet holds the walls with precomputed triangle data and the rules that
+# docs/dem/mesh-walls.md). WallSet holds the walls with precomputed triangle data and the rules that
 # count every geometric face, edge or corner once; WallContacts the candidate lists and history.
 add_library(chute_dem_wall STATIC
   wall_set.cpp

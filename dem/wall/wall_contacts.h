@@ -1,5 +1,5 @@
 #pragma once
-// Particle-wall candidate lists and contact history (docs/dem/mesh-walls.md; dem-models.md §1.7).
+// Particle-wall candidate lists and contact history (docs/dem/mesh-walls.md).
 //
 // build() lists, per owned particle, every triangle within f_c R_i + skin (found through a
 // TriangleGrid) and every plane wall within that distance of where the particle was searched; a

@@ -1,6 +1,6 @@
 #pragma once
 // Dynamic adhesion, part 1: the bond depth t_b of a deposit on a liner under a sliding or
-// impacting stream, and where a shedding deposit parts (analytical-models.md §2.1-2.5).
+// impacting stream, and where a shedding deposit parts (docs/models.md §2.2-2.5).
 // [DER] Mohr-Coulomb element model built on the wall yield locus with a tension cut-off; only the
 // sliding criterion rho g t sin(beta) > tau_wa + rho g t cos(beta) tan(phi_w) is [PUB-R].
 // SI units; angles in rad; stresses compression positive; shear positive down-slope.

@@ -1,5 +1,5 @@
 #pragma once
-// Dynamic adhesion, part 4: calibration against residual-mass tests (analytical-models.md §2.9)
+// Dynamic adhesion, part 4: calibration against residual-mass tests (docs/models.md §2.10)
 // [DER]. Back-calculates an effective wall adhesion tau_wa,eff from the mass m_1 left on a wall
 // sample after a dynamic-adhesion test at liner angle beta, checks it for consistency across
 // angles, and interpolates the effective angle where the residue falls below one particle layer.

@@ -1,5 +1,5 @@
 #pragma once
-// Dynamic adhesion, part 3: belt carry-back t_bc (analytical-models.md §2.7) and the
+// Dynamic adhesion, part 3: belt carry-back t_bc (docs/models.md §2.8) and the
 // adhesion-delayed head-pulley discharge (§2.8, §3.2) [DER]. The element of §2.1 rides the belt
 // round the head pulley (convex, radius R_s = R_h + belt thickness). Angles from TDC, in rad.
 

@@ -1,6 +1,6 @@
 #pragma once
-// Dynamic adhesion, part 2: critical (effective) liner angles (analytical-models.md §2.6,
-// design-criteria.md §A). The static shedding angle of a deposit under gravity alone [DER], the
+// Dynamic adhesion, part 2: critical (effective) liner angles (docs/models.md §2.6, §2.6a,
+// §2.7). The static shedding angle of a deposit under gravity alone [DER], the
 // dynamic self-cleaning window of an impacting stream with the effective liner angle beta*_d
 // [DER], sliding with adhesion of a stream at its local normal stress [STD/PUB-R], and the
 // shut-down (no-flow) check of the layer a running stream leaves [DER]. Angles in rad.

@@ -1,5 +1,5 @@
 #pragma once
-// Build-up at an impact point (analytical-models.md §4.6) [DER]: material deposits in increments
+// Build-up at an impact point (docs/models.md §4.6) [DER]: material deposits in increments
 // dh_i; each raises the impact surface (H_b), shortens the drop height h = h_o - H_b, lowers the
 // impact speed and so the impact consolidation sigma_1c ~ p_imp and the strength of the fresh
 // deposit. Build-up stops at h_crit, where the bond depth of a new layer falls to t_min, or runs on

@@ -1,5 +1,5 @@
 #pragma once
-// Chute flow (analytical-models.md §4.1-4.3): a stream of thickness h = mdot / (rho_s b_w v)
+// Chute flow (docs/models.md §4.1-4.3): a stream of thickness h = mdot / (rho_s b_w v)
 // sliding on straight, concave and convex constant-radius segments and on a general profile
 // (segments chained with a continuous slope, including transitions of linearly varying
 // curvature), with Coulomb friction, side-wall friction through mu_E(v) [PUB-R, Roberts 2003] and

@@ -59,13 +59,13 @@ struct HeadChuteLimits {
   double spoon_exit_max = 60.0 * 3.141592653589793 / 180.0; ///< steepest spoon lip [rad]
   /// Largest vertical drop of the stream's upper boundary from its discharge point to where the
   /// deflector (hood or impact plate) meets it [m] (§4.8 constraint (a); project default,
-  /// unpublished: catch the stream near the top of its trajectory, design-criteria.md §B).
+  /// unpublished: catch the stream near the top of its trajectory, docs/models.md §4.8).
   double max_free_fall_to_hood = 1.0;
   /// Largest speed normal to the receiving belt where the stream lands, including the fall from
   /// the lip to the belt [m/s] (§4.8 constraint (b); project default, unpublished).
   double max_landing_normal_speed = 5.5;
   /// Band of r = v_exit cos(beta_exit) / V_b2, the along-belt speed over the belt speed (§4.8
-  /// constraint (c); project default, unpublished, design-criteria.md §B).
+  /// constraint (c); project default, unpublished, docs/models.md §4.8).
   double speed_ratio_min = 0.9, speed_ratio_max = 1.1;
   int grid = 5;               ///< grid points per free parameter in the search
   double spoon_lead_in = 0.5; ///< length of the spoon's straight back plate [m]

@@ -1,5 +1,5 @@
 #pragma once
-// The "flow-round" zone (analytical-models.md §4.5) [DER, pending confirmation against Korzen 1988
+// The "flow-round" zone (docs/models.md §4.5) [DER, pending confirmation against Korzen 1988
 // as reproduced by Hastie & Wypych 2010]: instead of losing its normal momentum in one impulse
 // (§4.4), the stream turns smoothly onto the plate through phi_imp on a concave path of mean
 // radius R_OZ. In 2-D the concave closed form of §4.3 applies (written here locally); the

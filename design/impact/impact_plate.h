@@ -1,5 +1,5 @@
 #pragma once
-// Impact plate (analytical-models.md §4.4) [PUB-R: Roberts; the zero condition v_out = 0 at
+// Impact plate (docs/models.md §4.4) [PUB-R: Roberts; the zero condition v_out = 0 at
 // phi_imp + atan(mu) = 90 deg is PUB, Processing Magazine 2024]: the 3-D stream/plate geometry
 // [STD] with the 2-D special cases (plate sloping away, plate facing the stream, facing plate with
 // alpha_p + beta_p > 90 deg turning the stream down the plate), and the exit speed

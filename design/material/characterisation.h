@@ -1,5 +1,5 @@
 #pragma once
-// Ore and liner characterisation (analytical-models.md §1): from Jenike direct-shear and wall-yield
+// Ore and liner characterisation (docs/models.md §1): from Jenike direct-shear and wall-yield
 // data, or from properties given directly, to the yield loci, Mohr constructions, flow function,
 // IYL-extrapolated adhesion, wall loci, handleability rankings and energy densities, per moisture
 // content. SI throughout.

@@ -73,7 +73,7 @@ ConsolidationCircle major_consolidation_circle(const YieldLocus& locus, StressPo
 
   auto end_point_fallback = [&]() {
     // P above the locus: the nearest admissible construction is the circle through P tangent to a
-    // line of the locus' slope at P (analytical-models.md §1.3, edge cases).
+    // line of the locus' slope at P (docs/models.md §1.3, edge cases).
     const double fp = locus.slope(P.sigma);
     out.status = ConsolidationCircle::Status::end_point;
     out.circle = {P.sigma + P.tau * fp, P.tau * std::sqrt(1.0 + fp * fp)};

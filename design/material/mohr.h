@@ -1,5 +1,5 @@
 #pragma once
-// Mohr-circle constructions on a yield locus [STD] (analytical-models.md §1.3): the unconfined
+// Mohr-circle constructions on a yield locus [STD] (docs/models.md §1.3): the unconfined
 // yield strength sigma_c, the major consolidation circle through the pre-shear point (sigma_1,
 // sigma_2, tangency point) and the effective angle of internal friction delta.
 

@@ -1,6 +1,6 @@
 #pragma once
 // Wall yield locus tau_w = tau_wa + sigma_w tan(phi_w) per liner [STD; ASTM D6128 definitions]
-// (analytical-models.md §1.6).
+// (docs/models.md §1.6).
 
 #include "design/material/yield_locus.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Instantaneous yield loci from Jenike direct-shear points (analytical-models.md §1.2):
+// Instantaneous yield loci from Jenike direct-shear points (docs/models.md §1.1-1.2):
 // linear (b, phi_t), Warren Spring (C, T, n) and the n = 2 parabola used for sigma_a(par).
 // Stresses in Pa, compression positive; angles in rad.
 

@@ -1,7 +1,8 @@
 #pragma once
-// RAII wrapper of the SUNDIALS CVODE integrator (style-anchors.md §3.6, after deal.II's wrappers).
-// No SUNDIALS header is included here: the integrator state lives behind a pimpl in
-// cvode_solver.cpp, the only file that sees SUNDIALS (6.x/7.x differences are kept there).
+// RAII wrapper of the SUNDIALS CVODE integrator (docs/models.md, "Numerics: the CVODE wrapper";
+// after deal.II's wrappers). No SUNDIALS header is included here: the integrator state lives behind
+// a pimpl in cvode_solver.cpp, the only file that sees SUNDIALS (6.x/7.x differences are kept
+// there).
 //
 // Callbacks run inside C frames, so the trampolines catch every exception: a RecoverableError
 // from the right-hand side makes CVODE retry with a smaller step; anything else stops the

@@ -1,5 +1,5 @@
 #pragma once
-// Rock boxes (analytical-models.md §5) [DER geometry; the thesis relations for W_s, W_d, gamma_s
+// Rock boxes (docs/models.md §5) [DER geometry; the thesis relations for W_s, W_d, gamma_s
 // and gamma_d were not found]: a ledge with a horizontal floor of width W_rb (lip to back wall)
 // and a lip of height h_s retains a static zone whose free surface rises from the lip crest at
 // the static shear angle gamma_s; the stream lands on it and a dynamic layer flows back over the

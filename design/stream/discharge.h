@@ -1,5 +1,5 @@
 #pragma once
-// Head-pulley discharge (analytical-models.md §3.1-3.2): the burden cross-section (rectangular, or
+// Head-pulley discharge (docs/models.md §3.1-3.2): the burden cross-section (rectangular, or
 // CEMA three-roll troughed with trough and surcharge angles), the discharge condition
 // X = V_c^2 / (g R), discharge at the tangent point or after wrapping the pulley, the lower,
 // centroid and upper stream layers, and the adhesion-shifted X_eff [DER].

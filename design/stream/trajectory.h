@@ -1,5 +1,5 @@
 #pragma once
-// Stream trajectories from the head pulley (analytical-models.md §3.3): no drag and linear drag in
+// Stream trajectories from the head pulley (docs/models.md §3.3): no drag and linear drag in
 // closed form, quadratic drag with a Reynolds-dependent C_D integrated by CVODE; the lower,
 // centroid and upper boundaries; the stream thickness L(t) = mdot / (rho_s b_w |v|); and where the
 // stream meets a target polyline (CVODE root finding). Frame: x forward, y up, origin at the

@@ -123,7 +123,7 @@ TEST_SUITE("design.adhesion") {
     CHECK(close(ps.cleaned.q, 0.06, 1e-12));
     CHECK(ps.cleaned.level == CarryBackLevel::C2);
     CHECK(close(ps.cleaned.rate / t_per_h, 1.296, 1e-12));
-    // The published conversion (design-criteria.md §C): 250 g/m^2 on b_cb = 1.2 m at 5 m/s is
+    // The published conversion (docs/models.md §2.8a): 250 g/m^2 on b_cb = 1.2 m at 5 m/s is
     // 1.5 kg/s = 5.4 t/h = 0.054 % of 10 000 t/h.
     f.t_bc = 0.250 / f.rho;
     const CleanedCarryBack c1 = clean_carry_back(f, {});

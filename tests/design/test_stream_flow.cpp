@@ -1,5 +1,5 @@
 // Issue 4, first half: the CVODE wrapper, head-pulley discharge, trajectories and chute flow,
-// each checked against its closed form (analytical-models.md §3-4, style-anchors.md §3.6).
+// each checked against its closed form (docs/models.md §3-4 and its CVODE-wrapper numerics).
 
 #include "tests/support/typical_head_chute.h"
 

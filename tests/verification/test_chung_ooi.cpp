@@ -1,6 +1,6 @@
 // Chung & Ooi (2011), Granular Matter 13:643-656: the eight DEM benchmarks with their analytic
-// answers (dem-models.md §5.1), run through the whole solver (Simulation: pair list, walls, law,
-// velocity Verlet).
+// answers (docs/dem/solver.md, Verification), run through the whole solver (Simulation: pair list,
+// walls, law, velocity Verlet).
 
 #include "verification_setup.h"
 
@@ -147,7 +147,7 @@ TEST_CASE("Chung & Ooi test 2: elastic impact of a sphere on a rigid plane (Al a
 
 TEST_CASE("Chung & Ooi test 3: normal impact on a plane returns the input restitution") {
   // The elastic values first (Al oxide and cast iron), then e_out = e_in with the tensile end
-  // force allowed (limit_force off, the documented default; dem-models.md §1.2).
+  // force allowed (limit_force off, the documented default; docs/dem/contact-laws.md §2).
   sphere_plane_impact(al_oxide, 0.0025, 3.9, 8.09, 615.0, 6.10, 2e-9);
   sphere_plane_impact(cast_iron, 0.0025, 3.9, 17.2, 507.0, 12.97, 5e-9);
   for (const double e : {0.2, 0.4, 0.6, 0.8, 0.98}) {

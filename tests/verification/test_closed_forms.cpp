@@ -1,7 +1,7 @@
-// Closed-form checks of the whole solver (dem-models.md §5.2): a sphere rolling and sliding on an
-// incline made of a triangle mesh, slip-to-roll at 5/7, rolling resistance, energy conservation
-// at e = 1 and μ = 0, liquid conservation with Easo bridges, and a cohesive sphere that sticks on
-// a meshed liner below its critical angle and slides above it.
+// Closed-form checks of the whole solver (docs/dem/solver.md, Verification): a sphere rolling and
+// sliding on an incline made of a triangle mesh, slip-to-roll at 5/7, rolling resistance, energy
+// conservation at e = 1 and μ = 0, liquid conservation with Easo bridges, and a cohesive sphere
+// that sticks on a meshed liner below its critical angle and slides above it.
 
 #include "verification_setup.h"
 
@@ -221,7 +221,8 @@ TEST_CASE("Easo bridges: liquid is conserved to round-off while it moves between
 namespace {
 
 /// Normal force on a cohesive sphere resting on a wall tilted by θ: Hertz balances the weight's
-/// normal part plus the SJKR pull k π (R² − d²) at the equilibrium overlap (dem-models.md §2.1).
+/// normal part plus the SJKR pull k π (R² − d²) at the equilibrium overlap
+/// (docs/dem/contact-laws.md §3.4).
 double resting_normal_force(double theta, double m, double E_star, double k) {
   const double c = m * g * std::cos(theta);
   double lo = 0.0;

@@ -60,7 +60,7 @@ inline double sphere_mass(double rho, double R) {
   return rho * 4.0 / 3.0 * std::numbers::pi * R * R * R;
 }
 
-/// Hertz impact of two bodies at approach speed v0 (dem-models.md §5.1).
+/// Hertz impact of two bodies at approach speed v0 (docs/dem/contact-laws.md §3.1).
 struct HertzImpact {
   double delta_max, force_max, contact_time;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// The "Easo" liquid bridge (dem-models.md §3.2-3.7; LIGGGHTS
+// The "Easo" liquid bridge (docs/dem/contact-laws.md §3.5; LIGGGHTS
 // cohesion_model_easo_capillary_viscous.h after the 2019 and 2021 fixes): Shi-McCarthy bridge
 // volume, Lian rupture distance with the global cut-off, Soulié capillary force, Nase viscous
 // forces, liquid transfer at rupture. History: [0] bridge flag (1 = a bridge exists; set on

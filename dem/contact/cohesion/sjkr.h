@@ -1,7 +1,8 @@
 #pragma once
-// Simplified JKR cohesion (dem-models.md §2.1; LIGGGHTS cohesion_model_sjkr.h, _sjkr2.h):
-// F_coh = −k A while the surfaces overlap, k = cohesion energy density (Ω_CED for particle pairs,
-// Ω_AED for particle-wall pairs, both read from the pair's cohesion_energy_density).
+// Simplified JKR cohesion (docs/dem/contact-laws.md §3.4; LIGGGHTS cohesion_model_sjkr.h,
+// _sjkr2.h): F_coh = −k A while the surfaces overlap, k = cohesion energy density (Ω_CED for
+// particle pairs, Ω_AED for particle-wall pairs, both read from the pair's
+// cohesion_energy_density).
 //   SJKR : A = π a², a² = [(R_i+R_j)² − r²][r² − (R_i−R_j)²]/(4r²)  (exact intersection circle)
 //          wall: A = π (R_i² − d²)
 //   SJKR2: A = 4π R* δ_n;  wall: A = 2π R_i δ_n  (not twice the SJKR wall value)

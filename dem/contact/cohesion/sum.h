@@ -1,7 +1,7 @@
 #pragma once
 // Additive composition of two cohesion terms on one contact, and the SJKR + Easo coupling the
-// research used (dem-models.md §3.11): F = F_SJKR (touching, k = CED or AED) + F_cap + F_visc
-// (touching, and separated while the bridge lives). Each term keeps its own history.
+// research used (docs/dem/contact-laws.md §3.6): F = F_SJKR (touching, k = CED or AED) + F_cap +
+// F_visc (touching, and separated while the bridge lives). Each term keeps its own history.
 
 #include "dem/contact/cohesion/easo.h"
 #include "dem/contact/cohesion/sjkr.h"

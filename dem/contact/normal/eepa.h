@@ -1,7 +1,7 @@
 #pragma once
 // EEPA (Edinburgh elasto-plastic adhesion) normal force in the form of LIGGGHTS 3.8
-// `model edinburgh` with fixKc off (dem-models.md §4.2; Thakur et al. 2014, Morrissey 2013).
-// History: [0] plastic overlap δ_p,max [m], [1] the previous overlap δ [m].
+// `model edinburgh` with fixKc off (docs/dem/contact-laws.md §3.7; Thakur et al. 2014, Morrissey
+// 2013). History: [0] plastic overlap δ_p,max [m], [1] the previous overlap δ [m].
 //
 //   k_1 = 4/3 E*√R* (n ≠ 1) or 2E*R* (n = 1);  k_2 = k_1 · (k_2/k_1);  λ = (1 − k_1/k_2)^{1/n}
 //   δ_p = max(δ_p, λδ);  f_trial = k_2 (δ^n − δ_p^n)

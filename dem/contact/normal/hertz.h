@@ -1,5 +1,5 @@
 #pragma once
-// Hertz normal force with the LIGGGHTS δ^{1/4} dashpot (dem-models.md §1.1-1.2, LIGGGHTS
+// Hertz normal force with the LIGGGHTS δ^{1/4} dashpot (docs/dem/contact-laws.md §3.1, LIGGGHTS
 // normal_model_hertz.h): S_n = 2E*√(R*δ), k_n = 4/3 E*√(R*δ), γ_n = −2√(5/6) β √(S_n m*),
 // F_n = k_n δ − γ_n v_n, optionally clipped to F_n >= 0 (limit_force). Mindlin gets
 // k_t = 8G*√(R*δ) and γ_t = −2√(5/6) β √(k_t m*).

@@ -1,6 +1,6 @@
 #pragma once
-// Rolling resistance slots (dem-models.md §1.8; LIGGGHTS rolling_model_cdt.h, _epsd2.h). Each
-// returns the resisting moment M_r; the law applies T_i −= M_r, T_j += M_r. Torsion (rotation
+// Rolling resistance slots (docs/dem/contact-laws.md §3.3; LIGGGHTS rolling_model_cdt.h, _epsd2.h).
+// Each returns the resisting moment M_r; the law applies T_i −= M_r, T_j += M_r. Torsion (rotation
 // about n) is not resisted.
 //   none
 //   CDT  : M_r = μ_r R* |f_el| ω̂_rel with its component along n removed (f_el = k_n δ_n for

@@ -1,6 +1,7 @@
 #pragma once
 // Mindlin tangential spring with history and a Coulomb limit, as LIGGGHTS 3.8
-// `tangential history` (dem-models.md §1.3). History: the shear displacement ξ (3 doubles).
+// `tangential history` (docs/dem/contact-laws.md §3.2). History: the shear displacement ξ (3
+// doubles).
 //   ξ ← ξ + v_t Δt;  ξ ← ξ − (ξ·n) n   (projection, not magnitude preserving)
 //   F_el = −k_t ξ;  F_c = μ |F_n|
 //   k_t|ξ| > F_c:  F_t = F_el F_c/(k_t|ξ|), ξ ← −F_t/k_t   (slip, no dashpot)

@@ -1,4 +1,4 @@
-// SJKR / SJKR2 (dem-models.md §2.1-2.2), the Easo liquid bridge (§3.2-3.7) and their sum (§3.11).
+// SJKR / SJKR2 (docs/dem/contact-laws.md §3.4), the Easo liquid bridge (§3.5) and their sum (§3.6).
 
 #include "tests/dem/contact/contact_test_support.h"
 

@@ -1,5 +1,5 @@
-// EEPA as LIGGGHTS `model edinburgh` (dem-models.md §4.1-4.2): virgin loading, the k_2 unloading
-// line, the adhesive branch down to f_min = −1.5 π Δγ a, reloading, damping and walls.
+// EEPA as LIGGGHTS `model edinburgh` (docs/dem/contact-laws.md §3.7): virgin loading, the k_2
+// unloading line, the adhesive branch down to f_min = −1.5 π Δγ a, reloading, damping and walls.
 
 #include "tests/dem/contact/contact_test_support.h"
 

@@ -1,4 +1,5 @@
-// Hertz normal force (dem-models.md §1.1-1.2) and the Chung & Ooi (2011) tests 1-3 (§5.1).
+// Hertz normal force (docs/dem/contact-laws.md §3.1) and the Chung & Ooi (2011) tests 1-3
+// (docs/dem/solver.md, Verification).
 
 #include "tests/dem/contact/contact_test_support.h"
 

@@ -1,4 +1,5 @@
-// Mindlin tangential history model (dem-models.md §1.3-1.4) and Chung & Ooi test 4 (§5.1).
+// Mindlin tangential history model (docs/dem/contact-laws.md §3.2) and Chung & Ooi test 4
+// (docs/dem/solver.md, Verification).
 
 #include "tests/dem/contact/contact_test_support.h"
 
@@ -219,7 +220,8 @@ TEST_SUITE("dem.contact.mindlin") {
       CHECK(et == doctest::Approx(1.0 - 0.092 * 1.98 / std::tan(th)).epsilon(2e-3));
       CHECK(w == doctest::Approx(2.5 * 0.092 * 1.98 * 3.9 * std::cos(th) / 2.5e-3).epsilon(2e-3));
     }
-    // LIGGGHTS 3.8.0 reference runs (dem-models.md §5.1): 35° and 60° to 4 digits.
+    // LIGGGHTS 3.8.0 reference runs (docs/dem/solver.md, Verification, test 4): 35° and 60° to 4
+    // digits.
     const auto [et35, w35] = oblique_impact(35.0);
     CHECK(et35 == doctest::Approx(0.7398).epsilon(2e-4));
     CHECK(w35 == doctest::Approx(581.4).epsilon(2e-4));

@@ -1,4 +1,4 @@
-// Rolling resistance: CDT and EPSD2 (dem-models.md §1.8).
+// Rolling resistance: CDT and EPSD2 (docs/dem/contact-laws.md §3.3).
 
 #include "tests/dem/contact/contact_test_support.h"
 

@@ -27,7 +27,7 @@ struct Mat {
   double E, nu, rho;
 };
 
-// dem-models.md §5.1 (Chung & Ooi 2011 test materials).
+// Chung & Ooi 2011 test materials (docs/dem/solver.md, Verification).
 constexpr Mat glass{4.8e10, 0.20, 2800}, limestone{2.0e10, 0.25, 2500};
 constexpr Mat al_alloy{7.0e10, 0.30, 2699}, mg_alloy{4.0e10, 0.35, 1800};
 constexpr Mat al_oxide{3.8e11, 0.23, 4000}, cast_iron{1.0e11, 0.25, 7000};
@@ -70,7 +70,7 @@ SimulationSetup one_species(const Mat& m, std::vector<double> radii) {
 
 TEST_SUITE("dem.insertion.time_step") {
 
-  TEST_CASE("Rayleigh times of the Chung & Ooi materials (dem-models.md 5.1)") {
+  TEST_CASE("Rayleigh times of the Chung & Ooi materials") {
     check_quoted(rayleigh_time(0.01, glass.rho, glass.E, glass.nu), 12.9e-6, 0.05e-6);
     check_quoted(rayleigh_time(0.01, limestone.rho, limestone.E, limestone.nu), 19.1e-6, 0.05e-6);
     // "Al alloy (R = 0.1) 108 µs" is the ν = 0.33 alloy of tests 4 and 6-8 at R = 0.1 m.
@@ -88,14 +88,14 @@ TEST_SUITE("dem.insertion.time_step") {
     check_quoted(rayleigh_time(0.1, copper.rho, copper.E, copper.nu), 151e-6, 0.5e-6);
   }
 
-  TEST_CASE("Rayleigh times of the iron-ore examples (dem-models.md 7.1)") {
+  TEST_CASE("Rayleigh times of the iron-ore examples") {
     // R = 2.5 mm, ρ = 4000 kg/m³, ν = 0.25.
     check_quoted(rayleigh_time(2.5e-3, 4000, 5e6, 0.25), 383e-6, 0.5e-6);
     check_quoted(rayleigh_time(2.5e-3, 4000, 5e7, 0.25), 121e-6, 0.5e-6);
     check_quoted(rayleigh_time(2.5e-3, 4000, 1e8, 0.25), 86e-6, 0.5e-6);
   }
 
-  TEST_CASE("Hertz contact times of Chung & Ooi tests 1-3 (dem-models.md 5.1)") {
+  TEST_CASE("Hertz contact times of Chung & Ooi tests 1-3") {
     // Test 1: two equal spheres R = 10 mm at v0 = 20 m/s: m* = m/2, R* = R/2, E* = E'/2.
     const double R1 = 0.01;
     check_quoted(hertz_contact_time(mass(glass, R1) / 2, R1 / 2, plane_modulus(glass) / 2, 20.0),
@@ -115,7 +115,7 @@ TEST_SUITE("dem.insertion.time_step") {
                  12.97e-6, 0.005e-6);
   }
 
-  TEST_CASE("Hertz contact times of the iron-ore examples (dem-models.md 7.1)") {
+  TEST_CASE("Hertz contact times of the iron-ore examples") {
     // Equal spheres R = 2.5 mm, ρ = 4000, ν = 0.25 at 5 m/s relative speed.
     const Mat soft{5e6, 0.25, 4000}, mid{5e7, 0.25, 4000}, stiff{1e8, 0.25, 4000};
     const double R = 2.5e-3;
@@ -186,7 +186,8 @@ TEST_SUITE("dem.insertion.time_step") {
   }
 
   TEST_CASE("the automatic step drops to a tenth of the Hertz time when that is shorter") {
-    // Iron ore E = 5e6 (dem-models.md 7.1): 0.2 t_R = 76.6 µs but t_H / 10 = 59.5 µs at 5 m/s.
+    // Iron ore E = 5e6 (docs/dem/insertion-and-time-step.md §4): 0.2 t_R = 76.6 µs but t_H / 10
+    // = 59.5 µs at 5 m/s.
     const auto setup = one_species({5e6, 0.25, 4000}, {2.5e-3});
     const TimeStepReport r = choose_time_step(setup, 5.0);
     check_quoted(r.rayleigh_time, 383e-6, 0.5e-6);

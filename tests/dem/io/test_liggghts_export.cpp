@@ -1,5 +1,5 @@
 // The LIGGGHTS export is checked on the script's content (CI has no LIGGGHTS): command names and
-// order from the LIGGGHTS 3.8 docs and dem-models.md §1.6-1.7, §3.9, §4.2, values against the
+// order from the LIGGGHTS 3.8 docs and docs/dem/output-and-export.md §6.1-6.2, values against the
 // setup, geometry against closed forms.
 #include "tests/dem/io/io_test_support.h"
 
@@ -166,7 +166,7 @@ Exported export_case(const SimulationSetup& s, const std::string& name) {
 }
 
 /// Expected LIGGGHTS model words, written from the LIGGGHTS docs (pair_gran, gran_cohesion_*,
-/// gran_rolling_friction_*) and dem-models.md §1.6/§4.2, independently of the exporter.
+/// gran_rolling_friction_*) and docs/dem/output-and-export.md §6.2, independently of the exporter.
 Tokens expected_model(NormalModel normal, CohesionModel cohesion, RollingModel rolling, bool wall) {
   Tokens t = {"model", normal == NormalModel::hertz ? "hertz" : "edinburgh", "tangential",
               "history"};
@@ -323,7 +323,7 @@ TEST_SUITE("dem.io.liggghts") {
     CHECK(property(e.cmds, "fluidViscosity") == std::vector<double>{2e-3});
     CHECK(property(e.cmds, "minSeparationDistanceRatio") == std::vector<double>{1.02});
     CHECK(property(e.cmds, "maxSeparationDistanceRatio") == std::vector<double>{1.15});
-    // A volume fraction (dem-models.md §3.2 project decision), the ore's 0.05.
+    // A volume fraction (docs/models.md §6 project decision), the ore's 0.05.
     CHECK(property(e.cmds, "surfaceLiquidContentInitial") == std::vector<double>{0.05});
     CHECK(property(e.cmds, "cohesionEnergyDensity").empty());
   }
@@ -338,7 +338,7 @@ TEST_SUITE("dem.io.liggghts") {
           std::string::npos);
   }
 
-  TEST_CASE("EEPA properties (model edinburgh, dem-models.md §4.2)") {
+  TEST_CASE("EEPA properties (model edinburgh)") {
     SimulationSetup s = base_setup();
     s.model = {NormalModel::eepa, CohesionModel::none, RollingModel::none};
     s.properties.eepa = {1.5, 1.25};
@@ -575,7 +575,8 @@ TEST_SUITE("dem.io.liggghts") {
 
   TEST_CASE("without a time step: 0.2 of the Rayleigh time (383 us for the reference ore)") {
     SimulationSetup s = base_setup();
-    // dem-models.md §7.1: R = 2.5 mm, rho = 4000, nu = 0.25, E = 5e6 -> t_R = 383 us.
+    // docs/dem/insertion-and-time-step.md §4: R = 2.5 mm, rho = 4000, nu = 0.25, E = 5e6 -> t_R =
+    // 383 us.
     s.properties.species[0].poisson_ratio = 0.25;
     s.packs[0].sizes = {{0.0025, 1.0}};
     s.time_step = 0.0;
