@@ -102,9 +102,9 @@ TEST_CASE("coarse graining: the scaled property table") {
 }
 
 TEST_CASE("coarse graining: SJKR pull-off grows as s^2 (cohesive stress) or s^3 (Bond number)") {
-  // Closed form (dem-models §2.2): the pull-off force of SJKR on Hertz is ∝ k³ R² / E*², so at
-  // fixed E* it scales as s² with k kept, and as s³ with k x s^(1/3). The numerical maximum of
-  // the real law's net force must show both to the grid's precision.
+  // Closed form (docs/dem/contact-laws.md §3.4): the pull-off force of SJKR on Hertz is ∝ k³ R² /
+  // E*², so at fixed E* it scales as s² with k kept, and as s³ with k x s^(1/3). The numerical
+  // maximum of the real law's net force must show both to the grid's precision.
   const double R = 0.005, k = 3e5, E_star = 1e8;
   const double f1 = sjkr_wall_pull_off(R, k, E_star);
   REQUIRE(f1 > 0.0);

@@ -116,7 +116,7 @@ TEST_SUITE("dem.contact.sjkr") {
     CHECK(SjkrLaw::contact_distance_factor(props) == 1.0);
   }
 
-  TEST_CASE("pull-off forces match the closed forms of §2.2") {
+  TEST_CASE("pull-off forces match the closed forms of contact-laws §3.4") {
     const ContactProperties props = sjkr_props(1e5);
     const double E = 5.0e6 / (2.0 * 0.91); // E* of the equal pair and of the same-E wall
     const double k3 = 1e15;

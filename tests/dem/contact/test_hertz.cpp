@@ -163,7 +163,7 @@ TEST_SUITE("dem.contact.hertz") {
     }
   }
 
-  TEST_CASE("limit_force on raises the realised restitution to the §1.2 values") {
+  TEST_CASE("limit_force on raises the realised restitution to the contact-laws §3.1 values") {
     const std::array<double, 5> in{0.2, 0.4, 0.6, 0.8, 0.98};
     const std::array<double, 5> out{0.325, 0.472, 0.632, 0.808, 0.980};
     for (std::size_t k = 0; k < in.size(); ++k) {
