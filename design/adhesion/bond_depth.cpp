@@ -130,7 +130,7 @@ StreamTraction sliding_stream_traction(double rho_s, double h, double v, double 
   require_gravity(g);
   const double p = rho_s * h * (g * std::cos(theta_n) + v * v / R);
   if (!(p > 0.0))
-    return {}; // the stream has left the surface (§2.10)
+    return {}; // the stream has left the surface (§2.2)
   const double sign = v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
   return {p, sign * (C_s + mu_int * p)};
 }
@@ -228,7 +228,7 @@ BondDepthResult bond_depth_planar_trusted(const AdhesionProperties& p, double th
     return finish_bounded(t_hi, hi_by, p.t_min);
 
   // Thin layers fail. Thick ones hold if every failing criterion relaxes with t (b > 0) and the
-  // thickness where the last of them recovers is below the upper end (§2.5, N <= 0 with D < 0).
+  // thickness where the last of them recovers is below the upper end (§2.4, N <= 0 with D < 0).
   BondDepthResult r;
   r.status = BondDepthStatus::zero_bond_depth;
   r.governs = first_fail;

@@ -35,29 +35,29 @@ struct AdhesionProperties {
 /// Checks every field; throws InputError naming `props.key + ".field"`.
 void validate(const AdhesionProperties& props);
 
-/// sigma_cut,w = min(sigma_WA, tau_wa / tan phi_w), with tau_wa / tan 0 = +infinity (§2.4).
+/// sigma_cut,w = min(sigma_WA, tau_wa / tan phi_w), with tau_wa / tan 0 = +infinity (§2.1).
 /// `sigma_WA` may be +infinity (not measured).
 double wall_tension_cutoff(double sigma_WA, double tau_wa, double phi_w);
 
-/// Tractions a stream puts on the free face of the deposit, per unit free-face area (§2.3).
+/// Tractions a stream puts on the free face of the deposit, per unit free-face area (§2.2).
 struct StreamTraction {
   double p_s = 0.0;   ///< normal pressure p_s >= 0 [Pa]
   double tau_s = 0.0; ///< shear tau_s, positive down-slope (direction of g sin theta_n) [Pa]
 };
 
-/// Sliding stream (§2.3a): p_s = rho_s h (g cos theta_n + v^2/R), tau_s = sign(v) (C_s +
+/// Sliding stream (§2.2a): p_s = rho_s h (g cos theta_n + v^2/R), tau_s = sign(v) (C_s +
 /// mu_int p_s). `R` is signed: > 0 concave, < 0 convex, +-infinity planar. `v` is signed,
 /// > 0 down-slope; v = 0 gives tau_s = 0. p_s <= 0 means the stream has left the surface: both
-/// tractions are then 0 (§2.10).
+/// tractions are then 0 (§2.2).
 StreamTraction sliding_stream_traction(double rho_s, double h, double v, double R, double theta_n,
                                        double mu_int, double C_s, double g);
 
-/// Impacting stream (§2.3b): p_imp = rho_s v^2 sin^2(phi_imp), tau_imp = rho_s v^2 sin(phi_imp)
+/// Impacting stream (§2.2b): p_imp = rho_s v^2 sin^2(phi_imp), tau_imp = rho_s v^2 sin(phi_imp)
 /// min(mu_int sin(phi_imp), cos(phi_imp)); phi_imp in [0, 90 deg] between velocity and surface.
 /// The impact consolidation is sigma_1c ~ p_imp. tau_imp is positive down-slope.
 StreamTraction impact_traction(double rho_s, double v, double phi_imp, double mu_int);
 
-/// The surface under the element (§2.1). `omega` is the angular speed of a surface the element
+/// The surface under the element (§2.3). `omega` is the angular speed of a surface the element
 /// moves with (belt on a pulley: V_b / R_s); 0 for a stationary chute. Both are ignored for
 /// planar surfaces.
 struct Surface {
@@ -67,7 +67,7 @@ struct Surface {
   double omega = 0.0;                                   ///< [rad/s]
 };
 
-/// Element geometry at thickness t (§2.1 table).
+/// Element geometry at thickness t (§2.3 table).
 struct ElementGeometry {
   double kappa = 1.0;      ///< Delta m / (rho t Delta A_WA)
   double area_ratio = 1.0; ///< Delta A_IPA / Delta A_WA
@@ -76,7 +76,7 @@ struct ElementGeometry {
 };
 ElementGeometry element_geometry(const Surface& surface, double t);
 
-/// Interface stresses of §2.2 per unit wall area.
+/// Interface stresses of §2.3 per unit wall area.
 struct ElementStress {
   double sigma_n = 0.0; ///< compression positive [Pa]
   double tau = 0.0;     ///< positive down-slope [Pa]
@@ -122,7 +122,7 @@ struct BondDepthResult {
   }
 };
 
-/// Planar closed form (§2.5) with kappa = 1, omega = 0, theta_n in [0, 180 deg]:
+/// Planar closed form (§2.4) with kappa = 1, omega = 0, theta_n in [0, 180 deg]:
 /// N = tau_wa + p_s tan phi_w - tau_s, D = rho g sin(theta_n - phi_w) / cos phi_w,
 /// t_b,shear = N/D; the up-slope branch (tau_s < 0) N_up/(-D_up); the overhang tension branch
 /// (cos theta_n < 0) (sigma_cut,w + p_s)/(rho g |cos theta_n|); t_b = the least, then the floor.
@@ -133,7 +133,7 @@ BondDepthResult bond_depth_planar(const AdhesionProperties& props, double theta_
 BondDepthResult bond_depth_planar_trusted(const AdhesionProperties& props, double theta_n,
                                           const StreamTraction& traction, double g);
 
-/// Any surface of §2.1 (planar, convex, concave, moving with omega): scan of t over (0, t_max]
+/// Any surface of §2.3 (planar, convex, concave, moving with omega): scan of t over (0, t_max]
 /// plus bisection on the "holds" predicate (|tau| <= tau_wa + sigma_n tan phi_w and sigma_n >=
 /// -sigma_cut,w with kappa, R_t and the area ratio at each t). On a concave surface t is capped
 /// at R_s. "accumulates" here means no failure up to t_max. theta_n in [-180, 360 deg] (pulley

@@ -42,7 +42,7 @@ TauWaCalibration back_calculate_tau_wa(std::span<const ResidualMassTest> tests, 
     b.beta = t.beta;
     b.areal_mass = t.m_1 / t.A_ws;
     b.t_meas = b.areal_mass / rho_bulk;
-    // N - D t_meas = 0 solved for tau_wa (§2.5 planar criterion at the measured thickness).
+    // N - D t_meas = 0 solved for tau_wa (§2.4 planar criterion at the measured thickness).
     const double D = rho_bulk * g * std::sin(t.beta - phi_w) / std::cos(phi_w);
     b.tau_wa_eff = D * b.t_meas - t.traction.p_s * tw + t.traction.tau_s;
     if (t.m_1 == 0.0)

@@ -18,7 +18,7 @@ struct ResidualMassTest {
   double beta = 0.0; ///< liner angle of the test, theta_n = beta [rad]
   double m_1 = 0.0;  ///< residual mass on the wall sample [kg]
   double A_ws = 0.0; ///< wall sample area [m^2]
-  /// p and tau_s of the test's impact (impact_traction(), §2.3b); zero for a test without a stream.
+  /// p and tau_s of the test's impact (impact_traction(), §2.2b); zero for a test without a stream.
   StreamTraction traction;
 };
 
@@ -50,7 +50,7 @@ struct TauWaCalibration {
   std::optional<double> cv;
 };
 
-/// Back-calculation per test and its spread (§2.9). Throws InputError naming `key[i].field`.
+/// Back-calculation per test and its spread (§2.10). Throws InputError naming `key[i].field`.
 TauWaCalibration back_calculate_tau_wa(std::span<const ResidualMassTest> tests, double rho_bulk,
                                        double phi_w, double g,
                                        const std::string& key = "residual_mass_tests");
@@ -72,7 +72,7 @@ struct EffectiveAngleFromTests {
 };
 
 /// The liner angle at which m_1/A_ws falls below rho_bulk d50 (one particle layer), linearly
-/// interpolated between test angles (§2.9). Repeats at one angle are averaged.
+/// interpolated between test angles (§2.10). Repeats at one angle are averaged.
 EffectiveAngleFromTests effective_angle_from_tests(std::span<const ResidualMassTest> tests,
                                                    double rho_bulk, double d50,
                                                    const std::string& key = "residual_mass_tests");

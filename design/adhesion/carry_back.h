@@ -1,6 +1,6 @@
 #pragma once
 // Dynamic adhesion, part 3: belt carry-back t_bc (docs/models.md §2.8) and the
-// adhesion-delayed head-pulley discharge (§2.8, §3.2) [DER]. The element of §2.1 rides the belt
+// adhesion-delayed head-pulley discharge (§2.9, §3.2) [DER]. The element of §2.3 rides the belt
 // round the head pulley (convex, radius R_s = R_h + belt thickness). Angles from TDC, in rad.
 
 #include "design/adhesion/bond_depth.h"
@@ -54,7 +54,7 @@ struct CarryBackResult {
   BondCriterion governs = BondCriterion::none; ///< tension or shear (none when held_to_t_max)
 };
 
-/// Exact element (§2.7): at each wrap position theta (every `theta_step` <= 0.25 deg, plus 180 deg
+/// Exact element (§2.8): at each wrap position theta (every `theta_step` <= 0.25 deg, plus 180 deg
 /// and theta_end), the largest t with rho t kappa (a_c - g cos theta) <= sigma_hold and
 /// rho t kappa g |sin theta| <= tau_wa + sigma_n tan phi_w, sigma_n = rho t kappa (g cos theta -
 /// a_c), by scan and bisection on t in (0, t_max]; t_bc is the least over theta. a_c = V_b^2 /
@@ -69,7 +69,7 @@ struct ThinLayerCarryBack {
   double theta_e = 0.0; ///< wrap position used [rad]
 };
 
-/// Thin-layer approximation t << R_s of the tension limit (§2.7). Where shear governs (small
+/// Thin-layer approximation t << R_s of the tension limit (§2.8). Where shear governs (small
 /// tau_wa) only carry_back_exact gives t_bc.
 ThinLayerCarryBack carry_back_thin_layer(const BeltFilm& film, const BeltWrap& wrap, double g);
 

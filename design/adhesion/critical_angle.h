@@ -30,7 +30,7 @@ struct StaticSheddingAngle {
   std::optional<double> beta_upper;
 };
 
-/// Static shedding angle of a layer of thickness t_ref with no stream (§2.6A). With t_ref =
+/// Static shedding angle of a layer of thickness t_ref with no stream (§2.6). With t_ref =
 /// t_min it is the angle above which no layer thicker than one particle survives gravity alone.
 StaticSheddingAngle static_shedding_angle(const AdhesionProperties& props, double t_ref, double g);
 
@@ -73,10 +73,10 @@ struct DynamicWindow {
   double momentum_absorption_angle = 0.0;
 };
 
-/// Psi(phi) = sin phi [min(mu_int sin phi, cos phi) - tan(phi_w) sin phi] (§2.6B).
+/// Psi(phi) = sin phi [min(mu_int sin phi, cos phi) - tan(phi_w) sin phi] (§2.7).
 double psi(double phi_imp, double mu_int, double phi_w);
 
-/// Dynamic self-cleaning window for a stream of density rho_s and speed v (§2.6B): bond depth 0
+/// Dynamic self-cleaning window for a stream of density rho_s and speed v (§2.7): bond depth 0
 /// where Psi(phi_imp) >= Q = tau_wa / (rho_s v^2). With k_wa (tau_wa = tau_wa0 + k_wa sigma_1c,
 /// sigma_1c = p_imp) `tau_wa` is tau_wa0 and phi_w is replaced by phi_w' = atan(tan phi_w +
 /// k_wa) throughout. Closed-form edges where valid, bisection otherwise.

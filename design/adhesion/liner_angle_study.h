@@ -23,7 +23,7 @@
 
 namespace chute::design {
 
-/// Residual-mass (dynamic adhesion) tests of an ore sample on a liner (§2.9).
+/// Residual-mass (dynamic adhesion) tests of an ore sample on a liner (§2.10).
 struct ResidualMassTests {
   double sample_area = 0.0;              ///< A_ws [m^2]
   std::optional<double> impact_velocity; ///< stream speed in the test rig; none = no stream [m/s]

@@ -3,8 +3,8 @@
 // dh_i; each raises the impact surface (H_b), shortens the drop height h = h_o - H_b, lowers the
 // impact speed and so the impact consolidation sigma_1c ~ p_imp and the strength of the fresh
 // deposit. Build-up stops at h_crit, where the bond depth of a new layer falls to t_min, or runs on
-// to a blockage. The bond depth of each layer is the planar closed form of §2.5
-// (bond_depth_planar) with the impact tractions of §2.3b (impact_traction); interface i = 0 is the
+// to a blockage. The bond depth of each layer is the planar closed form of §2.4
+// (bond_depth_planar) with the impact tractions of §2.2b (impact_traction); interface i = 0 is the
 // liner (tau_wa(sigma_1c), phi_w), i >= 1 material on material (C_h(sigma_1c), phi_t).
 // SI units; angles in rad.
 

@@ -209,7 +209,7 @@ Candidate evaluate_plate(const HeadChuteInput& in, const Trajectory& upper,
     return c;
   c.v_hood_out = out.v_out;
   c.lip = {p->x, p->y, out.v_out * std::cos(psi_p), -out.v_out * std::sin(psi_p)};
-  // The impact strips the plate where its tractions beat the wall adhesion (§2.6B): phi_imp must
+  // The impact strips the plate where its tractions beat the wall adhesion (§2.7): phi_imp must
   // lie inside the window, or every impact leaves a bonded layer that builds up.
   if (const auto& b = in.build_up) {
     const DynamicWindow w =
@@ -624,7 +624,7 @@ void put_constraints(const HeadChuteInput& in, const Candidate& c, bool verified
         struck ? std::optional<double>((90.0 * deg - c.phi_imp - phi_prime) / deg) : std::nullopt,
         "deg", std::nullopt);
     if (in.build_up)
-      put("impact angle inside the dynamic self-cleaning window (§2.6B)", in_deg(c.self_cleaning),
+      put("impact angle inside the dynamic self-cleaning window (§2.7)", in_deg(c.self_cleaning),
           "deg", std::nullopt);
     put("impact plate steeper than sliding with adhesion needs at the impact pressure + margin",
         in_deg(c.plate_sliding), "deg", std::nullopt);

@@ -77,7 +77,7 @@ struct Candidate {
   // Impact plate only (§4.8a): the impact point and its angle.
   PathPoint impact;
   double phi_imp = 0.0;
-  /// Distance of phi_imp inside the dynamic self-cleaning window at the impact (§2.6B), -90 deg
+  /// Distance of phi_imp inside the dynamic self-cleaning window at the impact (§2.7), -90 deg
   /// when there is no window; unset without the ore's strengths [rad].
   std::optional<double> self_cleaning;
   /// The plate's slope above sliding with adhesion at the impact pressure, less the margin [rad].

@@ -129,7 +129,7 @@ enum class RockBoxRecommendation {
   overfills_clearance,           ///< y_s(W_s) + h_d > H_clear
   trajectory_misses_static_zone, ///< no impact on the static surface within the margin
   /// Cohesive ore that overfills or does not self-drain: the static zone grows (gamma_s
-  /// steepens); prefer a clean impact plate inside the self-cleaning window (§2.6).
+  /// steepens); prefer a clean impact plate inside the self-cleaning window (§2.7).
   wrong_choice_for_wet_sticky,
   /// The lip cannot pass the throughput: the consistent layer over the lip is deeper than the
   /// room between the lip crest and the incoming stream (or the clearance), h_d > h_lip,max.

@@ -62,7 +62,7 @@ std::pair<double, double> scan_window(double Q, double mu, double phi_w, int n) 
 
 TEST_SUITE("design.adhesion") {
 
-  // ---- §2.3 tractions ----
+  // ---- §2.2 tractions ----
 
   TEST_CASE("sliding stream traction: planar, concave, convex, lift-off and up-slope") {
     const double rho_s = 2100, h = 0.05, v = 6.0, th = 40 * deg, mu = 0.7;
@@ -94,9 +94,9 @@ TEST_SUITE("design.adhesion") {
           doctest::Approx(rho_s * v * v * std::sin(80 * deg) * std::cos(80 * deg)).epsilon(1e-14));
   }
 
-  // ---- §2.1 geometry ----
+  // ---- §2.3 geometry ----
 
-  TEST_CASE("element geometry matches the §2.1 table") {
+  TEST_CASE("element geometry matches the §2.3 table") {
     const double R = 0.6, t = 0.05;
     const auto cx = element_geometry({Surface::Kind::convex, R, 0.0}, t);
     CHECK(cx.kappa == doctest::Approx(1 + t / (2 * R)));
@@ -117,7 +117,7 @@ TEST_SUITE("design.adhesion") {
     CHECK(element_geometry({Surface::Kind::planar, inf, 0.0}, t).kappa == 1.0);
   }
 
-  // ---- §2.5 bond depth ----
+  // ---- §2.4 bond depth ----
 
   TEST_CASE("planar bond depth: gravity-only closed form, bonded, governed by shear") {
     const AdhesionProperties p = ore();
@@ -186,7 +186,7 @@ TEST_SUITE("design.adhesion") {
       CHECK(r.t_b ==
             doctest::Approx(200.0 / (p.rho * g * std::abs(std::cos(175 * deg)))).epsilon(1e-13));
     }
-    SUBCASE("overhang with sigma_WA = 0 has a zero bond depth (§2.10)") {
+    SUBCASE("overhang with sigma_WA = 0 has a zero bond depth (§2.2)") {
       p.sigma_cut_w = 0.0;
       const auto r = bond_depth_planar(p, 150 * deg, {}, g);
       CHECK(r.status == BondDepthStatus::zero_bond_depth);
@@ -271,7 +271,7 @@ TEST_SUITE("design.adhesion") {
     CHECK(failure_location(p, -1000.0).location == FailureLocation::adhesive);
   }
 
-  // ---- §2.6A static shedding angle ----
+  // ---- §2.6 static shedding angle ----
 
   TEST_CASE("static shedding angle: closed form, statuses and consistency with t_b") {
     const AdhesionProperties p = ore();
@@ -312,7 +312,7 @@ TEST_SUITE("design.adhesion") {
     CHECK(*static_shedding_angle(p, 0.02, g).beta == doctest::Approx(p.phi_w).epsilon(1e-15));
   }
 
-  // ---- §2.6B dynamic window ----
+  // ---- §2.7 dynamic window ----
 
   TEST_CASE("dynamic window: beta*_d -> phi_w as tau_wa -> 0") {
     const double phi_w = 25 * deg, mu = std::tan(38 * deg);
@@ -327,7 +327,7 @@ TEST_SUITE("design.adhesion") {
     }
     CHECK(last_gap < 1e-5); // tau_wa = 0.01 Pa: Q = 2e-7, gap ~ Q cos(phi_w) / cos(..) ~ 2e-7 rad
     const auto w0 = dynamic_window(2000, 5, phi_w, 0.0, mu);
-    // Q = 0: the cohesionless window is [phi_w, 90 deg] for vertical impact (§2.10).
+    // Q = 0: the cohesionless window is [phi_w, 90 deg] for vertical impact (§2.7).
     CHECK(w0.edges->beta_star_d == doctest::Approx(phi_w).epsilon(1e-14));
     CHECK(w0.edges->beta_hi == doctest::Approx(pi / 2).epsilon(1e-14));
     CHECK(w0.momentum_absorption_angle ==
@@ -440,7 +440,7 @@ TEST_SUITE("design.adhesion") {
     CHECK(b.effective_t_b() == 0.0);
   }
 
-  // ---- §2.7 carry-back ----
+  // ---- §2.8 carry-back ----
 
   TEST_CASE("sliding with adhesion: closed form, k_wa, statuses, and the sigma_n form agrees") {
     // rho_s g h = 2000 * 9.81 * 0.03 = 588.6 Pa; A = tau_wa0 cos(phi_w) / (rho_s g h)
@@ -717,7 +717,7 @@ TEST_SUITE("design.adhesion") {
     }
   }
 
-  // ---- §2.9 calibration ----
+  // ---- §2.10 calibration ----
 
   TEST_CASE("residual-mass back-calculation recovers tau_wa from synthetic tests") {
     AdhesionProperties p = ore();
