@@ -1,8 +1,8 @@
 #pragma once
 // Export of a DEM run setup to a LIGGGHTS-PUBLIC 3.8 case (docs/dem/output-and-export.md): the
 // input script dir/in.chute and the STL files it reads (dir/meshes/). Property and model names
-// follow docs/dem/output-and-export.md §6.2 (Hertz-Mindlin, SJKR, walls, Easo) and
-// §4.2 (EEPA = LIGGGHTS `model edinburgh`). What LIGGGHTS cannot express is written as the nearest
+// follow docs/dem/output-and-export.md §6.2 (Hertz-Mindlin, SJKR, walls, Easo, and
+// EEPA = LIGGGHTS `model edinburgh`). What LIGGGHTS cannot express is written as the nearest
 // equivalent with a comment in the script and returned as a warning.
 
 #include "dem/contact/properties.h"

@@ -59,7 +59,8 @@ struct Hertz {
     return r;
   }
 
-  /// Undamped Hertz impact duration t_c = 2.868 [m*²/(R* E*² v)]^{1/5} (§5.1).
+  /// Undamped Hertz impact duration t_c = 2.868 [m*²/(R* E*² v)]^{1/5} (docs/dem/contact-laws.md
+  /// §3.1).
   static double collision_time(const Params& p, double m_star, double R_star, double v_impact) {
     return mixing::power_law_contact_time((4.0 / 3.0) * p.E_star * std::sqrt(R_star), 1.5, m_star,
                                           v_impact);

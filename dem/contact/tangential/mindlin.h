@@ -6,7 +6,8 @@
 //   F_el = −k_t ξ;  F_c = μ |F_n|
 //   k_t|ξ| > F_c:  F_t = F_el F_c/(k_t|ξ|), ξ ← −F_t/k_t   (slip, no dashpot)
 //   otherwise:     F_t = −k_t ξ − γ_t v_t, capped at F_c    (stick; the cap is ours, see force())
-// F_n is the normal-model force, plus the cohesion force with tangential_reduce (§2.4).
+// F_n is the normal-model force, plus the cohesion force with tangential_reduce
+// (docs/dem/contact-laws.md §2).
 
 #include "dem/contact/checks.h"
 #include "dem/contact/slots.h"

@@ -39,7 +39,7 @@ ContactProperties sjkr_props(double k) {
   Interaction in;
   in.restitution = 1.0;
   in.cohesion_energy_density = k;
-  // A same-material wall, as in the LIGGGHTS 3.8.0 pull-off runs of §2.2.
+  // A same-material wall, as in the LIGGGHTS 3.8.0 pull-off runs of docs/dem/contact-laws.md §3.4.
   return properties({particle("ore", 5.0e6, 0.3, 4000.0), wall("liner", 5.0e6, 0.3)}, in);
 }
 
@@ -54,7 +54,8 @@ ContactProperties easo_props(double viscosity = 0.0) {
   return p;
 }
 
-/// Shi-McCarthy bridge volume of two spheres (§3.3), written out independently.
+/// Shi-McCarthy bridge volume of two spheres (docs/dem/contact-laws.md §3.5), written out
+/// independently.
 double bridge_volume(double Ri, double Rj, double si, double sj) {
   const double VLi = 4.0 / 3.0 * pi * Ri * Ri * Ri * si;
   const double VLj = 4.0 / 3.0 * pi * Rj * Rj * Rj * sj;
@@ -125,7 +126,7 @@ TEST_SUITE("dem.contact.sjkr") {
     const double pair = 2.0 / 3.0 * std::pow(pi, 3) * k3 * (0.25 * R * R) / (E * E);
     const double wall = 2.0 / 3.0 * std::pow(pi, 3) * k3 * R * R / (E * E);
     const double sjkr_pair = pull_off<SjkrLaw>(props, false);
-    CHECK(pair == doctest::Approx(1.71e-2).epsilon(3e-3)); // the §2.2 example
+    CHECK(pair == doctest::Approx(1.71e-2).epsilon(3e-3)); // the contact-laws §3.4 example
     CHECK(sjkr_pair == doctest::Approx(pair).epsilon(2e-2));
     CHECK(sjkr_pair == doctest::Approx(1.703e-2).epsilon(5e-3)); // LIGGGHTS 3.8.0 run
     using Sjkr2Law = ContactLaw<Hertz, Sjkr2>;
@@ -142,7 +143,7 @@ TEST_SUITE("dem.contact.sjkr") {
 }
 
 TEST_SUITE("dem.contact.easo") {
-  TEST_CASE("capillary force at contact is 1.98e-3 N for the §3.5 example") {
+  TEST_CASE("capillary force at contact is 1.98e-3 N for the contact-laws §3.5 example") {
     const ContactProperties props = easo_props();
     ContactGeometry g = pair_contact(R, R, 2e-3, 2e-3, 1e-9);
     g.liquid_i = g.liquid_j = 0.01;
@@ -151,7 +152,7 @@ TEST_SUITE("dem.contact.easo") {
     const CohesionResult c = Easo::touching(p, g, h.data());
     CHECK(c.normal == doctest::Approx(-1.98e-3).epsilon(3e-3));
     CHECK(h[0] == 1.0); // the bridge formed
-    // V* = 5.6e-3 (§3.5) and V_b = 7.0e-10 m³ (§3.4).
+    // V* = 5.6e-3 and V_b = 7.0e-10 m³ (docs/dem/contact-laws.md §3.5).
     CHECK(Easo::bridge(g).V == doctest::Approx(7.0e-10).epsilon(3e-3));
     CHECK(Easo::bridge(g).V / (R * R * R) == doctest::Approx(5.6e-3).epsilon(3e-3));
     // 0.88 of the Derjaguin limit 2πRγ.
@@ -244,7 +245,8 @@ TEST_SUITE("dem.contact.easo") {
     std::vector<double> h(EasoLaw::history_size, 0.0);
     ContactForce c;
     rupture_gap<EasoLaw>(props, g, h, &c);
-    // §3.7: ΔV_i = V_b R_i³/(R_i³ + R_j³) − V_Li,b with V_Li,b the part i gave to the bridge.
+    // docs/dem/contact-laws.md §3.5: ΔV_i = V_b R_i³/(R_i³ + R_j³) − V_Li,b with V_Li,b the part i
+    // gave to the bridge.
     const double Vb = bridge_volume(Ri, Rj, 0.01, 0.03);
     const double Vib = bridge_volume(Ri, Rj, 0.01, 0.0);
     const double expected = Vb * Ri * Ri * Ri / (Ri * Ri * Ri + Rj * Rj * Rj) - Vib;
