@@ -1,10 +1,11 @@
 #pragma once
 // A contact law composed at compile time from a normal model, Mindlin tangential friction, a
-// cohesion term and a rolling-resistance model (style-anchors §3.4). evaluate() calls the slots
-// in a fixed order: normal → cohesion → tangential → rolling (docs/dem/contact-laws.md §0), and
-// applies the project's reset rule: a contact that is neither touching nor held by a live liquid
-// bridge returns ContactForce{} (active = false) with its whole history zeroed. A rupture step is
-// the one exception: it also returns the liquid moved (liquid_to_i/j), still with active = false.
+// cohesion term and a rolling-resistance model (docs/dem/contact-laws.md §1). evaluate() calls the
+// slots in a fixed order: normal → cohesion → tangential → rolling (docs/dem/contact-laws.md §0),
+// and applies the project's reset rule: a contact that is neither touching nor held by a live
+// liquid bridge returns ContactForce{} (active = false) with its whole history zeroed. A rupture
+// step is the one exception: it also returns the liquid moved (liquid_to_i/j), still with active =
+// false.
 //
 // History layout (history_size doubles, zero for a new contact):
 //   [normal | tangential ξ (3) | cohesion | rolling]

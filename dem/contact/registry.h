@@ -1,6 +1,6 @@
 #pragma once
-// The closed table of contact laws (style-anchors §3.4 item 4): every supported combination is one
-// alternative of AnyContactLaw; the force loop is a template on the law, entered through one
+// The closed table of contact laws (docs/dem/contact-laws.md §4): every supported combination is
+// one alternative of AnyContactLaw; the force loop is a template on the law, entered through one
 // std::visit per force pass. Also: parsing the case-file words, validation of the properties, and
 // the per-species-pair parameter table.
 //

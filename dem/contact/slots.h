@@ -1,8 +1,8 @@
 #pragma once
-// The four slots a contact law is composed of (style-anchors §3.4): normal, tangential (always
-// Mindlin), cohesion and rolling. Each slot is a struct with static members only: a plain Params
-// struct, mix() from the properties, history_size, name, and a static force function that reads
-// its inputs and writes only its own history. What one slot hands to the next travels in the
+// The four slots a contact law is composed of (docs/dem/contact-laws.md §1): normal, tangential
+// (always Mindlin), cohesion and rolling. Each slot is a struct with static members only: a plain
+// Params struct, mix() from the properties, history_size, name, and a static force function that
+// reads its inputs and writes only its own history. What one slot hands to the next travels in the
 // return values declared here.
 
 #include "dem/contact/geometry.h"

@@ -1,8 +1,8 @@
 #pragma once
-// The MPI boundary of the DEM (docs/dem/parallel.md §1; style-anchors §3.8). Everything outside
-// dem/parallel/ talks to other ranks only through this wrapper, so no other header needs <mpi.h>
-// (pimpl). Every member function is collective over the communicator (all ranks call it, in the
-// same order) unless it says otherwise.
+// The MPI boundary of the DEM (docs/dem/parallel.md §1; docs/ARCHITECTURE.md, `dem/`). Everything
+// outside dem/parallel/ talks to other ranks only through this wrapper, so no other header needs
+// <mpi.h> (pimpl). Every member function is collective over the communicator (all ranks call it, in
+// the same order) unless it says otherwise.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,7 @@
 #pragma once
-// The only header that names CGAL types (style-anchors §3.7). Included by geometry/*.cpp only,
-// never by a public header. CHUTE_CGAL_PMP and CHUTE_CGAL_MESH_2 select the heavy parts.
+// The only header that names CGAL types (docs/ARCHITECTURE.md, `geometry/`). Included by
+// geometry/*.cpp only, never by a public header. CHUTE_CGAL_PMP and CHUTE_CGAL_MESH_2 select the
+// heavy parts.
 
 #include "geometry/tri_mesh.h"
 

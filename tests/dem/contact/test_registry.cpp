@@ -1,5 +1,5 @@
 // The closed table of contact laws: parsing, validation, the pair table, and invariants every
-// supported combination shares (style-anchors §3.11).
+// supported combination shares (docs/dem/contact-laws.md §4).
 
 #include "tests/dem/contact/contact_test_support.h"
 

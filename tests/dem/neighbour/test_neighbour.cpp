@@ -1,5 +1,5 @@
-// Neighbour search without physics (style-anchors §3.8): linked cells and the Verlet pair list
-// against a brute-force all-pairs list, ghosts, history carried across rebuilds, the skin/2
+// Neighbour search without physics (docs/dem/neighbour-search.md): linked cells and the Verlet pair
+// list against a brute-force all-pairs list, ghosts, history carried across rebuilds, the skin/2
 // rebuild criterion, cell ordering and edge cases.
 
 #include "core/errors.h"

@@ -1,6 +1,6 @@
 # tests/dem/parallel: the MPI layer under mpirun with 1, 2 and 4 ranks (oversubscribed: CI has 2
 # cores and runs as root). Own doctest main (test_main.cpp) that initialises MPI; every rank runs
-# every case. Test names carry the rank count (style-anchors §3.8).
+# every case. Test names carry the rank count (docs/dem/parallel.md).
 find_package(MPI REQUIRED COMPONENTS CXX)
 
 add_executable(test_dem_parallel
