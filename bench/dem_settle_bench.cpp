@@ -1,4 +1,4 @@
-// The peer benchmark's settle case (../shared/bench/liggghts/settle.in) in chute: N cohesive
+// The peer benchmark's settle case (bench/liggghts/settle.in) in chute: N cohesive
 // spheres (R = 5 mm, Hertz + Mindlin history + SJKR + EPSD2) poured as a loose pack into a
 // W x W x 0.46 m box and settled; two timed phases, collapse and dense. Prints particle-timesteps
 // per second per phase and the peak memory, for bench/dem_vs_liggghts.sh and bench/dem_vs_peers.sh

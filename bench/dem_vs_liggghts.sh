@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The DEM peer benchmark: the settle case of ../shared/bench/liggghts/settle.in (copied to
-# bench/liggghts/settle.in) run by LIGGGHTS 3.8 (Debian package `liggghts`, installed here) and by
+# The DEM peer benchmark: the settle case of bench/liggghts/settle.in (copied from the project's
+# shared benchmark inputs) run by LIGGGHTS 3.8 (Debian package `liggghts`, installed here) and by
 # chute (bench_dem_settle, the same physics), one after the other on NP ranks (mpirun -np NP for
 # both when NP > 1); prints particle-timesteps per second of both per phase, their ratio, peak
 # memory (NP = 1) and chute's halo traffic (NP > 1).
