@@ -1,5 +1,5 @@
 #pragma once
-// Rock boxes (analytical-models.md §5) [DER geometry; the thesis relations for W_s, W_d, gamma_s
+// Rock boxes (docs/models.md §5) [DER geometry; the thesis relations for W_s, W_d, gamma_s
 // and gamma_d were not found]: a ledge with a horizontal floor of width W_rb (lip to back wall)
 // and a lip of height h_s retains a static zone whose free surface rises from the lip crest at
 // the static shear angle gamma_s; the stream lands on it and a dynamic layer flows back over the
@@ -129,7 +129,7 @@ enum class RockBoxRecommendation {
   overfills_clearance,           ///< y_s(W_s) + h_d > H_clear
   trajectory_misses_static_zone, ///< no impact on the static surface within the margin
   /// Cohesive ore that overfills or does not self-drain: the static zone grows (gamma_s
-  /// steepens); prefer a clean impact plate inside the self-cleaning window (§2.6).
+  /// steepens); prefer a clean impact plate inside the self-cleaning window (§2.7).
   wrong_choice_for_wet_sticky,
   /// The lip cannot pass the throughput: the consistent layer over the lip is deeper than the
   /// room between the lip crest and the incoming stream (or the clearance), h_d > h_lip,max.

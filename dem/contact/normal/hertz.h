@@ -1,5 +1,5 @@
 #pragma once
-// Hertz normal force with the LIGGGHTS δ^{1/4} dashpot (dem-models.md §1.1-1.2, LIGGGHTS
+// Hertz normal force with the LIGGGHTS δ^{1/4} dashpot (docs/dem/contact-laws.md §3.1, LIGGGHTS
 // normal_model_hertz.h): S_n = 2E*√(R*δ), k_n = 4/3 E*√(R*δ), γ_n = −2√(5/6) β √(S_n m*),
 // F_n = k_n δ − γ_n v_n, optionally clipped to F_n >= 0 (limit_force). Mindlin gets
 // k_t = 8G*√(R*δ) and γ_t = −2√(5/6) β √(k_t m*).
@@ -59,7 +59,8 @@ struct Hertz {
     return r;
   }
 
-  /// Undamped Hertz impact duration t_c = 2.868 [m*²/(R* E*² v)]^{1/5} (§5.1).
+  /// Undamped Hertz impact duration t_c = 2.868 [m*²/(R* E*² v)]^{1/5} (docs/dem/contact-laws.md
+  /// §3.1).
   static double collision_time(const Params& p, double m_star, double R_star, double v_impact) {
     return mixing::power_law_contact_time((4.0 / 3.0) * p.E_star * std::sqrt(R_star), 1.5, m_star,
                                           v_impact);
