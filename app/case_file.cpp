@@ -640,7 +640,8 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
   if (const auto v = root.optional("verify")) {
     v->allow_only({"species", "sizes", "end_time", "quick_end_time", "sample_interval",
                    "mesh_edge_length", "feed_belt_length", "rest_speed", "blockage_fill_fraction",
-                   "agreement_tolerance", "particles_across", "max_particles", "slice_width"});
+                   "agreement_tolerance", "particles_across", "max_particles", "quick_max_particles",
+                   "slice_width"});
     VerifySection vs;
     vs.species = v->required("species").text();
     // Without sizes, chute verify sizes the particles by the resolution rule
@@ -698,13 +699,17 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
                          fmt::format("= {:g} is out of range (expected 1 to 100)", across));
       vs.particles_across = across;
     }
-    if (const auto n = v->optional("max_particles")) {
-      const double count = n->number();
-      if (!(count >= 1e3 && count <= 1e8))
-        throw InputError(v->path() + ".max_particles",
-                         fmt::format("= {:g} is out of range (expected 1000 to 1e8)", count));
-      vs.max_particles = count;
-    }
+    const auto particle_count = [&](const char* key, double& out) {
+      if (const auto n = v->optional(key)) {
+        const double count = n->number();
+        if (!(count >= 1e3 && count <= 1e8))
+          throw InputError(v->path() + "." + key,
+                           fmt::format("= {:g} is out of range (expected 1000 to 1e8)", count));
+        out = count;
+      }
+    };
+    particle_count("max_particles", vs.max_particles);
+    particle_count("quick_max_particles", vs.quick_max_particles);
     if (!c.dem)
       throw InputError("dem", "is missing; chute verify takes the particle and liner materials "
                               "and the contact law from the dem section");

@@ -12,8 +12,10 @@ function(chute_target_defaults target)
 endfunction()
 
 if(CHUTE_SANITIZE)
-  # One flag set for the whole build so the sanitizer runtime sees every frame of ours.
+  # One flag set for the whole build so the sanitizer runtime sees every frame of ours. -O1, as
+  # the AddressSanitizer documentation recommends: at -O0 the DEM rigs run about 28x slower than
+  # Release, which put the sanitized test run past its time budget; asserts stay on.
   add_compile_options(-fsanitize=${CHUTE_SANITIZE} -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+                      -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=${CHUTE_SANITIZE})
 endif()

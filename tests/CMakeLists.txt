@@ -499,11 +499,18 @@ add_test(NAME cli:verify_np2_same_verdicts
                  -DCASE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_np2_same_verdicts
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_verify_np_same.cmake)
-# Without verify.sizes: the resolution rule's size, capped by verify.max_particles (1000 here).
+# Without verify.sizes: the resolution rule's size, capped by verify.max_particles (1000 here),
+# and with --quick by verify.quick_max_particles when that is the smaller (1000 against 1e5).
 add_test(NAME cli:verify_default_size_quick
          COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
                  -DCASE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
-                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_default_size
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_default_size -DCAP_KEY=max_particles
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_verify_default_size.cmake)
+add_test(NAME cli:verify_default_size_quick_cap
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                 -DCASE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_default_size_quick_cap
+                 -DCAP_KEY=quick_max_particles
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_verify_default_size.cmake)
 add_test(NAME cli:verify_export_liggghts
          COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
@@ -512,8 +519,8 @@ add_test(NAME cli:verify_export_liggghts
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_verify_export.cmake)
 set_tests_properties(cli:verify_export_liggghts PROPERTIES LABELS "unit;cli")
 set_tests_properties(cli:verify_head_chute_quick cli:verify_head_chute_quick_np2
-                     cli:verify_default_size_quick cli:verify_np2_same_verdicts
-                     PROPERTIES LABELS "verify" TIMEOUT 600)
+                     cli:verify_default_size_quick cli:verify_default_size_quick_cap
+                     cli:verify_np2_same_verdicts PROPERTIES LABELS "verify" TIMEOUT 600)
 set_tests_properties(cli:verify_head_chute_quick_np2 cli:verify_np2_same_verdicts
                      PROPERTIES PROCESSORS 2 ENVIRONMENT "OMPI_MCA_mpi_yield_when_idle=1")
 # verify.slice_width (docs/verification.md "Periodic slice"): refused when read (zero), against

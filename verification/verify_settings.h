@@ -31,6 +31,9 @@ struct VerifySettings {
   /// The default particle size is capped so that about this many particles are in the domain at
   /// once (resolution.h); it does not limit given verify.sizes.
   double max_particles = 100000.0;
+  /// With --quick the default size's cap is the smaller of max_particles and this: a smoke run
+  /// checks the set-up runs in seconds, it does not resolve the stream [-].
+  double quick_max_particles = 10000.0;
   /// A periodic slice across the chute width instead of the whole chute (docs/verification.md
   /// "Periodic slice"): this wide [m], z in [-w/2, w/2], no side walls or skirts, the stream at
   /// the design's mass flow per unit width, compared with the design run without side-wall

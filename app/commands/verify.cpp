@@ -413,6 +413,11 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   const bool sizes_from_rule = v.sizes.empty();
   verification::HoldUp hold_up;
   verification::Resolution resolution;
+  // The default size's particle-count cap: a smoke run (--quick) stays seconds long.
+  const bool quick_caps = quick && v.quick_max_particles < v.max_particles;
+  const double particle_cap = quick_caps ? v.quick_max_particles : v.max_particles;
+  const char* const particle_cap_key =
+      quick_caps ? "verify.quick_max_particles" : "verify.max_particles";
   double ore_density = 0.0;
   on_every_rank([&] {
     context.emplace(design_context(c));
@@ -447,7 +452,7 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     if (v.slice_width)
       hold_up.mass *= *v.slice_width / designed->stream.b_s;
     resolution = verification::resolve_particle_size(designed->exit_thickness, v.particles_across,
-                                                     hold_up.mass, ore->density, v.max_particles);
+                                                     hold_up.mass, ore->density, particle_cap);
     if (sizes_from_rule) {
       dem::SizeClass one;
       one.radius = 0.5 * resolution.diameter;
@@ -490,10 +495,11 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
       // Sizes from the rule are too coarse for the burden only through the particle-count cap.
       if (!sizes_from_rule || e.key() != "verify.sizes")
         throw;
-      throw InputError("verify.max_particles",
+      throw InputError(particle_cap_key,
                        fmt::format("= {:g} caps the default particle size at {:.0f} mm: {} (raise "
-                                   "verify.max_particles or give verify.sizes)",
-                                   v.max_particles, 1e3 * resolution.diameter, e.detail()));
+                                   "{} or give verify.sizes)",
+                                   particle_cap, 1e3 * resolution.diameter, e.detail(),
+                                   particle_cap_key));
     }
     carry_over_materials(c, v.sizes, *setup, material_notes, material_warnings);
     // The step-count limit (dem/insertion/time_step.h) names the key the end time came from.
@@ -593,10 +599,10 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   if (sizes_from_rule)
     resolution_note =
         resolution.capped
-            ? fmt::format("particle size from the resolution rule CAPPED: {}; verify.max_particles "
-                          "= {:.3g} allows {:.1f} mm, {:.2g} particles across (the thickness is "
-                          "not judged)",
-                          rule_asks, v.max_particles, 1e3 * resolution.diameter,
+            ? fmt::format("particle size from the resolution rule CAPPED: {}; {} = {:g} "
+                          "allows {:.1f} mm, {:.2g} particles across (the thickness is not "
+                          "judged)",
+                          rule_asks, particle_cap_key, particle_cap, 1e3 * resolution.diameter,
                           resolution.achieved_across)
             : fmt::format("particle size from the resolution rule: {}", rule_asks);
   else
@@ -911,8 +917,15 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                     : "estimated ore in the domain at steady flow",
       hold_up.mass, "kg", "DER");
   row("estimated particles at the rule's diameter", resolution.rule_particles, "-", "DER");
-  row("particle-count cap for the default size (verify.max_particles)", v.max_particles, "-",
-      c.verify->max_particles == verification::VerifySettings{}.max_particles ? "DER" : "INPUT");
+  if (quick_caps)
+    row("particle-count cap for the default size with --quick (verify.quick_max_particles)",
+        v.quick_max_particles, "-",
+        c.verify->quick_max_particles == verification::VerifySettings{}.quick_max_particles
+            ? "DER"
+            : "INPUT");
+  else
+    row("particle-count cap for the default size (verify.max_particles)", v.max_particles, "-",
+        c.verify->max_particles == verification::VerifySettings{}.max_particles ? "DER" : "INPUT");
   row("estimated particles at this run's mean diameter", run_particles, "-", "DER");
   row("estimated particle-steps of this run (particles x T / dt)",
       run_particles * end_time / sim.time_step(), "-", "DER");
@@ -984,7 +997,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
         {"design_thickness_m", d.exit_thickness},
         {"rule_diameter_m", resolution.rule_diameter},
         {"rule_particles", resolution.rule_particles},
-        {"max_particles", v.max_particles},
+        {"max_particles", particle_cap},
+        {"max_particles_key", particle_cap_key},
         {"sizes_from_rule", sizes_from_rule},
         {"capped", sizes_from_rule && resolution.capped},
         {"mean_diameter_m", mean_d},
