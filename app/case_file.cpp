@@ -640,8 +640,8 @@ CaseFile read_case_file(const std::string& file, SourceMap& source) {
   if (const auto v = root.optional("verify")) {
     v->allow_only({"species", "sizes", "end_time", "quick_end_time", "sample_interval",
                    "mesh_edge_length", "feed_belt_length", "rest_speed", "blockage_fill_fraction",
-                   "agreement_tolerance", "particles_across", "max_particles", "quick_max_particles",
-                   "slice_width"});
+                   "agreement_tolerance", "particles_across", "max_particles",
+                   "quick_max_particles", "slice_width"});
     VerifySection vs;
     vs.species = v->required("species").text();
     // Without sizes, chute verify sizes the particles by the resolution rule
