@@ -14,8 +14,10 @@ endfunction()
 if(CHUTE_SANITIZE)
   # One flag set for the whole build so the sanitizer runtime sees every frame of ours. -O1, as
   # the AddressSanitizer documentation recommends: at -O0 the DEM rigs run about 28x slower than
-  # Release, which put the sanitized test run past its time budget; asserts stay on.
+  # Release, which put the sanitized test run past its time budget; asserts stay on. GCC 12 at
+  # -O1 with ASan reports maybe-uninitialized inside libstdc++'s std::regex and std::function
+  # (false positives the Release build, which keeps the warning as an error, does not give).
   add_compile_options(-fsanitize=${CHUTE_SANITIZE} -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -O1)
+                      -fno-sanitize-recover=undefined -O1 -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=${CHUTE_SANITIZE})
 endif()

@@ -68,6 +68,41 @@ double skirt_length_of(const design::HeadChuteInput& in, const HeadChuteMeshOpti
   return o.skirt_length ? *o.skirt_length : o.skirt_time * in.receiving.speed;
 }
 
+/// The front edge's lower end: above the spoon lip by the exit thickness and the freeboard `c`,
+/// along the lip's normal (towards the spoon centre).
+Point2 front_edge_end(const design::HeadChuteDesign& d, double c) {
+  const Point2 lip{d.spoon.x_end, d.spoon.y_end};
+  const Point2 n_lip = unit(d.spoon.centre_x - lip.x, d.spoon.centre_y - lip.y);
+  const double above = d.exit_thickness + c;
+  return {lip.x + above * n_lip.x, lip.y + above * n_lip.y};
+}
+
+/// The back edge's straight part from the lead-in start `L`: its end on the pulley (radius R_s)
+/// where the tangent from L touches it, with the angle there, or nothing when L is inside the
+/// pulley's circle.
+struct PulleyTangent {
+  Point2 point;
+  double phi = 0.0; ///< polar angle of the point about the pulley axis [rad]
+};
+std::optional<PulleyTangent> pulley_tangent(const Point2& L, double R_s) {
+  const double rb = std::hypot(L.x, L.y);
+  if (!(rb > R_s * (1.0 + 1e-9)))
+    return std::nullopt;
+  const double phi = std::atan2(L.y, L.x) + std::acos(R_s / rb);
+  return PulleyTangent{{R_s * std::cos(phi), R_s * std::sin(phi)}, phi};
+}
+
+/// The turn from the tangent point's angle to the discharge point D's about the pulley axis,
+/// in (-pi, pi]: > 0 when D lies further round (the back edge then follows the pulley's face).
+double sweep_to_discharge(double phi_t, const Point2& D) {
+  double sweep = std::atan2(D.y, D.x) - phi_t;
+  while (sweep > std::numbers::pi)
+    sweep -= 2.0 * std::numbers::pi;
+  while (sweep <= -std::numbers::pi)
+    sweep += 2.0 * std::numbers::pi;
+  return sweep;
+}
+
 } // namespace
 
 namespace internal {
@@ -158,10 +193,7 @@ std::vector<Point2> side_wall_outline(const design::HeadChuteDesign& d,
   // The hood as built (extension plate, arc) to its lip; then the front edge to above the spoon
   // lip.
   append(out, hood);
-  const Point2 lip{d.spoon.x_end, d.spoon.y_end};
-  const Point2 n_lip = unit(d.spoon.centre_x - lip.x, d.spoon.centre_y - lip.y);
-  const double above = d.exit_thickness + c;
-  out.push_back({lip.x + above * n_lip.x, lip.y + above * n_lip.y});
+  out.push_back(front_edge_end(d, c));
 
   // The spoon from its lip back to the lead-in start.
   std::vector<Point2> spoon = spoon_polyline(d, step);
@@ -170,26 +202,41 @@ std::vector<Point2> side_wall_outline(const design::HeadChuteDesign& d,
 
   // Back edge: tangent from the lead-in start to the pulley, then the pulley's face (turning
   // with increasing angle, the pulley on the left) up to the lower layer's discharge point.
-  const Point2 back = d.spoon_lead_in_start;
   const Point2 D{d.discharge.lower.launch.x, d.discharge.lower.launch.y};
-  const double rb = std::hypot(back.x, back.y);
-  if (rb > R_s * (1.0 + 1e-9)) {
-    const double phi_t = std::atan2(back.y, back.x) + std::acos(R_s / rb);
-    double sweep = std::atan2(D.y, D.x) - phi_t;
-    while (sweep > std::numbers::pi)
-      sweep -= 2.0 * std::numbers::pi;
-    while (sweep <= -std::numbers::pi)
-      sweep += 2.0 * std::numbers::pi;
+  if (const auto t = pulley_tangent(d.spoon_lead_in_start, R_s)) {
+    const double sweep = sweep_to_discharge(t->phi, D);
     if (sweep > 0.0) {
       const int n = std::max(1, static_cast<int>(std::ceil(R_s * sweep / step)));
       for (int k = 0; k < n; ++k) {
-        const double phi = phi_t + sweep * k / n;
+        const double phi = t->phi + sweep * k / n;
         out.push_back({R_s * std::cos(phi), R_s * std::sin(phi)});
       }
     }
   }
   append(out, {D});
   return out;
+}
+
+std::optional<std::pair<Point2, Point2>> back_plate_line(const design::HeadChuteDesign& d,
+                                                         const design::HeadChuteInput& in,
+                                                         const HeadChuteMeshOptions& o) {
+  const double R_s = in.pulley.R_h + in.pulley.t_belt;
+  const Point2 L = d.spoon_lead_in_start;
+  const Point2 D{d.discharge.lower.launch.x, d.discharge.lower.launch.y};
+  // The back edge's straight part ends where it touches the pulley, or at D when the tangent
+  // point lies beyond the discharge (side_wall_outline).
+  Point2 top = D;
+  if (const auto t = pulley_tangent(L, R_s); t && sweep_to_discharge(t->phi, D) > 0.0)
+    top = t->point;
+  // Stop where the plate clears the pulley's belt by the gap g: a point s along the tangent from
+  // the tangent point is sqrt(R_s^2 + s^2) - R_s from the pulley, so s = sqrt((R_s + g)^2 - R_s^2).
+  // (At D, not a tangent point, the same s keeps at least that gap.)
+  const double g = o.back_plate_pulley_gap;
+  const double s = std::sqrt((R_s + g) * (R_s + g) - R_s * R_s);
+  if (!(dist(L, top) > s))
+    return std::nullopt;
+  const Point2 u = unit(L.x - top.x, L.y - top.y);
+  return std::pair{L, Point2{top.x + s * u.x, top.y + s * u.y}};
 }
 
 std::vector<Point2> skirt_outline(const design::HeadChuteDesign& d,
@@ -267,6 +314,17 @@ MeshAssembly mesh_head_chute(const design::HeadChuteDesign& d, const design::Hea
       planar_polygon(skirt, z0, true, h, "skirt_left", wall_liner, o.flat_angle), o));
   a.parts.push_back(internal::checked(
       planar_polygon(skirt, z1, false, h, "skirt_right", wall_liner, o.flat_angle), o));
+
+  // The back plate closes the section's back edge. The outline runs clockwise, so its inside
+  // lies to the right of each edge: the normals point right. (The front edge stays open: it is
+  // the outlet's side, and a plate there a freeboard above the spoon lip jams a coarse DEM
+  // stream between it and the spoon.)
+  if (o.back_plate)
+    if (const auto line = back_plate_line(d, in, o))
+      a.parts.push_back(
+          internal::finish(extrude_polyline(resample({line->first, line->second}, h), z0, z1, false,
+                                            "back_plate", wall_liner, nz),
+                           o));
 
   // Belts and pulley; the receiving belt covers the loading zone, the lip and the skirts.
   internal::append_belts_and_pulley(a, in, std::min(in.receiving.x_min, d.spoon.x_end),

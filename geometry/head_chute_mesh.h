@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace chute::geometry {
@@ -35,6 +36,12 @@ struct HeadChuteMeshOptions {
   double skirt_height = 0.6;     ///< top of the skirts above the receiving belt [m, DER]
   double skirt_seal_gap = 0.025; ///< bottom of the skirts above the belt (a rubber seal) [m]
   double skirt_overlap = 0.1;    ///< skirts start this far behind the spoon lip [m]
+  /// The housing's back plate: the section's back edge (from the spoon's lead-in start towards
+  /// the pulley) closed, so that ore spread off the stream's inner face or thrown off the hood
+  /// lands in the spoon and not behind it (docs/geometry.md "Back plate").
+  bool back_plate = true;
+  /// The back plate stops where it clears the pulley's belt surface by this [m, DER].
+  double back_plate_pulley_gap = 0.1;
   /// Called with each part once it is meshed and checked, for a progress line (may be empty).
   std::function<void(const TriMesh& part)> on_part;
 };
@@ -42,7 +49,8 @@ struct HeadChuteMeshOptions {
 /// Parts, in this order: hood, spoon (with its lead-in back plate), side_wall_left (z = -w/2,
 /// normal +z) and side_wall_right (z = +w/2, normal -z), both the chute's vertical section
 /// (side_wall_outline), skirt_left and skirt_right (the same planes, along the receiving belt from
-/// the spoon lip), receiving_belt, feed_belt, head_pulley (closed). Liner surfaces, side walls and
+/// the spoon lip), with options.back_plate the back_plate (when there is room for it),
+/// receiving_belt, feed_belt, head_pulley (closed). Liner surfaces, side walls and
 /// skirts face the stream; belts face up. Throws chute::NoSolution when the design has no
 /// discharge, InvalidMesh when a part fails a check (a side wall whose outline is not simple:
 /// InvalidMesh("side_wall_left", "outline", ...)).
@@ -59,6 +67,13 @@ MeshAssembly mesh_head_chute(const design::HeadChuteDesign& design,
 std::vector<design::Point2> side_wall_outline(const design::HeadChuteDesign& design,
                                               const design::HeadChuteInput& input,
                                               const HeadChuteMeshOptions& options, double step);
+
+/// The back plate's end points in x-y (docs/geometry.md "Back plate"): from the spoon's lead-in
+/// start along the section's back edge to where it clears the pulley by back_plate_pulley_gap;
+/// nothing when the back edge is shorter than that.
+std::optional<std::pair<design::Point2, design::Point2>>
+back_plate_line(const design::HeadChuteDesign& design, const design::HeadChuteInput& input,
+                const HeadChuteMeshOptions& options);
 
 /// The skirt rectangle in x-y: x from the spoon lip - overlap to the lip + length, y from the belt
 /// + seal gap to the belt + height (counter-clockwise).

@@ -320,7 +320,7 @@ add_test(NAME cli:mesh_progress COMMAND chute mesh
          ${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/head_chute_coarse.yaml -o
          ${CMAKE_CURRENT_BINARY_DIR}/mesh_progress)
 set_tests_properties(cli:mesh_progress PROPERTIES LABELS "unit;cli"
-                     PASS_REGULAR_EXPRESSION "mesh: hood \\([0-9]+ triangles\\), part 1, [0-9.]+ s.*mesh: head_pulley \\([0-9]+ triangles\\), part 9")
+                     PASS_REGULAR_EXPRESSION "mesh: hood \\([0-9]+ triangles\\), part 1, [0-9.]+ s.*mesh: head_pulley \\([0-9]+ triangles\\), part 10")
 add_test(NAME cli:mesh_import_plate COMMAND chute mesh
          ${CMAKE_CURRENT_SOURCE_DIR}/cases/mesh/import_plate.yaml -o
          ${CMAKE_CURRENT_BINARY_DIR}/mesh_import_plate)

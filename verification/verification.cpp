@@ -353,9 +353,9 @@ struct VerificationProbes::State {
     receiving = part_index(chute, "receiving_belt");
     pulley = part_index(chute, "head_pulley");
     liners = {hood, spoon, left, right};
-    for (const char* skirt : {"skirt_left", "skirt_right"})
+    for (const char* optional_part : {"skirt_left", "skirt_right", "back_plate"})
       for (std::size_t k = 0; k < chute.parts.size(); ++k)
-        if (chute.parts[k].part == skirt)
+        if (chute.parts[k].part == optional_part)
           liners.push_back(k);
     for (const std::size_t k : liners)
       liner_names.push_back(part_names[k]);

@@ -245,7 +245,8 @@ std::string envelope_svg(const design::HeadChuteDesign& d, const VerificationRes
 /// Side view of the particles at the end, by speed: where ore rests, crawls and flies.
 std::string particles_svg(const design::HeadChuteDesign& d, const design::HeadChuteInput& in,
                           const VerificationResult& r, double rest_speed, double feed_belt_length,
-                          std::vector<design::Point2> section) {
+                          std::vector<design::Point2> section,
+                          const std::optional<std::pair<design::Point2, design::Point2>>& back) {
   SvgPlot plot(fmt::format("Side view of the DEM particles at t = {:.2f} s, by speed",
                            r.history.empty() ? 0.0 : r.history.back().t),
                "x [m]", "y [m]");
@@ -290,6 +291,8 @@ std::string particles_svg(const design::HeadChuteDesign& d, const design::HeadCh
   }
   outline(d.hood_outline(), d.deflector_name(), plot_colour::deflector);
   outline(d.spoon_outline(), "spoon", plot_colour::spoon);
+  if (back)
+    outline({back->first, back->second}, "back plate", plot_colour::conveyor);
   const double R_s = in.pulley.R_h + in.pulley.t_belt;
   std::vector<design::Point2> pulley;
   for (int k = 0; k <= 72; ++k) {
@@ -851,8 +854,10 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
       {"verify_profile.svg", profile_svg(d, r)},
       {"verify_flow.svg", flow_svg(r)},
       {"verify_envelope.svg", envelope_svg(d, r)},
-      {"verify_particles.svg", particles_svg(d, ctx.input, r, v.rest_speed, v.feed_belt_length,
-                                             geometry::side_wall_outline(d, ctx.input, mo, 0.02))},
+      {"verify_particles.svg",
+       particles_svg(d, ctx.input, r, v.rest_speed, v.feed_belt_length,
+                     geometry::side_wall_outline(d, ctx.input, mo, 0.02),
+                     mo.back_plate ? geometry::back_plate_line(d, ctx.input, mo) : std::nullopt)},
       {"verify_mass.svg", mass_svg(r)},
       {"verify_history.csv", history_csv(r, r.parts)}};
   rep.captions = {

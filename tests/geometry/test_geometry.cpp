@@ -397,8 +397,8 @@ TEST_SUITE("geometry") {
     HeadChuteMeshOptions o;
     o.target_edge_length = 0.1;
     const MeshAssembly a = mesh_head_chute(d, in, o);
-    // hood, spoon, two side walls, two skirts, receiving belt, feed belt, head pulley.
-    REQUIRE(a.parts.size() == 9);
+    // hood, spoon, two side walls, two skirts, back plate, receiving belt, feed belt, head pulley.
+    REQUIRE(a.parts.size() == 10);
     const double w = in.chute_width;
     const double R_s = in.pulley.R_h + in.pulley.t_belt;
     for (const TriMesh& m : a.parts) {
@@ -439,6 +439,31 @@ TEST_SUITE("geometry") {
     const Vec3& v = hood->vertices[hood->triangles[0][0]];
     const Vec3& n = hood->normals[0];
     CHECK(n[0] * (d.hood.centre_x - v[0]) + n[1] * (d.hood.centre_y - v[1]) > 0.0);
+    // The back plate: on the section's back edge, from the lead-in start L along the tangent to
+    // the pulley, stopping where it clears the belt on the pulley by the gap g; s from the
+    // tangent point T the distance to the axis is sqrt(R_s^2 + s^2) = R_s + g. Its area is its
+    // length x w, and it faces the chute's inside (the hood lip is on its normal's side).
+    const TriMesh* back = a.find("back_plate");
+    REQUIRE(back != nullptr);
+    const auto line = back_plate_line(d, in, o);
+    REQUIRE(line.has_value());
+    const auto [L, plate_top] = *line;
+    CHECK(L.x == doctest::Approx(d.spoon_lead_in_start.x));
+    CHECK(L.y == doctest::Approx(d.spoon_lead_in_start.y));
+    CHECK(std::hypot(plate_top.x, plate_top.y) == doctest::Approx(R_s + o.back_plate_pulley_gap));
+    // Tangent: the line from L through the plate's top passes R_s from the axis.
+    const double ux = plate_top.x - L.x, uy = plate_top.y - L.y, length = std::hypot(ux, uy);
+    CHECK(std::abs(L.x * uy - L.y * ux) / length == doctest::Approx(R_s));
+    CHECK(area(*back) == doctest::Approx(length * w).epsilon(1e-9));
+    const std::vector<chute::design::Point2> hood_line = d.hood_outline();
+    for (std::size_t k = 0; k < back->size(); ++k) {
+      const Vec3& bn = back->normals[k];
+      CHECK(bn[0] * (hood_line.back().x - L.x) + bn[1] * (hood_line.back().y - L.y) > 0.0);
+      CHECK(bn[2] == doctest::Approx(0.0));
+    }
+    HeadChuteMeshOptions open_back = o;
+    open_back.back_plate = false;
+    CHECK(mesh_head_chute(d, in, open_back).find("back_plate") == nullptr);
     // Side walls face inward.
     CHECK(a.find("side_wall_left")->normals[0][2] == doctest::Approx(1.0));
     CHECK(a.find("side_wall_right")->normals[0][2] == doctest::Approx(-1.0));

@@ -213,8 +213,8 @@ TEST_SUITE("geometry") {
     const double h = o.target_edge_length, w = in.chute_width;
     const MeshAssembly a = mesh_head_chute(d, in, o);
     const std::vector<std::string> names{
-        "hood",        "spoon",          "side_wall_left", "side_wall_right", "skirt_left",
-        "skirt_right", "receiving_belt", "feed_belt",      "head_pulley"};
+        "hood",        "spoon",      "side_wall_left", "side_wall_right", "skirt_left",
+        "skirt_right", "back_plate", "receiving_belt", "feed_belt",       "head_pulley"};
     REQUIRE(a.parts.size() == names.size());
     for (std::size_t k = 0; k < names.size(); ++k) {
       CAPTURE(names[k]);

@@ -57,6 +57,11 @@ Run run(const design::HeadChuteInput& in, const design::HeadChuteDesign& d,
   mo.feed_belt_length = v.feed_belt_length;
   mo.target_edge_length = std::clamp(4.0 * R, 0.05, 0.15);
   mo.side_wall_liner = side_wall_liner;
+  // The section's back edge open, as the agreement below was measured: with the back plate the
+  // slice passes 12 % more past the lip per unit width than the full width, at every run length
+  // from 2 to 3.5 s (335 against 298 kg/s/m, exit speed 4.48 against 4.81 m/s at 3.5 s), an
+  // open difference (docs/verification.md "Periodic slice").
+  mo.back_plate = false;
   const geometry::MeshAssembly chute = geometry::mesh_head_chute(d, in, mo);
   const design::HeadChuteDesign compared =
       v.slice_width ? design::without_side_wall_friction(in, d) : d;

@@ -74,9 +74,10 @@ using Run = testing::PipelineRun;
 /// The verification as `chute verify` runs it, serial, without output, on the chute as built;
 /// the envelope is the design's.
 Run run(const design::HeadChuteInput& in, const design::HeadChuteDesign& d,
-        std::optional<double> gap_end) {
+        std::optional<double> gap_end, bool back_plate = true) {
   const verification::VerifySettings v = settings();
   geometry::HeadChuteMeshOptions mo;
+  mo.back_plate = back_plate;
   mo.feed_belt_length = v.feed_belt_length;
   mo.target_edge_length = 0.08;
   const geometry::MeshAssembly chute = built(geometry::mesh_head_chute(d, in, mo), gap_end);
@@ -170,6 +171,8 @@ TEST_CASE("spillage: a hood built short spills over the hood, more the shorter t
     fraction.push_back(over_hood / reached);
     INFO("over the hood " << over_hood << " kg of " << reached << " kg that reached the hood: "
                           << fraction.back() << " (hand " << hand[k] << ")");
+    // The back plate closes the section behind the spoon (docs/geometry.md "Back plate").
+    CHECK(spilled_at(r, "behind the spoon") == 0.0);
     // Nothing can go out over the hood before reaching the pulley top.
     for (const auto& sp : r.spills)
       if (sp.place == "over the hood")
@@ -209,4 +212,12 @@ TEST_CASE("spillage: a hood built short spills over the hood, more the shorter t
   CHECK(fraction[1] > fraction[0] + 0.1);
   CHECK(fraction[2] > fraction[1]);
   CHECK(fraction[3] > fraction[2]);
+
+  // Without the back plate the stream's inner face, falling from the hood lip past the lead-in's
+  // upper end with no margin, spills behind the spoon through the open back edge (2026-12-24:
+  // 50 kg of the control's).
+  const Run open_back = run(in, d, std::nullopt, false);
+  const double behind = spilled_at(open_back.result, "behind the spoon");
+  MESSAGE("without the back plate " << behind << " kg spill behind the spoon");
+  CHECK(behind > 10.0);
 }
