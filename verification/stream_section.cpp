@@ -25,25 +25,42 @@ StreamSample measure_stream(const StreamStation& st, const dem::ParticleStore& p
     const dem::Vec3& v = p.velocity[i];
     const double dx = x.x - st.x, dy = x.y - st.y;
     const double along = dx * st.tx + dy * st.ty;
-    const double normal = dx * st.nx() + dy * st.ny();
+    // Upstream of the end a curved surface's tangent beside the particle is turned against the
+    // end's by the angle the particle sits back round the arc's centre: clockwise for a concave
+    // arc with the stream running left to right, so the velocity is turned back anticlockwise,
+    // into the end's frame.
+    const double u = st.half_length - along;
+    double normal = dx * st.nx() + dy * st.ny(), turn = 0.0;
+    if (st.curvature > 0.0 && u > 0.0 && u <= st.curved_length) {
+      const double r_c = 1.0 / st.curvature;
+      const double cx = st.x + st.half_length * st.tx + r_c * st.nx();
+      const double cy = st.y + st.half_length * st.ty + r_c * st.ny();
+      const double ox = x.x - cx, oy = x.y - cy, ex = -r_c * st.nx(), ey = -r_c * st.ny();
+      normal = r_c - std::hypot(ox, oy);
+      turn = std::abs(std::atan2(ex * oy - ey * ox, ex * ox + ey * oy));
+    }
     const double R = p.radius[i];
     if (std::abs(along) > st.half_length || normal < -R || normal > st.max_depth ||
         std::abs(x.z) > st.half_width)
       continue;
-    const double v_along = v.x * st.tx + v.y * st.ty;
+    const double c = std::cos(turn), sn = std::sin(turn);
+    const double vx = c * v.x - sn * v.y, vy = sn * v.x + c * v.y;
+    const double v_along = vx * st.tx + vy * st.ty;
     if (!(v_along > 0.0) || dem::norm(v) < st.rest_speed)
+      continue;
+    if (st.arriving_only && !(normal > 1.1 * R && vx * st.nx() + vy * st.ny() < 0.0))
       continue;
     const double m = p.mass[i];
     ++s.count;
     s.mass += m;
-    s.momentum_x += m * v.x;
-    s.momentum_y += m * v.y;
+    s.momentum_x += m * vx;
+    s.momentum_y += m * vy;
     s.mass_flow += m * v_along;
     const auto k =
         std::min(bins - 1, static_cast<std::size_t>(std::max(0.0, normal) / st.bin_width));
     s.bin_mass[k] += m;
-    s.bin_momentum_x[k] += m * v.x;
-    s.bin_momentum_y[k] += m * v.y;
+    s.bin_momentum_x[k] += m * vx;
+    s.bin_momentum_y[k] += m * vy;
     s.bin_flux[k] += m * v_along;
     z_lo = std::min(z_lo, x.z);
     z_hi = std::max(z_hi, x.z);
@@ -91,6 +108,8 @@ std::optional<StreamAverage> average_stream(const StreamStation& st,
   std::size_t edge = peak + 1;
   while (edge < mass.size() && mass[edge] >= 0.5 * mass[peak])
     ++edge;
+  if (st.arriving_only)
+    edge = mass.size();
   double m = 0.0, mx = 0.0, my = 0.0, f = 0.0;
   for (std::size_t k = 0; k < edge; ++k) {
     m += mass[k];

@@ -24,6 +24,19 @@ struct StreamStation {
   double half_width = 1.0;   ///< |z| <= half_width [m]
   double rest_speed = 0.1;   ///< slower particles are not the stream [m/s]
   double bin_width = 0.02;   ///< of the depth profile (one particle diameter) [m]
+  /// The surface's curvature upstream of the slab's end (its downstream edge, along = +L): a
+  /// concave arc of radius 1 / curvature (the spoon's R_2), its centre on the normal side of the
+  /// end, over the last `curved_length` before the end measured along the end's tangent. There
+  /// a particle's depth is its distance from the arc, and its velocity is turned back by the
+  /// angle between the arc's tangent beside it and the end's, so that a stream following the
+  /// surface reads the end's direction (docs/verification.md "Stream probes") [1/m].
+  double curvature = 0.0;
+  double curved_length = 0.0; ///< [m]
+  /// Only the stream as it lands: particles clear of the surface (their surface more than 0.1 R
+  /// from it, the probes' touch distance) and moving towards it, all of them averaged (no layer
+  /// edge: a falling sheet has no ore on top of it). For the receiving belt, where ore that has
+  /// landed is soon dragged to the belt's speed, which says nothing of the stream's.
+  bool arriving_only = false;
   /// Normal (towards the stream) = the tangent turned +90 deg: (-ty, tx).
   double nx() const { return -ty; }
   double ny() const { return tx; }

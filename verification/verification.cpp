@@ -403,15 +403,32 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   lip.half_width = 0.5 * in.chute_width;
   lip.rest_speed = settings.rest_speed;
   lip.bin_width = std::max(2.0 * R_max, 0.01);
-  // The landing zone on the receiving belt: 0.3 m before the lip to 1 m after it.
+  // The slab runs 2 L up the spoon's arc, which turns the stream by 2 L / R_2 over it (11 deg on
+  // example 05): read in the arc's frame, a stream following the spoon gives the lip's direction.
+  lip.curvature = d.spoon.radius > 0.0 ? 1.0 / d.spoon.radius : 0.0;
+  const double arc_turn = std::abs(d.spoon.psi_start - d.spoon.psi_end);
+  lip.curved_length = d.spoon.radius * (arc_turn < 0.5 * pi ? std::sin(arc_turn) : 1.0);
+  // The landing footprint on the receiving belt: from a diameter before the lip to a diameter
+  // past where the design's stream lands (the lip's exit state falling the lip's clearance, c):
+  // t = (sqrt(v_y^2 + 2 g c) - v_y) / g, x_land = x_lip + v_x t.
   StreamStation& belt = s.belt_station;
-  belt.half_length = 0.65;
-  belt.x = d.spoon.x_end + 0.35;
+  const double v_x = d.exit_speed * std::cos(d.exit_angle),
+               v_y = d.exit_speed * std::sin(d.exit_angle);
+  const double clearance = std::max(0.0, d.spoon.y_end - in.receiving.surface_y);
+  const double x_land =
+      d.spoon.x_end + v_x * (std::sqrt(v_y * v_y + 2.0 * in.g * clearance) - v_y) / in.g;
+  const double d_max = 2.0 * R_max;
+  belt.half_length = 0.5 * (x_land - d.spoon.x_end) + d_max;
+  belt.x = 0.5 * (d.spoon.x_end + x_land);
   belt.y = in.receiving.surface_y;
   belt.max_depth = std::max(0.5, d.spoon.y_end - in.receiving.surface_y + 0.2);
   belt.half_width = 0.5 * in.chute_width;
   belt.rest_speed = settings.rest_speed;
   belt.bin_width = std::max(2.0 * R_max, 0.01);
+  // The design's along-belt speed is the stream's as it lands (the fall from the lip keeps it);
+  // ore already on the belt takes the belt's speed within a few tenths of a metre, and ore
+  // scattered off the hood lands all along the zone, so only the footprint's falling ore counts.
+  belt.arriving_only = true;
   // Stations in the free flight between the discharge and the hood.
   const double x0 = std::max(d.discharge.upper.launch.x, d.discharge.lower.launch.x) + 0.05;
   double x1 = d.deflector_entry().x - 0.1;
@@ -846,7 +863,8 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
       "sum m (v . t) / slab length over the stream layer at the lip" + per_slice);
   add("speed along the receiving belt at landing", "m/s", d.exit_speed_along_belt,
       belt ? std::optional<double>(belt->along) : std::nullopt,
-      "mass-weighted mean v_x of every moving particle from 0.3 m before to 1 m after the lip");
+      "mass-weighted mean v_x of the particles falling onto the belt (clear of it, moving down) "
+      "from a diameter before the lip to a diameter past the design's landing point");
   add("build-up height on the spoon", "mm",
       d.spoon_build_up ? std::optional<double>(1e3 * d.spoon_build_up->H_b) : std::nullopt,
       1e3 * (spoon_deposit.empty() ? 0.0

@@ -109,3 +109,112 @@ TEST_CASE("stream section: the flux thickness scales with the stream's depth, th
     CHECK(avg->envelope == doctest::Approx(layers * a).epsilon(1e-9));
   }
 }
+
+TEST_CASE("stream section: on a curved spoon the slab reads the lip's direction in the arc's "
+          "frame") {
+  // A stream following a concave arc of radius R_2 = 0.8 m that ends at the lip with slope
+  // beta = 37 deg: particles one radius off the surface, each moving along the local tangent,
+  // whose slope u upstream of the lip is beta + u / R_2. Over the slab 2 L = 0.16 m ending at
+  // the lip the plain mean direction is beta + L / R_2 (the mean of u / R_2 over [0, 2 L], a
+  // uniform stream: 5.7 deg steeper); turned back into the arc's frame it is beta itself, and
+  // the speed and the flux are those of the stream.
+  const double R_2 = 0.8, beta = 37.0 * pi / 180.0, V = 6.5, R = 0.004, L = 0.08;
+  const double m = 1e-3;
+  // The lip and the arc's centre on the stream side, along the lip's normal.
+  const double lip_x = 3.0, lip_y = -4.9;
+  const double tx = std::cos(beta), ty = -std::sin(beta), nx = -ty, ny = tx;
+  const double cx = lip_x + R_2 * nx, cy = lip_y + R_2 * ny;
+  verification::StreamStation st;
+  st.tx = tx;
+  st.ty = ty;
+  st.half_length = L;
+  st.x = lip_x - L * tx;
+  st.y = lip_y - L * ty;
+  st.max_depth = 0.1;
+  st.half_width = 0.5;
+  st.bin_width = 2.0 * R;
+  dem::ParticleStore p;
+  dem::ParticleId id = 0;
+  const int n = 400;
+  // Along the tangent the points span R_2 sin(2 L / R_2) of the slab, one bin deep from the arc,
+  // up to (2 L)^2 / (2 R_2) = 16 mm (two bins) off the tangent line.
+  for (int i = 0; i < n; ++i) {
+    // The arc angle back from the lip: u / R_2, u uniform over [0, 2 L).
+    const double u = 2.0 * L * (i + 0.5) / n, a = u / R_2;
+    // Turning the lip's normal-to-centre vector back by a (anticlockwise seen from +z here puts
+    // the point upstream of the lip on the arc), then one radius inside the arc.
+    const double ox = -(R_2 - R) * nx, oy = -(R_2 - R) * ny;
+    const double rx = std::cos(a) * ox + std::sin(a) * oy,
+                 ry = -std::sin(a) * ox + std::cos(a) * oy;
+    const double slope = beta + a; // local slope below horizontal
+    p.add_local(id++, 0, R, m, {cx + rx, cy + ry, 0.0},
+                {V * std::cos(slope), -V * std::sin(slope), 0.0});
+  }
+  // The points lie upstream of the lip, on the stream side of the tangent, inside the slab.
+  // Plain, the depth from the tangent line: a bin deeper than the 16 mm keeps the whole stream in
+  // its layer.
+  verification::StreamStation flat = st;
+  flat.bin_width = 0.05;
+  const verification::StreamSample plain = verification::measure_stream(flat, p);
+  REQUIRE(plain.count == static_cast<std::size_t>(n));
+  const auto plain_mean = verification::average_stream(flat, {plain}, 2000.0);
+  REQUIRE(plain_mean);
+  // Mean of the unit tangents over a in [0, 2L/R_2]: direction beta + L / R_2 exactly (symmetric
+  // about the middle), speed V sin(L / R_2) / (L / R_2).
+  CHECK(plain_mean->direction == doctest::Approx(beta + L / R_2).epsilon(1e-9));
+  st.curvature = 1.0 / R_2;
+  st.curved_length = 1.0;
+  // Depth from the arc: every point one radius off it, in the first bin.
+  const verification::StreamSample framed = verification::measure_stream(st, p);
+  REQUIRE(framed.count == static_cast<std::size_t>(n));
+  const auto in_frame = verification::average_stream(st, {framed}, 2000.0);
+  REQUIRE(in_frame);
+  CHECK(in_frame->direction == doctest::Approx(beta).epsilon(1e-9));
+  CHECK(in_frame->speed == doctest::Approx(V).epsilon(1e-9));
+  CHECK(in_frame->mass_flow == doctest::Approx(n * m * V / (2.0 * L)).epsilon(1e-9));
+  CHECK(framed.bin_mass[0] == doctest::Approx(n * m).epsilon(1e-12));
+  // A surface curved over only the last 0.04 m: particles further up are turned by 0.04 / R_2.
+  st.curved_length = 0.04;
+  const auto short_arc =
+      verification::average_stream(st, {verification::measure_stream(st, p)}, 2000.0);
+  REQUIRE(short_arc);
+  CHECK(short_arc->direction > beta + 1e-3);
+  CHECK(short_arc->direction < plain_mean->direction);
+}
+
+TEST_CASE("stream section: on the receiving belt only the ore landing is the stream") {
+  // The landing zone of a flat belt (t = +x): 100 particles falling onto it at (5, -4) m/s,
+  // 20 already on it (centre one radius up) at the belt's 4.5 m/s, 10 bouncing off it at
+  // (4.8, +1) m/s. The stream as it lands is the falling ones: along-belt speed 5 m/s, direction
+  // atan(4 / 5) = 38.66 deg, not the mix (which the belt's speed pulls down).
+  const double R = 0.01, m = 1e-3;
+  verification::StreamStation st;
+  st.x = 3.0;
+  st.y = -5.0;
+  st.half_length = 0.65;
+  st.max_depth = 0.5;
+  st.half_width = 0.5;
+  st.bin_width = 2.0 * R;
+  st.arriving_only = true;
+  dem::ParticleStore p;
+  dem::ParticleId id = 0;
+  for (int i = 0; i < 100; ++i)
+    p.add_local(id++, 0, R, m, {2.5 + 0.01 * i, -5.0 + 0.05 + 0.002 * i, 0.0}, {5.0, -4.0, 0.0});
+  for (int i = 0; i < 20; ++i)
+    p.add_local(id++, 0, R, m, {3.0 + 0.02 * i, -5.0 + R, 0.0}, {4.5, 0.0, 0.0});
+  for (int i = 0; i < 10; ++i)
+    p.add_local(id++, 0, R, m, {3.2 + 0.02 * i, -5.0 + 3.0 * R, 0.0}, {4.8, 1.0, 0.0});
+  const verification::StreamSample s = verification::measure_stream(st, p);
+  CHECK(s.count == 100);
+  const auto a = verification::average_stream(st, {s}, 2000.0);
+  REQUIRE(a);
+  CHECK(a->along == doctest::Approx(5.0).epsilon(1e-12));
+  CHECK(a->direction == doctest::Approx(std::atan(4.0 / 5.0)).epsilon(1e-12));
+  CHECK(a->layer_share == doctest::Approx(1.0));
+  // Without the filter the mix: (100 x 5 + 20 x 4.5 + 10 x 4.8) / 130 = 4.908 m/s, all in bins
+  // the layer keeps or not by the profile.
+  st.arriving_only = false;
+  const verification::StreamSample all = verification::measure_stream(st, p);
+  CHECK(all.count == 130);
+  CHECK(all.mass_flow == doctest::Approx(m * (500.0 + 90.0 + 48.0) / 1.3).epsilon(1e-12));
+}
