@@ -7,6 +7,7 @@ add_library(chute_dem_rigs STATIC
   tilting_coupon.cpp
   residual_mass.cpp
   angle_of_repose.cpp
+  slot_discharge.cpp
   wall_shear.cpp
   shear_cell.cpp)
 target_link_libraries(chute_dem_rigs PUBLIC chute_dem chute_geometry_types PRIVATE chute_dem_insertion fmt::fmt)
