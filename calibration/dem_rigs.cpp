@@ -322,6 +322,40 @@ RigSet angle_of_repose_rig_set(const dem::rigs::AngleOfReposeSetup& base,
   return set;
 }
 
+RigSet slot_discharge_rig_set(const dem::rigs::SlotDischargeSetup& base,
+                              const std::vector<std::string>& fields, bool censor) {
+  check_fields(fields);
+  base.validate();
+  RigSet set;
+  set.responses = {slot_discharge_mass_flow_response, slot_discharge_drained_angle_response};
+  set.identity = fmt::format(
+      "slot_discharge R {} n {} box {} {} slot {} settle {} {} discharge {} start {} stop {} "
+      "window {} {} sample {} g {} dt {} seed {}{}; {}",
+      base.particle_radius, base.particle_count, base.box_width, base.box_depth, base.slot_width,
+      base.settle_time, base.settle_speed, base.discharge_time, base.flow_start_time,
+      base.stop_time, base.window_from, base.window_to, base.sample_interval, base.gravity,
+      base.rayleigh_fraction, base.seed, censor ? " censored" : "", describe(base.materials));
+  set.check = [base, fields](const std::vector<double>& p) {
+    at_point(base, fields, p, 0).validate();
+  };
+  set.evaluate = [base, fields, censor](const std::vector<double>& p, std::size_t replicate) {
+    const dem::rigs::SlotDischargeResult r =
+        dem::rigs::run_slot_discharge(at_point(base, fields, p, replicate));
+    if (r.arched && censor)
+      return std::vector<double>{0.0, 90.0};
+    if (r.arched)
+      throw Error(fmt::format("slot discharge: the pack arched over the slot at {} (replicate "
+                              "{}; {:.3g} of {:.3g} kg out): narrow the box, widen the slot or "
+                              "censor the point",
+                              point_text(fields, p), replicate, r.discharged_mass, r.fill_mass));
+    if (r.slope.left.fitted_bins < 2 || r.slope.right.fitted_bins < 2)
+      throw Error(fmt::format("slot discharge: no drained slope to fit at {} (replicate {})",
+                              point_text(fields, p), replicate));
+    return std::vector<double>{r.mass_flow, r.drained_angle * degrees_per_radian};
+  };
+  return set;
+}
+
 RigSet combined_rig_set(const std::vector<RigSet>& sets) {
   RigSet all;
   std::set<std::string> seen;

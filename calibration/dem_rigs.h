@@ -11,6 +11,7 @@
 #include "dem/rigs/residual_mass.h"
 #include "dem/rigs/rig_common.h"
 #include "dem/rigs/shear_cell.h"
+#include "dem/rigs/slot_discharge.h"
 #include "dem/rigs/tilting_coupon.h"
 #include "dem/rigs/wall_shear.h"
 
@@ -54,6 +55,18 @@ RigSet residual_mass_rig_set(const dem::rigs::ResidualMassSetup& base,
 /// The angle of repose (§4): one response, `repose.angle` [deg]. Seeds as for the coupon.
 RigSet angle_of_repose_rig_set(const dem::rigs::AngleOfReposeSetup& base,
                                const std::vector<std::string>& fields);
+
+/// The slot discharge / draw-down test (§4a): two responses from one run,
+/// `slot_discharge.mass_flow` W [kg/s] over the steady window and `slot_discharge.drained_angle`
+/// ε_D [deg]. Seeds as for the coupon. A point whose pack arches over the slot (at once or after
+/// some flow) throws chute::Error naming the point; with `censor` it returns W = 0 and ε_D = 90°
+/// instead (no flow, and the material stands at the slot's edge: the upper bound of the angle),
+/// so that a box reaching into arching ground still runs. A flowing point whose flanks give no
+/// slope to fit throws in either case.
+RigSet slot_discharge_rig_set(const dem::rigs::SlotDischargeSetup& base,
+                              const std::vector<std::string>& fields, bool censor = false);
+inline const char* const slot_discharge_mass_flow_response = "slot_discharge.mass_flow";
+inline const char* const slot_discharge_drained_angle_response = "slot_discharge.drained_angle";
 
 /// The wall shear test (§2a): one response per normal stress σ of base.normal_stresses,
 /// `wall_shear.secant_angle[<σ in kPa>kPa]` = atan(τ_w / σ_w) [deg], all from one run. Seeds as

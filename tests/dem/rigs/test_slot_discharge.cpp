@@ -4,6 +4,8 @@
 // trend between two slot widths; the drained angle rising with rolling resistance; a strongly
 // cohesive pack arching where the cohesionless one flows; refused set-ups naming the field.
 
+#include "calibration/dem_rigs.h"
+
 #include "core/errors.h"
 #include "dem/rigs/slot_discharge.h"
 
@@ -230,4 +232,30 @@ TEST_CASE("slot discharge: bad input is refused naming the key") {
   refused(bad, "slot_discharge.materials.particle_particle.friction");
   CHECK_THROWS_AS(run_slot_discharge(bad), chute::InputError);
   CHECK_THROWS_AS(slot_discharge_open_setup(bad), chute::InputError);
+}
+
+// The rig as a calibration rig set (docs/calibration.md §5.6): its two responses, the check that
+// refuses a point before any run, and an arching point either refused naming the point or, with
+// `censor`, returned as W = 0 and ε_D = 90°. Calibration parameter 0 sets the CED here.
+TEST_CASE("slot discharge: the rig set names its responses and censors an arching point") {
+  using chute::calibration::RigSet;
+  using chute::calibration::slot_discharge_rig_set;
+  const SlotDischargeSetup base = rig_for(0.036, 0.1, 0.0);
+  const std::vector<std::string> fields{"particle_particle.cohesion_energy_density"};
+  const RigSet strict = slot_discharge_rig_set(base, fields);
+  const RigSet censored = slot_discharge_rig_set(base, fields, true);
+  CHECK(strict.responses ==
+        std::vector<std::string>{"slot_discharge.mass_flow", "slot_discharge.drained_angle"});
+  CHECK(strict.identity != censored.identity); // a cache never mixes the two
+  CHECK_THROWS_WITH_AS(strict.check({-1.0}),
+                       doctest::Contains("slot_discharge.materials.particle_particle."
+                                         "cohesion_energy_density"),
+                       chute::InputError);
+  CHECK_THROWS_WITH_AS(slot_discharge_rig_set(base, {"particle_particle.cohesion"}),
+                       doctest::Contains("calibration.rig_fields[0]"), chute::InputError);
+  // 200 kJ/m³ arches (the case above): refused naming the point, or censored.
+  CHECK_THROWS_WITH_AS(strict.evaluate({2e5}, 0),
+                       doctest::Contains("particle_particle.cohesion_energy_density = 200000"),
+                       chute::Error);
+  CHECK(censored.evaluate({2e5}, 0) == std::vector<double>{0.0, 90.0});
 }
