@@ -24,3 +24,8 @@ add_executable(bench_uncertainty uncertainty_bench.cpp)
 target_link_libraries(bench_uncertainty PRIVATE chute_app chute_design fmt::fmt)
 target_compile_definitions(bench_uncertainty PRIVATE CHUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 chute_target_defaults(bench_uncertainty)
+
+# The shear cell's coarse-graining pair and packing scatter with replicate packings (docs/calibration.md §2b, §6).
+add_executable(bench_shear_cell_scaling shear_cell_scaling_bench.cpp)
+target_link_libraries(bench_shear_cell_scaling PRIVATE chute_dem_rigs chute_calibration fmt::fmt)
+chute_target_defaults(bench_shear_cell_scaling)

@@ -17,7 +17,10 @@
 #include <cstdint>
 #include <map>
 #include <numbers>
+#include <string>
+#include <tuple>
 #include <utility>
+#include <vector>
 
 using namespace chute::dem;
 using namespace chute::dem::rigs;
@@ -168,24 +171,58 @@ TEST_CASE("shear cell: refused set-ups name the field") {
                        chute::InputError);
 }
 
-// The scatter between packings and the coarse-graining bulk test of docs/calibration.md §6 and
-// §2b, as a measurement: three seeds at CED 0, 150 and 300 kJ/m³, and the same cell with SJKR
-// cohesion kept (the cohesive-stress rule keeps k for SJKR on Hertz, coarse_grained()) with
-// spheres of R = 2.5 mm (4000) against the 5 mm beds (500). About three and a half minutes;
-// skipped unless asked for (--no-skip); its numbers are in docs/calibration.md §2b.
-TEST_CASE("shear cell: packing scatter and the coarse-graining pair (measurement)" *
-          doctest::skip()) {
-  for (const double ced : {0.0, 1.5e5, 3e5})
-    for (const std::uint64_t seed : {2026U, 2027U, 2028U}) {
-      ShearCellSetup rig = small_cell(0.5, ced);
-      rig.seed = seed;
-      const ShearCellResult r = run_shear_cell(rig);
-      MESSAGE("CED " << ced << " J/m³, seed " << seed);
-      report("R 5 mm", r, fit_shear_cell(r));
-    }
-  ShearCellSetup fine = small_cell(0.5, 3e5);
-  fine.particle_radius = 0.0025;
-  fine.particle_count = 4000;
-  const ShearCellResult r = run_shear_cell(fine);
-  report("R 2.5 mm, CED 300 kJ/m³", r, fit_shear_cell(r));
+// Coarse graining (docs/calibration.md §6): under the cohesive-stress rule SJKR on Hertz keeps k
+// (dem/contact/coarse_graining.h), so a pack of half-size spheres at the same k must give the
+// same bulk response. The responses are the two the cohesion shows in and the cell measures
+// best: the pre-shear yield ratio τ_P/σ_P (a mean over 0.25 s of steady flow) and the secant
+// τ/σ at the highest shear stress, 3 kPa (C itself scatters by ±30 % between packings of this
+// cell). Three packings of R = 5 mm (500 spheres) give their mean and scatter s_c; one packing of
+// R = 2.5 mm (4000 spheres, the same bed height in the same annulus, 30 s) is the scaled pack.
+// Tolerance: twice the standard error of the difference, 2 √(s_c²/3 + s_f²), with the fine
+// pack's packing scatter s_f taken as s_c / √8 (eight times the spheres over the same shear
+// plane); bench/shear_cell_scaling_bench.cpp measured s_f with three fine packings (§6). The
+// test can fail: doubling k (a wrong rule) moves τ_P/σ_P from about 0.49 to 0.84 (§2b's CED 600
+// kJ/m³ row), many times the tolerance. About 35 s in Release: release only (label slow).
+TEST_CASE("shear cell: half-size spheres at the same SJKR k give the same bulk response") {
+  const auto cell = [](double R, std::uint64_t count, std::uint64_t seed) {
+    ShearCellSetup rig = small_cell(0.5, 3e5);
+    rig.particle_radius = R;
+    rig.particle_count = count;
+    rig.shear_stresses = {3000.0};
+    rig.seed = seed;
+    return run_shear_cell(rig);
+  };
+  const auto responses = [](const ShearCellResult& r) {
+    return std::pair{r.pre_shear.shear_stress / r.pre_shear.normal_stress,
+                     r.shear_points.at(0).shear_stress / r.shear_points.at(0).normal_stress};
+  };
+  std::vector<double> ratio, secant;
+  for (const std::uint64_t seed : {2026U, 2027U, 2028U}) {
+    const auto [yield_ratio, tan_secant] = responses(cell(0.005, 500, seed));
+    ratio.push_back(yield_ratio);
+    secant.push_back(tan_secant);
+  }
+  const ShearCellResult fine_run = cell(0.0025, 4000, 2026);
+  const auto [fine_ratio, fine_secant] = responses(fine_run);
+  const auto mean_sd = [](const std::vector<double>& v) {
+    double mean = 0.0, var = 0.0;
+    for (const double x : v)
+      mean += x / static_cast<double>(v.size());
+    for (const double x : v)
+      var += (x - mean) * (x - mean) / static_cast<double>(v.size() - 1);
+    return std::pair{mean, std::sqrt(var)};
+  };
+  for (const auto& [name, coarse, fine] :
+       {std::tuple{std::string("tau_P/sigma_P"), mean_sd(ratio), fine_ratio},
+        std::tuple{std::string("tau/sigma at 3 kPa"), mean_sd(secant), fine_secant}}) {
+    const auto [mean, sd] = coarse;
+    const double tolerance = 2.0 * std::sqrt(sd * sd / 3.0 + sd * sd / 8.0);
+    MESSAGE(name << ": R 5 mm " << mean << " ± " << sd << " (3 packings), R 2.5 mm " << fine
+                 << "; difference " << fine - mean << ", tolerance " << tolerance);
+    CHECK(std::abs(fine - mean) <= tolerance);
+    // The scatter itself is a bulk property of this cell, not a failed packing: under a fifth.
+    CHECK(sd < 0.2 * mean);
+  }
+  // Both sizes flowed at the pre-shear stress asked for (the lid's load over the cell area).
+  CHECK(fine_run.pre_shear.normal_stress == doctest::Approx(4000.0).epsilon(0.005));
 }
