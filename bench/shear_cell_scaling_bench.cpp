@@ -13,7 +13,7 @@
 // procedure: the IYL fit's C, σ_c and τ_P per seed (§2b's numbers).
 //
 //   bench_shear_cell_scaling [part [fine R in mm]]   part = 1, 2 or both (default); fine R
-//   2.5 mm (default) or 5 mm (the coarse pack against itself: a check of the statistics)
+//   2.5 mm (default, s = 2), 3.75 mm (s = 4/3) or 5 mm (the coarse pack against itself)
 
 #include "calibration/shear_cell_fit.h"
 
@@ -114,11 +114,12 @@ void packing_scatter() {
 int main(int argc, char** argv) {
   const std::string part = argc > 1 ? argv[1] : "both";
   const double fine_mm = argc > 2 ? std::atof(argv[2]) : 2.5;
-  // Only the radii measured here: at R = 3.5 and 3.75 mm (1458 and 1185 spheres) the rig reported
-  // a negative normal stress and the run ended in heap corruption ("free(): invalid next size"),
-  // a defect of the shear cell rig still to be found (docs/calibration.md §6).
-  if ((part != "1" && part != "2" && part != "both") || !(fine_mm == 2.5 || fine_mm == 5.0)) {
-    fmt::print(stderr, "usage: bench_shear_cell_scaling [1|2|both] [fine R in mm: 2.5 or 5]\n");
+  // The radii whose rings of glued spheres fill the 30 mm annulus exactly (30 / 2R whole) and
+  // that were measured: 2.5 mm (s = 2) and 3.75 mm (s = 4/3), and 5 mm against itself.
+  if ((part != "1" && part != "2" && part != "both") ||
+      !(fine_mm == 2.5 || fine_mm == 5.0 || fine_mm == 3.75)) {
+    fmt::print(stderr,
+               "usage: bench_shear_cell_scaling [1|2|both] [fine R in mm: 2.5, 3.75 or 5]\n");
     return 2;
   }
   if (part != "2")

@@ -212,10 +212,19 @@ public:
   }
 
   void refresh_indices(const ParticleStore& p) {
-    const bool same = !base_index_.empty() && base_index_.size() == base_ids.size() &&
-                      base_index_[0] < p.n_local && p.id[base_index_[0]] == base_ids[0] &&
-                      lid_index_[0] < p.n_local && p.id[lid_index_[0]] == lid_ids[0];
-    if (same)
+    // Every glued index checked, not only the first: a re-sort by cell (runs of 1024 spheres or
+    // more) can leave the first glued sphere where it was and move the others, and a stale index
+    // then holds a free sphere as glued, or writes past the store after a removal.
+    const auto still_at = [&p](const std::vector<std::size_t>& index,
+                               const std::vector<ParticleId>& ids) {
+      if (index.size() != ids.size())
+        return false;
+      for (std::size_t k = 0; k < index.size(); ++k)
+        if (!(index[k] < p.n_local && p.id[index[k]] == ids[k]))
+          return false;
+      return true;
+    };
+    if (!base_index_.empty() && still_at(base_index_, base_ids) && still_at(lid_index_, lid_ids))
       return;
     // The store was reordered or compacted: find the glued spheres by id again.
     base_index_.assign(base_ids.size(), 0);
