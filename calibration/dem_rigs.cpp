@@ -348,6 +348,11 @@ RigSet slot_discharge_rig_set(const dem::rigs::SlotDischargeSetup& base,
                               "{}; {:.3g} of {:.3g} kg out): narrow the box, widen the slot or "
                               "censor the point",
                               point_text(fields, p), replicate, r.discharged_mass, r.fill_mass));
+    if (!(r.window_end > r.window_start))
+      throw Error(fmt::format("slot discharge: no steady window at {} (replicate {}): fewer than "
+                              "8 samples between window_from and window_to of the mass out "
+                              "(lower sample_interval)",
+                              point_text(fields, p), replicate));
     if (r.slope.left.fitted_bins < 2 || r.slope.right.fitted_bins < 2)
       throw Error(fmt::format("slot discharge: no drained slope to fit at {} (replicate {})",
                               point_text(fields, p), replicate));

@@ -61,8 +61,8 @@ RigSet angle_of_repose_rig_set(const dem::rigs::AngleOfReposeSetup& base,
 /// ε_D [deg]. Seeds as for the coupon. A point whose pack arches over the slot (at once or after
 /// some flow) throws chute::Error naming the point; with `censor` it returns W = 0 and ε_D = 90°
 /// instead (no flow, and the material stands at the slot's edge: the upper bound of the angle),
-/// so that a box reaching into arching ground still runs. A flowing point whose flanks give no
-/// slope to fit throws in either case.
+/// so that a box reaching into arching ground still runs. A flowing point with no steady window
+/// (under 8 samples in it) or whose flanks give no slope to fit throws in either case.
 RigSet slot_discharge_rig_set(const dem::rigs::SlotDischargeSetup& base,
                               const std::vector<std::string>& fields, bool censor = false);
 inline const char* const slot_discharge_mass_flow_response = "slot_discharge.mass_flow";
