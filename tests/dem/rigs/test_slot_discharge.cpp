@@ -258,4 +258,12 @@ TEST_CASE("slot discharge: the rig set names its responses and censors an archin
                        doctest::Contains("particle_particle.cohesion_energy_density = 200000"),
                        chute::Error);
   CHECK(censored.evaluate({2e5}, 0) == std::vector<double>{0.0, 90.0});
+  // A flowing point (the Beverloo case's pack): W in kg/s at Beverloo's rate as above, with
+  // ρ_b ≈ 1458 kg/m³ (the settled pack of that case), and ε_D in degrees, not radians.
+  const std::vector<double> y = strict.evaluate({0.0}, 0);
+  REQUIRE(y.size() == 2);
+  CHECK(y[0] / beverloo_slot_flow(1458.0, 9.81, 0.018, 0.036, 0.006, 1.0, 1.5) ==
+        doctest::Approx(1.03).epsilon(0.25));
+  CHECK(y[1] > 15.0);
+  CHECK(y[1] < 55.0);
 }
