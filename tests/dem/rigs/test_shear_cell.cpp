@@ -171,6 +171,31 @@ TEST_CASE("shear cell: refused set-ups name the field") {
                        chute::InputError);
 }
 
+// A cell of 1024 spheres or more, whose store the Simulation re-sorts by cell now and then: the
+// rig must find every glued sphere again (docs/calibration.md §6, the defect fixed 2026-12-24:
+// with only the first glued index checked, R = 3.75 mm reported a negative base stress and
+// corrupted the heap). The hand calculation of the first case holds: σ on the shear plane is the
+// lid's load over A, 4 kPa at the pre-shear and 3 kPa at the shear point. A shortened first
+// pre-shear (0.6 s) suffices for the stress balance; about 4 s in Release.
+TEST_CASE("shear cell: a cell of 1185 spheres keeps its glued layers through the store's "
+          "re-sorts") {
+  ShearCellSetup rig = small_cell(0.5, 3e5);
+  rig.particle_radius = 0.00375; // 30 mm / 2R = 4 rings of glued spheres
+  rig.particle_count = 1185;     // the bed of 500 spheres of 5 mm, 500 (5 / 3.75)³
+  rig.shear_stresses = {3000.0};
+  rig.first_pre_shear_time = 0.6;
+  const ShearCellResult r = run_shear_cell(rig);
+  REQUIRE(r.pre_shears.size() == 1);
+  CHECK(r.pre_shear.normal_stress == doctest::Approx(4000.0).epsilon(0.005));
+  CHECK(r.pre_shear.lid_stress == doctest::Approx(r.pre_shear.normal_stress).epsilon(0.005));
+  CHECK(r.pre_shear.shear_stress > 0.0);
+  REQUIRE(r.shear_points.size() == 1);
+  CHECK(r.shear_points[0].normal_stress == doctest::Approx(3000.0).epsilon(0.015));
+  CHECK(r.shear_points[0].shear_stress > 0.0);
+  CHECK(r.solid_fraction > 0.4);
+  CHECK(r.solid_fraction < 0.64);
+}
+
 // Coarse graining (docs/calibration.md §6): under the cohesive-stress rule SJKR on Hertz keeps k
 // (dem/contact/coarse_graining.h), so a pack of half-size spheres at the same k must give the
 // same bulk response. The responses are the two the cohesion shows in and the cell measures
