@@ -174,9 +174,9 @@ TEST_CASE("slot discharge: the drained angle and the retained mass rise with rol
   CHECK(resisting.retained_fraction > smooth.retained_fraction + 0.03);
 }
 
-// Jenike's arching criterion for a slot, σ_c > ρ_b g B (H(θ) = 1 for plane flow from a flat
-// bottom): 1450 kg/m³ × 9.81 × 0.036 m = 510 Pa. The shear cell (§2b) gives σ_c of several
-// hundred pascals at CED 150-300 kJ/m³ at a few kPa, so 200 kJ/m³ on these softer spheres
+// Jenike's arching criterion for a slot, σ_c > ρ_b g B / H(θ), H = 1 + θ/180° in plane flow (1 to
+// 1.5): 1450 kg/m³ × 9.81 × 0.036 m / (1 to 1.5) = 510 to 340 Pa. The shear cell (§2b) gives σ_c of
+// several hundred pascals at CED 150-300 kJ/m³ at a few kPa, so 200 kJ/m³ on these softer spheres
 // (E = 5 MPa: larger contacts) arches a 6 d slot; 100 kJ/m³ let 7 % out before arching.
 TEST_CASE("slot discharge: a cohesive pack arches over the slot the cohesionless one drains "
           "through") {
