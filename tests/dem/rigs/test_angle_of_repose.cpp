@@ -3,6 +3,8 @@
 // al. 2001; El-Kassem et al. 2021): the static angle rises with rolling resistance, which
 // dominates it.
 
+#include "tests/support/release_only.h"
+
 #include "core/errors.h"
 #include "dem/rigs/angle_of_repose.h"
 
@@ -83,7 +85,8 @@ TEST_CASE("angle of repose: the profile fit recovers a hand-built cone's angle")
   CHECK(none.fitted_bins == 0);
 }
 
-TEST_CASE("angle of repose: the heap stands steeper with more rolling resistance") {
+TEST_CASE("angle of repose: the heap stands steeper with more rolling resistance" *
+          chute::testing::release_only()) {
   const AngleOfReposeResult smooth = run_angle_of_repose(rig_for(0.05));
   const AngleOfReposeResult resisting = run_angle_of_repose(rig_for(0.5));
   for (const AngleOfReposeResult* r : {&smooth, &resisting}) {

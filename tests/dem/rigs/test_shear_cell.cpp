@@ -7,6 +7,7 @@
 // laboratory Jenike data (calibration/shear_cell_fit.h).
 
 #include "calibration/shear_cell_fit.h"
+#include "tests/support/release_only.h"
 
 #include "core/errors.h"
 #include "dem/rigs/shear_cell.h"
@@ -70,7 +71,8 @@ void report(const char* name, const ShearCellResult& r, const ShearCellFit& f) {
 
 // The cohesionless beds (μ_pp 0.05 and 0.5) serve three checks; the subcases share the two runs
 // (cell_run keeps them for the process).
-TEST_CASE("shear cell: cohesionless beds: stress on the shear plane and locus and pack density") {
+TEST_CASE("shear cell: cohesionless beds: stress on the shear plane and locus and pack density" *
+          chute::testing::release_only()) {
   SUBCASE("the normal stress on the shear plane is the lid's load") {
     // Hand calculation: A = π (r_o² − r_i²) = π (0.06² − 0.03²) = 8.482e-3 m²; at σ_pre = 4 kPa the
     // lid carries F = σ A = 33.93 N. Gravity is off and the cylinders are frictionless, so the
@@ -121,7 +123,8 @@ TEST_CASE("shear cell: cohesionless beds: stress on the shear plane and locus an
   }
 }
 
-TEST_CASE("shear cell: SJKR cohesion gives the locus an intercept that rises with the CED") {
+TEST_CASE("shear cell: SJKR cohesion gives the locus an intercept that rises with the CED" *
+          chute::testing::release_only()) {
   // Three packings each (seeds 2026-2028, the measurement case below) put C at 54 ± 77 Pa
   // without cohesion and 524 ± 157 Pa at 300 kJ/m³ (μ_pp 0.5): steps of 300 and 600 kJ/m³ are
   // several standard deviations apart, 150 kJ/m³ (191 ± 61 Pa) would not be.
@@ -208,7 +211,8 @@ TEST_CASE("shear cell: a cell of 1185 spheres keeps its glued layers through the
 // plane); bench/shear_cell_scaling_bench.cpp measured s_f with three fine packings (§6). The
 // test can fail: doubling k (a wrong rule) moves τ_P/σ_P from about 0.49 to 0.84 (§2b's CED 600
 // kJ/m³ row), many times the tolerance. About 35 s in Release: release only (label slow).
-TEST_CASE("shear cell: half-size spheres at the same SJKR k give the same bulk response") {
+TEST_CASE("shear cell: half-size spheres at the same SJKR k give the same bulk response" *
+          chute::testing::release_only()) {
   const auto cell = [](double R, std::uint64_t count, std::uint64_t seed) {
     ShearCellSetup rig = small_cell(0.5, 3e5);
     rig.particle_radius = R;

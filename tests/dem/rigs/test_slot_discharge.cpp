@@ -5,6 +5,7 @@
 // cohesive pack arching where the cohesionless one flows; refused set-ups naming the field.
 
 #include "calibration/dem_rigs.h"
+#include "tests/support/release_only.h"
 
 #include "core/errors.h"
 #include "dem/rigs/slot_discharge.h"
@@ -118,7 +119,8 @@ TEST_CASE("slot discharge: the measurement on beds built by hand") {
 // three packings put the DEM's W at 0.307 ± 0.016 kg/s (B = 6 d) and 0.533 ± 0.009 kg/s (8 d).
 // Measured C = 0.845 (6 d) and 0.852 (8 d); seeds 2027 and 2028 gave 0.80–0.88.
 TEST_CASE("slot discharge: a cohesionless pack flows at Beverloo's slot rate, rising as "
-          "(B - k d)^1.5") {
+          "(B - k d)^1.5" *
+          chute::testing::release_only()) {
   const double d = 0.006, L = 0.018, g = 9.81;
   const SlotDischargeResult& narrow = run(0.036, 0.1, 0.0);
   const SlotDischargeResult& wide = run(0.048, 0.1, 0.0);
@@ -154,7 +156,8 @@ TEST_CASE("slot discharge: a cohesionless pack flows at Beverloo's slot rate, ri
 }
 
 TEST_CASE("slot discharge: the drained angle and the retained mass rise with rolling "
-          "resistance") {
+          "resistance" *
+          chute::testing::release_only()) {
   const SlotDischargeResult& smooth = run(0.036, 0.1, 0.0);
   const SlotDischargeResult& resisting = run(0.036, 0.5, 0.0);
   for (const SlotDischargeResult* r : {&smooth, &resisting}) {
@@ -179,7 +182,8 @@ TEST_CASE("slot discharge: the drained angle and the retained mass rise with rol
 // several hundred pascals at CED 150-300 kJ/m³ at a few kPa, so 200 kJ/m³ on these softer spheres
 // (E = 5 MPa: larger contacts) arches a 6 d slot; 100 kJ/m³ let 7 % out before arching.
 TEST_CASE("slot discharge: a cohesive pack arches over the slot the cohesionless one drains "
-          "through") {
+          "through" *
+          chute::testing::release_only()) {
   const SlotDischargeResult& dry = run(0.036, 0.1, 0.0);
   const SlotDischargeResult& sticky = run(0.036, 0.1, 2e5);
   CHECK(dry.flowed);
@@ -237,7 +241,8 @@ TEST_CASE("slot discharge: bad input is refused naming the key") {
 // The rig as a calibration rig set (docs/calibration.md §5.6): its two responses, the check that
 // refuses a point before any run, and an arching point either refused naming the point or, with
 // `censor`, returned as W = 0 and ε_D = 90°. Calibration parameter 0 sets the CED here.
-TEST_CASE("slot discharge: the rig set names its responses and censors an arching point") {
+TEST_CASE("slot discharge: the rig set names its responses and censors an arching point" *
+          chute::testing::release_only()) {
   using chute::calibration::RigSet;
   using chute::calibration::slot_discharge_rig_set;
   const SlotDischargeSetup base = rig_for(0.036, 0.1, 0.0);

@@ -2,6 +2,7 @@
 // (no side walls, periodic z, the stream per unit width), its checks, and a small case run both
 // ways: the slice against the full width between frictionless side walls.
 
+#include "tests/support/release_only.h"
 #include "tests/verification/pipeline/small_transfer.h"
 #include "verification/verification.h"
 
@@ -115,7 +116,8 @@ TEST_CASE("slice: the set-up drops the side walls, is periodic along z and feeds
 }
 
 TEST_CASE("slice: a periodic slice agrees with the full width between frictionless side walls in "
-          "mass flow per unit width and exit speed") {
+          "mass flow per unit width and exit speed" *
+          chute::testing::release_only()) {
   // The small transfer verified twice with 40 mm spheres for 2.5 s: over the whole 0.6 m width
   // between side walls of a frictionless material, and as a 0.2 m periodic slice (5 diameters,
   // the smallest allowed) fed a third of the throughput. Far from frictionless walls the stream

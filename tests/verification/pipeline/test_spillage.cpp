@@ -4,6 +4,7 @@
 // meeting it where the plates are missing go through the gap and leave the chute's section over
 // the hood. The same chute with its whole hood is the control.
 
+#include "tests/support/release_only.h"
 #include "tests/verification/pipeline/small_transfer.h"
 #include "verification/verification.h"
 
@@ -104,7 +105,8 @@ double inserted_by(const verification::VerificationResult& r, double t) {
 } // namespace
 
 TEST_CASE("spillage: a hood built short spills over the hood, more the shorter the hood, the "
-          "whole hood barely") {
+          "whole hood barely" *
+          chute::testing::release_only()) {
   // Hand calculation (the design's free-flight envelopes, design/stream/trajectory.h, against its
   // hood arc; 2026-12-24): the stream leaves the pulley top (x = 0) and its upper boundary meets
   // the arc at x_u = 1.00 m after 0.23 s of flight, the centroid at x_c = 1.11 m (0.25 s), the
