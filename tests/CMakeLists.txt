@@ -3,19 +3,18 @@ include(doctest)
 add_library(chute_test_main OBJECT main.cpp)
 target_link_libraries(chute_test_main PUBLIC doctest::doctest)
 
-# The sanitizer build skips the cases marked release_only (tests/support/release_only.h).
+# The sanitizer build skips the cases marked release_only (tests/support/release_only.h); doctest
+# does not list a skipped case, so that build's ctest does not register them.
 if(CHUTE_SANITIZE)
   add_compile_definitions(CHUTE_SANITIZED_BUILD=1)
 endif()
 
-# One executable per module; cases registered with ctest by doctest_discover_tests. A case its
-# decorator skips runs no test case ("test cases: 0 | 0 passed"): ctest reports it Skipped.
+# One executable per module; cases registered with ctest by doctest_discover_tests.
 function(chute_add_test_executable name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE chute_test_main ${CHUTE_TEST_LIBS})
   chute_target_defaults(${name})
-  doctest_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS unit
-                         SKIP_REGULAR_EXPRESSION "test cases: 0 [|] 0 passed")
+  doctest_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS unit)
 endfunction()
 
 set(CHUTE_TEST_LIBS chute_core)
