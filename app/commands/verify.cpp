@@ -386,6 +386,462 @@ void carry_over_materials(const CaseFile& c, const std::vector<dem::SizeClass>& 
     warnings.push_back("coarse graining: " + w);
 }
 
+/// Each prediction beside the DEM's measurement and how it was measured.
+Table comparison_table(const VerificationResult& r) {
+  Table compare("comparison", "Design prediction against the DEM",
+                {Column("quantity", "quantity"), Column("unit", "unit"),
+                 Column("predicted", "predicted", std::nullopt, "", Provenance::derived),
+                 Column("simulated", "DEM", std::nullopt, "", Provenance::derived),
+                 Column("note", "how measured")});
+  for (const auto& q : r.comparisons)
+    compare.add_row(
+        {q.quantity, q.unit, number_or_empty(q.predicted), number_or_empty(q.simulated), q.note});
+  return compare;
+}
+
+/// Retained mass, deposit, growth and verdict per liner part.
+Table parts_table(const VerificationResult& r) {
+  Table parts(
+      "parts", "Build-up per liner part (DEM)",
+      {Column("part", "part"),
+       Column("retained_mass", "retained", units::Dimension::mass, "kg", Provenance::derived),
+       Column("thickness", "deposit", units::Dimension::length, "mm", Provenance::derived),
+       Column("growth_rate", "growth [kg/s]", std::nullopt, "", Provenance::derived),
+       Column("verdict", "verdict")});
+  for (const auto& p : r.parts)
+    parts.add_row({p.part, p.retained_mass, p.thickness, p.growth_rate, p.verdict});
+  return parts;
+}
+
+/// The free flight: the design's envelope against the DEM's heights at the stations.
+Table envelope_table(const VerificationResult& r) {
+  Table stations(
+      "envelope", "Stream envelope in free flight: height y at x",
+      {Column("x", "x", units::Dimension::length, "m", Provenance::standard),
+       Column("lower", "design lower", units::Dimension::length, "m", Provenance::standard),
+       Column("sim_low", "DEM 5 %", units::Dimension::length, "m", Provenance::derived),
+       Column("centroid", "design centroid", units::Dimension::length, "m", Provenance::standard),
+       Column("sim_mean", "DEM mean", units::Dimension::length, "m", Provenance::derived),
+       Column("upper", "design upper", units::Dimension::length, "m", Provenance::standard),
+       Column("sim_high", "DEM 95 %", units::Dimension::length, "m", Provenance::derived)});
+  for (const auto& st : r.stations)
+    stations.add_row({st.x, number_or_empty(st.lower), number_or_empty(st.sim_low),
+                      number_or_empty(st.centroid), number_or_empty(st.sim_mean),
+                      number_or_empty(st.upper), number_or_empty(st.sim_high)});
+  return stations;
+}
+
+Table liner_loads_table(const std::vector<verification::PartLoads>& part_loads,
+                        const design::HeadChuteDesign& d) {
+  // Liner loads per part over the second half (pressure, shear, slip and the Archard indicator as
+  // cell data in liner_loads.vtp): area-weighted percentiles over the loaded triangles, and the
+  // design's peak stream pressure on hood and spoon beside them.
+  const auto kpa = [](const char* key, const char* title) {
+    return Column(key, title, units::Dimension::stress, "kPa", Provenance::derived);
+  };
+  Table liner_loads(
+      "liner_loads",
+      "Pressure and shear on the liners over the second half (DEM), percentiles over "
+      "the loaded triangles by area",
+      {Column("part", "part"), kpa("mean_pressure", "mean pressure"), kpa("pressure_p50", "p50"),
+       kpa("pressure_p95", "p95"), kpa("pressure_p99", "p99"), kpa("max_pressure", "max"),
+       kpa("shear_p50", "shear p50"), kpa("shear_p95", "shear p95"), kpa("shear_p99", "shear p99"),
+       Column("archard_p99", "p v_slip p99 [W/m2]", std::nullopt, "", Provenance::derived),
+       kpa("design_pressure", "design peak")});
+  for (const auto& pl : part_loads) {
+    const bool liner = pl.part == d.deflector_part() || pl.part == "spoon";
+    const bool loaded = pl.loaded_area > 0.0;
+    const auto or_empty = [&](double x) { return loaded ? Cell(x) : Cell(std::monostate{}); };
+    liner_loads.add_row({pl.part, or_empty(pl.mean_pressure), or_empty(pl.pressure_p50),
+                         or_empty(pl.pressure_p95), or_empty(pl.pressure_p99), pl.max_pressure,
+                         or_empty(pl.shear_p50), or_empty(pl.shear_p95), or_empty(pl.shear_p99),
+                         or_empty(pl.archard_p99),
+                         liner ? Cell(d.max_pressure) : Cell(std::monostate{})});
+  }
+  return liner_loads;
+}
+
+Table agreement_table(const VerificationResult& r) {
+  // The agreement (docs/verification.md "Agreement"): each prediction's deviation from the DEM
+  // over the steady window, its band and judgement; the headline heads the summary.
+  Table agreement("agreement",
+                  "Agreement of the analytic design with the DEM (over the steady window)",
+                  {Column("quantity", "quantity"), Column("unit", "unit"),
+                   Column("predicted", "design", std::nullopt, "", Provenance::derived),
+                   Column("simulated", "DEM", std::nullopt, "", Provenance::derived),
+                   Column("deviation", "deviation [%]", std::nullopt, "", Provenance::derived),
+                   Column("band", "band +- [%]", std::nullopt, "", Provenance::derived),
+                   Column("judgement", "judgement"), Column("basis", "% of"),
+                   Column("reason", "not judged because")});
+  for (const auto& a : r.agreement.items)
+    agreement.add_row({a.quantity, a.unit, number_or_empty(a.predicted),
+                       number_or_empty(a.simulated), number_or_empty(a.deviation), a.band,
+                       std::string(verification::name_of(a.judgement)), a.basis, a.reason});
+  return agreement;
+}
+
+/// Inserted = delivered + retained per part + in the stream + spilled + carried back, at the
+/// end, with the residual.
+Table mass_balance_table(const VerificationResult& r) {
+  Table balance("mass_balance", "Mass balance at the end of the run (DEM)",
+                {Column("class", "class"),
+                 Column("mass", "mass", units::Dimension::mass, "kg", Provenance::derived),
+                 Column("share", "share of inserted", std::nullopt, "", Provenance::derived)});
+  if (!r.history.empty()) {
+    const auto& last = r.history.back();
+    const double in = last.mass_inserted > 0.0 ? last.mass_inserted : 1.0;
+    const auto row = [&](const std::string& name, double m) { balance.add_row({name, m, m / in}); };
+    row("inserted", last.mass_inserted);
+    row("delivered (left the domain)", last.delivered);
+    for (std::size_t k = 0; k < r.parts.size(); ++k)
+      row("retained on " + r.parts[k].part, last.retained[k]);
+    row("in the stream (moving, on the belts)", last.in_stream);
+    row("spilled", last.spilled);
+    row("carried back", last.carried_back);
+    row("residual", last.balance_residual());
+  }
+  return balance;
+}
+
+/// The findings (blockage, spills, steady state, agreement, mass balance): a table row each, and
+/// the lines the text report and the warnings give.
+struct Findings {
+  Table table;
+  std::vector<std::string> lines;
+};
+
+Findings findings_of(const VerificationResult& r, double blockage_fill_fraction) {
+  Findings out{Table("findings", "Findings (DEM)",
+                     {Column("finding", "finding"), Column("place", "where"),
+                      Column("mass", "mass", units::Dimension::mass, "kg", Provenance::derived),
+                      Column("time", "from", units::Dimension::time, "s", Provenance::derived),
+                      Column("note", "note")}),
+               {}};
+  const std::string held_where =
+      r.blockage_place.empty()
+          ? std::string("no liner part holds ore at rest: the hold-up is in the moving stream")
+          : fmt::format("most retained mass on the {} ({:.1f} kg)", r.blockage_place,
+                        r.blockage_place_mass);
+  if (r.blocked) {
+    const std::string how =
+        r.blockage_cause == "fill level"
+            ? fmt::format("ore at rest fills {:.0f} % of the chute (verify.blockage_fill_fraction)",
+                          100.0 * blockage_fill_fraction)
+            : std::string("the outflow stays below half the inflow while the hold-up grows");
+    out.lines.push_back(fmt::format("the chute BLOCKS from t = {:.2f} s: {}; {}", *r.blockage_time,
+                                    how, held_where));
+    out.table.add_row({std::string("blocks"),
+                       r.blockage_place.empty() ? std::string("the stream") : r.blockage_place,
+                       r.blockage_place_mass, *r.blockage_time, how});
+  } else
+    out.table.add_row({std::string("does not block"), std::string("-"), Cell(std::monostate{}),
+                       Cell(std::monostate{}),
+                       fmt::format("peak fill level {:.1f} %", 100.0 * r.peak_fill)});
+  for (const auto& sp : r.spills) {
+    out.lines.push_back(fmt::format("the chute SPILLS {} : {:.1f} kg ({} particles) from "
+                                    "t = {:.2f} s",
+                                    sp.place, sp.mass, sp.particles, sp.first_time));
+    out.table.add_row({std::string("spills"), sp.place, sp.mass, sp.first_time,
+                       fmt::format("{} particles left the chute's envelope here", sp.particles)});
+  }
+  out.table.add_row({std::string(r.steady ? "steady" : "not steady"), std::string("-"),
+                     Cell(std::monostate{}),
+                     r.steady ? Cell(r.steady_from) : Cell(std::monostate{}), r.steady_note});
+  out.lines.push_back(r.steady_note);
+  out.lines.insert(out.lines.begin(), r.agreement.headline);
+  out.table.add_row({std::string(r.agreement.judged ? "agreement" : "agreement not judged"),
+                     std::string("-"), Cell(std::monostate{}), Cell(std::monostate{}),
+                     r.agreement.headline});
+  if (!r.history.empty()) {
+    const auto& last = r.history.back();
+    out.table.add_row({std::string("mass balance"), std::string("-"), last.balance_residual(),
+                       last.t,
+                       "inserted - (delivered + retained + in the stream + spilled + carried "
+                       "back) at the end"});
+  }
+  return out;
+}
+
+/// The critical angle by DEM (issue 22 item 7): the plate rig with the calibrated ore on the
+/// design's liner, at the calibration's sphere size, around the design's critical angle. Nothing
+/// without a calibration, a liner-angle study or an analytic angle to hold it against.
+struct CriticalAngleByDem {
+  Table table;
+  std::string line;
+  nlohmann::json json;
+};
+
+std::optional<CriticalAngleByDem> critical_angle_by_dem(const CaseFile& c, const DesignContext& ctx,
+                                                        const std::string& species) {
+  if (!(c.dem_calibration && c.liner_angle && ctx.input.liner.critical_angle > 0.0))
+    return std::nullopt;
+  CriticalAngleByDem out{Table("dem_critical_angle",
+                               "The critical liner angle by DEM: the plate rig around the "
+                               "design's angle",
+                               {columns::angle("plate_angle", "beta", Provenance::derived),
+                                Column("retained", "m_1/A_ws", units::Dimension::areal_density,
+                                       "kg/m^2", Provenance::derived),
+                                columns::text("state", "plate")}),
+                         {},
+                         {}};
+  verification::DemCriticalAngleInput ci;
+  const dem::ContactProperties& props = c.dem->properties;
+  std::size_t ore_species = 0, liner_species = 0;
+  for (std::size_t i = 0; i < props.species.size(); ++i) {
+    if (props.species[i].name == species)
+      ore_species = i;
+    if (props.species[i].name == ctx.liner)
+      liner_species = i;
+  }
+  ci.materials.particle = props.species[ore_species];
+  ci.materials.wall = props.species[liner_species];
+  ci.materials.particle_particle = props.interaction(ore_species, ore_species);
+  ci.materials.particle_wall = props.interaction(ore_species, liner_species);
+  ci.materials.model = c.dem->model;
+  ci.particle_radius = 0.5 * c.dem_calibration->particle_diameter;
+  ci.impact_velocity = c.liner_angle->impact_velocity;
+  ci.analytic_angle = ctx.input.liner.critical_angle;
+  std::cerr << "verify: the critical angle by DEM (plate rig, 7 angles)\n";
+  const verification::DemCriticalAngle ca = verification::dem_critical_angle(ci);
+  for (const auto& pt : ca.points)
+    out.table.add_row({pt.plate_angle, pt.retained_mass_per_area,
+                       pt.retained_mass_per_area <= ca.clean_limit ? "clean" : "keeps ore"});
+  const double deg = 180.0 / std::numbers::pi;
+  out.line = fmt::format(
+      "critical angle on {}: design {:.1f} deg; DEM {}; {}{}", ctx.liner, ci.analytic_angle * deg,
+      ca.first_clean && ca.last_retaining
+          ? fmt::format("between {:.1f} and {:.1f} deg", *ca.last_retaining * deg,
+                        *ca.first_clean * deg)
+          : std::string("no bracket in the range tested"),
+      ca.verdict,
+      ca.disagreement > 0.0 ? fmt::format(" (by {:.1f} deg)", ca.disagreement * deg) : "");
+  const auto angle = [](const std::optional<double>& a) {
+    return a ? nlohmann::json(*a) : nlohmann::json();
+  };
+  out.json = {{"liner", ctx.liner},
+              {"design_angle_rad", ci.analytic_angle},
+              {"dem_last_retaining_rad", angle(ca.last_retaining)},
+              {"dem_first_clean_rad", angle(ca.first_clean)},
+              {"verdict", ca.verdict},
+              {"disagreement_rad", ca.disagreement},
+              {"summary", out.line}};
+  return out;
+}
+
+/// What a verification run was, for its report: the settings the resolution rule left, its
+/// figures and the run's own.
+struct RunFacts {
+  bool quick = false;
+  bool sizes_from_rule = false;
+  bool quick_caps = false; ///< --quick's particle-count cap applied
+  double particle_cap = 0.0;
+  const char* particle_cap_key = "";
+  verification::HoldUp hold_up;
+  verification::Resolution resolution;
+  double end_time = 0.0;
+  double flow_scale = 1.0; ///< b_s / w of a slice, else 1
+  double inflow = 0.0;     ///< the DEM's inflow [kg/s]
+  double mean_d = 0.0;     ///< mass-weighted mean particle diameter [m]
+  double run_particles = 0.0;
+  double time_step = 0.0;
+  std::string contact_law;
+  std::string slice_line;
+  std::size_t particles_at_end = 0;
+  double wall_seconds = 0.0, particle_steps_per_second = 0.0;
+};
+
+/// The resolution rule's verdict on the run's particle size (docs/verification.md "Resolution").
+std::string resolution_note_of(const RunFacts& f, const VerifySection& v,
+                               const design::HeadChuteDesign& d, double particles_across_lip) {
+  const std::string rule_asks = fmt::format(
+      "the resolution rule asks for at least {:g} particles across the design's {:.1f} mm stream "
+      "at the spoon lip: {:.1f} mm spheres, about {:.3g} particles in the domain",
+      v.particles_across, 1e3 * d.exit_thickness, 1e3 * f.resolution.rule_diameter,
+      f.resolution.rule_particles);
+  if (f.sizes_from_rule)
+    return f.resolution.capped
+               ? fmt::format("particle size from the resolution rule CAPPED: {}; {} = {:g} "
+                             "allows {:.1f} mm, {:.2g} particles across (the thickness is not "
+                             "judged)",
+                             rule_asks, f.particle_cap_key, f.particle_cap,
+                             1e3 * f.resolution.diameter, f.resolution.achieved_across)
+               : fmt::format("particle size from the resolution rule: {}", rule_asks);
+  return particles_across_lip >= v.particles_across
+             ? fmt::format("verify.sizes resolve the stream: {:.2g} particles across the design's "
+                           "{:.1f} mm at the spoon lip (the rule: at least {:g})",
+                           particles_across_lip, 1e3 * d.exit_thickness, v.particles_across)
+             : fmt::format("verify.sizes do NOT resolve the stream: {:.2g} particles across the "
+                           "design's {:.1f} mm at the spoon lip; {} (the thickness is not judged)",
+                           particles_across_lip, 1e3 * d.exit_thickness, rule_asks);
+}
+
+/// The DEM run as it ran: time, slice, mesh, particles, the resolution rule's figures and the
+/// estimated cost beside the particles at the end, the contact law and the time step.
+Table run_table(const RunFacts& f, const VerifySection& v, const VerifySection& given,
+                const design::HeadChuteDesign& d, const geometry::HeadChuteMeshOptions& mo,
+                const VerificationResult& r) {
+  Table run_inputs("dem_run", "The DEM run",
+                   {Column("quantity", "quantity"), Column("value", "value"),
+                    Column("unit", "unit"), Column("provenance", "provenance")});
+  run_inputs.add_row({std::string("simulated time"), fmt::format("{:.4g}", f.end_time),
+                      std::string("s"), std::string("INPUT")});
+  if (v.slice_width) {
+    run_inputs.add_row({std::string("periodic slice width (verify.slice_width)"),
+                        fmt::format("{:.4g}", *v.slice_width), std::string("m"),
+                        std::string("INPUT")});
+    run_inputs.add_row({std::string("the design's stream width b_s on hood and spoon"),
+                        fmt::format("{:.4g}", d.stream.b_s), std::string("m"), std::string("DER")});
+    run_inputs.add_row({std::string("mass flow into the slice (design x w / b_s)"),
+                        fmt::format("{:.4g}", f.inflow), std::string("kg/s"), std::string("DER")});
+  }
+  run_inputs.add_row({std::string("mesh edge length"),
+                      fmt::format("{:.4g}", 1e3 * mo.target_edge_length), std::string("mm"),
+                      std::string(v.mesh_edge_length ? "INPUT" : "DER")});
+  run_inputs.add_row(
+      {std::string("particle species"), v.species, std::string("-"), std::string("INPUT")});
+  for (const auto& sc : v.sizes)
+    run_inputs.add_row({std::string("particle radius"), fmt::format("{:.4g}", 1e3 * sc.radius),
+                        std::string("mm"), std::string(f.sizes_from_rule ? "DER" : "INPUT")});
+  // The resolution (docs/verification.md "Resolution"): the rule, what it asks for, and what the
+  // run has, with the particle-count estimate beside the count the DEM ended with.
+  const auto row = [&](std::string q, double value, const char* unit, const char* tag) {
+    run_inputs.add_row(
+        {std::move(q), fmt::format("{:.4g}", value), std::string(unit), std::string(tag)});
+  };
+  row("design stream thickness at the spoon lip", 1e3 * d.exit_thickness, "mm", "DER");
+  row(fmt::format("particles across it (the rule: at least {:g})", v.particles_across),
+      r.particles_across_lip, "-", "DER");
+  if (r.dem_particles_across_lip)
+    row("particles across the DEM's stream at the lip (its thickness from the flux)",
+        *r.dem_particles_across_lip, "-", "DER");
+  row("diameter the rule asks for (thickness / N)", 1e3 * f.resolution.rule_diameter, "mm", "DER");
+  row(v.slice_width ? "estimated ore in the slice at steady flow"
+                    : "estimated ore in the domain at steady flow",
+      f.hold_up.mass, "kg", "DER");
+  row("estimated particles at the rule's diameter", f.resolution.rule_particles, "-", "DER");
+  if (f.quick_caps)
+    row("particle-count cap for the default size with --quick (verify.quick_max_particles)",
+        v.quick_max_particles, "-",
+        given.quick_max_particles == verification::VerifySettings{}.quick_max_particles ? "DER"
+                                                                                        : "INPUT");
+  else
+    row("particle-count cap for the default size (verify.max_particles)", v.max_particles, "-",
+        given.max_particles == verification::VerifySettings{}.max_particles ? "DER" : "INPUT");
+  row("estimated particles at this run's mean diameter", f.run_particles, "-", "DER");
+  row("estimated particle-steps of this run (particles x T / dt)",
+      f.run_particles * f.end_time / f.time_step, "-", "DER");
+  row("particles in the domain at the end (DEM)", static_cast<double>(f.particles_at_end), "-",
+      "DER");
+  run_inputs.add_row(
+      {std::string("contact law"), f.contact_law, std::string("-"), std::string("INPUT")});
+  run_inputs.add_row({std::string("time step"), fmt::format("{:.4g}", f.time_step),
+                      std::string("s"), std::string("DER")});
+  return run_inputs;
+}
+
+/// verify.json's own part (docs/json.md): the agreement, the resolution, the slice, verdicts,
+/// spills, the mass balance, blockage and steady state, the run's performance.
+nlohmann::json verify_json(const RunFacts& f, const VerifySection& v,
+                           const design::HeadChuteDesign& d,
+                           const design::HeadChuteDesign& compared, const VerificationResult& r,
+                           const std::string& resolution_note) {
+  nlohmann::json verdicts = nlohmann::json::object();
+  for (const auto& p : r.parts)
+    verdicts[p.part] = p.verdict;
+  nlohmann::json spills = nlohmann::json::array();
+  for (const auto& sp : r.spills)
+    spills.push_back({{"place", sp.place},
+                      {"mass_kg", sp.mass},
+                      {"particles", sp.particles},
+                      {"first_time_s", sp.first_time}});
+  nlohmann::json mass_balance = nlohmann::json::object();
+  if (!r.history.empty()) {
+    const auto& last = r.history.back();
+    nlohmann::json retained = nlohmann::json::object();
+    for (std::size_t k = 0; k < r.parts.size(); ++k)
+      retained[r.parts[k].part] = last.retained[k];
+    mass_balance = {{"inserted_kg", last.mass_inserted},
+                    {"delivered_kg", last.delivered},
+                    {"retained_kg", retained},
+                    {"in_stream_kg", last.in_stream},
+                    {"spilled_kg", last.spilled},
+                    {"carried_back_kg", last.carried_back},
+                    {"residual_kg", last.balance_residual()}};
+  }
+  nlohmann::json judged = nlohmann::json::array();
+  const auto or_null = [](const std::optional<double>& x) {
+    return x ? nlohmann::json(*x) : nlohmann::json();
+  };
+  for (const auto& a : r.agreement.items) {
+    // In SI, as every JSON number (docs/json.md); the display unit stays beside it.
+    const auto si = si_conversion(a.unit);
+    const double factor = si ? si->to_si : 1.0;
+    const auto in_si = [&](const std::optional<double>& x) {
+      return x ? nlohmann::json(*x * factor) : nlohmann::json();
+    };
+    judged.push_back({{"key", machine_key(a.quantity)},
+                      {"quantity", a.quantity},
+                      {"unit", si ? si->si_symbol : a.unit},
+                      {"display_unit", a.unit},
+                      {"predicted", in_si(a.predicted)},
+                      {"simulated", in_si(a.simulated)},
+                      {"deviation_percent", or_null(a.deviation)},
+                      {"band_percent", a.band},
+                      {"judgement", verification::name_of(a.judgement)},
+                      {"basis", a.basis},
+                      {"reason", a.reason}});
+  }
+  return {
+      {"agreement",
+       {{"headline", r.agreement.headline},
+        {"judged", r.agreement.judged},
+        {"quantities", judged}}},
+      {"resolution",
+       {{"particles_across_rule", v.particles_across},
+        {"particles_across_lip", r.particles_across_lip},
+        {"dem_particles_across_lip", r.dem_particles_across_lip
+                                         ? nlohmann::json(*r.dem_particles_across_lip)
+                                         : nlohmann::json()},
+        {"design_thickness_m", d.exit_thickness},
+        {"rule_diameter_m", f.resolution.rule_diameter},
+        {"rule_particles", f.resolution.rule_particles},
+        {"max_particles", f.particle_cap},
+        {"max_particles_key", f.particle_cap_key},
+        {"sizes_from_rule", f.sizes_from_rule},
+        {"capped", f.sizes_from_rule && f.resolution.capped},
+        {"mean_diameter_m", f.mean_d},
+        {"estimated_hold_up_kg", f.hold_up.mass},
+        {"estimated_particles", f.run_particles},
+        {"particles_at_end", f.particles_at_end},
+        {"note", resolution_note}}},
+      {"slice",
+       v.slice_width
+           ? nlohmann::json{{"width_m", *v.slice_width},
+                            {"design_stream_width_m", d.stream.b_s},
+                            {"flow_scale", f.flow_scale},
+                            {"dem_inflow_kg_per_s", f.inflow},
+                            {"dem_outflow_kg_per_s", r.outflow_rate},
+                            {"outflow_full_width_kg_per_s", f.flow_scale * r.outflow_rate},
+                            {"design_exit_speed_without_side_walls_m_per_s", compared.exit_speed},
+                            {"design_exit_speed_m_per_s", d.exit_speed},
+                            {"note", f.slice_line}}
+           : nlohmann::json()},
+      {"verdicts", verdicts},
+      {"spills", spills},
+      {"mass_balance", mass_balance},
+      {"blocked", r.blocked},
+      {"blockage_cause", r.blockage_cause},
+      {"blockage_place", r.blockage_place},
+      {"steady", r.steady},
+      {"steady_from_s", r.steady ? nlohmann::json(r.steady_from) : nlohmann::json()},
+      {"averaging_window_start_s", r.window_start},
+      {"smoke_run", f.quick},
+      {"peak_fill_fraction", r.peak_fill},
+      {"performance",
+       {{"wall_time_s", f.wall_seconds},
+        {"particle_steps_per_second", f.particle_steps_per_second}}}};
+}
+
 int run_verify_on(const CommonOptions& options, bool quick, const std::string& liggghts_dir,
                   SourceMap& source, const dem::parallel::Communicator* comm) {
   const bool root = comm == nullptr || comm->rank() == 0;
@@ -593,30 +1049,26 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     std::cerr << dem::decomposition_summary(run.final, comm->size()) << '\n';
   const VerificationResult r = probes.evaluate(
       ctx.carry_back ? std::optional<double>(ctx.carry_back->carry_back_rate) : std::nullopt);
-  const std::string rule_asks = fmt::format(
-      "the resolution rule asks for at least {:g} particles across the design's {:.1f} mm stream "
-      "at the spoon lip: {:.1f} mm spheres, about {:.3g} particles in the domain",
-      v.particles_across, 1e3 * d.exit_thickness, 1e3 * resolution.rule_diameter,
-      resolution.rule_particles);
-  std::string resolution_note;
-  if (sizes_from_rule)
-    resolution_note =
-        resolution.capped
-            ? fmt::format("particle size from the resolution rule CAPPED: {}; {} = {:g} "
-                          "allows {:.1f} mm, {:.2g} particles across (the thickness is not "
-                          "judged)",
-                          rule_asks, particle_cap_key, particle_cap, 1e3 * resolution.diameter,
-                          resolution.achieved_across)
-            : fmt::format("particle size from the resolution rule: {}", rule_asks);
-  else
-    resolution_note =
-        r.particles_across_lip >= v.particles_across
-            ? fmt::format("verify.sizes resolve the stream: {:.2g} particles across the design's "
-                          "{:.1f} mm at the spoon lip (the rule: at least {:g})",
-                          r.particles_across_lip, 1e3 * d.exit_thickness, v.particles_across)
-            : fmt::format("verify.sizes do NOT resolve the stream: {:.2g} particles across the "
-                          "design's {:.1f} mm at the spoon lip; {} (the thickness is not judged)",
-                          r.particles_across_lip, 1e3 * d.exit_thickness, rule_asks);
+  RunFacts facts;
+  facts.quick = quick;
+  facts.sizes_from_rule = sizes_from_rule;
+  facts.quick_caps = quick_caps;
+  facts.particle_cap = particle_cap;
+  facts.particle_cap_key = particle_cap_key;
+  facts.hold_up = hold_up;
+  facts.resolution = resolution;
+  facts.end_time = end_time;
+  facts.flow_scale = flow_scale;
+  facts.inflow = ctx.input.load.mdot / flow_scale;
+  facts.mean_d = mean_d;
+  facts.run_particles = run_particles;
+  facts.time_step = sim.time_step();
+  facts.contact_law = sim.contact_law_name();
+  facts.slice_line = slice_line;
+  facts.particles_at_end = run.final.particles;
+  facts.wall_seconds = run.wall_seconds;
+  facts.particle_steps_per_second = run.particle_steps_per_second;
+  const std::string resolution_note = resolution_note_of(facts, v, d, r.particles_across_lip);
   // The walls are the chute's parts in order (verification_setup), so the probes' per-triangle
   // slip lines up with the loads.
   const verification::TriangleLoads stress =
@@ -624,207 +1076,24 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   const std::vector<verification::PartLoads> part_loads =
       verification::part_loads(sim.setup().meshes, stress);
 
-  Table compare("comparison", "Design prediction against the DEM",
-                {Column("quantity", "quantity"), Column("unit", "unit"),
-                 Column("predicted", "predicted", std::nullopt, "", Provenance::derived),
-                 Column("simulated", "DEM", std::nullopt, "", Provenance::derived),
-                 Column("note", "how measured")});
-  for (const auto& q : r.comparisons)
-    compare.add_row(
-        {q.quantity, q.unit, number_or_empty(q.predicted), number_or_empty(q.simulated), q.note});
-  Table parts(
-      "parts", "Build-up per liner part (DEM)",
-      {Column("part", "part"),
-       Column("retained_mass", "retained", units::Dimension::mass, "kg", Provenance::derived),
-       Column("thickness", "deposit", units::Dimension::length, "mm", Provenance::derived),
-       Column("growth_rate", "growth [kg/s]", std::nullopt, "", Provenance::derived),
-       Column("verdict", "verdict")});
-  for (const auto& p : r.parts)
-    parts.add_row({p.part, p.retained_mass, p.thickness, p.growth_rate, p.verdict});
-  Table stations(
-      "envelope", "Stream envelope in free flight: height y at x",
-      {Column("x", "x", units::Dimension::length, "m", Provenance::standard),
-       Column("lower", "design lower", units::Dimension::length, "m", Provenance::standard),
-       Column("sim_low", "DEM 5 %", units::Dimension::length, "m", Provenance::derived),
-       Column("centroid", "design centroid", units::Dimension::length, "m", Provenance::standard),
-       Column("sim_mean", "DEM mean", units::Dimension::length, "m", Provenance::derived),
-       Column("upper", "design upper", units::Dimension::length, "m", Provenance::standard),
-       Column("sim_high", "DEM 95 %", units::Dimension::length, "m", Provenance::derived)});
-  for (const auto& st : r.stations)
-    stations.add_row({st.x, number_or_empty(st.lower), number_or_empty(st.sim_low),
-                      number_or_empty(st.centroid), number_or_empty(st.sim_mean),
-                      number_or_empty(st.upper), number_or_empty(st.sim_high)});
-  // Liner loads per part over the second half (pressure, shear, slip and the Archard indicator as
-  // cell data in liner_loads.vtp): area-weighted percentiles over the loaded triangles, and the
-  // design's peak stream pressure on hood and spoon beside them.
-  const auto kpa = [](const char* key, const char* title) {
-    return Column(key, title, units::Dimension::stress, "kPa", Provenance::derived);
-  };
-  Table liner_loads(
-      "liner_loads",
-      "Pressure and shear on the liners over the second half (DEM), percentiles over "
-      "the loaded triangles by area",
-      {Column("part", "part"), kpa("mean_pressure", "mean pressure"), kpa("pressure_p50", "p50"),
-       kpa("pressure_p95", "p95"), kpa("pressure_p99", "p99"), kpa("max_pressure", "max"),
-       kpa("shear_p50", "shear p50"), kpa("shear_p95", "shear p95"), kpa("shear_p99", "shear p99"),
-       Column("archard_p99", "p v_slip p99 [W/m2]", std::nullopt, "", Provenance::derived),
-       kpa("design_pressure", "design peak")});
-  for (const auto& pl : part_loads) {
-    const bool liner = pl.part == d.deflector_part() || pl.part == "spoon";
-    const bool loaded = pl.loaded_area > 0.0;
-    const auto or_empty = [&](double x) { return loaded ? Cell(x) : Cell(std::monostate{}); };
-    liner_loads.add_row({pl.part, or_empty(pl.mean_pressure), or_empty(pl.pressure_p50),
-                         or_empty(pl.pressure_p95), or_empty(pl.pressure_p99), pl.max_pressure,
-                         or_empty(pl.shear_p50), or_empty(pl.shear_p95), or_empty(pl.shear_p99),
-                         or_empty(pl.archard_p99),
-                         liner ? Cell(d.max_pressure) : Cell(std::monostate{})});
-  }
-  // The agreement (docs/verification.md "Agreement"): each prediction's deviation from the DEM
-  // over the steady window, its band and judgement; the headline heads the summary.
-  Table agreement("agreement",
-                  "Agreement of the analytic design with the DEM (over the steady window)",
-                  {Column("quantity", "quantity"), Column("unit", "unit"),
-                   Column("predicted", "design", std::nullopt, "", Provenance::derived),
-                   Column("simulated", "DEM", std::nullopt, "", Provenance::derived),
-                   Column("deviation", "deviation [%]", std::nullopt, "", Provenance::derived),
-                   Column("band", "band +- [%]", std::nullopt, "", Provenance::derived),
-                   Column("judgement", "judgement"), Column("basis", "% of"),
-                   Column("reason", "not judged because")});
-  for (const auto& a : r.agreement.items)
-    agreement.add_row({a.quantity, a.unit, number_or_empty(a.predicted),
-                       number_or_empty(a.simulated), number_or_empty(a.deviation), a.band,
-                       std::string(verification::name_of(a.judgement)), a.basis, a.reason});
-  // Findings: blockage, spillage, steady state and the mass balance, each in one line of the text
-  // report and a row of the findings table (text, JSON, HTML).
-  Table findings("findings", "Findings (DEM)",
-                 {Column("finding", "finding"), Column("place", "where"),
-                  Column("mass", "mass", units::Dimension::mass, "kg", Provenance::derived),
-                  Column("time", "from", units::Dimension::time, "s", Provenance::derived),
-                  Column("note", "note")});
-  std::vector<std::string> finding_lines;
-  const std::string held_where =
-      r.blockage_place.empty()
-          ? std::string("no liner part holds ore at rest: the hold-up is in the moving stream")
-          : fmt::format("most retained mass on the {} ({:.1f} kg)", r.blockage_place,
-                        r.blockage_place_mass);
-  if (r.blocked) {
-    const std::string how =
-        r.blockage_cause == "fill level"
-            ? fmt::format("ore at rest fills {:.0f} % of the chute (verify.blockage_fill_fraction)",
-                          100.0 * v.blockage_fill_fraction)
-            : std::string("the outflow stays below half the inflow while the hold-up grows");
-    finding_lines.push_back(fmt::format("the chute BLOCKS from t = {:.2f} s: {}; {}",
-                                        *r.blockage_time, how, held_where));
-    findings.add_row({std::string("blocks"),
-                      r.blockage_place.empty() ? std::string("the stream") : r.blockage_place,
-                      r.blockage_place_mass, *r.blockage_time, how});
-  } else
-    findings.add_row({std::string("does not block"), std::string("-"), Cell(std::monostate{}),
-                      Cell(std::monostate{}),
-                      fmt::format("peak fill level {:.1f} %", 100.0 * r.peak_fill)});
-  for (const auto& sp : r.spills) {
-    finding_lines.push_back(fmt::format("the chute SPILLS {} : {:.1f} kg ({} particles) from "
-                                        "t = {:.2f} s",
-                                        sp.place, sp.mass, sp.particles, sp.first_time));
-    findings.add_row({std::string("spills"), sp.place, sp.mass, sp.first_time,
-                      fmt::format("{} particles left the chute's envelope here", sp.particles)});
-  }
-  findings.add_row({std::string(r.steady ? "steady" : "not steady"), std::string("-"),
-                    Cell(std::monostate{}), r.steady ? Cell(r.steady_from) : Cell(std::monostate{}),
-                    r.steady_note});
-  finding_lines.push_back(r.steady_note);
-  finding_lines.insert(finding_lines.begin(), r.agreement.headline);
-  findings.add_row({std::string(r.agreement.judged ? "agreement" : "agreement not judged"),
-                    std::string("-"), Cell(std::monostate{}), Cell(std::monostate{}),
-                    r.agreement.headline});
-  if (!r.history.empty()) {
-    const auto& last = r.history.back();
-    findings.add_row({std::string("mass balance"), std::string("-"), last.balance_residual(),
-                      last.t,
-                      "inserted - (delivered + retained + in the stream + spilled + carried "
-                      "back) at the end"});
-  }
-  Table balance("mass_balance", "Mass balance at the end of the run (DEM)",
-                {Column("class", "class"),
-                 Column("mass", "mass", units::Dimension::mass, "kg", Provenance::derived),
-                 Column("share", "share of inserted", std::nullopt, "", Provenance::derived)});
-  if (!r.history.empty()) {
-    const auto& last = r.history.back();
-    const double in = last.mass_inserted > 0.0 ? last.mass_inserted : 1.0;
-    const auto row = [&](const std::string& name, double m) { balance.add_row({name, m, m / in}); };
-    row("inserted", last.mass_inserted);
-    row("delivered (left the domain)", last.delivered);
-    for (std::size_t k = 0; k < r.parts.size(); ++k)
-      row("retained on " + r.parts[k].part, last.retained[k]);
-    row("in the stream (moving, on the belts)", last.in_stream);
-    row("spilled", last.spilled);
-    row("carried back", last.carried_back);
-    row("residual", last.balance_residual());
-  }
-  // The critical angle by DEM (issue 22 item 7): the plate rig with the calibrated ore on the
-  // design's liner, at the calibration's sphere size, around the design's critical angle.
-  Table critical("dem_critical_angle",
-                 "The critical liner angle by DEM: the plate rig around the "
-                 "design's angle",
-                 {columns::angle("plate_angle", "beta", Provenance::derived),
-                  Column("retained", "m_1/A_ws", units::Dimension::areal_density, "kg/m^2",
-                         Provenance::derived),
-                  columns::text("state", "plate")});
-  std::string critical_line;
-  nlohmann::json critical_json;
-  if (!quick && root && c.dem_calibration && c.liner_angle &&
-      ctx.input.liner.critical_angle > 0.0) {
-    verification::DemCriticalAngleInput ci;
-    const dem::ContactProperties& props = c.dem->properties;
-    std::size_t ore_species = 0, liner_species = 0;
-    for (std::size_t i = 0; i < props.species.size(); ++i) {
-      if (props.species[i].name == v.species)
-        ore_species = i;
-      if (props.species[i].name == ctx.liner)
-        liner_species = i;
-    }
-    ci.materials.particle = props.species[ore_species];
-    ci.materials.wall = props.species[liner_species];
-    ci.materials.particle_particle = props.interaction(ore_species, ore_species);
-    ci.materials.particle_wall = props.interaction(ore_species, liner_species);
-    ci.materials.model = c.dem->model;
-    ci.particle_radius = 0.5 * c.dem_calibration->particle_diameter;
-    ci.impact_velocity = c.liner_angle->impact_velocity;
-    ci.analytic_angle = ctx.input.liner.critical_angle;
-    std::cerr << "verify: the critical angle by DEM (plate rig, 7 angles)\n";
-    const verification::DemCriticalAngle ca = verification::dem_critical_angle(ci);
-    for (const auto& pt : ca.points)
-      critical.add_row({pt.plate_angle, pt.retained_mass_per_area,
-                        pt.retained_mass_per_area <= ca.clean_limit ? "clean" : "keeps ore"});
-    const double deg = 180.0 / std::numbers::pi;
-    critical_line = fmt::format(
-        "critical angle on {}: design {:.1f} deg; DEM {}; {}{}", ctx.liner, ci.analytic_angle * deg,
-        ca.first_clean && ca.last_retaining
-            ? fmt::format("between {:.1f} and {:.1f} deg", *ca.last_retaining * deg,
-                          *ca.first_clean * deg)
-            : std::string("no bracket in the range tested"),
-        ca.verdict,
-        ca.disagreement > 0.0 ? fmt::format(" (by {:.1f} deg)", ca.disagreement * deg) : "");
-    const auto angle = [](const std::optional<double>& a) {
-      return a ? nlohmann::json(*a) : nlohmann::json();
-    };
-    critical_json = {{"liner", ctx.liner},
-                     {"design_angle_rad", ci.analytic_angle},
-                     {"dem_last_retaining_rad", angle(ca.last_retaining)},
-                     {"dem_first_clean_rad", angle(ca.first_clean)},
-                     {"verdict", ca.verdict},
-                     {"disagreement_rad", ca.disagreement},
-                     {"summary", critical_line}};
-  }
+  const Table compare = comparison_table(r);
+  const Table parts = parts_table(r);
+  const Table stations = envelope_table(r);
+  const Table liner_loads = liner_loads_table(part_loads, d);
+  const Table agreement = agreement_table(r);
+  const Findings found = findings_of(r, v.blockage_fill_fraction);
+  const Table balance = mass_balance_table(r);
+  const std::optional<CriticalAngleByDem> critical =
+      quick ? std::nullopt : critical_angle_by_dem(c, ctx, v.species);
   Report rep;
-  rep.tables = {findings, agreement, compare, parts, balance, stations, liner_loads};
+  rep.tables = {found.table, agreement, compare, parts, balance, stations, liner_loads};
   rep.warnings = sim.warnings();
-  if (!critical.rows.empty()) {
-    rep.tables.push_back(critical);
-    if (critical_line.find("agrees") == std::string::npos)
-      rep.warnings.push_back(critical_line);
+  if (critical && !critical->table.rows.empty()) {
+    rep.tables.push_back(critical->table);
+    if (critical->line.find("agrees") == std::string::npos)
+      rep.warnings.push_back(critical->line);
   }
-  for (const auto& line : finding_lines)
+  for (const auto& line : found.lines)
     rep.warnings.push_back(line);
   for (const std::string& w : material_warnings)
     rep.warnings.push_back(w);
@@ -876,169 +1145,18 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   rep.summary.insert(rep.summary.begin(), r.agreement.headline);
   if (v.slice_width)
     rep.summary.insert(rep.summary.begin() + 1, slice_line);
-  if (!critical_line.empty())
-    rep.summary.push_back(critical_line);
+  if (critical)
+    rep.summary.push_back(critical->line);
   for (const auto& p : r.parts)
     rep.summary.push_back(fmt::format("{}: {}", p.part, p.verdict));
   for (const std::string& n : material_notes)
     rep.summary.push_back(n);
-  Table run_inputs("dem_run", "The DEM run",
-                   {Column("quantity", "quantity"), Column("value", "value"),
-                    Column("unit", "unit"), Column("provenance", "provenance")});
-  run_inputs.add_row({std::string("simulated time"), fmt::format("{:.4g}", end_time),
-                      std::string("s"), std::string("INPUT")});
-  if (v.slice_width) {
-    run_inputs.add_row({std::string("periodic slice width (verify.slice_width)"),
-                        fmt::format("{:.4g}", *v.slice_width), std::string("m"),
-                        std::string("INPUT")});
-    run_inputs.add_row({std::string("the design's stream width b_s on hood and spoon"),
-                        fmt::format("{:.4g}", d.stream.b_s), std::string("m"), std::string("DER")});
-    run_inputs.add_row({std::string("mass flow into the slice (design x w / b_s)"),
-                        fmt::format("{:.4g}", ctx.input.load.mdot / flow_scale),
-                        std::string("kg/s"), std::string("DER")});
-  }
-  run_inputs.add_row({std::string("mesh edge length"),
-                      fmt::format("{:.4g}", 1e3 * mo.target_edge_length), std::string("mm"),
-                      std::string(v.mesh_edge_length ? "INPUT" : "DER")});
-  run_inputs.add_row(
-      {std::string("particle species"), v.species, std::string("-"), std::string("INPUT")});
-  for (const auto& sc : v.sizes)
-    run_inputs.add_row({std::string("particle radius"), fmt::format("{:.4g}", 1e3 * sc.radius),
-                        std::string("mm"), std::string(sizes_from_rule ? "DER" : "INPUT")});
-  // The resolution (docs/verification.md "Resolution"): the rule, what it asks for, and what the
-  // run has, with the particle-count estimate beside the count the DEM ended with.
-  const auto row = [&](std::string q, double value, const char* unit, const char* tag) {
-    run_inputs.add_row(
-        {std::move(q), fmt::format("{:.4g}", value), std::string(unit), std::string(tag)});
-  };
-  row("design stream thickness at the spoon lip", 1e3 * d.exit_thickness, "mm", "DER");
-  row(fmt::format("particles across it (the rule: at least {:g})", v.particles_across),
-      r.particles_across_lip, "-", "DER");
-  if (r.dem_particles_across_lip)
-    row("particles across the DEM's stream at the lip (its thickness from the flux)",
-        *r.dem_particles_across_lip, "-", "DER");
-  row("diameter the rule asks for (thickness / N)", 1e3 * resolution.rule_diameter, "mm", "DER");
-  row(v.slice_width ? "estimated ore in the slice at steady flow"
-                    : "estimated ore in the domain at steady flow",
-      hold_up.mass, "kg", "DER");
-  row("estimated particles at the rule's diameter", resolution.rule_particles, "-", "DER");
-  if (quick_caps)
-    row("particle-count cap for the default size with --quick (verify.quick_max_particles)",
-        v.quick_max_particles, "-",
-        c.verify->quick_max_particles == verification::VerifySettings{}.quick_max_particles
-            ? "DER"
-            : "INPUT");
-  else
-    row("particle-count cap for the default size (verify.max_particles)", v.max_particles, "-",
-        c.verify->max_particles == verification::VerifySettings{}.max_particles ? "DER" : "INPUT");
-  row("estimated particles at this run's mean diameter", run_particles, "-", "DER");
-  row("estimated particle-steps of this run (particles x T / dt)",
-      run_particles * end_time / sim.time_step(), "-", "DER");
-  row("particles in the domain at the end (DEM)", static_cast<double>(run.final.particles), "-",
-      "DER");
-  run_inputs.add_row(
-      {std::string("contact law"), sim.contact_law_name(), std::string("-"), std::string("INPUT")});
-  run_inputs.add_row({std::string("time step"), fmt::format("{:.4g}", sim.time_step()),
-                      std::string("s"), std::string("DER")});
+  const Table run_inputs = run_table(facts, v, *c.verify, d, mo, r);
   rep.inputs = {conveyor_inputs(ctx), run_inputs, liner_inputs(c.material)};
   rep.case_files = source.files();
-  nlohmann::json verdicts = nlohmann::json::object();
-  for (const auto& p : r.parts)
-    verdicts[p.part] = p.verdict;
-  nlohmann::json spills = nlohmann::json::array();
-  for (const auto& sp : r.spills)
-    spills.push_back({{"place", sp.place},
-                      {"mass_kg", sp.mass},
-                      {"particles", sp.particles},
-                      {"first_time_s", sp.first_time}});
-  nlohmann::json mass_balance = nlohmann::json::object();
-  if (!r.history.empty()) {
-    const auto& last = r.history.back();
-    nlohmann::json retained = nlohmann::json::object();
-    for (std::size_t k = 0; k < r.parts.size(); ++k)
-      retained[r.parts[k].part] = last.retained[k];
-    mass_balance = {{"inserted_kg", last.mass_inserted},
-                    {"delivered_kg", last.delivered},
-                    {"retained_kg", retained},
-                    {"in_stream_kg", last.in_stream},
-                    {"spilled_kg", last.spilled},
-                    {"carried_back_kg", last.carried_back},
-                    {"residual_kg", last.balance_residual()}};
-  }
-  nlohmann::json judged = nlohmann::json::array();
-  const auto or_null = [](const std::optional<double>& x) {
-    return x ? nlohmann::json(*x) : nlohmann::json();
-  };
-  for (const auto& a : r.agreement.items) {
-    // In SI, as every JSON number (docs/json.md); the display unit stays beside it.
-    const auto si = si_conversion(a.unit);
-    const double factor = si ? si->to_si : 1.0;
-    const auto in_si = [&](const std::optional<double>& x) {
-      return x ? nlohmann::json(*x * factor) : nlohmann::json();
-    };
-    judged.push_back({{"key", machine_key(a.quantity)},
-                      {"quantity", a.quantity},
-                      {"unit", si ? si->si_symbol : a.unit},
-                      {"display_unit", a.unit},
-                      {"predicted", in_si(a.predicted)},
-                      {"simulated", in_si(a.simulated)},
-                      {"deviation_percent", or_null(a.deviation)},
-                      {"band_percent", a.band},
-                      {"judgement", verification::name_of(a.judgement)},
-                      {"basis", a.basis},
-                      {"reason", a.reason}});
-  }
-  rep.extra_json = {
-      {"agreement",
-       {{"headline", r.agreement.headline},
-        {"judged", r.agreement.judged},
-        {"quantities", judged}}},
-      {"resolution",
-       {{"particles_across_rule", v.particles_across},
-        {"particles_across_lip", r.particles_across_lip},
-        {"dem_particles_across_lip", r.dem_particles_across_lip
-                                         ? nlohmann::json(*r.dem_particles_across_lip)
-                                         : nlohmann::json()},
-        {"design_thickness_m", d.exit_thickness},
-        {"rule_diameter_m", resolution.rule_diameter},
-        {"rule_particles", resolution.rule_particles},
-        {"max_particles", particle_cap},
-        {"max_particles_key", particle_cap_key},
-        {"sizes_from_rule", sizes_from_rule},
-        {"capped", sizes_from_rule && resolution.capped},
-        {"mean_diameter_m", mean_d},
-        {"estimated_hold_up_kg", hold_up.mass},
-        {"estimated_particles", run_particles},
-        {"particles_at_end", run.final.particles},
-        {"note", resolution_note}}},
-      {"slice",
-       v.slice_width
-           ? nlohmann::json{{"width_m", *v.slice_width},
-                            {"design_stream_width_m", d.stream.b_s},
-                            {"flow_scale", flow_scale},
-                            {"dem_inflow_kg_per_s", ctx.input.load.mdot / flow_scale},
-                            {"dem_outflow_kg_per_s", r.outflow_rate},
-                            {"outflow_full_width_kg_per_s", flow_scale * r.outflow_rate},
-                            {"design_exit_speed_without_side_walls_m_per_s", compared.exit_speed},
-                            {"design_exit_speed_m_per_s", d.exit_speed},
-                            {"note", slice_line}}
-           : nlohmann::json()},
-      {"verdicts", verdicts},
-      {"spills", spills},
-      {"mass_balance", mass_balance},
-      {"blocked", r.blocked},
-      {"blockage_cause", r.blockage_cause},
-      {"blockage_place", r.blockage_place},
-      {"steady", r.steady},
-      {"steady_from_s", r.steady ? nlohmann::json(r.steady_from) : nlohmann::json()},
-      {"averaging_window_start_s", r.window_start},
-      {"smoke_run", quick},
-      {"peak_fill_fraction", r.peak_fill},
-      {"performance",
-       {{"wall_time_s", run.wall_seconds},
-        {"particle_steps_per_second", run.particle_steps_per_second}}}};
-  if (!critical_json.is_null())
-    rep.extra_json["dem_critical_angle"] = critical_json;
+  rep.extra_json = verify_json(facts, v, d, compared, r, resolution_note);
+  if (critical)
+    rep.extra_json["dem_critical_angle"] = critical->json;
   emit(rep, "verify", options,
        {{"command", "verify"},
         {"case_file", options.case_file},
