@@ -10,6 +10,7 @@
 #include "dem/wall/wall_contacts.h"
 #include "dem/wall/wall_set.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <numbers>
@@ -113,10 +114,13 @@ std::size_t add_pair_forces(ParticleStore& p, PairList& list, const PairTable<La
 /// on liners (docs/dem/solver.md): per triangle (whole-mesh number, WallSet::global_triangle:
 /// 16 bytes per triangle, so a rank holding part of the mesh still adds into the same arrays as
 /// every other) the normal impulse (positive
-/// pressing the liner, negative where adhesion pulls it) and the shear impulse magnitude [N s].
+/// pressing the liner, negative where adhesion pulls it) and the shear impulse magnitude [N s],
+/// and Archard's sliding work, the pressing normal force times the slip distance summed over the
+/// contacts, sum max(F_n, 0) |v_t| dt [J] (EDEM's per-contact Archard sum).
 struct WallLoadAccumulator {
   std::vector<double> normal;
   std::vector<double> shear;
+  std::vector<double> sliding_work;
 };
 
 template <class Law>
@@ -141,6 +145,7 @@ std::size_t add_wall_forces(ParticleStore& p, WallContacts& contacts, const Wall
                               const std::uint32_t t = walls.global_triangle(hit.index);
                               loads->normal[t] += f_n * dt;
                               loads->shear[t] += norm(c.force - f_n * g.n) * dt;
+                              loads->sliding_work[t] += std::max(f_n, 0.0) * norm(g.v_t) * dt;
                             }
                           }
                           return c.active;

@@ -508,6 +508,7 @@ void Simulation::track_wall_loads() {
   s.wall_loads.emplace();
   s.wall_loads->normal.assign(s.walls.global_triangle_count(), 0.0);
   s.wall_loads->shear.assign(s.walls.global_triangle_count(), 0.0);
+  s.wall_loads->sliding_work.assign(s.walls.global_triangle_count(), 0.0);
   s.wall_loads_since = s.time;
 }
 
@@ -519,9 +520,11 @@ Simulation::WallLoads Simulation::wall_loads() const {
   out.duration = s.time - s.wall_loads_since;
   out.normal_impulse = s.wall_loads->normal;
   out.shear_impulse = s.wall_loads->shear;
+  out.sliding_work = s.wall_loads->sliding_work;
   if (s.comm != nullptr) {
     s.comm->sum(std::span<double>(out.normal_impulse));
     s.comm->sum(std::span<double>(out.shear_impulse));
+    s.comm->sum(std::span<double>(out.sliding_work));
   }
   return out;
 }

@@ -114,11 +114,14 @@ public:
   /// Time integrals of the contact forces on every wall triangle (WallSet order: the meshes'
   /// triangles in input order) over `duration` [s]: normal impulse, positive pressing the liner,
   /// and shear impulse magnitude [N s]. Divided by the duration and the triangle's area they are
-  /// the mean pressure and shear stress on it.
+  /// the mean pressure and shear stress on it. `sliding_work` is Archard's sum over the contacts
+  /// of the pressing normal force times the slip distance [J]; over duration x area it is the
+  /// wear indicator p v_slip contact by contact [W/m^2].
   struct WallLoads {
     double duration = 0.0;
     std::vector<double> normal_impulse;
     std::vector<double> shear_impulse;
+    std::vector<double> sliding_work;
   };
   /// Starts integrating the wall loads from now (again, if it ran before).
   void track_wall_loads();

@@ -28,7 +28,8 @@ TriangleLoads triangle_loads(const std::vector<dem::MeshWall>& walls,
       out.shear.push_back(t < loads.shear_impulse.size() ? loads.shear_impulse[t] * per : 0.0);
       const double v = t < slip_speed.size() ? slip_speed[t] : 0.0;
       out.slip_speed.push_back(v);
-      out.archard.push_back(p * v);
+      out.archard_mean_field.push_back(p * v);
+      out.archard.push_back(t < loads.sliding_work.size() ? loads.sliding_work[t] * per : p * v);
       ++t;
     }
   CHUTE_REQUIRE(slip_speed.empty() || slip_speed.size() == t,

@@ -1,8 +1,9 @@
 #pragma once
 // Liner loads over a window (docs/verification.md "Liner loads and wear"): per wall triangle the
 // mean pressure and shear stress from the contact impulses it took, the mean slip speed of the
-// particles touching it, and an Archard-type abrasive wear indicator p x v_slip; per part the
-// area-weighted percentiles p50, p95, p99 over the loaded triangles.
+// particles touching it, and Archard's abrasive wear indicator p v_slip summed contact by contact
+// (the DEM's sliding work); per part the area-weighted percentiles p50, p95, p99 over the loaded
+// triangles.
 
 #include "dem/setup.h"
 #include "dem/simulation.h"
@@ -18,9 +19,14 @@ struct TriangleLoads {
   std::vector<double> pressure;   ///< normal impulse / (duration x area) [Pa]
   std::vector<double> shear;      ///< tangential impulse / (duration x area) [Pa]
   std::vector<double> slip_speed; ///< mean contact slip speed of the particles on it [m/s]
-  /// Archard indicator p x v_slip [W/m^2 = Pa m/s]: times k / H (wear coefficient over the
-  /// liner's hardness [1/Pa]) it is the wear depth rate [m/s].
+  /// Archard indicator p v_slip [W/m^2 = Pa m/s], contact by contact: the sliding work
+  /// sum max(F_n, 0) |v_t| dt over duration x area. Times k / H (wear coefficient over the
+  /// liner's hardness [1/Pa]) it is the wear depth rate [m/s]. Loads without the sliding work
+  /// fall back to the mean-field product below.
   std::vector<double> archard;
+  /// The mean-field estimate p x (mean slip speed): equal to `archard` for a steady contact
+  /// population whose load and slip are uncorrelated [W/m^2].
+  std::vector<double> archard_mean_field;
 };
 
 /// `slip_speed`: per triangle (VerificationProbes::slip_speeds), or empty for none.

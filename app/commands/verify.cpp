@@ -1118,7 +1118,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                          {{"pressure_Pa", stress.pressure},
                           {"shear_Pa", stress.shear},
                           {"slip_speed_m_per_s", stress.slip_speed},
-                          {"archard_p_vslip_W_per_m2", stress.archard}});
+                          {"archard_p_vslip_W_per_m2", stress.archard},
+                          {"archard_mean_field_W_per_m2", stress.archard_mean_field}});
   rep.files = {
       {"verify_profile.svg", profile_svg(d, r)},
       {"verify_flow.svg", flow_svg(r)},

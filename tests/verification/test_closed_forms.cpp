@@ -90,6 +90,41 @@ TEST_CASE("wall loads: a sphere rolling down an incline presses m g cos θ, shea
   CHECK(normal == doctest::Approx(m * g * std::cos(th) * loads.duration).epsilon(2e-3));
   CHECK(shear == doctest::Approx(2.0 / 7.0 * m * g * std::sin(th) * loads.duration).epsilon(1e-2));
   CHECK(loaded >= 2); // it rolled across triangles, and the loads followed it
+  // Rolling without slip: the contact point does not slide, so Archard's sliding work (pressing
+  // force x slip distance) stays near zero against m g cos θ x the distance rolled.
+  double work = 0.0;
+  for (const double w : loads.sliding_work)
+    work += w;
+  const double rolled = 0.5 * 5.0 / 7.0 * g * std::sin(th) * (0.45 * 0.45 - 0.05 * 0.05);
+  CHECK(std::abs(work) < 1e-3 * m * g * std::cos(th) * rolled);
+}
+
+TEST_CASE("wall loads: a sphere sliding down an incline does Archard's sliding work "
+          "m g cos θ ∫ v_slip dt") {
+  // tan θ > 3.5 μ: it slides. The centre accelerates at g (sin θ − μ cos θ) and the spin at
+  // (5/2) μ g cos θ / R, so the contact point's slip v_x + ω_z R grows at
+  // a_s = g (sin θ − 3.5 μ cos θ) from s_0 at t_0; over T the sliding work is the normal force
+  // times the slip distance, m g cos θ (s_0 T + a_s T² / 2) (here about 0.30 m of slip).
+  Interaction in;
+  in.restitution = 0.5;
+  in.friction = 0.1;
+  const double th = 30.0 * pi / 180.0;
+  Simulation sim = sphere_on_plate(th, in);
+  sim.run_until(0.05);
+  const auto& p = sim.particles();
+  // The slope runs down +x (the rolling case: v_x = -ω_z R): slip along the slope.
+  const double s0 = p.velocity[0].x + p.angular_velocity[0].z * R;
+  sim.track_wall_loads();
+  sim.run_until(0.2);
+  const Simulation::WallLoads loads = sim.wall_loads();
+  REQUIRE(loads.sliding_work.size() == loads.normal_impulse.size());
+  double work = 0.0;
+  for (const double w : loads.sliding_work)
+    work += w;
+  const double T = loads.duration, m = sphere_mass(ore.rho, R);
+  const double a_s = g * (std::sin(th) - 3.5 * 0.1 * std::cos(th));
+  CHECK(s0 > 0.0);
+  CHECK(work == doctest::Approx(m * g * std::cos(th) * (s0 * T + 0.5 * a_s * T * T)).epsilon(1e-2));
 }
 
 TEST_CASE("incline of triangles: slides at a = g (sin θ − μ cos θ) when tan θ > 3.5 μ") {

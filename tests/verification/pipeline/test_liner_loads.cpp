@@ -35,7 +35,8 @@ TEST_CASE("liner loads: pressure, shear and the Archard indicator per triangle, 
   // 0.5, 1, ..., 50 Pa. Area-weighted quantiles of 100 equal weights: the q-quantile is the
   // smallest value with at least q of the weight at or below it: p50 = the 50th = 25 Pa, p95 =
   // 47.5 Pa, p99 = 49.5 Pa. Shear impulses 0.4 x normal: shear 0.4 x pressure. Slip 0.3 m/s on
-  // every triangle: Archard p v = 0.3 p, p99 = 14.85 W/m^2.
+  // every triangle: the mean-field Archard p v = 0.3 p. Sliding work 0.25 x normal impulse [J]
+  // (contacts slipping at 0.25 m/s while they press): per contact I = 0.25 p, p99 = 12.375 W/m^2.
   // Part B: two triangles, one unloaded (not in the percentiles), one at 10 N s: 5 Pa.
   const std::vector<dem::MeshWall> walls = {strip("A", 100), strip("B", 2)};
   dem::Simulation::WallLoads loads;
@@ -43,7 +44,9 @@ TEST_CASE("liner loads: pressure, shear and the Archard indicator per triangle, 
   for (int k = 1; k <= 100; ++k) {
     loads.normal_impulse.push_back(k);
     loads.shear_impulse.push_back(0.4 * k);
+    loads.sliding_work.push_back(0.25 * k);
   }
+  loads.sliding_work.insert(loads.sliding_work.end(), {0.0, 2.5});
   loads.normal_impulse.insert(loads.normal_impulse.end(), {0.0, 10.0});
   loads.shear_impulse.insert(loads.shear_impulse.end(), {0.0, 1.0});
   const std::vector<double> slip(102, 0.3);
@@ -52,7 +55,8 @@ TEST_CASE("liner loads: pressure, shear and the Archard indicator per triangle, 
   CHECK(t.area[0] == doctest::Approx(1.0));
   CHECK(t.pressure[9] == doctest::Approx(5.0));
   CHECK(t.shear[9] == doctest::Approx(2.0));
-  CHECK(t.archard[9] == doctest::Approx(1.5));
+  CHECK(t.archard_mean_field[9] == doctest::Approx(1.5));
+  CHECK(t.archard[9] == doctest::Approx(1.25));
   const auto parts = verification::part_loads(walls, t);
   REQUIRE(parts.size() == 2);
   const auto& a = parts[0];
@@ -63,7 +67,7 @@ TEST_CASE("liner loads: pressure, shear and the Archard indicator per triangle, 
   CHECK(a.pressure_p99 == doctest::Approx(49.5));
   CHECK(a.max_pressure == doctest::Approx(50.0));
   CHECK(a.shear_p95 == doctest::Approx(0.4 * 47.5));
-  CHECK(a.archard_p99 == doctest::Approx(0.3 * 49.5));
+  CHECK(a.archard_p99 == doctest::Approx(0.25 * 49.5));
   const auto& b = parts[1];
   CHECK(b.loaded_area == doctest::Approx(1.0));
   CHECK(b.pressure_p50 == doctest::Approx(5.0));
