@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -134,12 +135,77 @@ CalibrationBulk bulk(const YamlNode& node, const std::string& species) {
   return b;
 }
 
+CalibrationDrawDown draw_down(const YamlNode& node, const std::string& species) {
+  node.allow_only({"vary", "slot_width", "slot_length", "mass_flow", "drained_angle", "particles",
+                   "replicates", "tolerances", "weights"});
+  CalibrationDrawDown d;
+  d.key = node.path();
+  read_vary(node.required("vary"), species, species, "draw-down", "particle-particle", d.fields,
+            d.parameters);
+  d.slot_width = bounded(node.required("slot_width"), Dimension::length, 0.005, 2.0, 1e3, "mm");
+  if (const auto w = node.optional("mass_flow")) {
+    const double v = w->quantity(Dimension::mass_flow);
+    if (!(v > 0.0 && v <= 1000.0))
+      throw InputError(w->path(), fmt::format("= {:.4g} kg/s is out of range (expected above 0 to "
+                                              "1000 kg/s)",
+                                              v));
+    d.mass_flow = v;
+    const std::optional<YamlNode> l = node.optional("slot_length");
+    if (!l)
+      throw InputError(node.path() + ".slot_length",
+                       "is missing (mass_flow is the rate through the whole lab slot; give its "
+                       "length, e.g. 1 m for a rate per metre of slot)");
+    d.slot_length = bounded(*l, Dimension::length, 0.005, 20.0, 1e3, "mm");
+  } else if (const auto l = node.optional("slot_length")) {
+    throw InputError(l->path(), "is given without mass_flow (the length turns a measured rate "
+                                "into a rate per metre; expected both or neither)");
+  }
+  if (const auto a = node.optional("drained_angle"))
+    d.drained_angle =
+        bounded(*a, Dimension::angle, 0.0174533, 89 * 0.0174533, 1.0 / 0.0174533, "deg");
+  if (!d.mass_flow && !d.drained_angle)
+    throw InputError(node.path(), "has no target (expected mass_flow with slot_length, "
+                                  "drained_angle, or both)");
+  if (const auto n = node.optional("particles"))
+    d.particles = whole_number(*n, 200, 20000);
+  if (const auto r = node.optional("replicates"))
+    d.replicates = whole_number(*r, 1, 10);
+  if (const auto t = node.optional("tolerances")) {
+    t->allow_only({"mass_flow", "drained_angle"});
+    if (const auto m = t->optional("mass_flow"))
+      d.flow_tolerance = bounded(*m, Dimension::fraction, 0.01, 0.5, 100.0, "%");
+    if (const auto a = t->optional("drained_angle"))
+      d.angle_tolerance =
+          bounded(*a, Dimension::angle, 0.1 * 0.0174533, 10 * 0.0174533, 1.0 / 0.0174533, "deg");
+  }
+  if (const auto w = node.optional("weights")) {
+    w->allow_only({"mass_flow", "drained_angle"});
+    const auto weight = [](const YamlNode& n) {
+      const double v = n.number();
+      if (!(v >= 0.0 && v <= 100.0))
+        throw InputError(n.path(),
+                         fmt::format("= {:g} is out of range (expected 0 to 100; 0 reports the "
+                                     "target without fitting it)",
+                                     v));
+      return v;
+    };
+    if (const auto m = w->optional("mass_flow"))
+      d.flow_weight = weight(*m);
+    if (const auto a = w->optional("drained_angle"))
+      d.angle_weight = weight(*a);
+    if (!((d.mass_flow && d.flow_weight > 0.0) || (d.drained_angle && d.angle_weight > 0.0)))
+      throw InputError(w->path(), "leaves no fitted target (expected a weight above 0 on a "
+                                  "target the test gives)");
+  }
+  return d;
+}
+
 } // namespace
 
 CalibrationSection read_calibration_section(const YamlNode& node, const std::string& only_ore) {
   node.allow_only({"ore", "species", "moisture_content", "particle_diameter", "coarse_graining",
                    "normal_stresses", "design", "confirmations", "refinements", "threads",
-                   "tolerances", "bulk", "pairs", "output"});
+                   "tolerances", "bulk", "draw_down", "pairs", "output"});
   CalibrationSection s;
   if (const auto o = node.optional("ore"))
     s.ore = o->text();
@@ -215,10 +281,23 @@ CalibrationSection read_calibration_section(const YamlNode& node, const std::str
   }
   if (const auto b = node.optional("bulk"))
     s.bulk = bulk(*b, s.species);
+  if (const auto dd = node.optional("draw_down")) {
+    s.draw_down = draw_down(*dd, s.species);
+    // Both stages set the ore-ore interaction; one field set by both would be overwritten by
+    // the later stage without the earlier one's targets knowing.
+    if (s.bulk)
+      for (const std::string& f : s.draw_down->fields)
+        if (std::find(s.bulk->fields.begin(), s.bulk->fields.end(), f) != s.bulk->fields.end())
+          throw InputError(dd->path() + ".vary." + f,
+                           "is varied by calibration.bulk too (expected each particle-particle "
+                           "property in one stage: the draw-down stage runs after the bulk "
+                           "stage and would overwrite its value)");
+  }
   std::set<std::string> liners;
-  // A bulk stage may run alone; without one the pairs are the calibration.
-  const std::optional<YamlNode> pairs =
-      s.bulk ? node.optional("pairs") : std::optional<YamlNode>(node.required("pairs"));
+  // A particle-particle stage may run alone; without one the pairs are the calibration.
+  const std::optional<YamlNode> pairs = s.bulk || s.draw_down
+                                            ? node.optional("pairs")
+                                            : std::optional<YamlNode>(node.required("pairs"));
   for (const auto& item : pairs ? pairs->items(1) : std::vector<YamlNode>{}) {
     s.pairs.push_back(pair(item, s.species));
     if (!liners.insert(s.pairs.back().liner).second)

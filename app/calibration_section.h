@@ -41,6 +41,24 @@ struct CalibrationBulk {
   std::string key;                                         ///< calibration.bulk
 };
 
+/// The ore's draw-down / slot-discharge stage (`calibration.draw_down`): the ore-ore interaction
+/// varied against a lab slot-discharge test's rate and drained angle (docs/calibration.md §7).
+struct CalibrationDrawDown {
+  std::vector<std::string> fields;                ///< Interaction field names, in the order given
+  std::vector<calibration::Parameter> parameters; ///< keys dem.interactions[ore,ore].f
+  double slot_width = 0.0;                        ///< B of the lab test [m]
+  std::optional<double> mass_flow;                ///< W through the lab slot [kg/s]
+  double slot_length = 0.0;                       ///< L of the lab slot [m], with mass_flow
+  std::optional<double> drained_angle;            ///< ε_D [rad]
+  std::size_t particles = 0;                      ///< 0: the stage's default fill
+  std::size_t replicates = 2;
+  double flow_tolerance = 0.10;                            ///< relative
+  double angle_tolerance = 3.0 * std::numbers::pi / 180.0; ///< [rad]
+  double flow_weight = 1.0;
+  double angle_weight = 1.0;
+  std::string key; ///< calibration.draw_down
+};
+
 struct CalibrationSection {
   std::string ore;                        ///< the case ore whose tests are the targets
   std::string species;                    ///< its DEM particle species
@@ -55,6 +73,7 @@ struct CalibrationSection {
   std::vector<double> normal_stresses = {1000.0, 4000.0}; ///< of the wall shear test [Pa]
   double retained_mass_tolerance = 0.3;                   ///< relative [-]
   std::optional<CalibrationBulk> bulk;                    ///< runs first: the pairs use its values
+  std::optional<CalibrationDrawDown> draw_down;           ///< after the bulk, before the pairs
   std::vector<CalibrationPair> pairs;         ///< may be empty when there is a bulk stage
   std::string output = "calibrated_dem.yaml"; ///< the materials file written into -o
 };

@@ -13,6 +13,7 @@ add_library(chute_calibration STATIC
   lab_targets.cpp
   wall_pair.cpp
   bulk_stage.cpp
+  draw_down_stage.cpp
   shear_cell_fit.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET nlopt_cxx)

@@ -327,7 +327,8 @@ RigSet slot_discharge_rig_set(const dem::rigs::SlotDischargeSetup& base,
   check_fields(fields);
   base.validate();
   RigSet set;
-  set.responses = {slot_discharge_mass_flow_response, slot_discharge_drained_angle_response};
+  set.responses = {slot_discharge_mass_flow_response, slot_discharge_drained_angle_response,
+                   slot_discharge_bulk_density_response};
   set.identity = fmt::format(
       "slot_discharge R {} n {} box {} {} slot {} settle {} {} discharge {} start {} stop {} "
       "window {} {} sample {} g {} dt {} seed {}{}; {}",
@@ -342,7 +343,7 @@ RigSet slot_discharge_rig_set(const dem::rigs::SlotDischargeSetup& base,
     const dem::rigs::SlotDischargeResult r =
         dem::rigs::run_slot_discharge(at_point(base, fields, p, replicate));
     if (r.arched && censor)
-      return std::vector<double>{0.0, 90.0};
+      return std::vector<double>{0.0, 90.0, r.bulk_density};
     if (r.arched)
       throw Error(fmt::format("slot discharge: the pack arched over the slot at {} (replicate "
                               "{}; {:.3g} of {:.3g} kg out): narrow the box, widen the slot or "
@@ -356,7 +357,7 @@ RigSet slot_discharge_rig_set(const dem::rigs::SlotDischargeSetup& base,
     if (r.slope.left.fitted_bins < 2 || r.slope.right.fitted_bins < 2)
       throw Error(fmt::format("slot discharge: no drained slope to fit at {} (replicate {})",
                               point_text(fields, p), replicate));
-    return std::vector<double>{r.mass_flow, r.drained_angle * degrees_per_radian};
+    return std::vector<double>{r.mass_flow, r.drained_angle * degrees_per_radian, r.bulk_density};
   };
   return set;
 }

@@ -56,17 +56,21 @@ RigSet residual_mass_rig_set(const dem::rigs::ResidualMassSetup& base,
 RigSet angle_of_repose_rig_set(const dem::rigs::AngleOfReposeSetup& base,
                                const std::vector<std::string>& fields);
 
-/// The slot discharge / draw-down test (§4a): two responses from one run,
-/// `slot_discharge.mass_flow` W [kg/s] over the steady window and `slot_discharge.drained_angle`
-/// ε_D [deg]. Seeds as for the coupon. A point whose pack arches over the slot (at once or after
+/// The slot discharge / draw-down test (§4a): three responses from one run,
+/// `slot_discharge.mass_flow` W [kg/s] over the steady window, `slot_discharge.drained_angle`
+/// ε_D [deg] and `slot_discharge.bulk_density` ρ_b of the settled fill [kg/m³] (which turns W
+/// into Beverloo's size-free coefficient, calibration/draw_down_stage.h). Seeds as for the
+/// coupon. A point whose pack arches over the slot (at once or after
 /// some flow) throws chute::Error naming the point; with `censor` it returns W = 0 and ε_D = 90°
-/// instead (no flow, and the material stands at the slot's edge: the upper bound of the angle),
-/// so that a box reaching into arching ground still runs. A flowing point with no steady window
-/// (under 8 samples in it) or whose flanks give no slope to fit throws in either case.
+/// instead, with the fill's ρ_b (no flow, and the material stands at the slot's edge: the upper
+/// bound of the angle), so that a box reaching into arching ground still runs. A flowing point with
+/// no steady window (under 8 samples in it) or whose flanks give no slope to fit throws in either
+/// case.
 RigSet slot_discharge_rig_set(const dem::rigs::SlotDischargeSetup& base,
                               const std::vector<std::string>& fields, bool censor = false);
 inline const char* const slot_discharge_mass_flow_response = "slot_discharge.mass_flow";
 inline const char* const slot_discharge_drained_angle_response = "slot_discharge.drained_angle";
+inline const char* const slot_discharge_bulk_density_response = "slot_discharge.bulk_density";
 
 /// The wall shear test (§2a): one response per normal stress σ of base.normal_stresses,
 /// `wall_shear.secant_angle[<σ in kPa>kPa]` = atan(τ_w / σ_w) [deg], all from one run. Seeds as

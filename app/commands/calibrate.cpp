@@ -5,6 +5,7 @@
 // the dem section includes.
 
 #include "calibration/bulk_stage.h"
+#include "calibration/draw_down_stage.h"
 #include "calibration/wall_pair.h"
 
 #include "app/case_file.h"
@@ -98,9 +99,11 @@ std::string interaction_yaml(const std::string& a, const std::string& b,
 std::string materials_yaml(const CaseFile& c, const dem::SimulationSetup& calibrated,
                            const CalibrationSection& cal, const std::string& case_file,
                            const std::optional<CalibratedBulk>& bulk,
+                           const std::optional<CalibratedDrawDown>& draw_down,
                            const std::vector<CalibratedPair>& pairs, double moisture_content) {
   const dem::ContactProperties& p = calibrated.properties;
-  bool all_met = !bulk || bulk->outcome.result.all_met;
+  bool all_met =
+      (!bulk || bulk->outcome.result.all_met) && (!draw_down || draw_down->outcome.result.all_met);
   for (const CalibratedPair& pair : pairs)
     all_met = all_met && pair.outcome.result.all_met;
   std::string y = fmt::format(
@@ -122,6 +125,8 @@ std::string materials_yaml(const CaseFile& c, const dem::SimulationSetup& calibr
   };
   if (bulk)
     targets_of(bulk->outcome.result);
+  if (draw_down)
+    targets_of(draw_down->outcome.result);
   for (const CalibratedPair& pair : pairs)
     targets_of(pair.outcome.result);
   const dem::ContactModelSpec& m = calibrated.model;
@@ -179,6 +184,25 @@ std::string case_key_of(const std::string& rig_key, const CalibrationBulk& bulk)
       bulk.consolidation)
     return bulk.consolidation_key;
   return bulk.key;
+}
+
+/// The case-file key behind a key of the slot-discharge rig or the draw-down stage.
+std::string case_key_of(const std::string& rig_key, const CalibrationDrawDown& draw_down) {
+  const std::string varied = "slot_discharge.materials.particle_particle.";
+  if (rig_key.rfind(varied, 0) == 0) {
+    const std::string field = rig_key.substr(varied.size());
+    if (std::find(draw_down.fields.begin(), draw_down.fields.end(), field) !=
+        draw_down.fields.end())
+      return draw_down.key + ".vary." + field;
+  }
+  if (rig_key == "slot_discharge.particle_count")
+    return draw_down.key + ".particles";
+  if (rig_key == "slot_discharge.slot_width" || rig_key == "slot_discharge.box_width")
+    return draw_down.key + ".slot_width";
+  const std::string stage = "calibration.draw_down";
+  if (rig_key.rfind(stage, 0) == 0)
+    return draw_down.key + rig_key.substr(stage.size());
+  return draw_down.key;
 }
 
 /// The Jenike level of the sample the shear cell is matched to: the one whose pre-shear normal
@@ -281,6 +305,53 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     }
     bulk_stage = std::move(stage);
   }
+  std::optional<calibration::DrawDownStage> draw_down_stage;
+  if (cal.draw_down) {
+    const CalibrationDrawDown& d = *cal.draw_down;
+    const design::OreSample& lab = ore->samples[sample];
+    calibration::DrawDownStage stage;
+    const dem::ContactProperties& p = c.dem->properties;
+    // The box is the ore's own material (its base under a dead layer of ore): the stage's
+    // responses are the bulk's, not a liner's. Its values follow the bulk stage's at run time.
+    stage.materials.particle = p.species[particle];
+    stage.materials.wall = p.species[particle];
+    stage.materials.wall.is_wall = true;
+    stage.materials.particle_particle = p.interaction(particle, particle);
+    stage.materials.particle_wall = p.interaction(particle, particle);
+    stage.materials.model = c.dem->model;
+    stage.fields = d.fields;
+    stage.parameters = d.parameters;
+    stage.lab.slot_width = d.slot_width;
+    stage.lab.mass_flow = d.mass_flow;
+    stage.lab.slot_length = d.slot_length;
+    stage.lab.drained_angle = d.drained_angle;
+    stage.lab.bulk_density = lab.bulk_density;
+    stage.lab.particle_diameter = ore->d50.value_or(0.0);
+    stage.name = sample_text;
+    stage.particle_radius = 0.5 * cal.particle_diameter;
+    stage.particle_count = d.particles;
+    stage.flow_tolerance = d.flow_tolerance;
+    stage.angle_tolerance = d.angle_tolerance / degree;
+    stage.flow_weight = d.flow_weight;
+    stage.angle_weight = d.angle_weight;
+    stage.replicates = d.replicates;
+    stage.design = cal.design;
+    stage.confirmations = std::max(cal.confirmations, d.replicates);
+    stage.refinements = cal.refinements;
+    stage.threads = cal.threads;
+    if (!options.output_dir.empty())
+      stage.cache_file = std::filesystem::path(options.output_dir) /
+                         fmt::format("calibration_runs_{}_draw_down.csv", cal.species);
+    try {
+      calibration::check_draw_down_stage(stage, "calibration.draw_down");
+    } catch (const InputError& e) {
+      const std::string key = case_key_of(e.key(), d);
+      throw InputError(key, key == e.key() ? e.detail()
+                                           : e.detail() + " (the slot-discharge rig's " + e.key() +
+                                                 ", at a point of the box)");
+    }
+    draw_down_stage = std::move(stage);
+  }
   std::vector<calibration::WallPairStage> stages;
   for (const CalibrationPair& pair : cal.pairs) {
     const std::size_t wall = species_index(*c.dem, pair.liner, true, pair.key + ".liner");
@@ -366,7 +437,29 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     calibrated.properties.interaction(particle, particle) = done.outcome.calibrated;
     for (calibration::WallPairStage& stage : stages)
       stage.materials.particle_particle = done.outcome.calibrated;
+    if (draw_down_stage) {
+      draw_down_stage->materials.particle_particle = done.outcome.calibrated;
+      draw_down_stage->materials.particle_wall = done.outcome.calibrated;
+    }
     bulk_result = std::move(done);
+  }
+  // The draw-down after the bulk (its fields are refused if the bulk varies them too), before
+  // the pairs, which then run with both stages' values.
+  std::optional<CalibratedDrawDown> draw_down_result;
+  if (draw_down_stage) {
+    const auto points = static_cast<std::size_t>(
+        calibration::design_points(draw_down_stage->parameters, draw_down_stage->design).rows());
+    Progress progress(fmt::format("{} draw-down", cal.species),
+                      (points * draw_down_stage->replicates + draw_down_stage->confirmations) *
+                          (1 + draw_down_stage->refinements));
+    CalibratedDrawDown done{
+        calibration::calibrate_draw_down_stage(*draw_down_stage, cal.draw_down->key,
+                                               [&progress] { progress.step(); }),
+        *draw_down_stage};
+    calibrated.properties.interaction(particle, particle) = done.outcome.calibrated;
+    for (calibration::WallPairStage& stage : stages)
+      stage.materials.particle_particle = done.outcome.calibrated;
+    draw_down_result = std::move(done);
   }
   std::vector<CalibratedPair> results;
   for (std::size_t i = 0; i < stages.size(); ++i) {
@@ -385,12 +478,13 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     results.push_back(std::move(done));
   }
 
-  Report report =
-      calibration_report(bulk_result, results, cal, ore->samples[sample].moisture_content);
+  Report report = calibration_report(bulk_result, draw_down_result, results, cal,
+                                     ore->samples[sample].moisture_content);
   report.html_title = fmt::format("DEM calibration: {}", c.name);
   report.case_files = source.files();
-  const std::string yaml = materials_yaml(c, calibrated, cal, options.case_file, bulk_result,
-                                          results, ore->samples[sample].moisture_content);
+  const std::string yaml =
+      materials_yaml(c, calibrated, cal, options.case_file, bulk_result, draw_down_result, results,
+                     ore->samples[sample].moisture_content);
   report.files.emplace_back(cal.output, yaml);
   nlohmann::json header = {{"command", "calibrate"},
                            {"case_file", options.case_file},
@@ -398,7 +492,8 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
                            {"ore", cal.ore},
                            {"species", cal.species}};
   emit(report, "calibrate", options, header);
-  bool all_met = !bulk_result || bulk_result->outcome.result.all_met;
+  bool all_met = (!bulk_result || bulk_result->outcome.result.all_met) &&
+                 (!draw_down_result || draw_down_result->outcome.result.all_met);
   for (const CalibratedPair& r : results)
     all_met = all_met && r.outcome.result.all_met;
   return all_met ? 0 : 3;

@@ -34,6 +34,7 @@ std::string response_of(const calibration::CalibrationResult& r, std::size_t tar
 
 /// Where a stage's rows come from in the tables: the bulk stage, or the pair's liner.
 constexpr const char* bulk_row = "bulk";
+constexpr const char* draw_down_row = "draw-down";
 
 /// The display unit of a varied property (as the case file writes it).
 std::pair<std::string, double> parameter_unit(const std::string& field) {
@@ -47,6 +48,7 @@ std::pair<std::string, double> parameter_unit(const std::string& field) {
 }
 
 Table targets_table(const std::optional<CalibratedBulk>& bulk,
+                    const std::optional<CalibratedDrawDown>& draw_down,
                     const std::vector<CalibratedPair>& pairs) {
   Table t("targets", "Targets against the confirmation runs at the calibrated values",
           {columns::text("liner", "pair"), columns::text("target", "target"),
@@ -65,6 +67,8 @@ Table targets_table(const std::optional<CalibratedBulk>& bulk,
   };
   if (bulk)
     rows(bulk_row, bulk->outcome.result);
+  if (draw_down)
+    rows(draw_down_row, draw_down->outcome.result);
   for (const CalibratedPair& p : pairs)
     rows(p.liner, p.outcome.result);
   return t;
@@ -96,6 +100,7 @@ void parameter_rows(Table& t, const std::string& pair, const std::vector<std::st
 }
 
 Table parameters_table(const std::optional<CalibratedBulk>& bulk,
+                       const std::optional<CalibratedDrawDown>& draw_down,
                        const std::vector<CalibratedPair>& pairs) {
   Table t("parameters", "Calibrated DEM values",
           {columns::text("liner", "pair"), columns::text("key", "case-file key"),
@@ -106,6 +111,10 @@ Table parameters_table(const std::optional<CalibratedBulk>& bulk,
     parameter_rows(t, bulk_row, bulk->stage.fields, bulk->stage.parameters, bulk->stage.materials,
                    "particle_particle", bulk->outcome.result, bulk->outcome.boxes,
                    !bulk->outcome.first_boxes.empty());
+  if (draw_down)
+    parameter_rows(t, draw_down_row, draw_down->stage.fields, draw_down->stage.parameters,
+                   draw_down->stage.materials, "particle_particle", draw_down->outcome.result,
+                   draw_down->outcome.boxes, !draw_down->outcome.first_boxes.empty());
   for (const CalibratedPair& p : pairs)
     parameter_rows(t, p.liner, p.stage.fields, p.stage.parameters, p.stage.materials,
                    "particle_wall", p.outcome.result, p.outcome.boxes,
@@ -114,6 +123,7 @@ Table parameters_table(const std::optional<CalibratedBulk>& bulk,
 }
 
 Table surfaces_table(const std::optional<CalibratedBulk>& bulk,
+                     const std::optional<CalibratedDrawDown>& draw_down,
                      const std::vector<CalibratedPair>& pairs) {
   Table t("surfaces", "Response surfaces (quadratic in the coded parameters)",
           {columns::text("liner", "pair"), columns::text("response", "response"),
@@ -134,6 +144,8 @@ Table surfaces_table(const std::optional<CalibratedBulk>& bulk,
   };
   if (bulk)
     rows(bulk_row, bulk->outcome.result);
+  if (draw_down)
+    rows(draw_down_row, draw_down->outcome.result);
   for (const CalibratedPair& p : pairs)
     rows(p.liner, p.outcome.result);
   return t;
@@ -183,6 +195,48 @@ Table shear_cell_table(const CalibratedBulk& b) {
   return t;
 }
 
+Table draw_down_table(const CalibratedDrawDown& d) {
+  Table t(
+      "draw_down", "Slot-discharge rig and the draw-down test its targets come from",
+      {Column("slot_width", "B", Dimension::length, "mm", Provenance::measured),
+       Column("slot_length", "L lab", Dimension::length, "mm", Provenance::measured),
+       Column("mass_flow", "W lab", Dimension::mass_flow, "kg/s", Provenance::measured),
+       Column("bulk_density", "rho_b lab", Dimension::density, "kg/m^3", Provenance::measured),
+       Column("ore_d50", "d50 lab", Dimension::length, "mm", Provenance::measured),
+       Column("lab_flow_coefficient", "C lab", Dimension::fraction, "-", Provenance::derived, 4),
+       columns::angle("drained_angle", "eps_D lab", Provenance::measured),
+       Column("sphere_diameter", "d rig", Dimension::length, "mm", Provenance::measured),
+       Column("slot_diameters", "B / d rig", Dimension::fraction, "-", Provenance::derived, 4),
+       Column("box_width", "box width", Dimension::length, "mm", Provenance::derived),
+       Column("box_depth", "box depth (periodic)", Dimension::length, "mm", Provenance::derived),
+       Column("particles", "spheres", std::nullopt, "", Provenance::measured, 4),
+       Column("replicates", "packings per point", std::nullopt, "", Provenance::measured, 4),
+       Column("rig_runs", "runs", std::nullopt, "", Provenance::standard, 4)});
+  const calibration::DrawDownLab& lab = d.stage.lab;
+  const dem::rigs::SlotDischargeSetup& rig = d.outcome.rig;
+  const calibration::CalibrationResult& r = d.outcome.result;
+  // Optional cells through cell(): a ternary per cell trips GCC 12's maybe-uninitialized.
+  const auto if_rate = [&lab](double v) {
+    return cell(lab.mass_flow ? std::optional<double>(v) : std::nullopt);
+  };
+  std::vector<Cell> row;
+  row.emplace_back(lab.slot_width);
+  row.push_back(if_rate(lab.slot_length));
+  row.push_back(cell(lab.mass_flow));
+  row.push_back(if_rate(lab.bulk_density));
+  row.push_back(cell(lab.particle_diameter > 0.0 ? std::optional<double>(lab.particle_diameter)
+                                                 : std::nullopt));
+  row.push_back(if_rate(d.outcome.lab_flow_coefficient));
+  row.push_back(cell(lab.drained_angle));
+  for (const double v : {2.0 * rig.particle_radius, rig.slot_width / (2.0 * rig.particle_radius),
+                         rig.box_width, rig.box_depth, static_cast<double>(rig.particle_count),
+                         static_cast<double>(d.stage.replicates),
+                         static_cast<double>(r.evaluations_run + r.evaluations_cached)})
+    row.emplace_back(v);
+  t.add_row(std::move(row));
+  return t;
+}
+
 std::string file_part(std::string s) {
   for (char& ch : s)
     if (!std::isalnum(static_cast<unsigned char>(ch)))
@@ -199,11 +253,13 @@ std::string response_plot(const calibration::CalibrationResult& r,
   const calibration::Parameter& par = boxes.at(j);
   const auto [unit, scale] = parameter_unit(fields[j]);
   const std::string response = r.surfaces[k].response;
-  const std::string quantity = is_slip_angle(response)         ? "secant wall friction angle"
-                               : is_shear_cell_angle(response) ? "secant angle tau/sigma"
-                               : response == calibration::shear_cell_bulk_density_response
-                                   ? "bulk density"
-                                   : "retained";
+  const std::string quantity =
+      is_slip_angle(response)                                        ? "secant wall friction angle"
+      : is_shear_cell_angle(response)                                ? "secant angle tau/sigma"
+      : response == calibration::shear_cell_bulk_density_response    ? "bulk density"
+      : response == calibration::draw_down_flow_coefficient_response ? "Beverloo flow coefficient C"
+      : response == calibration::draw_down_drained_angle_response    ? "drained angle"
+                                                                     : "retained";
   SvgPlot plot(fmt::format("{} against {}", target_name, fields[j]),
                fmt::format("{} [{}]", fields[j], unit),
                fmt::format("{} [{}]", quantity, response_unit(response)));
@@ -292,17 +348,23 @@ std::string residual_mass_plot(const CalibratedPair& p) {
 } // namespace
 
 std::string response_unit(const std::string& response) {
-  if (response == calibration::shear_cell_bulk_density_response)
+  if (response == calibration::shear_cell_bulk_density_response ||
+      response == calibration::draw_down_bulk_density_response)
     return "kg/m^3";
+  if (response == calibration::draw_down_flow_coefficient_response)
+    return "-";
+  if (response == calibration::draw_down_drained_angle_response)
+    return "deg";
   return is_slip_angle(response) || is_shear_cell_angle(response) ? "deg" : "kg/m^2";
 }
 
 Report calibration_report(const std::optional<CalibratedBulk>& bulk,
+                          const std::optional<CalibratedDrawDown>& draw_down,
                           const std::vector<CalibratedPair>& pairs, const CalibrationSection& cal,
                           double moisture_content) {
   Report rep;
-  rep.tables = {targets_table(bulk, pairs), parameters_table(bulk, pairs),
-                surfaces_table(bulk, pairs)};
+  rep.tables = {targets_table(bulk, draw_down, pairs), parameters_table(bulk, draw_down, pairs),
+                surfaces_table(bulk, draw_down, pairs)};
   if (!pairs.empty())
     rep.tables.push_back(rigs_table(pairs));
   if (bulk) {
@@ -345,6 +407,48 @@ Report calibration_report(const std::optional<CalibratedBulk>& bulk,
     rep.captions.emplace_back("calibration_bulk_yield_locus.svg",
                               "The Jenike level's pre-shear and IYL points beside the DEM shear "
                               "cell's at the calibrated particle-particle values");
+  }
+  if (draw_down) {
+    rep.tables.push_back(draw_down_table(*draw_down));
+    const calibration::CalibrationResult& r = draw_down->outcome.result;
+    const std::string who = fmt::format("{} draw-down", cal.species);
+    rep.summary.push_back(
+        fmt::format("{}: {} (each design point averaged over {} packings)", who,
+                    r.all_met ? "every target met" : "NOT every target met (see the warnings)",
+                    draw_down->stage.replicates));
+    if (!r.all_met) {
+      rep.warnings.push_back(fmt::format("{}: {}", who, r.summary));
+    } else {
+      for (const std::string& w : r.warnings)
+        rep.warnings.push_back(fmt::format("{}: {}", who, w));
+      for (const std::string& b : r.inverse.at_bounds)
+        rep.warnings.push_back(fmt::format("{}: {}", who, b));
+    }
+    // Each targeted response (C, ε_D) against each parameter.
+    for (std::size_t k = 0; k < r.surfaces.size(); ++k) {
+      std::string target_name;
+      for (const calibration::TargetOutcome& o : r.inverse.targets)
+        if (o.response == r.surfaces[k].response)
+          target_name = o.name;
+      if (target_name.empty())
+        continue;
+      for (std::size_t j = 0; j < draw_down->stage.fields.size(); ++j) {
+        const std::string name =
+            fmt::format("calibration_draw_down_{}_{}.svg",
+                        r.surfaces[k].response == calibration::draw_down_flow_coefficient_response
+                            ? "flow_coefficient"
+                            : "drained_angle",
+                        file_part(draw_down->stage.fields[j]));
+        rep.files.emplace_back(name, response_plot(r, draw_down->outcome.boxes,
+                                                   draw_down->stage.fields, k, j, target_name));
+        rep.captions.emplace_back(
+            name, fmt::format("{} in the slot-discharge rig: the rig runs of the design (every "
+                              "packing; an arched pack at C = 0 and 90 deg), the quadratic "
+                              "surface through the calibrated point, the lab target with its "
+                              "tolerance, and the confirmation runs",
+                              target_name));
+      }
+    }
   }
   for (const CalibratedPair& p : pairs) {
     const calibration::CalibrationResult& r = p.outcome.result;

@@ -5,6 +5,7 @@
 // retained mass against plate angle, test beside rig).
 
 #include "calibration/bulk_stage.h"
+#include "calibration/draw_down_stage.h"
 #include "calibration/wall_pair.h"
 
 #include "app/calibration_section.h"
@@ -28,11 +29,19 @@ struct CalibratedBulk {
   calibration::BulkStage stage;
 };
 
+/// The ore's draw-down stage (the slot-discharge rig against a lab draw-down test).
+struct CalibratedDrawDown {
+  calibration::DrawDownOutcome outcome;
+  calibration::DrawDownStage stage;
+};
+
 /// The unit a response is reported in: deg (wall shear and shear cell angles), kg/m^3 (the
-/// shear cell's bulk density), kg/m^2 (retained mass per plate area).
+/// shear cell's and the draw-down fill's bulk density), - (the draw-down flow coefficient), kg/m^2
+/// (retained mass per plate area).
 std::string response_unit(const std::string& response);
 
 Report calibration_report(const std::optional<CalibratedBulk>& bulk,
+                          const std::optional<CalibratedDrawDown>& draw_down,
                           const std::vector<CalibratedPair>& pairs, const CalibrationSection& cal,
                           double moisture_content);
 

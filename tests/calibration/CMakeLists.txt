@@ -8,4 +8,5 @@ chute_add_test_executable(test_calibration
   test_calibration_driver.cpp
   test_coupon_calibration.cpp
   test_lab_targets.cpp
-  test_bulk_stage.cpp)
+  test_bulk_stage.cpp
+  test_draw_down_stage.cpp)

@@ -249,8 +249,9 @@ TEST_CASE("slot discharge: the rig set names its responses and censors an archin
   const std::vector<std::string> fields{"particle_particle.cohesion_energy_density"};
   const RigSet strict = slot_discharge_rig_set(base, fields);
   const RigSet censored = slot_discharge_rig_set(base, fields, true);
-  CHECK(strict.responses ==
-        std::vector<std::string>{"slot_discharge.mass_flow", "slot_discharge.drained_angle"});
+  CHECK(strict.responses == std::vector<std::string>{"slot_discharge.mass_flow",
+                                                     "slot_discharge.drained_angle",
+                                                     "slot_discharge.bulk_density"});
   CHECK(strict.identity != censored.identity); // a cache never mixes the two
   CHECK_THROWS_WITH_AS(strict.check({-1.0}),
                        doctest::Contains("slot_discharge.materials.particle_particle."
@@ -262,11 +263,16 @@ TEST_CASE("slot discharge: the rig set names its responses and censors an archin
   CHECK_THROWS_WITH_AS(strict.evaluate({2e5}, 0),
                        doctest::Contains("particle_particle.cohesion_energy_density = 200000"),
                        chute::Error);
-  CHECK(censored.evaluate({2e5}, 0) == std::vector<double>{0.0, 90.0});
+  const std::vector<double> arched = censored.evaluate({2e5}, 0);
+  REQUIRE(arched.size() == 3);
+  CHECK(arched[0] == 0.0);
+  CHECK(arched[1] == 90.0);
+  CHECK(arched[2] == doctest::Approx(1086.0).epsilon(0.1)); // the CED 200 kJ/m³ fill of §4a
   // A flowing point (the Beverloo case's pack): W in kg/s at Beverloo's rate as above, with
   // ρ_b ≈ 1458 kg/m³ (the settled pack of that case), and ε_D in degrees, not radians.
   const std::vector<double> y = strict.evaluate({0.0}, 0);
-  REQUIRE(y.size() == 2);
+  REQUIRE(y.size() == 3);
+  CHECK(y[2] == doctest::Approx(1458.0).epsilon(0.05)); // the settled fill's ρ_b
   CHECK(y[0] / beverloo_slot_flow(1458.0, 9.81, 0.018, 0.036, 0.006, 1.0, 1.5) ==
         doctest::Approx(1.03).epsilon(0.25));
   CHECK(y[1] > 15.0);
