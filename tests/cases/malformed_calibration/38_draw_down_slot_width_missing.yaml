@@ -1,0 +1,9 @@
+# expect: calibration.draw_down.slot_width
+calibration:
+  ore: LCID
+  moisture_content: 12 %
+  particle_diameter: 10 mm
+  design: {levels: 3}
+  draw_down:
+    vary: {rolling_friction: [0.1 -, 0.5 -]}
+    drained_angle: 38 deg

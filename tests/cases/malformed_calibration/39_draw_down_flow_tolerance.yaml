@@ -1,0 +1,12 @@
+# expect: calibration.draw_down.tolerances.mass_flow
+calibration:
+  ore: LCID
+  moisture_content: 12 %
+  particle_diameter: 10 mm
+  design: {levels: 3}
+  draw_down:
+    vary: {rolling_friction: [0.1 -, 0.5 -]}
+    slot_width: 60 mm
+    mass_flow: 20 kg/s
+    slot_length: 0.5 m
+    tolerances: {mass_flow: 0 %}
