@@ -346,7 +346,8 @@ std::optional<CalibratedMaterials> read_dem_calibration(const YamlNode& dem_node
       item.allow_only({"name", "measured", "achieved", "tolerance", "status"});
       // Kept as written for the report, but checked as the quantities chute calibrate wrote, by
       // the unit of the measured value: an angle (wall friction, the shear cell's secant
-      // angles), a bulk density (the shear cell's) or a retained mass per area.
+      // angles), a bulk density (the shear cell's), a plain number (the draw-down's Beverloo
+      // coefficient, written "-") or a retained mass per area.
       const std::string name = item.required("name").text();
       const std::string measured = item.required("measured").text();
       const auto ends_with = [&measured](std::string_view unit) {
@@ -355,15 +356,19 @@ std::optional<CalibratedMaterials> read_dem_calibration(const YamlNode& dem_node
       };
       const Dimension d = ends_with("deg") || ends_with("rad") ? Dimension::angle
                           : ends_with("kg/m^3")                ? Dimension::density
+                          : ends_with(" -")                    ? Dimension::fraction
                                                                : Dimension::areal_density;
-      // 90 deg; 20 t/m^3, denser than any ore; 1 t/m^2 of ore on a plate.
-      const double upper = d == Dimension::angle     ? 0.5 * std::numbers::pi
-                           : d == Dimension::density ? 2e4
-                                                     : 1e3;
+      // 90 deg; 20 t/m^3, denser than any ore; a Beverloo coefficient of 10 (published 0.5 to
+      // 1.1); 1 t/m^2 of ore on a plate.
+      const double upper = d == Dimension::angle      ? 0.5 * std::numbers::pi
+                           : d == Dimension::density  ? 2e4
+                           : d == Dimension::fraction ? 10.0
+                                                      : 1e3;
       const double display = d == Dimension::angle ? 180.0 / std::numbers::pi : 1.0;
-      const char* unit = d == Dimension::angle     ? "deg"
-                         : d == Dimension::density ? "kg/m^3"
-                                                   : "kg/m^2";
+      const char* unit = d == Dimension::angle      ? "deg"
+                         : d == Dimension::density  ? "kg/m^3"
+                         : d == Dimension::fraction ? "-"
+                                                    : "kg/m^2";
       for (const char* key : {"measured", "achieved", "tolerance"}) {
         const double v = item.required(key).quantity(d);
         const bool positive = std::string_view(key) == "tolerance";

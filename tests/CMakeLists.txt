@@ -147,6 +147,14 @@ if(NOT CHUTE_SANITIZE)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/calibrate_bulk
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/calibration/check_calibrate_bulk.cmake)
   set_tests_properties(cli:calibrate_bulk PROPERTIES LABELS "cli" TIMEOUT 300)
+  # The draw-down stage: the slot-discharge rig (1100 spheres, 4 runs), rolling friction alone.
+  add_test(NAME cli:calibrate_draw_down
+           COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                   -DBASE=${PROJECT_SOURCE_DIR}/examples/09_dem_calibration/case.yaml
+                   -DEXAMPLE05=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/calibrate_draw_down
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/calibration/check_calibrate_draw_down.cmake)
+  set_tests_properties(cli:calibrate_draw_down PROPERTIES LABELS "cli" TIMEOUT 300)
   add_subdirectory(browser) # its reports in headless chromium
 endif()
 # ---- chute simulate / export liggghts (the case file's dem section) ----
