@@ -82,6 +82,16 @@ DrawDownCalibration draw_down_calibration(const DrawDownStage& stage, const std:
   for (const std::string& f : stage.fields)
     built.rig_fields.push_back("particle_particle." + f);
   built.rig = stage_slot_discharge(stage);
+  // A wide lab slot against fine spheres fills the box with more spheres than a calibration's
+  // hundreds of runs can afford (the cost grows linearly with them).
+  constexpr std::uint64_t max_particles = 20000;
+  if (built.rig.particle_count > max_particles)
+    throw InputError(
+        key + (stage.particle_count > 0 ? ".particles" : ".slot_width"),
+        fmt::format("needs {} spheres in a box of {:.4g} mm (B + 16 d, d = {:.4g} mm), more than "
+                    "{} (expected fewer; use coarser spheres, down to B / 6 = {:.4g} mm)",
+                    built.rig.particle_count, 1e3 * built.rig.box_width, 1e3 * d, max_particles,
+                    1e3 * lab.slot_width / draw_down_min_slot_diameters));
   CalibrationPlan& plan = built.plan;
   const std::string slot = fmt::format("B = {:.4g} mm", 1e3 * lab.slot_width);
   if (lab.mass_flow) {

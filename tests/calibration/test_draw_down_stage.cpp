@@ -98,6 +98,25 @@ TEST_CASE("draw-down stage: Beverloo's coefficient of a lab rate by hand") {
         doctest::Approx(0.59518).epsilon(1e-4));
   CHECK_THROWS_AS(beverloo_slot_coefficient(1.0, 2190.0, 9.81, 0.5, 0.003, 0.0025),
                   chute::InternalError);
+  // The sweep Beverloo's form fixes: a rate made at one C through any slot (B from 6 to 40 d50,
+  // L from 0.1 to 2 m, ρ_b from 1500 to 2500, g on Earth and the Moon) gives that C back, and a
+  // rate ∝ B^{3/2} without the annulus gives a C that rises with B towards it (the annulus
+  // weighs less in a wider slot).
+  const double d50 = 0.0025, c = 0.58;
+  double previous = 0.0;
+  for (const double b : {0.015, 0.03, 0.06, 0.1}) {
+    for (const double l : {0.1, 0.5, 2.0})
+      for (const double rho : {1500.0, 2500.0})
+        for (const double g : {9.81, 1.62}) {
+          const double w = c * rho * std::sqrt(g) * (l - 1.5 * d50) * std::pow(b - 1.5 * d50, 1.5);
+          CHECK(beverloo_slot_coefficient(w, rho, g, l, b, d50) == doctest::Approx(c));
+        }
+    const double plain = c * 2000.0 * std::sqrt(9.81) * 0.5 * std::pow(b, 1.5);
+    const double seen = beverloo_slot_coefficient(plain, 2000.0, 9.81, 0.5, b, d50);
+    CHECK(seen > c);
+    CHECK(seen < (previous > 0.0 ? previous : 10.0));
+    previous = seen;
+  }
 }
 
 TEST_CASE("draw-down stage: the plan and the rig in DEM diameters around the lab's slot") {
@@ -186,6 +205,14 @@ TEST_CASE("draw-down stage: bad stages are refused before any rig runs") {
     CHECK(what.find("at most 8.333 mm") != std::string::npos);
     CHECK(what.find("at least 60 mm") != std::string::npos);
   }
+  // A 1 m slot with 10 mm spheres: a 1160 mm box of 5800 spheres is fine; with 2 mm spheres,
+  // 1032 mm of box needs 50 × 516 = 25800 spheres: refused.
+  s = good;
+  s.lab.slot_width = 1.0;
+  CHECK_NOTHROW(draw_down_calibration(s, "calibration.draw_down"));
+  s.particle_radius = 0.001;
+  CHECK_THROWS_WITH_AS(draw_down_calibration(s, "calibration.draw_down"),
+                       doctest::Contains("needs 25800 spheres"), chute::InputError);
   s = good;
   s.lab.mass_flow.reset();
   s.lab.drained_angle.reset();
