@@ -81,7 +81,18 @@ if(line STREQUAL "" OR written LESS 0.1 OR written GREATER 0.5
   message(FATAL_ERROR "the materials file lacks the calibrated LCID-LCID rolling friction or the "
                       "draw-down targets:\n${materials}")
 endif()
-message(STATUS "draw-down: rolling friction ${mu_r} (file ${written}), exit ${rc}")
+# The rig's W turned into C at the DEM's spheres: at μ_r,pp = 0.1 the rig's own test (§4a, 6 mm
+# spheres, μ_r 0.1) measured C = 0.80-0.88 at k = 1.5, within ±25 % of Beverloo's 1.03; the
+# same band here, at 10 mm spheres and ρ_p = 3500 kg/m³, checks the conversion (without the
+# annulus C would read (4.5/6)^1.5 = 0.65 times as much, without ρ_b 2000 times as much).
+file(STRINGS ${OUT}/run/calibration_runs_LCID_draw_down.csv low_point REGEX "^0\\.1,0,")
+string(REPLACE "," ";" low_point "${low_point}")
+list(GET low_point 2 c_low)
+if(c_low LESS 0.77 OR c_low GREATER 1.29)
+  message(FATAL_ERROR "C at mu_r 0.1 = ${c_low}, outside Beverloo's 1.03 +/- 25 %")
+endif()
+message(STATUS "draw-down: rolling friction ${mu_r} (file ${written}), C at mu_r 0.1 ${c_low}, "
+               "exit ${rc}")
 # Resumed: every point from the cache, no rig runs, the same answer.
 execute_process(COMMAND ${CHUTE} calibrate ${case} -o ${OUT}/run RESULT_VARIABLE rc2
                 OUTPUT_VARIABLE out2 ERROR_VARIABLE err2)
