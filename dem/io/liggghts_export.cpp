@@ -406,6 +406,526 @@ std::uint64_t steps_in(double interval, double dt) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(n));
 }
 
+/// Atom type of a species: LIGGGHTS numbers types from 1.
+std::uint32_t atom_type(std::uint32_t species) {
+  return species + 1;
+}
+
+/// What the blocks of one export share, so that each block is a function of its own: the setup,
+/// the folder, the IDs and mesh file stems already taken (IDs are global to a LIGGGHTS script) and
+/// the result being filled (the files written, the warnings in the order they arise).
+struct ExportContext {
+  const SimulationSetup& s;
+  const fs::path& dir;
+  LiggghtsExport& out;
+  /// Points this close outside dem.domain count as inside (rounding of the case file's numbers).
+  double tol;
+  std::set<std::string> taken_ids{"domain", "walls", "integr", "gravi", "dmp", "ts"};
+  std::set<std::string> taken_files;
+
+  ExportContext(const SimulationSetup& setup, const fs::path& folder, LiggghtsExport& result)
+      : s(setup), dir(folder), out(result), tol(1e-9 * norm(setup.domain.hi - setup.domain.lo)) {}
+
+  void warn(std::string w) { out.warnings.push_back(std::move(w)); }
+
+  /// Writes `m` as dir/meshes/<stem>.stl under a stem not taken yet; returns the path the script
+  /// reads (relative to dir).
+  std::string write_mesh(const geometry::TriMesh& m, const std::string& wanted) {
+    const std::string stem = unique(wanted, taken_files);
+    const fs::path rel = fs::path("meshes") / (stem + ".stl");
+    write_stl_ascii(dir / rel, m, stem);
+    out.files.push_back(dir / rel);
+    return rel.generic_string();
+  }
+};
+
+/// The time step of the script, where it comes from, the neighbour skin and the run length.
+struct RunTiming {
+  double time_step = 0.0;     ///< [s]
+  std::string time_step_note; ///< the comment above `timestep`
+  double skin = 0.0;          ///< [m]
+  std::uint64_t steps = 0;
+};
+
+/// The time step (given, or a fraction of the finest particles' Rayleigh time), the skin and the
+/// step count, under the same step-count limit as a chute run.
+RunTiming run_timing(ExportContext& ctx) {
+  const SimulationSetup& s = ctx.s;
+  const ContactProperties& p = s.properties;
+  double smallest_radius = std::numeric_limits<double>::infinity();
+  double rayleigh = std::numeric_limits<double>::infinity();
+  const auto visit_sizes = [&](std::uint32_t species, const std::vector<SizeClass>& sizes) {
+    for (const SizeClass& c : sizes) {
+      smallest_radius = std::min(smallest_radius, c.radius);
+      rayleigh = std::min(rayleigh, rayleigh_time(p.species[species], c.radius));
+    }
+  };
+  for (const PackInsertion& pk : s.packs)
+    visit_sizes(pk.species, pk.sizes);
+  for (const StreamInsertion& st : s.streams)
+    visit_sizes(st.species, st.sizes);
+  const bool inserts = !s.packs.empty() || !s.streams.empty();
+  if (!inserts)
+    ctx.warn("the case inserts no particles; the LIGGGHTS run has nothing to move");
+
+  RunTiming timing;
+  timing.time_step = s.time_step;
+  timing.time_step_note = "dem.time_step";
+  if (!(timing.time_step > 0.0)) {
+    if (!inserts)
+      throw InputError("dem.time_step", "is needed when the case inserts no particles (no "
+                                        "rayleigh time to derive it from)");
+    timing.time_step = s.rayleigh_fraction * rayleigh;
+    timing.time_step_note = fmt::format("{} x the Rayleigh time {:.6g} s of the finest particles "
+                                        "(docs/dem/output-and-export.md §6.3)",
+                                        s.rayleigh_fraction, rayleigh);
+  }
+  timing.skin = s.skin > 0.0 ? s.skin : (inserts ? 0.4 * smallest_radius : 1e-3);
+  // The same step-count limit as a chute run (no `run 0`, no wrapped count), then LIGGGHTS's
+  // own count: it stops on the step that reaches end_time.
+  (void)run_step_count(s.end_time, timing.time_step, s.end_time_key, s.time_step > 0.0,
+                       std::isfinite(rayleigh) ? s.rayleigh_fraction * rayleigh : 0.0);
+  timing.steps = static_cast<std::uint64_t>(std::ceil(s.end_time / timing.time_step - 1e-9));
+  return timing;
+}
+
+/// The LIGGGHTS models of the particle pairs and of the walls.
+struct ExportModels {
+  LiggghtsModel pair;
+  LiggghtsModel wall;
+};
+
+/// Both models, with a warning for each part of the chute model LIGGGHTS cannot express.
+ExportModels export_models(ExportContext& ctx) {
+  const SimulationSetup& s = ctx.s;
+  ExportModels models{liggghts_model(s.model, s.properties.options, false),
+                      liggghts_model(s.model, s.properties.options, true)};
+  if (!models.pair.exact)
+    ctx.warn("cohesion SJKR + Easo has no LIGGGHTS equivalent (one cohesion model per pair style, "
+             "docs/dem/output-and-export.md §6.5); exported as SJKR alone, the liquid bridge is "
+             "left out");
+  if (s.model.cohesion == CohesionModel::easo && (!s.meshes.empty() || !s.planes.empty()))
+    ctx.warn("easo/capillary/viscous acts between particles only in LIGGGHTS (dry walls); the "
+             "walls get no liquid bridge");
+  return models;
+}
+
+/// The arguments of fix mesh/surface that move a mesh's surface (a belt, a pulley): "" for none.
+std::string surface_motion(ExportContext& ctx, const geometry::TriMesh& mesh) {
+  if (!mesh.surface_velocity)
+    return {};
+  const auto& sv = *mesh.surface_velocity;
+  const Vec3 lin{sv.linear[0], sv.linear[1], sv.linear[2]};
+  const Vec3 ang{sv.angular[0], sv.angular[1], sv.angular[2]};
+  const Vec3 axis{sv.axis_point[0], sv.axis_point[1], sv.axis_point[2]};
+  const double wn = norm(ang);
+  if (wn == 0.0)
+    return norm(lin) > 0.0 ? " surface_vel " + vec(lin) : std::string();
+  // v = v0 + ω x (x − a). The part of v0 normal to ω is a shift of the axis:
+  // v0⊥ = ω x (a − a') with a' = a + (ω x v0)/|ω|² (derived here); a part along ω is a
+  // screw motion, which LIGGGHTS cannot combine with a rotation.
+  const Vec3 along = ang * (dot(lin, ang) / (wn * wn));
+  const Vec3 shifted = axis + cross(ang, lin) / (wn * wn);
+  if (norm(along) > 1e-9 * std::max(norm(lin), 1e-300))
+    ctx.warn(fmt::format("mesh '{}': the surface velocity along the rotation axis ({}) m/s "
+                         "cannot be combined with a rotation in LIGGGHTS; it is left out",
+                         mesh.part, vec(along)));
+  return fmt::format(" surface_ang_vel origin {} axis {} omega {}", vec(shifted), vec(ang / wn),
+                     num(wn));
+}
+
+/// The wall commands as they are gathered: LIGGGHTS takes all meshes in one fix wall/gran, so the
+/// mesh/surface fixes and their IDs are collected before it, the primitives after.
+struct WallCommands {
+  std::string mesh_surfaces;
+  std::vector<std::string> mesh_ids;
+  std::string primitives;
+};
+
+/// One fix mesh/surface (and its STL) per mesh wall.
+void add_mesh_walls(ExportContext& ctx, WallCommands& walls) {
+  const SimulationSetup& s = ctx.s;
+  for (std::size_t k = 0; k < s.meshes.size(); ++k) {
+    const MeshWall& w = s.meshes[k];
+    const std::string id =
+        unique("mesh_" + identifier(w.mesh.part, fmt::format("{}", k)), ctx.taken_ids);
+    const std::string file = ctx.write_mesh(w.mesh, id.substr(5));
+    for (const auto& v : w.mesh.vertices)
+      if (!inside(s.domain, {v[0], v[1], v[2]}, ctx.tol)) {
+        ctx.warn(fmt::format("mesh '{}' reaches outside dem.domain; LIGGGHTS warns about nodes "
+                             "outside the box and loses particles there",
+                             w.mesh.part));
+        break;
+      }
+    const std::string motion = surface_motion(ctx, w.mesh);
+    walls.mesh_surfaces += fmt::format("fix {} all mesh/surface file {} type {}{}\n", id, file,
+                                       atom_type(w.species), motion);
+    walls.mesh_ids.push_back(id);
+  }
+}
+
+/// A plane normal to an axis is a LIGGGHTS primitive; any other plane becomes a mesh, its patch
+/// inside dem.domain.
+void add_plane_walls(ExportContext& ctx, const LiggghtsModel& wall, WallCommands& walls) {
+  const SimulationSetup& s = ctx.s;
+  for (std::size_t k = 0; k < s.planes.size(); ++k) {
+    const PlaneWall& w = s.planes[k];
+    const Vec3 nrm = w.normal / norm(w.normal);
+    const std::string stem = identifier(w.name, fmt::format("{}", k));
+    constexpr double axis_tol = 1e-12;
+    const char* style = nullptr;
+    double pos = 0.0;
+    if (std::abs(nrm.x) >= 1.0 - axis_tol) {
+      style = "xplane";
+      pos = w.point.x;
+    } else if (std::abs(nrm.y) >= 1.0 - axis_tol) {
+      style = "yplane";
+      pos = w.point.y;
+    } else if (std::abs(nrm.z) >= 1.0 - axis_tol) {
+      style = "zplane";
+      pos = w.point.z;
+    }
+    if (style != nullptr) {
+      const std::string id = unique("plane_" + stem, ctx.taken_ids);
+      walls.primitives +=
+          fmt::format("fix {} all wall/gran {} primitive type {} {} {} {}\n", id, wall.models,
+                      atom_type(w.species), style, num(pos), wall.keywords);
+      continue;
+    }
+    const std::string id = unique("mesh_plane_" + stem, ctx.taken_ids);
+    const geometry::TriMesh patch = clipped_plane(w, s.domain, id.substr(5));
+    if (patch.empty()) {
+      ctx.warn(fmt::format("plane '{}' does not cut dem.domain; it is left out", w.name));
+      continue;
+    }
+    const std::string file = ctx.write_mesh(patch, id.substr(5));
+    walls.mesh_surfaces +=
+        fmt::format("fix {} all mesh/surface file {} type {}\n", id, file, atom_type(w.species));
+    walls.mesh_ids.push_back(id);
+  }
+}
+
+/// The walls block: the mesh surfaces, the one wall/gran over all meshes, the primitives.
+std::string wall_block(ExportContext& ctx, const LiggghtsModel& wall) {
+  WallCommands walls;
+  add_mesh_walls(ctx, walls);
+  add_plane_walls(ctx, wall, walls);
+  std::string text = walls.mesh_surfaces;
+  if (!walls.mesh_ids.empty()) {
+    std::string list;
+    for (const std::string& id : walls.mesh_ids)
+      fmt::format_to(std::back_inserter(list), " {}", id);
+    text += fmt::format("fix walls all wall/gran {} mesh n_meshes {} meshes{} {}\n", wall.models,
+                        walls.mesh_ids.size(), list, wall.keywords);
+  }
+  return text + walls.primitives;
+}
+
+/// The commands of a size distribution and the ID of its fix particledistribution/discrete.
+struct SizeDistribution {
+  std::string commands;
+  std::string id;
+};
+
+/// One particle template per size class and the mass-weighted distribution over them, which an
+/// insertion fix names.
+SizeDistribution size_distribution(ExportContext& ctx, PrimeSeeds& seeds, const std::string& tag,
+                                   std::uint32_t species, const std::vector<SizeClass>& sizes) {
+  const Material& m = ctx.s.properties.species[species];
+  SizeDistribution d;
+  std::string list;
+  for (std::size_t c = 0; c < sizes.size(); ++c) {
+    const double R = sizes[c].radius;
+    const double volume = 4.0 / 3.0 * std::numbers::pi * R * R * R;
+    // LIGGGHTS rejects particles below 1e-12 m³ unless told a smaller volume_limit.
+    const std::string limit =
+        volume < 1e-12 ? fmt::format(" volume_limit {}", num(0.1 * volume)) : "";
+    const std::string id = unique(fmt::format("pts_{}_{}", tag, c), ctx.taken_ids);
+    d.commands += fmt::format("fix {} all particletemplate/sphere {} atom_type {} density constant "
+                              "{} radius constant {}{}\n",
+                              id, seeds.next(), atom_type(species), num(m.density), num(R), limit);
+    list += fmt::format(" {} {}", id, num(sizes[c].mass_fraction));
+  }
+  d.id = unique("pdd_" + tag, ctx.taken_ids);
+  // Weights are mass fractions (fix particledistribution/discrete is mass-based).
+  d.commands += fmt::format("fix {} all particledistribution/discrete {} {}{}\n", d.id,
+                            seeds.next(), sizes.size(), list);
+  return d;
+}
+
+/// dem.insert[k]: a region filled once by fix insert/pack.
+std::string pack_insertion(ExportContext& ctx, PrimeSeeds& seeds, std::size_t k) {
+  const SimulationSetup& s = ctx.s;
+  const PackInsertion& pk = s.packs[k];
+  const std::string tag = fmt::format("pack{}", k);
+  const SizeDistribution dist = size_distribution(ctx, seeds, tag, pk.species, pk.sizes);
+  const std::string region = unique("region_" + tag, ctx.taken_ids);
+  if (!inside(s.domain, pk.region.lo, ctx.tol) || !inside(s.domain, pk.region.hi, ctx.tol))
+    ctx.warn(fmt::format("dem.insert[{}].region reaches outside dem.domain", k));
+  std::string text = fmt::format("# dem.insert[{}]: {} particles of {}\n", k, pk.count,
+                                 cc::species_name(s.properties, pk.species));
+  text += dist.commands;
+  text += fmt::format("region {} block {} {} {} {} {} {} units box\n", region, num(pk.region.lo.x),
+                      num(pk.region.hi.x), num(pk.region.lo.y), num(pk.region.hi.y),
+                      num(pk.region.lo.z), num(pk.region.hi.z));
+  text += fmt::format("fix ins_{} all insert/pack seed {} distributiontemplate {} "
+                      "maxattempt 1000 insert_every once overlapcheck yes all_in yes &\n"
+                      "    vel constant {} region {} particles_in_region {} "
+                      "ntry_mc 100000\n",
+                      tag, seeds.next(), dist.id, vec(pk.velocity), region, pk.count);
+  return text;
+}
+
+/// dem.streams[k]: a mass flow through a planar face by fix insert/stream; "" (and a warning) for
+/// a stream that starts after the run ends.
+std::string stream_insertion(ExportContext& ctx, PrimeSeeds& seeds, std::size_t k, double dt) {
+  const SimulationSetup& s = ctx.s;
+  const StreamInsertion& st = s.streams[k];
+  const std::string key = fmt::format("dem.streams[{}]", k);
+  const double t_end = std::min(st.end_time, s.end_time);
+  if (!(t_end > st.start_time)) {
+    ctx.warn(
+        fmt::format("{} starts at {} s, after dem.end_time; it is left out", key, st.start_time));
+    return {};
+  }
+  const std::string tag = fmt::format("stream{}", k);
+  const SizeDistribution dist = size_distribution(ctx, seeds, tag, st.species, st.sizes);
+  const std::string face = unique("face_" + tag, ctx.taken_ids);
+  const std::string file = ctx.write_mesh(insertion_face(st, face), face);
+  const Vec3 n = cross(st.half_u, st.half_v) / norm(cross(st.half_u, st.half_v));
+  const double v_n = std::abs(dot(st.velocity, n));
+  const double area = 4.0 * norm(cross(st.half_u, st.half_v));
+  const double rho = s.properties.species[st.species].density;
+  // The volume fraction of the inserted stream is ṁ/(ρ v_n A) whatever the extrusion length;
+  // above ~0.3 random insertion without overlap falls short (derived here).
+  const double fill = st.mass_flow_rate / (rho * v_n * area);
+  if (fill > 0.3)
+    ctx.warn(fmt::format("{}: the stream fills {:.2f} of its insertion volume (m/(rho v_n A)); "
+                         "LIGGGHTS' random insertion falls short above about 0.3",
+                         key, fill));
+  const double extrude = 10.0 * max_radius(st.sizes);
+  // LIGGGHTS extrudes the face along its normal, upstream of the velocity.
+  const Vec3 back = n * (dot(st.velocity, n) > 0.0 ? extrude : -extrude);
+  for (const Vec3& corner : {st.centre - st.half_u - st.half_v, st.centre + st.half_u + st.half_v,
+                             st.centre + st.half_u - st.half_v, st.centre - st.half_u + st.half_v})
+    if (!inside(s.domain, corner, ctx.tol) || !inside(s.domain, corner - back, ctx.tol)) {
+      ctx.warn(fmt::format("{}: the insertion volume (the rectangle extruded {} m against the "
+                           "velocity) reaches outside dem.domain",
+                           key, num(extrude)));
+      break;
+    }
+  const double mass = st.mass_flow_rate * (t_end - st.start_time);
+  const std::uint64_t start_step = steps_in(st.start_time, dt);
+  std::string text =
+      fmt::format("# {}: {} kg/s of {} from {} s to {} s\n", key, num(st.mass_flow_rate),
+                  cc::species_name(s.properties, st.species), num(st.start_time), num(t_end));
+  text += dist.commands;
+  text += fmt::format("fix {} all mesh/surface/planar file {} type {}\n", face, file,
+                      atom_type(st.species));
+  text +=
+      fmt::format("fix ins_{} all insert/stream seed {} distributiontemplate {} maxattempt 1000 &\n"
+                  "    massrate {} mass {} vel constant {} overlapcheck yes all_in yes{} &\n"
+                  "    insertion_face {} extrude_length {}\n",
+                  tag, seeds.next(), dist.id, num(st.mass_flow_rate), num(mass), vec(st.velocity),
+                  st.start_time > 0.0 ? fmt::format(" start {}", start_step) : std::string(), face,
+                  num(extrude));
+  return text;
+}
+
+/// The insertion block: the packs, then the streams, drawing their seeds from one sequence.
+std::string insertion_block(ExportContext& ctx, double dt) {
+  PrimeSeeds seeds(ctx.s.seed);
+  std::string text;
+  for (std::size_t k = 0; k < ctx.s.packs.size(); ++k)
+    text += pack_insertion(ctx, seeds, k);
+  for (std::size_t k = 0; k < ctx.s.streams.size(); ++k)
+    text += stream_insertion(ctx, seeds, k, dt);
+  return text;
+}
+
+/// Hertz-Mindlin's tables (E, ν per type; e, μ per type pair) and those of rolling friction and
+/// SJKR where the model reads them.
+std::string contact_tables(const SimulationSetup& s) {
+  const ContactProperties& p = s.properties;
+  std::vector<double> E;
+  std::vector<double> nu;
+  for (const Material& m : p.species) {
+    E.push_back(m.youngs_modulus);
+    nu.push_back(m.poisson_ratio);
+  }
+  std::string text = per_type("m_E", "youngsModulus", E);
+  text += per_type("m_nu", "poissonsRatio", nu);
+  text += per_pair("m_e", "coefficientRestitution", p,
+                   [](const Interaction& x) { return x.restitution; });
+  text +=
+      per_pair("m_mu", "coefficientFriction", p, [](const Interaction& x) { return x.friction; });
+  if (s.model.rolling != RollingModel::none)
+    text += per_pair("m_mur", "coefficientRollingFriction", p,
+                     [](const Interaction& x) { return x.rolling_friction; });
+  if (uses_sjkr(s.model.cohesion))
+    text += per_pair("m_ced", "cohesionEnergyDensity", p,
+                     [](const Interaction& x) { return x.cohesion_energy_density; });
+  return text;
+}
+
+/// The Easo liquid bridge's properties; commented out where the pair style is not Easo (SJKR +
+/// Easo exported as SJKR), so a switch by hand finds them.
+std::string easo_tables(ExportContext& ctx, const LiggghtsModel& pair) {
+  const SimulationSetup& s = ctx.s;
+  const ContactProperties& p = s.properties;
+  // LIGGGHTS has one initial liquid content: the first inserted species' (packs, then streams).
+  double s0 = -1.0;
+  for (const auto& sp : s.packs)
+    if (s0 < 0.0)
+      s0 = p.species[sp.species].liquid_content;
+  for (const auto& st : s.streams)
+    if (s0 < 0.0)
+      s0 = p.species[st.species].liquid_content;
+  s0 = std::max(s0, 0.0);
+  for (const Material& m : p.species)
+    if (!m.is_wall && m.liquid_content != s0) {
+      ctx.warn(fmt::format("LIGGGHTS has one initial surface liquid content for all particles; "
+                           "the export uses {} (species '{}' has {})",
+                           num(s0), m.name, num(m.liquid_content)));
+      break;
+    }
+  std::vector<double> theta;
+  for (const Material& m : p.species)
+    theta.push_back(m.contact_angle * 180.0 / std::numbers::pi);
+  std::string easo;
+  easo += per_type("m_theta", "contactAngle", theta);
+  easo += scalar("m_gamma", "surfaceTension", num(p.liquid.surface_tension));
+  easo += scalar("m_visc", "fluidViscosity", num(p.liquid.viscosity));
+  easo += scalar("m_lmin", "minSeparationDistanceRatio", num(p.liquid.min_separation_ratio));
+  easo += scalar("m_lmax", "maxSeparationDistanceRatio", num(p.liquid.max_separation_ratio));
+  // A volume fraction of the solid volume: LIGGGHTS' code reads it so, its doc says percent
+  // (docs/dem/output-and-export.md §6.2).
+  easo += scalar("m_s0", "surfaceLiquidContentInitial", num(s0));
+  if (pair.exact)
+    return "# Easo liquid bridge (docs/dem/output-and-export.md §6.2), contact angles in "
+           "degrees\n" +
+           easo;
+  std::string text = "# Easo liquid bridge (docs/dem/output-and-export.md §6.2): not used by the "
+                     "SJKR export above; "
+                     "kept for\n# a switch to cohesion easo/capillary/viscous by hand.\n";
+  for (std::size_t a = 0, b = 0; a < easo.size(); a = b + 1) {
+    b = easo.find('\n', a);
+    text += "# " + easo.substr(a, b - a + 1);
+  }
+  return text;
+}
+
+/// EEPA's tables (LIGGGHTS model edinburgh).
+std::string eepa_tables(const SimulationSetup& s) {
+  const ContactProperties& p = s.properties;
+  std::string text =
+      "# EEPA (LIGGGHTS model edinburgh, docs/dem/contact-laws.md §3.7); fixKc off, so the "
+      "adhesion stiffness\n# table is not read but must exist\n";
+  text += per_pair("m_k2k1", "UnloadingStiffness", p,
+                   [](const Interaction& x) { return x.unloading_stiffness_ratio; });
+  text +=
+      per_pair("m_kadh", "coefficientAdhesionStiffness", p, [](const Interaction&) { return 0.0; });
+  text +=
+      per_pair("m_fo", "pullOffForce", p, [](const Interaction& x) { return x.pull_off_force; });
+  text += per_pair("m_dgamma", "surfaceEnergy", p,
+                   [](const Interaction& x) { return x.surface_energy; });
+  text += scalar("m_n", "overlapExponent", num(p.eepa.overlap));
+  text += scalar("m_x", "adhesionExponent", num(p.eepa.adhesion));
+  return text;
+}
+
+/// The materials block: every property/global the model reads.
+std::string material_block(ExportContext& ctx, const LiggghtsModel& pair) {
+  std::string text = contact_tables(ctx.s);
+  if (uses_easo(ctx.s.model.cohesion))
+    text += easo_tables(ctx, pair);
+  if (ctx.s.model.normal == NormalModel::eepa)
+    text += eepa_tables(ctx.s);
+  return text;
+}
+
+/// The script's head: what it is, the atom types, the warnings, then units, box and neighbour
+/// settings.
+std::string script_head(const ExportContext& ctx, double skin) {
+  const SimulationSetup& s = ctx.s;
+  const ContactProperties& p = s.properties;
+  const std::size_t n_types = p.species_count();
+  std::string t = "# LIGGGHTS-PUBLIC 3.8 input written by chute (chute export liggghts).\n"
+                  "# Run in this folder: liggghts -in in.chute\n"
+                  "# Mapping and limits: docs/dem/output-and-export.md. Units: SI.\n#\n"
+                  "# atom types (chute species):\n";
+  for (std::uint32_t a = 0; a < n_types; ++a) {
+    const Material& m = p.species[a];
+    t += m.is_wall
+             ? fmt::format("#   {} = {} (wall material)\n", atom_type(a), cc::species_name(p, a))
+             : fmt::format("#   {} = {} (particles, density {} kg/m^3)\n", atom_type(a),
+                           cc::species_name(p, a), num(m.density));
+  }
+  for (const std::string& w : ctx.out.warnings)
+    t += "# WARNING: " + w + "\n";
+  t += "\n"
+       "units           si\n"
+       "atom_style      granular\n"
+       "atom_modify     map array\n" +
+       fmt::format("boundary        {} {} {}\n", s.periodic[0] ? "p" : "f",
+                   s.periodic[1] ? "p" : "f", s.periodic[2] ? "p" : "f") +
+       "newton          off\n"
+       "communicate     single vel yes\n";
+  // LIGGGHTS refuses Young's moduli outside [5e6, 1e9] Pa unless told to accept them.
+  const auto any_modulus = [&](const auto& test) {
+    return std::any_of(p.species.begin(), p.species.end(),
+                       [&](const Material& m) { return test(m.youngs_modulus); });
+  };
+  if (any_modulus([](double E) { return E < 5e6; }))
+    t += "soft_particles  yes  # a Young's modulus below LIGGGHTS' 5e6 Pa check\n";
+  if (any_modulus([](double E) { return E > 1e9; }))
+    t += "hard_particles  yes  # a Young's modulus above LIGGGHTS' 1e9 Pa check\n";
+  t += fmt::format("\nregion          domain block {} {} {} {} {} {} units box\n"
+                   "create_box      {} domain\n\n",
+                   num(s.domain.lo.x), num(s.domain.hi.x), num(s.domain.lo.y), num(s.domain.hi.y),
+                   num(s.domain.lo.z), num(s.domain.hi.z), n_types);
+  t += fmt::format("neighbor        {} bin\nneigh_modify    delay 0\n\n", num(skin));
+  return t;
+}
+
+/// The pair style, the time step and gravity.
+std::string force_field_block(const SimulationSetup& s, const LiggghtsModel& pair,
+                              const RunTiming& timing) {
+  std::string t = fmt::format("\npair_style      gran {} {}\npair_coeff      * *\n\n", pair.models,
+                              pair.keywords);
+  t += fmt::format("# time step: {}\ntimestep        {}\n", timing.time_step_note,
+                   num(timing.time_step));
+  const double g = norm(s.gravity);
+  if (g > 0.0)
+    t +=
+        fmt::format("fix             gravi all gravity {} vector {}\n", num(g), vec(s.gravity / g));
+  else
+    t += "# no gravity\n";
+  return t;
+}
+
+/// The script's tail: the integrator, thermo output, particle dumps and the run.
+std::string run_block(const SimulationSetup& s, const RunTiming& timing) {
+  const double dt = timing.time_step;
+  std::string t = "\nfix             integr all nve/sphere\n\n";
+  const std::uint64_t thermo =
+      s.output.series_interval > 0.0 ? steps_in(s.output.series_interval, dt) : 100;
+  t += fmt::format("compute         rke all erotate/sphere\n"
+                   "thermo_style    custom step atoms ke c_rke cpu\n"
+                   "thermo          {}\n"
+                   "# particles leaving the domain are lost (chute counts them as mass out)\n"
+                   "thermo_modify   lost ignore norm no\n",
+                   thermo);
+  if (s.output.vtk_interval > 0.0)
+    t += fmt::format("dump            dmp all custom {} post/dump*.liggghts id type x y z vx vy vz "
+                     "fx fy fz omegax omegay omegaz radius\n",
+                     steps_in(s.output.vtk_interval, dt));
+  else
+    t += "# no particle dumps (dem.output.vtk_interval = 0)\n";
+  t += fmt::format("\n# dem.end_time = {} s\nrun             {}\n", num(s.end_time), timing.steps);
+  return t;
+}
+
 } // namespace
 
 LiggghtsModel liggghts_model(const ContactModelSpec& spec, const ContactOptions& options,
@@ -449,413 +969,34 @@ LiggghtsModel liggghts_model(const ContactModelSpec& spec, const ContactOptions&
 
 LiggghtsExport write_liggghts_case(const SimulationSetup& s, const fs::path& dir) {
   validate(s);
-  const ContactProperties& p = s.properties;
-  const std::size_t n_types = p.species_count();
-  const auto type_of = [](std::uint32_t species) { return species + 1; };
-
   LiggghtsExport out;
-  std::vector<std::string>& warnings = out.warnings;
-  const auto warn = [&](std::string w) { warnings.push_back(std::move(w)); };
+  ExportContext ctx(s, dir, out);
+  // The blocks are built in this order, not the script's, so that the warnings (written at the
+  // script's head) and the IDs keep their order.
+  const RunTiming timing = run_timing(ctx);
+  out.time_step = timing.time_step;
+  out.steps = timing.steps;
 
-  // --- time step, skin, run length -------------------------------------------------------------
-  double smallest_radius = std::numeric_limits<double>::infinity();
-  double rayleigh = std::numeric_limits<double>::infinity();
-  const auto visit_sizes = [&](std::uint32_t species, const std::vector<SizeClass>& sizes) {
-    for (const SizeClass& c : sizes) {
-      smallest_radius = std::min(smallest_radius, c.radius);
-      rayleigh = std::min(rayleigh, rayleigh_time(p.species[species], c.radius));
-    }
-  };
-  for (const PackInsertion& pk : s.packs)
-    visit_sizes(pk.species, pk.sizes);
-  for (const StreamInsertion& st : s.streams)
-    visit_sizes(st.species, st.sizes);
-  const bool inserts = !s.packs.empty() || !s.streams.empty();
-  if (!inserts)
-    warn("the case inserts no particles; the LIGGGHTS run has nothing to move");
-
-  double dt = s.time_step;
-  std::string dt_note = "dem.time_step";
-  if (!(dt > 0.0)) {
-    if (!inserts)
-      throw InputError("dem.time_step", "is needed when the case inserts no particles (no "
-                                        "rayleigh time to derive it from)");
-    dt = s.rayleigh_fraction * rayleigh;
-    dt_note = fmt::format("{} x the Rayleigh time {:.6g} s of the finest particles "
-                          "(docs/dem/output-and-export.md §6.3)",
-                          s.rayleigh_fraction, rayleigh);
-  }
-  const double skin = s.skin > 0.0 ? s.skin : (inserts ? 0.4 * smallest_radius : 1e-3);
-  // The same step-count limit as a chute run (no `run 0`, no wrapped count), then LIGGGHTS's
-  // own count: it stops on the step that reaches end_time.
-  (void)run_step_count(s.end_time, dt, s.end_time_key, s.time_step > 0.0,
-                       std::isfinite(rayleigh) ? s.rayleigh_fraction * rayleigh : 0.0);
-  const auto steps = static_cast<std::uint64_t>(std::ceil(s.end_time / dt - 1e-9));
-  out.time_step = dt;
-  out.steps = steps;
-
-  // --- folders and meshes ----------------------------------------------------------------------
   create_output_folder(dir / "meshes", "output", "the export folder");
   if (s.output.vtk_interval > 0.0)
     create_output_folder(dir / "post", "output", "the export folder");
   out.script = dir / "in.chute";
   out.files.push_back(out.script);
 
-  const LiggghtsModel pair = liggghts_model(s.model, p.options, false);
-  const LiggghtsModel wall = liggghts_model(s.model, p.options, true);
-  if (!pair.exact)
-    warn("cohesion SJKR + Easo has no LIGGGHTS equivalent (one cohesion model per pair style, "
-         "docs/dem/output-and-export.md §6.5); exported as SJKR alone, the liquid bridge is left "
-         "out");
-  if (s.model.cohesion == CohesionModel::easo && (!s.meshes.empty() || !s.planes.empty()))
-    warn("easo/capillary/viscous acts between particles only in LIGGGHTS (dry walls); the walls "
-         "get no liquid bridge");
+  const ExportModels models = export_models(ctx);
+  const std::string walls = wall_block(ctx, models.wall);
+  const std::string insertion = insertion_block(ctx, timing.time_step);
+  const std::string materials = material_block(ctx, models.pair);
 
-  std::set<std::string> taken_ids{"domain", "walls", "integr", "gravi", "dmp", "ts"};
-  std::string walls_text;
-  std::vector<std::string> mesh_ids;
-  std::set<std::string> taken_files;
-  const auto write_mesh = [&](const geometry::TriMesh& m, const std::string& wanted) {
-    const std::string stem = unique(wanted, taken_files);
-    const fs::path rel = fs::path("meshes") / (stem + ".stl");
-    write_stl_ascii(dir / rel, m, stem);
-    out.files.push_back(dir / rel);
-    return rel.generic_string();
-  };
-
-  const double tol = 1e-9 * norm(s.domain.hi - s.domain.lo);
-  for (std::size_t k = 0; k < s.meshes.size(); ++k) {
-    const MeshWall& w = s.meshes[k];
-    const std::string id =
-        unique("mesh_" + identifier(w.mesh.part, fmt::format("{}", k)), taken_ids);
-    const std::string file = write_mesh(w.mesh, id.substr(5));
-    for (const auto& v : w.mesh.vertices)
-      if (!inside(s.domain, {v[0], v[1], v[2]}, tol)) {
-        warn(fmt::format("mesh '{}' reaches outside dem.domain; LIGGGHTS warns about nodes "
-                         "outside the box and loses particles there",
-                         w.mesh.part));
-        break;
-      }
-    std::string motion;
-    if (w.mesh.surface_velocity) {
-      const auto& sv = *w.mesh.surface_velocity;
-      const Vec3 lin{sv.linear[0], sv.linear[1], sv.linear[2]};
-      const Vec3 ang{sv.angular[0], sv.angular[1], sv.angular[2]};
-      const Vec3 axis{sv.axis_point[0], sv.axis_point[1], sv.axis_point[2]};
-      const double wn = norm(ang);
-      if (wn == 0.0) {
-        if (norm(lin) > 0.0)
-          motion = " surface_vel " + vec(lin);
-      } else {
-        // v = v0 + ω x (x − a). The part of v0 normal to ω is a shift of the axis:
-        // v0⊥ = ω x (a − a') with a' = a + (ω x v0)/|ω|² (derived here); a part along ω is a
-        // screw motion, which LIGGGHTS cannot combine with a rotation.
-        const Vec3 along = ang * (dot(lin, ang) / (wn * wn));
-        const Vec3 shifted = axis + cross(ang, lin) / (wn * wn);
-        if (norm(along) > 1e-9 * std::max(norm(lin), 1e-300))
-          warn(fmt::format("mesh '{}': the surface velocity along the rotation axis ({}) m/s "
-                           "cannot be combined with a rotation in LIGGGHTS; it is left out",
-                           w.mesh.part, vec(along)));
-        motion = fmt::format(" surface_ang_vel origin {} axis {} omega {}", vec(shifted),
-                             vec(ang / wn), num(wn));
-      }
-    }
-    walls_text += fmt::format("fix {} all mesh/surface file {} type {}{}\n", id, file,
-                              type_of(w.species), motion);
-    mesh_ids.push_back(id);
-  }
-
-  std::string primitives;
-  for (std::size_t k = 0; k < s.planes.size(); ++k) {
-    const PlaneWall& w = s.planes[k];
-    const Vec3 nrm = w.normal / norm(w.normal);
-    const std::string stem = identifier(w.name, fmt::format("{}", k));
-    constexpr double axis_tol = 1e-12;
-    const char* style = nullptr;
-    double pos = 0.0;
-    if (std::abs(nrm.x) >= 1.0 - axis_tol) {
-      style = "xplane";
-      pos = w.point.x;
-    } else if (std::abs(nrm.y) >= 1.0 - axis_tol) {
-      style = "yplane";
-      pos = w.point.y;
-    } else if (std::abs(nrm.z) >= 1.0 - axis_tol) {
-      style = "zplane";
-      pos = w.point.z;
-    }
-    if (style != nullptr) {
-      const std::string id = unique("plane_" + stem, taken_ids);
-      primitives += fmt::format("fix {} all wall/gran {} primitive type {} {} {} {}\n", id,
-                                wall.models, type_of(w.species), style, num(pos), wall.keywords);
-      continue;
-    }
-    const std::string id = unique("mesh_plane_" + stem, taken_ids);
-    const geometry::TriMesh patch = clipped_plane(w, s.domain, id.substr(5));
-    if (patch.empty()) {
-      warn(fmt::format("plane '{}' does not cut dem.domain; it is left out", w.name));
-      continue;
-    }
-    const std::string file = write_mesh(patch, id.substr(5));
-    walls_text +=
-        fmt::format("fix {} all mesh/surface file {} type {}\n", id, file, type_of(w.species));
-    mesh_ids.push_back(id);
-  }
-  if (!mesh_ids.empty()) {
-    std::string list;
-    for (const std::string& id : mesh_ids)
-      fmt::format_to(std::back_inserter(list), " {}", id);
-    walls_text += fmt::format("fix walls all wall/gran {} mesh n_meshes {} meshes{} {}\n",
-                              wall.models, mesh_ids.size(), list, wall.keywords);
-  }
-  walls_text += primitives;
-
-  // --- insertion -------------------------------------------------------------------------------
-  PrimeSeeds seeds(s.seed);
-  std::string insert_text;
-  const auto distribution = [&](const std::string& tag, std::uint32_t species,
-                                const std::vector<SizeClass>& sizes) {
-    const Material& m = p.species[species];
-    std::string text;
-    std::string list;
-    for (std::size_t c = 0; c < sizes.size(); ++c) {
-      const double R = sizes[c].radius;
-      const double volume = 4.0 / 3.0 * std::numbers::pi * R * R * R;
-      // LIGGGHTS rejects particles below 1e-12 m³ unless told a smaller volume_limit.
-      const std::string limit =
-          volume < 1e-12 ? fmt::format(" volume_limit {}", num(0.1 * volume)) : "";
-      const std::string id = unique(fmt::format("pts_{}_{}", tag, c), taken_ids);
-      text += fmt::format("fix {} all particletemplate/sphere {} atom_type {} density constant "
-                          "{} radius constant {}{}\n",
-                          id, seeds.next(), type_of(species), num(m.density), num(R), limit);
-      list += fmt::format(" {} {}", id, num(sizes[c].mass_fraction));
-    }
-    const std::string pdd = unique("pdd_" + tag, taken_ids);
-    // Weights are mass fractions (fix particledistribution/discrete is mass-based).
-    text += fmt::format("fix {} all particledistribution/discrete {} {}{}\n", pdd, seeds.next(),
-                        sizes.size(), list);
-    return std::pair{text, pdd};
-  };
-
-  for (std::size_t k = 0; k < s.packs.size(); ++k) {
-    const PackInsertion& pk = s.packs[k];
-    const std::string tag = fmt::format("pack{}", k);
-    const auto [text, pdd] = distribution(tag, pk.species, pk.sizes);
-    const std::string region = unique("region_" + tag, taken_ids);
-    if (!inside(s.domain, pk.region.lo, tol) || !inside(s.domain, pk.region.hi, tol))
-      warn(fmt::format("dem.insert[{}].region reaches outside dem.domain", k));
-    insert_text += fmt::format("# dem.insert[{}]: {} particles of {}\n", k, pk.count,
-                               cc::species_name(p, pk.species));
-    insert_text += text;
-    insert_text += fmt::format("region {} block {} {} {} {} {} {} units box\n", region,
-                               num(pk.region.lo.x), num(pk.region.hi.x), num(pk.region.lo.y),
-                               num(pk.region.hi.y), num(pk.region.lo.z), num(pk.region.hi.z));
-    insert_text += fmt::format("fix ins_{} all insert/pack seed {} distributiontemplate {} "
-                               "maxattempt 1000 insert_every once overlapcheck yes all_in yes &\n"
-                               "    vel constant {} region {} particles_in_region {} "
-                               "ntry_mc 100000\n",
-                               tag, seeds.next(), pdd, vec(pk.velocity), region, pk.count);
-  }
-  for (std::size_t k = 0; k < s.streams.size(); ++k) {
-    const StreamInsertion& st = s.streams[k];
-    const std::string key = fmt::format("dem.streams[{}]", k);
-    const double t_end = std::min(st.end_time, s.end_time);
-    if (!(t_end > st.start_time)) {
-      warn(
-          fmt::format("{} starts at {} s, after dem.end_time; it is left out", key, st.start_time));
-      continue;
-    }
-    const std::string tag = fmt::format("stream{}", k);
-    const auto [text, pdd] = distribution(tag, st.species, st.sizes);
-    const std::string face = unique("face_" + tag, taken_ids);
-    const std::string file = write_mesh(insertion_face(st, face), face);
-    const Vec3 n = cross(st.half_u, st.half_v) / norm(cross(st.half_u, st.half_v));
-    const double v_n = std::abs(dot(st.velocity, n));
-    const double area = 4.0 * norm(cross(st.half_u, st.half_v));
-    const double rho = p.species[st.species].density;
-    // The volume fraction of the inserted stream is ṁ/(ρ v_n A) whatever the extrusion length;
-    // above ~0.3 random insertion without overlap falls short (derived here).
-    const double fill = st.mass_flow_rate / (rho * v_n * area);
-    if (fill > 0.3)
-      warn(fmt::format("{}: the stream fills {:.2f} of its insertion volume (m/(rho v_n A)); "
-                       "LIGGGHTS' random insertion falls short above about 0.3",
-                       key, fill));
-    const double extrude = 10.0 * max_radius(st.sizes);
-    // LIGGGHTS extrudes the face along its normal, upstream of the velocity.
-    const Vec3 back = n * (dot(st.velocity, n) > 0.0 ? extrude : -extrude);
-    for (const Vec3& corner :
-         {st.centre - st.half_u - st.half_v, st.centre + st.half_u + st.half_v,
-          st.centre + st.half_u - st.half_v, st.centre - st.half_u + st.half_v})
-      if (!inside(s.domain, corner, tol) || !inside(s.domain, corner - back, tol)) {
-        warn(fmt::format("{}: the insertion volume (the rectangle extruded {} m against the "
-                         "velocity) reaches outside dem.domain",
-                         key, num(extrude)));
-        break;
-      }
-    const double mass = st.mass_flow_rate * (t_end - st.start_time);
-    const std::uint64_t start_step = steps_in(st.start_time, dt);
-    insert_text +=
-        fmt::format("# {}: {} kg/s of {} from {} s to {} s\n", key, num(st.mass_flow_rate),
-                    cc::species_name(p, st.species), num(st.start_time), num(t_end));
-    insert_text += text;
-    insert_text += fmt::format("fix {} all mesh/surface/planar file {} type {}\n", face, file,
-                               type_of(st.species));
-    insert_text += fmt::format(
-        "fix ins_{} all insert/stream seed {} distributiontemplate {} maxattempt 1000 &\n"
-        "    massrate {} mass {} vel constant {} overlapcheck yes all_in yes{} &\n"
-        "    insertion_face {} extrude_length {}\n",
-        tag, seeds.next(), pdd, num(st.mass_flow_rate), num(mass), vec(st.velocity),
-        st.start_time > 0.0 ? fmt::format(" start {}", start_step) : std::string(), face,
-        num(extrude));
-  }
-
-  // --- materials -------------------------------------------------------------------------------
-  std::string materials;
-  std::vector<double> E;
-  std::vector<double> nu;
-  bool soft = false;
-  bool hard = false;
-  for (const Material& m : p.species) {
-    E.push_back(m.youngs_modulus);
-    nu.push_back(m.poisson_ratio);
-    soft = soft || m.youngs_modulus < 5e6;
-    hard = hard || m.youngs_modulus > 1e9;
-  }
-  materials += per_type("m_E", "youngsModulus", E);
-  materials += per_type("m_nu", "poissonsRatio", nu);
-  materials += per_pair("m_e", "coefficientRestitution", p,
-                        [](const Interaction& x) { return x.restitution; });
-  materials +=
-      per_pair("m_mu", "coefficientFriction", p, [](const Interaction& x) { return x.friction; });
-  if (s.model.rolling != RollingModel::none)
-    materials += per_pair("m_mur", "coefficientRollingFriction", p,
-                          [](const Interaction& x) { return x.rolling_friction; });
-  if (uses_sjkr(s.model.cohesion))
-    materials += per_pair("m_ced", "cohesionEnergyDensity", p,
-                          [](const Interaction& x) { return x.cohesion_energy_density; });
-  if (uses_easo(s.model.cohesion)) {
-    double s0 = -1.0;
-    for (const auto& sp : s.packs)
-      if (s0 < 0.0)
-        s0 = p.species[sp.species].liquid_content;
-    for (const auto& st : s.streams)
-      if (s0 < 0.0)
-        s0 = p.species[st.species].liquid_content;
-    s0 = std::max(s0, 0.0);
-    for (const Material& m : p.species)
-      if (!m.is_wall && m.liquid_content != s0) {
-        warn(fmt::format("LIGGGHTS has one initial surface liquid content for all particles; "
-                         "the export uses {} (species '{}' has {})",
-                         num(s0), m.name, num(m.liquid_content)));
-        break;
-      }
-    std::vector<double> theta;
-    for (const Material& m : p.species)
-      theta.push_back(m.contact_angle * 180.0 / std::numbers::pi);
-    const std::string prefix = pair.exact ? "" : "# ";
-    std::string easo;
-    easo += per_type("m_theta", "contactAngle", theta);
-    easo += scalar("m_gamma", "surfaceTension", num(p.liquid.surface_tension));
-    easo += scalar("m_visc", "fluidViscosity", num(p.liquid.viscosity));
-    easo += scalar("m_lmin", "minSeparationDistanceRatio", num(p.liquid.min_separation_ratio));
-    easo += scalar("m_lmax", "maxSeparationDistanceRatio", num(p.liquid.max_separation_ratio));
-    // A volume fraction of the solid volume: LIGGGHTS' code reads it so, its doc says percent
-    // (docs/dem/output-and-export.md §6.2).
-    easo += scalar("m_s0", "surfaceLiquidContentInitial", num(s0));
-    if (!pair.exact) {
-      materials += "# Easo liquid bridge (docs/dem/output-and-export.md §6.2): not used by the "
-                   "SJKR export above; "
-                   "kept for\n# a switch to cohesion easo/capillary/viscous by hand.\n";
-      std::string commented;
-      for (std::size_t a = 0, b = 0; a < easo.size(); a = b + 1) {
-        b = easo.find('\n', a);
-        commented += prefix + easo.substr(a, b - a + 1);
-      }
-      materials += commented;
-    } else {
-      materials +=
-          "# Easo liquid bridge (docs/dem/output-and-export.md §6.2), contact angles in degrees\n";
-      materials += easo;
-    }
-  }
-  if (s.model.normal == NormalModel::eepa) {
-    materials +=
-        "# EEPA (LIGGGHTS model edinburgh, docs/dem/contact-laws.md §3.7); fixKc off, so the "
-        "adhesion stiffness\n# table is not read but must exist\n";
-    materials += per_pair("m_k2k1", "UnloadingStiffness", p,
-                          [](const Interaction& x) { return x.unloading_stiffness_ratio; });
-    materials += per_pair("m_kadh", "coefficientAdhesionStiffness", p,
-                          [](const Interaction&) { return 0.0; });
-    materials +=
-        per_pair("m_fo", "pullOffForce", p, [](const Interaction& x) { return x.pull_off_force; });
-    materials += per_pair("m_dgamma", "surfaceEnergy", p,
-                          [](const Interaction& x) { return x.surface_energy; });
-    materials += scalar("m_n", "overlapExponent", num(p.eepa.overlap));
-    materials += scalar("m_x", "adhesionExponent", num(p.eepa.adhesion));
-  }
-
-  // --- the script ------------------------------------------------------------------------------
-  std::string t;
-  t += "# LIGGGHTS-PUBLIC 3.8 input written by chute (chute export liggghts).\n"
-       "# Run in this folder: liggghts -in in.chute\n"
-       "# Mapping and limits: docs/dem/output-and-export.md. Units: SI.\n#\n"
-       "# atom types (chute species):\n";
-  for (std::uint32_t a = 0; a < n_types; ++a) {
-    const Material& m = p.species[a];
-    t += m.is_wall
-             ? fmt::format("#   {} = {} (wall material)\n", type_of(a), cc::species_name(p, a))
-             : fmt::format("#   {} = {} (particles, density {} kg/m^3)\n", type_of(a),
-                           cc::species_name(p, a), num(m.density));
-  }
-  for (const std::string& w : warnings)
-    t += "# WARNING: " + w + "\n";
-  t += "\n"
-       "units           si\n"
-       "atom_style      granular\n"
-       "atom_modify     map array\n" +
-       fmt::format("boundary        {} {} {}\n", s.periodic[0] ? "p" : "f",
-                   s.periodic[1] ? "p" : "f", s.periodic[2] ? "p" : "f") +
-       "newton          off\n"
-       "communicate     single vel yes\n";
-  if (soft)
-    t += "soft_particles  yes  # a Young's modulus below LIGGGHTS' 5e6 Pa check\n";
-  if (hard)
-    t += "hard_particles  yes  # a Young's modulus above LIGGGHTS' 1e9 Pa check\n";
-  t += fmt::format("\nregion          domain block {} {} {} {} {} {} units box\n"
-                   "create_box      {} domain\n\n",
-                   num(s.domain.lo.x), num(s.domain.hi.x), num(s.domain.lo.y), num(s.domain.hi.y),
-                   num(s.domain.lo.z), num(s.domain.hi.z), n_types);
-  t += fmt::format("neighbor        {} bin\nneigh_modify    delay 0\n\n", num(skin));
+  std::string t = script_head(ctx, timing.skin);
   t += "# materials: per type, then per type pair (rows and columns in type order)\n";
   t += materials;
-  t += fmt::format("\npair_style      gran {} {}\npair_coeff      * *\n\n", pair.models,
-                   pair.keywords);
-  t += fmt::format("# time step: {}\ntimestep        {}\n", dt_note, num(dt));
-  const double g = norm(s.gravity);
-  if (g > 0.0)
-    t +=
-        fmt::format("fix             gravi all gravity {} vector {}\n", num(g), vec(s.gravity / g));
-  else
-    t += "# no gravity\n";
-  if (!walls_text.empty())
-    t += "\n# walls: the same contact model as the particle pairs\n" + walls_text;
-  if (!insert_text.empty())
-    t += "\n# insertion (particledistribution weights are mass fractions)\n" + insert_text;
-  t += "\nfix             integr all nve/sphere\n\n";
-  const std::uint64_t thermo =
-      s.output.series_interval > 0.0 ? steps_in(s.output.series_interval, dt) : 100;
-  t += fmt::format("compute         rke all erotate/sphere\n"
-                   "thermo_style    custom step atoms ke c_rke cpu\n"
-                   "thermo          {}\n"
-                   "# particles leaving the domain are lost (chute counts them as mass out)\n"
-                   "thermo_modify   lost ignore norm no\n",
-                   thermo);
-  if (s.output.vtk_interval > 0.0)
-    t += fmt::format("dump            dmp all custom {} post/dump*.liggghts id type x y z vx vy vz "
-                     "fx fy fz omegax omegay omegaz radius\n",
-                     steps_in(s.output.vtk_interval, dt));
-  else
-    t += "# no particle dumps (dem.output.vtk_interval = 0)\n";
-  t += fmt::format("\n# dem.end_time = {} s\nrun             {}\n", num(s.end_time), steps);
+  t += force_field_block(s, models.pair, timing);
+  if (!walls.empty())
+    t += "\n# walls: the same contact model as the particle pairs\n" + walls;
+  if (!insertion.empty())
+    t += "\n# insertion (particledistribution weights are mass fractions)\n" + insertion;
+  t += run_block(s, timing);
 
   io_detail::OutputFile f(out.script);
   f.write(t);
