@@ -47,107 +47,120 @@ Vec3 rotate(const Vec3& v, const Vec3& a, double c, double s) {
   return c * v + s * cross(a, v) + ((1.0 - c) * dot(a, v)) * a;
 }
 
-} // namespace
-
-std::vector<PlaneWall> box_planes(const Box& box, std::uint32_t species) {
-  return {{"box_x_min", species, box.lo, {1.0, 0.0, 0.0}},
-          {"box_x_max", species, box.hi, {-1.0, 0.0, 0.0}},
-          {"box_y_min", species, box.lo, {0.0, 1.0, 0.0}},
-          {"box_y_max", species, box.hi, {0.0, -1.0, 0.0}},
-          {"box_z_min", species, box.lo, {0.0, 0.0, 1.0}},
-          {"box_z_max", species, box.hi, {0.0, 0.0, -1.0}}};
+/// The name a mesh part's errors carry: its part name, or its place among the meshes.
+std::string part_label(const geometry::TriMesh& m, std::size_t p) {
+  return m.part.empty() ? "meshes[" + std::to_string(p) + "]" : m.part;
 }
 
-WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<PlaneWall>& planes,
-                       const std::optional<Box>& region) {
-  static std::atomic<std::uint64_t> builds{0};
-  WallSet w;
-  w.identity = ++builds;
-  w.region = region;
-  std::vector<std::uint8_t> part_has_flags;
-  std::vector<std::size_t> part_source_begin; // whole-mesh number of each part's first triangle
-  w.part_vertex_begin.push_back(0);
-  w.part_triangle_begin.push_back(0);
-  std::size_t source_triangles = 0;
-  for (std::size_t p = 0; p < meshes.size(); ++p) {
-    const geometry::TriMesh& m = meshes[p].mesh;
-    const std::string name = m.part.empty() ? "meshes[" + std::to_string(p) + "]" : m.part;
-    for (std::size_t v = 0; v < m.vertices.size(); ++v)
-      if (const Vec3 x = to_dem(m.vertices[v]); !finite(x))
-        throw geometry::InvalidMesh(
-            name, "finite", "vertex " + std::to_string(v) + " = " + text(x) + " is not finite");
-    // The triangles this set keeps: all, or the core (bounding box meeting the region: its
-    // vertices are `near`) and the core's one-ring.
-    const bool whole = !region || meshes[p].motion.has_value();
-    std::vector<std::uint8_t> keep(m.triangles.size(), whole ? 1 : 0);
-    std::vector<std::uint32_t> new_vertex(m.vertices.size(), whole ? 0U : no_index);
-    std::vector<std::uint8_t> near(whole ? 0U : m.vertices.size(), 0);
-    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-      for (const std::uint32_t i : m.triangles[t])
-        if (i >= m.vertices.size())
-          throw geometry::InvalidMesh(name, "read",
-                                      "triangle " + std::to_string(t) + " uses vertex " +
-                                          std::to_string(i) + " of " +
-                                          std::to_string(m.vertices.size()));
-      const Vec3 a = to_dem(m.vertices[m.triangles[t][0]]);
-      const Vec3 b = to_dem(m.vertices[m.triangles[t][1]]);
-      const Vec3 c = to_dem(m.vertices[m.triangles[t][2]]);
-      const double l2 = std::max({norm2(b - a), norm2(c - b), norm2(a - c)});
-      if (!(norm(cross(b - a, c - a)) > 1e-12 * l2))
-        throw geometry::InvalidMesh(name, "degenerate faces",
-                                    "triangle " + std::to_string(t) + " has zero area");
-      if (!whole && overlaps(bounding_box(a, b, c), *region))
-        for (const std::uint32_t i : m.triangles[t])
-          near[i] = 1;
-    }
-    if (!whole) {
-      for (std::size_t t = 0; t < m.triangles.size(); ++t)
-        for (const std::uint32_t i : m.triangles[t])
-          keep[t] = static_cast<std::uint8_t>(keep[t] | near[i]);
-      for (std::size_t t = 0; t < m.triangles.size(); ++t)
-        if (keep[t] != 0)
-          for (const std::uint32_t i : m.triangles[t])
-            new_vertex[i] = 0;
-    }
-    const std::size_t vo = w.vertex.size();
-    for (std::size_t v = 0; v < m.vertices.size(); ++v)
-      if (new_vertex[v] != no_index) {
-        new_vertex[v] = u32(w.vertex.size() - vo);
-        w.vertex.push_back(to_dem(m.vertices[v]));
-      }
-    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-      if (keep[t] == 0)
-        continue;
-      std::array<std::uint32_t, 3> g{};
-      for (std::size_t k = 0; k < 3; ++k)
-        g[k] = u32(vo + new_vertex[m.triangles[t][k]]);
-      w.tri_vertex.push_back(g);
-      w.tri_part.push_back(u32(p));
-      w.tri_global.push_back(u32(source_triangles + t));
-    }
-    part_source_begin.push_back(source_triangles);
-    source_triangles += m.triangles.size();
-    if (source_triangles > no_index / 4)
-      throw geometry::InvalidMesh("walls", "size",
-                                  "too many triangles: " + std::to_string(source_triangles));
-    w.part_vertex_begin.push_back(u32(w.vertex.size()));
-    w.part_triangle_begin.push_back(u32(w.tri_vertex.size()));
-    w.part_name.push_back(name);
-    w.part_species.push_back(meshes[p].species);
-    const bool sv = m.surface_velocity.has_value();
-    w.part_surface_moving.push_back(sv ? 1 : 0);
-    w.part_surface_linear.push_back(sv ? to_dem(m.surface_velocity->linear) : Vec3{});
-    w.part_surface_angular.push_back(sv ? to_dem(m.surface_velocity->angular) : Vec3{});
-    w.part_surface_axis.push_back(sv ? to_dem(m.surface_velocity->axis_point) : Vec3{});
-    w.part_moving.push_back(0);
-    w.part_motion.push_back({});
-    part_has_flags.push_back(m.flags.size() == m.triangles.size() && !m.triangles.empty() ? 1 : 0);
+/// Refuses what the wall tests cannot use: a non-finite vertex, a corner index out of range, a
+/// zero-area triangle. Every triangle is checked, also those a region's set leaves out.
+void check_part_mesh(const geometry::TriMesh& m, const std::string& name) {
+  for (std::size_t v = 0; v < m.vertices.size(); ++v)
+    if (const Vec3 x = to_dem(m.vertices[v]); !finite(x))
+      throw geometry::InvalidMesh(
+          name, "finite", "vertex " + std::to_string(v) + " = " + text(x) + " is not finite");
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    for (const std::uint32_t i : m.triangles[t])
+      if (i >= m.vertices.size())
+        throw geometry::InvalidMesh(name, "read",
+                                    "triangle " + std::to_string(t) + " uses vertex " +
+                                        std::to_string(i) + " of " +
+                                        std::to_string(m.vertices.size()));
+    const Vec3 a = to_dem(m.vertices[m.triangles[t][0]]);
+    const Vec3 b = to_dem(m.vertices[m.triangles[t][1]]);
+    const Vec3 c = to_dem(m.vertices[m.triangles[t][2]]);
+    const double l2 = std::max({norm2(b - a), norm2(c - b), norm2(a - c)});
+    if (!(norm(cross(b - a, c - a)) > 1e-12 * l2))
+      throw geometry::InvalidMesh(name, "degenerate faces",
+                                  "triangle " + std::to_string(t) + " has zero area");
   }
-  w.global_triangle_count_ = source_triangles;
-  if (!region)
-    w.tri_global.clear(); // the whole mesh: local and global numbers agree
+}
+
+/// The triangles of one part a set for `region` keeps: the core (bounding box meeting the region)
+/// and every triangle sharing a vertex with the core, so that the core's edges and vertices see
+/// all their users and derive the same data as in the whole set.
+std::vector<std::uint8_t> triangles_near(const geometry::TriMesh& m, const Box& region) {
+  std::vector<std::uint8_t> near(m.vertices.size(), 0);
+  for (const auto& tri : m.triangles) {
+    const Vec3 a = to_dem(m.vertices[tri[0]]);
+    const Vec3 b = to_dem(m.vertices[tri[1]]);
+    const Vec3 c = to_dem(m.vertices[tri[2]]);
+    if (overlaps(bounding_box(a, b, c), region))
+      for (const std::uint32_t i : tri)
+        near[i] = 1;
+  }
+  std::vector<std::uint8_t> keep(m.triangles.size(), 0);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (const std::uint32_t i : m.triangles[t])
+      keep[t] = static_cast<std::uint8_t>(keep[t] | near[i]);
+  return keep;
+}
+
+/// Appends the kept triangles of mesh part `part` (whose first triangle is number `source_begin`
+/// in the whole mesh) and the vertices they use, both in input order. A whole part keeps every
+/// vertex, used or not, so its vertices line up with the input's.
+void append_triangles(WallSet& w, const geometry::TriMesh& m, std::uint32_t part,
+                      const std::vector<std::uint8_t>& keep, bool whole, std::size_t source_begin) {
+  std::vector<std::uint32_t> new_vertex(m.vertices.size(), whole ? 0U : WallSet::no_index);
+  if (!whole)
+    for (std::size_t t = 0; t < m.triangles.size(); ++t)
+      if (keep[t] != 0)
+        for (const std::uint32_t i : m.triangles[t])
+          new_vertex[i] = 0;
+  const std::size_t vo = w.vertex.size();
+  for (std::size_t v = 0; v < m.vertices.size(); ++v)
+    if (new_vertex[v] != WallSet::no_index) {
+      new_vertex[v] = u32(w.vertex.size() - vo);
+      w.vertex.push_back(to_dem(m.vertices[v]));
+    }
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    if (keep[t] == 0)
+      continue;
+    std::array<std::uint32_t, 3> g{};
+    for (std::size_t k = 0; k < 3; ++k)
+      g[k] = u32(vo + new_vertex[m.triangles[t][k]]);
+    w.tri_vertex.push_back(g);
+    w.tri_part.push_back(part);
+    w.tri_global.push_back(u32(source_begin + t));
+  }
+}
+
+/// Closes the part just appended: its vertex and triangle ranges, name, liner species and surface
+/// velocity; no rigid motion until set_motion gives one.
+void append_part(WallSet& w, const MeshWall& mesh, const std::string& name) {
+  w.part_vertex_begin.push_back(u32(w.vertex.size()));
+  w.part_triangle_begin.push_back(u32(w.tri_vertex.size()));
+  w.part_name.push_back(name);
+  w.part_species.push_back(mesh.species);
+  const auto& sv = mesh.mesh.surface_velocity;
+  w.part_surface_moving.push_back(sv ? 1 : 0);
+  w.part_surface_linear.push_back(sv ? to_dem(sv->linear) : Vec3{});
+  w.part_surface_angular.push_back(sv ? to_dem(sv->angular) : Vec3{});
+  w.part_surface_axis.push_back(sv ? to_dem(sv->axis_point) : Vec3{});
+  w.part_moving.push_back(0);
+  w.part_motion.push_back({});
+}
+
+/// The active flags the meshes came with, looked up by a triangle of the set: a part has them when
+/// every triangle has an entry; the others get flags by the flat-angle rule.
+struct GivenFlags {
+  const std::vector<MeshWall>& meshes;
+  std::vector<std::uint8_t> part_has;         ///< per part: 1 if its mesh carries flags
+  std::vector<std::size_t> part_source_begin; ///< whole-mesh number of each part's first triangle
+
+  bool has(std::size_t part) const { return part_has[part] != 0; }
+  /// The given flag of edge k (corner = false) or corner k (corner = true) of triangle t.
+  bool of(const WallSet& w, std::size_t t, std::size_t k, bool corner) const {
+    const std::size_t p = w.tri_part[t];
+    const auto& f = meshes[p].mesh.flags[w.global_triangle(t) - part_source_begin[p]];
+    return corner ? f.corner[k] : f.edge[k];
+  }
+};
+
+/// Sizes the per-triangle arrays with the defaults the topology steps refine: every edge its own
+/// side test with sign +1, o == 0 inside, nothing active, nothing owned.
+void init_triangle_arrays(WallSet& w) {
   const std::size_t nt = w.tri_vertex.size();
-  const std::size_t nv = w.vertex.size();
   w.tri_corner.resize(nt);
   w.tri_edge.resize(nt);
   w.tri_inv_length2.resize(nt);
@@ -162,19 +175,12 @@ WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<Pl
   w.tri_owner.assign(nt, 0);
   for (std::size_t s = 0; s < 3 * nt; ++s)
     w.side_ref[s] = u32(s);
+}
 
-  // Normals first: the flag rule and the canonical side tests need them.
-  for (std::size_t p = 0; p < w.part_count(); ++p)
-    w.refresh_geometry(p);
-
-  // The given flags of a triangle's edge k / corner k, where a part has them.
-  const auto given = [&](std::size_t t, std::size_t k, bool corner) {
-    const std::size_t p = w.tri_part[t];
-    const auto& f = meshes[p].mesh.flags[w.global_triangle(t) - part_source_begin[p]];
-    return corner ? f.corner[k] : f.edge[k];
-  };
-
-  // Edges: group the uses of each undirected edge.
+/// Every use of every edge, sorted so that the uses of one undirected edge are adjacent, lowest
+/// use (the edge's owner) first.
+std::vector<EdgeUse> sorted_edge_uses(const WallSet& w) {
+  const std::size_t nt = w.tri_vertex.size();
   std::vector<EdgeUse> uses;
   uses.reserve(3 * nt);
   for (std::size_t t = 0; t < nt; ++t)
@@ -186,25 +192,45 @@ WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<Pl
   std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
     return std::tie(x.lo, x.hi, x.use) < std::tie(y.lo, y.hi, y.use);
   });
-  std::vector<std::uint8_t> vertex_active(nv, 0);
-  std::vector<std::uint32_t> other_count(3 * nt, 0);
+  return uses;
+}
+
+/// Calls visit(begin, end) for the uses [begin, end) of each undirected edge in `uses` (sorted).
+template <class Visit> void for_each_edge(const std::vector<EdgeUse>& uses, Visit&& visit) {
   for (std::size_t g = 0; g < uses.size();) {
     std::size_t end = g + 1;
     while (end < uses.size() && uses[end].lo == uses[g].lo && uses[end].hi == uses[g].hi)
       ++end;
+    visit(g, end);
+    g = end;
+  }
+}
+
+/// What the edge step hands on to the vertex steps.
+struct EdgeTopology {
+  std::vector<std::uint8_t> vertex_active; ///< per vertex: an active edge meets it
+  std::vector<std::uint32_t> other_count;  ///< per edge use 3 t + k: the edge's other uses
+};
+
+/// Edge flags (given, or by geometry::edge_is_active), edge owners (the first use) and the
+/// canonical side test of each inactive edge shared by two triangles.
+EdgeTopology classify_edges(WallSet& w, const std::vector<EdgeUse>& uses, const GivenFlags& given) {
+  EdgeTopology topology{std::vector<std::uint8_t>(w.vertex.size(), 0),
+                        std::vector<std::uint32_t>(3 * w.tri_vertex.size(), 0)};
+  for_each_edge(uses, [&](std::size_t g, std::size_t end) {
     const std::size_t n = end - g;
     const std::size_t t0 = uses[g].use / 3;
     bool active = false;
-    if (part_has_flags[w.tri_part[t0]] != 0) {
+    if (given.has(w.tri_part[t0])) {
       for (std::size_t u = g; u < end; ++u)
-        active = active || given(uses[u].use / 3, uses[u].use % 3, false);
+        active = active || given.of(w, uses[u].use / 3, uses[u].use % 3, false);
     } else {
       active = geometry::edge_is_active(
           n, n == 2 ? dot(w.tri_normal[t0], w.tri_normal[uses[g + 1].use / 3]) : 0.0);
     }
     if (active) {
-      vertex_active[uses[g].lo] = 1;
-      vertex_active[uses[g].hi] = 1;
+      topology.vertex_active[uses[g].lo] = 1;
+      topology.vertex_active[uses[g].hi] = 1;
     }
     for (std::size_t u = g; u < end; ++u) {
       const std::uint32_t s = uses[u].use;
@@ -213,7 +239,7 @@ WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<Pl
         w.tri_mask[t] = static_cast<std::uint8_t>(w.tri_mask[t] | (1U << k));
       if (u == g)
         w.tri_owner[t] = static_cast<std::uint8_t>(w.tri_owner[t] | (1U << k));
-      other_count[s] = u32(n - 1);
+      topology.other_count[s] = u32(n - 1);
       if (!active && n == 2) {
         // Canonical side test: both triangles use the owner's (first use's) edge data.
         w.side_ref[s] = uses[g].use;
@@ -223,26 +249,33 @@ WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<Pl
         }
       }
     }
-    g = end;
-  }
+  });
+  return topology;
+}
+
+/// For each edge use, the other uses of the same edge (edge_use_begin / edge_use, one list).
+void link_edge_uses(WallSet& w, const std::vector<EdgeUse>& uses,
+                    const std::vector<std::uint32_t>& other_count) {
+  const std::size_t nt = w.tri_vertex.size();
   w.edge_use_begin.assign(3 * nt + 1, 0);
   for (std::size_t s = 0; s < 3 * nt; ++s)
     w.edge_use_begin[s + 1] = w.edge_use_begin[s] + other_count[s];
   w.edge_use.resize(w.edge_use_begin.back());
-  for (std::size_t g = 0; g < uses.size();) {
-    std::size_t end = g + 1;
-    while (end < uses.size() && uses[end].lo == uses[g].lo && uses[end].hi == uses[g].hi)
-      ++end;
+  for_each_edge(uses, [&](std::size_t g, std::size_t end) {
     for (std::size_t u = g; u < end; ++u) {
       std::uint32_t slot = w.edge_use_begin[uses[u].use];
       for (std::size_t o = g; o < end; ++o)
         if (o != u)
           w.edge_use[slot++] = uses[o].use;
     }
-    g = end;
-  }
+  });
+}
 
-  // Vertices: uses, owner, activity.
+/// The uses of each vertex (vertex_use_begin / vertex_use), its owner (the lowest triangle using
+/// it) and the owner's corner bit.
+void link_vertex_uses(WallSet& w) {
+  const std::size_t nt = w.tri_vertex.size();
+  const std::size_t nv = w.vertex.size();
   std::vector<std::uint32_t> count(nv, 0);
   for (std::size_t t = 0; t < nt; ++t)
     for (std::uint32_t v : w.tri_vertex[t])
@@ -252,30 +285,40 @@ WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<Pl
     w.vertex_use_begin[v + 1] = w.vertex_use_begin[v] + count[v];
   w.vertex_use.resize(w.vertex_use_begin.back());
   std::fill(count.begin(), count.end(), 0U);
-  w.vertex_owner.assign(nv, no_index);
+  w.vertex_owner.assign(nv, WallSet::no_index);
   for (std::size_t t = 0; t < nt; ++t)
     for (std::size_t k = 0; k < 3; ++k) {
       const std::uint32_t v = w.tri_vertex[t][k];
       w.vertex_use[w.vertex_use_begin[v] + count[v]++] = u32(3 * t + k);
-      if (w.vertex_owner[v] == no_index) {
+      if (w.vertex_owner[v] == WallSet::no_index) {
         w.vertex_owner[v] = u32(t);
         w.tri_owner[t] = static_cast<std::uint8_t>(w.tri_owner[t] | (8U << k));
       }
     }
-  // With given flags a corner is active if any triangle says so; otherwise by the edge rule.
+}
+
+/// Corner flags: with given flags a corner is active if any triangle at its vertex says so;
+/// otherwise when an active edge meets the vertex (`vertex_active` from the edge step).
+void mark_active_corners(WallSet& w, const GivenFlags& given,
+                         std::vector<std::uint8_t>& vertex_active) {
   for (std::size_t p = 0; p < w.part_count(); ++p)
-    if (part_has_flags[p] != 0)
+    if (given.has(p))
       for (std::size_t v = w.part_vertex_begin[p]; v < w.part_vertex_begin[p + 1]; ++v) {
         bool any = false;
         for (std::uint32_t u = w.vertex_use_begin[v]; u < w.vertex_use_begin[v + 1]; ++u)
-          any = any || given(w.vertex_use[u] / 3, w.vertex_use[u] % 3, true);
+          any = any || given.of(w, w.vertex_use[u] / 3, w.vertex_use[u] % 3, true);
         vertex_active[v] = any ? 1 : 0;
       }
-  for (std::size_t t = 0; t < nt; ++t)
+  for (std::size_t t = 0; t < w.tri_vertex.size(); ++t)
     for (std::size_t k = 0; k < 3; ++k)
       if (vertex_active[w.tri_vertex[t][k]] != 0)
         w.tri_mask[t] = static_cast<std::uint8_t>(w.tri_mask[t] | (8U << k));
-  // Flat groups at each vertex: the corners joined through inactive edges (union-find on 3 t + k).
+}
+
+/// The flat group of each corner: the corners at its vertex joined through inactive edges shared
+/// by two triangles (union-find on 3 t + k); zone_owner is the group's lowest triangle.
+void build_flat_groups(WallSet& w, const std::vector<std::uint32_t>& other_count) {
+  const std::size_t nt = w.tri_vertex.size();
   std::vector<std::uint32_t> parent(3 * nt);
   for (std::size_t s = 0; s < 3 * nt; ++s)
     parent[s] = u32(s);
@@ -304,12 +347,10 @@ WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<Pl
   w.zone_owner.resize(3 * nt);
   for (std::size_t s = 0; s < 3 * nt; ++s)
     w.zone_owner[s] = find(u32(s)) / 3;
-  w.zone_radius2.assign(nv, 0.0);
-  w.tri_zone_normal.resize(nt);
-  w.tri_zone_radius2.resize(nt);
-  for (std::size_t p = 0; p < w.part_count(); ++p)
-    w.refresh_geometry(p);
+}
 
+/// The plane walls, checked (finite point, finite non-zero normal) and with unit normals.
+void add_planes(WallSet& w, const std::vector<PlaneWall>& planes) {
   for (std::size_t k = 0; k < planes.size(); ++k) {
     const PlaneWall& pl = planes[k];
     const std::string key = plane_key(pl, k);
@@ -325,6 +366,70 @@ WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<Pl
     w.plane_point.push_back(pl.point);
     w.plane_normal.push_back(pl.normal / l);
   }
+}
+
+} // namespace
+
+std::vector<PlaneWall> box_planes(const Box& box, std::uint32_t species) {
+  return {{"box_x_min", species, box.lo, {1.0, 0.0, 0.0}},
+          {"box_x_max", species, box.hi, {-1.0, 0.0, 0.0}},
+          {"box_y_min", species, box.lo, {0.0, 1.0, 0.0}},
+          {"box_y_max", species, box.hi, {0.0, -1.0, 0.0}},
+          {"box_z_min", species, box.lo, {0.0, 0.0, 1.0}},
+          {"box_z_max", species, box.hi, {0.0, 0.0, -1.0}}};
+}
+
+WallSet WallSet::build(const std::vector<MeshWall>& meshes, const std::vector<PlaneWall>& planes,
+                       const std::optional<Box>& region) {
+  static std::atomic<std::uint64_t> builds{0};
+  WallSet w;
+  w.identity = ++builds;
+  w.region = region;
+  GivenFlags given{meshes, {}, {}};
+  w.part_vertex_begin.push_back(0);
+  w.part_triangle_begin.push_back(0);
+  std::size_t source_triangles = 0;
+  for (std::size_t p = 0; p < meshes.size(); ++p) {
+    const geometry::TriMesh& m = meshes[p].mesh;
+    const std::string name = part_label(m, p);
+    check_part_mesh(m, name);
+    // A part with a motion sweeps the domain: every set keeps it whole.
+    const bool whole = !region || meshes[p].motion.has_value();
+    const std::vector<std::uint8_t> keep =
+        whole ? std::vector<std::uint8_t>(m.triangles.size(), 1) : triangles_near(m, *region);
+    append_triangles(w, m, u32(p), keep, whole, source_triangles);
+    given.part_source_begin.push_back(source_triangles);
+    given.part_has.push_back(m.flags.size() == m.triangles.size() && !m.triangles.empty() ? 1 : 0);
+    source_triangles += m.triangles.size();
+    if (source_triangles > no_index / 4)
+      throw geometry::InvalidMesh("walls", "size",
+                                  "too many triangles: " + std::to_string(source_triangles));
+    append_part(w, meshes[p], name);
+  }
+  w.global_triangle_count_ = source_triangles;
+  if (!region)
+    w.tri_global.clear(); // the whole mesh: local and global numbers agree
+  init_triangle_arrays(w);
+
+  // Normals first: the flag rule and the canonical side tests need them.
+  for (std::size_t p = 0; p < w.part_count(); ++p)
+    w.refresh_geometry(p);
+
+  const std::vector<EdgeUse> uses = sorted_edge_uses(w);
+  EdgeTopology edges = classify_edges(w, uses, given);
+  link_edge_uses(w, uses, edges.other_count);
+  link_vertex_uses(w);
+  mark_active_corners(w, given, edges.vertex_active);
+  build_flat_groups(w, edges.other_count);
+
+  // Now that the topology exists, refresh_geometry also fills the vertex zones.
+  w.zone_radius2.assign(w.vertex.size(), 0.0);
+  w.tri_zone_normal.resize(w.tri_vertex.size());
+  w.tri_zone_radius2.resize(w.tri_vertex.size());
+  for (std::size_t p = 0; p < w.part_count(); ++p)
+    w.refresh_geometry(p);
+
+  add_planes(w, planes);
   return w;
 }
 
