@@ -389,4 +389,24 @@ RigSet combined_rig_set(const std::vector<RigSet>& sets) {
   return all;
 }
 
+RigSet with_after_run(RigSet rigs, const std::function<void()>& after_run) {
+  if (after_run)
+    rigs.evaluate = [run = rigs.evaluate, after_run](const std::vector<double>& p,
+                                                     std::size_t replicate) {
+      std::vector<double> y = run(p, replicate);
+      after_run();
+      return y;
+    };
+  return rigs;
+}
+
+dem::rigs::RigMaterials solved_materials(dem::rigs::RigMaterials materials,
+                                         const std::vector<std::string>& fields,
+                                         const std::vector<double>& values) {
+  CHUTE_REQUIRE(fields.size() == values.size(), "a value for every rig field");
+  for (std::size_t j = 0; j < fields.size(); ++j)
+    set_rig_material(materials, fields[j], values[j]);
+  return materials;
+}
+
 } // namespace chute::calibration

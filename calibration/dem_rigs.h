@@ -15,6 +15,7 @@
 #include "dem/rigs/tilting_coupon.h"
 #include "dem/rigs/wall_shear.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,16 @@ void set_rig_material(dem::rigs::RigMaterials& materials, const std::string& fie
 /// `key` otherwise).
 double rig_material(const dem::rigs::RigMaterials& materials, const std::string& field,
                     const std::string& key = "calibration.rig_fields");
+
+/// `rigs` whose every evaluation then calls `after_run` (a progress line); unchanged when it is
+/// empty.
+RigSet with_after_run(RigSet rigs, const std::function<void()>& after_run);
+
+/// `materials` with each rig field of `fields` set to the value of the same index in `values`
+/// (the inverse's parameters).
+dem::rigs::RigMaterials solved_materials(dem::rigs::RigMaterials materials,
+                                         const std::vector<std::string>& fields,
+                                         const std::vector<double>& values);
 
 /// The tilting coupon (§2): one response, `coupon.slip_angle` [deg]. fields[j] is the field the
 /// plan's parameter j sets. Replicate r runs with seed base.seed + r. When start_below > 0 the

@@ -163,15 +163,7 @@ void check_draw_down_stage(const DrawDownStage& stage, const std::string& key) {
 
 DrawDownOutcome run_draw_down_calibration(const DrawDownStage& stage, DrawDownCalibration built,
                                           const std::function<void()>& after_run) {
-  RigSet rigs = std::move(built.rigs);
-  if (after_run) {
-    rigs.evaluate = [run = rigs.evaluate, after_run](const std::vector<double>& p,
-                                                     std::size_t replicate) {
-      std::vector<double> y = run(p, replicate);
-      after_run();
-      return y;
-    };
-  }
+  const RigSet rigs = with_after_run(std::move(built.rigs), after_run);
   RefinedCalibration refined = calibrate_refined(built.plan, rigs, stage.refinements);
   DrawDownOutcome out;
   out.result = std::move(refined.result);
@@ -179,9 +171,8 @@ DrawDownOutcome run_draw_down_calibration(const DrawDownStage& stage, DrawDownCa
   out.first_boxes = std::move(refined.first_boxes);
   out.rig = built.rig;
   out.lab_flow_coefficient = built.lab_flow_coefficient;
-  dem::rigs::RigMaterials solved = stage.materials;
-  for (std::size_t j = 0; j < built.rig_fields.size(); ++j)
-    set_rig_material(solved, built.rig_fields[j], out.result.inverse.parameters[j]);
+  const dem::rigs::RigMaterials solved =
+      solved_materials(stage.materials, built.rig_fields, out.result.inverse.parameters);
   out.calibrated = solved.particle_particle;
   return out;
 }

@@ -101,22 +101,13 @@ WallPairOutcome calibrate_wall_pair(const WallPairStage& stage, const std::strin
   WallPairOutcome out = std::move(built.out);
   const CalibrationPlan& plan = built.plan;
   const std::vector<std::string>& rig_fields = built.rig_fields;
-  RigSet rigs = std::move(built.rigs);
-  if (after_run) {
-    rigs.evaluate = [run = rigs.evaluate, after_run](const std::vector<double>& p,
-                                                     std::size_t replicate) {
-      std::vector<double> y = run(p, replicate);
-      after_run();
-      return y;
-    };
-  }
+  const RigSet rigs = with_after_run(std::move(built.rigs), after_run);
   RefinedCalibration refined = calibrate_refined(plan, rigs, stage.refinements);
   out.result = std::move(refined.result);
   out.boxes = std::move(refined.boxes);
   out.first_boxes = std::move(refined.first_boxes);
-  dem::rigs::RigMaterials solved = stage.materials;
-  for (std::size_t j = 0; j < rig_fields.size(); ++j)
-    set_rig_material(solved, rig_fields[j], out.result.inverse.parameters[j]);
+  const dem::rigs::RigMaterials solved =
+      solved_materials(stage.materials, rig_fields, out.result.inverse.parameters);
   out.calibrated = solved.particle_wall;
   return out;
 }
