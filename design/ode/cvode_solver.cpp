@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <exception>
+#include <optional>
 #include <string>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -262,13 +263,16 @@ CvodeSolver::Outcome CvodeSolver::integrate(double t0, std::span<double> y, doub
     ~ClearEvents() { impl.events = {}; }
   } clear_events{m};
   const int n_events = static_cast<int>(events.size());
-  m.check(CVodeRootInit(mem, n_events, n_events > 0 ? root_trampoline : nullptr), "CVodeRootInit");
-  if (n_events > 0) {
-    std::vector<int> dirs;
-    for (const auto& e : events)
-      dirs.push_back(direction_flag(e.direction));
-    m.check(CVodeSetRootDirection(mem, dirs.data()), "CVodeSetRootDirection");
-  }
+  std::vector<int> dirs;
+  for (const auto& e : events)
+    dirs.push_back(direction_flag(e.direction));
+  const auto init_roots = [&] {
+    m.check(CVodeRootInit(mem, n_events, n_events > 0 ? root_trampoline : nullptr),
+            "CVodeRootInit");
+    if (n_events > 0)
+      m.check(CVodeSetRootDirection(mem, dirs.data()), "CVodeSetRootDirection");
+  };
+  init_roots();
 
   const auto state = [&] { return std::span<const double>(m.data(), m.n); };
   if (observer)
@@ -281,6 +285,11 @@ CvodeSolver::Outcome CvodeSolver::integrate(double t0, std::span<double> y, doub
   const bool one_step = !fixed_outputs && static_cast<bool>(observer);
   long k = 1; // next output index
   sunrealtype t_ret = t0;
+  // The state at the last root carried through: CVODE refuses to go on when a root function
+  // stays exactly zero just past it (a path grazing an event's line), and a restart there, which
+  // takes a root function zero at its start as inactive, goes on instead.
+  std::optional<std::vector<double>> at_root;
+  sunrealtype t_root = t0;
   for (;;) {
     double tout = t_stop;
     if (fixed_outputs) {
@@ -289,6 +298,16 @@ CvodeSolver::Outcome CvodeSolver::integrate(double t0, std::span<double> y, doub
         tout = t_stop; // no sliver of an interval before the end
     }
     const int flag = CVode(mem, tout, m.y.get(), &t_ret, one_step ? CV_ONE_STEP : CV_NORMAL);
+    if (flag == CV_ILL_INPUT && at_root && !m.pending) {
+      std::copy(at_root->begin(), at_root->end(), m.data());
+      at_root.reset();
+      t_ret = t_root;
+      m.check(CVodeReInit(mem, t_root, m.y.get()), "CVodeReInit");
+      m.check(CVodeSetStopTime(mem, t_stop), "CVodeSetStopTime");
+      init_roots();
+      continue;
+    }
+    at_root.reset();
     if (flag < 0) {
       if (m.pending)
         std::rethrow_exception(m.pending);
@@ -315,6 +334,8 @@ CvodeSolver::Outcome CvodeSolver::integrate(double t0, std::span<double> y, doub
       }
       if (one_step)
         observer(t_ret, state());
+      at_root.emplace(m.data(), m.data() + m.n);
+      t_root = t_ret;
       continue; // non-terminal at this root: carry on through it
     }
     if (flag == CV_TSTOP_RETURN || t_ret >= t_stop) {

@@ -174,6 +174,26 @@ TEST_SUITE("design.ode") {
     CHECK(close(out.t, 2.5, 1e-9));
   }
 
+  TEST_CASE("a non-terminal root whose function stays zero past it is passed through") {
+    // g = max(0, 1 - y) reaches zero at y = 1 and stays there: CVODE alone stops with
+    // CV_ILL_INPUT ("root found at and very near t"); the solver restarts there and runs on to
+    // the terminal event at y = 2, with y = t exact.
+    CvodeSolver::Options o;
+    o.max_step = 0.1;
+    CvodeSolver solver(
+        1, [](double, std::span<const double>, std::span<double> dy) { dy[0] = 1.0; }, o);
+    std::vector<CvodeSolver::Event> events(2);
+    events[0].g = [](double, std::span<const double> q) { return std::max(0.0, 1.0 - q[0]); };
+    events[0].stop_if = [](double, std::span<const double>) { return false; };
+    events[1].g = [](double, std::span<const double> q) { return q[0] - 2.0; };
+    std::array<double, 1> y{0.0};
+    const auto out = solver.integrate(0.0, y, 10.0, events);
+    REQUIRE(out.status == CvodeSolver::Outcome::Status::event);
+    CHECK(out.event == 1);
+    CHECK(close(out.t, 2.0, 1e-9));
+    CHECK(close(y[0], 2.0, 1e-9));
+  }
+
   TEST_CASE("the observer sees t0, every output interval and the end") {
     CvodeSolver solver(
         1, [](double, std::span<const double> y, std::span<double> dy) { dy[0] = y[0]; });
