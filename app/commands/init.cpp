@@ -213,7 +213,7 @@ receiving_belt:
   speed: 4.5 m/s              # V_b2, running forward (+x)
   elevation: -5.0 m           # its carrying surface relative to the pulley centre (below: -)
   loading_zone: [0.5 m, 4.5 m]  # where the spoon lip may be, forward of the pulley centre
-  lip_clearance: 100 mm       # spoon lip above the belt surface
+  lip_clearance: 100 mm       # spoon lip above the burden it lays on this belt
 # The head chute (chute design; docs/models.md §4): a hood catches the stream, a spoon turns it onto
 # the receiving belt; the search finds radii and angles that keep both self-cleaning.
 design:

@@ -217,6 +217,9 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
       Dimension::length, "m", DER);
   put("spoon_lip_y", "spoon lip height below the pulley centre", "y_lip", spoon(d.spoon.y_end),
       Dimension::length, "m", DER);
+  put("receiving_burden_depth",
+      "burden the stream lays on the receiving belt, mdot / (rho_b V_b2 b_s); the lip clears it",
+      "h_rb", d.receiving_burden_depth, Dimension::length, "mm", STD);
   if (d.fall.hit) {
     put("spoon_impact_x", "impact point on the spoon, x", "x_imp", d.fall.hit->at.x,
         Dimension::length, "m", STD);
@@ -233,8 +236,8 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
   put("exit_speed_along_belt", "exit speed along the receiving belt", "v_exit cos beta",
       lip(d.exit_speed_along_belt), Dimension::velocity, "m/s", PUBR);
   put("landing_normal_speed",
-      "landing speed normal to the receiving belt (with the lip-to-belt fall)", "v_n",
-      opt(d.landing_normal_speed), Dimension::velocity, "m/s", STD);
+      "landing speed normal to the receiving belt (with the fall from the lip to the burden)",
+      "v_n", opt(d.landing_normal_speed), Dimension::velocity, "m/s", STD);
   put("landing_speed_ratio", "along-belt speed over the belt speed", "r",
       opt(d.landing_speed_ratio), Dimension::fraction, "-", STD);
   put("receiving_belt_speed", "receiving belt speed", "V_b2", in.receiving.speed,

@@ -223,30 +223,41 @@ Candidate evaluate_plate(const HeadChuteInput& in, const Trajectory& upper,
 
 // The landing and lip margins of a candidate from its exit speed (closed form or CVODE), the lip
 // slope, the spoon radius and the lip's stream thickness.
-LipState lip_state(const HeadChuteInput& in, double v_exit, double beta, double R2, double h) {
+LipState lip_state(const HeadChuteInput& in, double v_exit, double beta, double h, double fall) {
   const WallStrength ws = wall_strength(in);
   LipState l;
   // Quasi-static sliding (§4.8 (d), §4.8b): the stream's weight only; the centrifugal term is a
   // moving stream's and goes with the momentum the criterion asks about.
-  (void)R2;
   l.p = stream_normal_stress(in.rho_s, h, beta, v_exit, std::numeric_limits<double>::infinity(),
                              in.g);
   l.required = required_slope(ws, l.p);
-  // The receiving belt is horizontal: v_n = v_exit sin(beta), grown by the fall of the lip
-  // clearance; the along-belt component is unchanged by the fall (ballistic).
+  // The receiving belt is horizontal: v_n = v_exit sin(beta), grown by the fall from the lip to
+  // the burden's top; the along-belt component is unchanged by the fall (ballistic).
   const double vn_lip = v_exit * std::sin(beta);
-  l.v_normal = std::sqrt(vn_lip * vn_lip + 2.0 * in.g * in.receiving.clearance);
+  l.v_normal = std::sqrt(vn_lip * vn_lip + 2.0 * in.g * std::max(0.0, fall));
   l.ratio = v_exit * std::cos(beta) / in.receiving.speed;
   return l;
 }
 
+double receiving_burden_depth(const HeadChuteInput& in, double b_s) {
+  if (!(in.load.mdot > 0.0 && b_s > 0.0))
+    return 0.0;
+  return in.load.mdot / (in.load.rho_bulk * in.receiving.speed * b_s);
+}
+
+// Below the burden's top the stream leaves the spoon into its own pile: it slows at the lip and
+// backs up (seen in the DEM, docs/models.md §4.8 "Lip height").
+double lip_target_y(const HeadChuteInput& in, double b_s) {
+  return in.receiving.surface_y + receiving_burden_depth(in, b_s) + in.receiving.clearance;
+}
+
 // Room for a spoon of radius R_2 and lip slope beta under a stream leaving the deflector at
-// `lip`: the height left above the lip's target height (lip clearance over the receiving belt)
-// when the spoon starts right at the deflector [m]; a spoon entry flatter than its lip turns
-// nothing, and the shortfall is then the missing turn [m of radius times angle].
-double spoon_room(const HeadChuteInput& in, const PathPoint& lip, double R2, double beta) {
+// `lip`: the height left above the lip's target height y_lip when the spoon starts right at the
+// deflector [m]; a spoon entry flatter than its lip turns nothing, and the shortfall is then the
+// missing turn [m of radius times angle].
+double spoon_room(const HeadChuteInput& in, const PathPoint& lip, double R2, double beta,
+                  double y_lip) {
   const double phi = in.limits.impingement;
-  const double y_lip = in.receiving.surface_y + in.receiving.clearance;
   const double cos_psi_c =
       (lip.u * std::cos(phi) - lip.w * std::sin(phi)) / std::sqrt(lip.u * lip.u + lip.w * lip.w);
   double room = lip.y - R2 * (std::cos(beta) - cos_psi_c) - y_lip;
@@ -271,14 +282,14 @@ Candidate evaluate_spoon(const HeadChuteInput& in, Candidate c, double R2, doubl
   const double xb = c.lip.x, yb = c.lip.y, ub = c.lip.u, wb = c.lip.w;
   // Free fall, then the spoon entry time t2 that puts the spoon lip at the target height. The
   // spoon's entry slope is the stream's less phi; cos(psi_f - phi) from the velocity, no atan2.
-  const double y_lip = in.receiving.surface_y + in.receiving.clearance;
+  const double y_lip = lip_target_y(in, b_stream);
   const double cos_phi = std::cos(phi), sin_phi = std::sin(phi), cos_beta = std::cos(beta);
   auto lip_gap = [&](double t) {
     const double u = ub, w = wb - g * t, speed = std::sqrt(u * u + w * w);
     const double cos_psi_c = (u * cos_phi - w * sin_phi) / speed; // psi_f = atan2(-w, u)
     return yb + wb * t - 0.5 * g * t * t - R2 * (cos_beta - cos_psi_c) - y_lip;
   };
-  c.margin[spoon_height] = spoon_room(in, c.lip, R2, beta);
+  c.margin[spoon_height] = spoon_room(in, c.lip, R2, beta, y_lip);
   if (*c.margin[spoon_height] < 0.0 || std::atan2(-wb, ub) - phi - beta <= 0.0)
     return c;
   // Time to fall to the lip height bounds the search.
@@ -354,7 +365,7 @@ Candidate evaluate_spoon(const HeadChuteInput& in, Candidate c, double R2, doubl
   c.v_exit = speed_factor * std::sqrt(concave_v2(c.v_spoon_in, th0, th1, mu, R2, g));
   // The lip: the stream's thickness across its width (the verification's b_w).
   const double h_lip = in.load.mdot / (in.rho_s * b_stream * c.v_exit);
-  const LipState ls = lip_state(in, c.v_exit, beta, R2, h_lip);
+  const LipState ls = lip_state(in, c.v_exit, beta, h_lip, in.receiving.clearance);
   c.lip_p = ls.p;
   c.lip_required = ls.required;
   c.v_normal = ls.v_normal;
@@ -631,7 +642,8 @@ LipState verified_lip(const HeadChuteInput& in, HeadChuteDesign& d) {
     d.max_pressure = std::max(d.max_pressure, st.p);
   if (d.impact_plate)
     d.max_pressure = std::max(d.max_pressure, d.impact_plate->pressure);
-  return lip_state(in, d.exit_speed, d.exit_angle, d.spoon.radius, d.exit_thickness);
+  const double fall = d.spoon.y_end - in.receiving.surface_y - d.receiving_burden_depth;
+  return lip_state(in, d.exit_speed, d.exit_angle, d.exit_thickness, fall);
 }
 
 // The lip's values in the design, where the stream reaches the lip.
@@ -687,6 +699,14 @@ void put_constraints(const HeadChuteInput& in, const Candidate& c, bool verified
         c.margin[free_fall], "m", free_fall);
   }
   put("room for the spoon above the receiving belt", c.margin[spoon_height], "m", spoon_height);
+  // Met by construction in the design (the lip is placed there); a chute judged under a larger
+  // flow or a slower belt can fail it.
+  put(fmt::format("spoon lip clears the burden it lays on the receiving belt (h_rb = {:.0f} mm)",
+                  d.receiving_burden_depth * 1e3),
+      d.spoon_built
+          ? std::optional<double>(d.spoon.y_end - in.receiving.surface_y - d.receiving_burden_depth)
+          : std::nullopt,
+      "m", std::nullopt);
   put("spoon lip over the receiving belt's loading zone", c.margin[zone], "m", zone);
   put("stream does not stall on the spoon (closed-form v^2 > 0)", c.margin[spoon_flow], "m^2/s^2",
       spoon_flow);
@@ -975,6 +995,7 @@ public:
     // only once it fills the chute.
     d.stream = stream_width(in.load, d.discharge.burden, in.chute_width, in.stream_width);
     b_stream_ = d.stream.b_s;
+    d.receiving_burden_depth = receiving_burden_depth(in, b_stream_);
   }
 
   // The grid: each deflector is evaluated once for every spoon tried after it. The best few

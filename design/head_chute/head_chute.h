@@ -28,7 +28,8 @@ struct ReceivingBelt {
   double surface_y = 0.0; ///< height of its carrying surface below the pulley centre (< 0) [m]
   double x_min = 0.0;     ///< the loading zone: the spoon lip must lie in [x_min, x_max] [m]
   double x_max = 0.0;
-  double clearance = 0.1; ///< spoon lip height above the belt surface [m]
+  /// The spoon lip's height above the top of the burden the stream lays on this belt [m].
+  double clearance = 0.1;
 };
 
 /// The ore on the chosen liner, as the chute sees it.
@@ -192,6 +193,8 @@ struct HeadChuteDesign {
   PulleyDischarge discharge;
   StreamTrajectories envelopes; ///< lower, centroid, upper, flown freely
   StreamWidth stream; ///< the stream's width on hood and spoon (thickness, pressure, side walls)
+  /// h_rb: depth of the burden the stream lays on the receiving belt at its speed [m].
+  double receiving_burden_depth = 0.0;
   ChuteArc hood, spoon;
   /// A straight back plate leading into the spoon along its entry tangent, so that a stream
   /// falling a little behind the predicted path still lands on the spoon [m, two points].

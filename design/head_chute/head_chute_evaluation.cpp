@@ -332,6 +332,8 @@ HeadChuteDesign evaluate_head_chute(const HeadChuteInput& in, const HeadChuteDes
       d.discharge.status == PulleyDischargeStatus::no_transport)
     return d;
   d.stream = stream_width(in.load, d.discharge.burden, in.chute_width, in.stream_width);
+  d.receiving_burden_depth = receiving_burden_depth(in, d.stream.b_s);
+  const double y_lip = lip_target_y(in, d.stream.b_s);
   const VerificationOptions options = judging_options(in.g);
   const TrajectoryOptions& topt = options.flight;
   const StreamCarried carried{d.discharge.mdot, in.rho_s, d.discharge.burden.b_w};
@@ -369,12 +371,12 @@ HeadChuteDesign evaluate_head_chute(const HeadChuteInput& in, const HeadChuteDes
   // direction there; a plate's stream leaves from the impact) and its lip over the loading zone.
   if (plate) {
     if (leaving)
-      c.margin[spoon_height] = spoon_room(in, c.lip, d.spoon.radius, d.spoon.psi_end);
+      c.margin[spoon_height] = spoon_room(in, c.lip, d.spoon.radius, d.spoon.psi_end, y_lip);
   } else {
     const double psi = d.hood.psi_end;
     c.margin[spoon_height] =
         spoon_room(in, {d.hood.x_end, d.hood.y_end, std::cos(psi), -std::sin(psi)}, d.spoon.radius,
-                   d.spoon.psi_end);
+                   d.spoon.psi_end, y_lip);
   }
   c.margin[zone] = std::min(d.spoon.x_end - in.receiving.x_min, in.receiving.x_max - d.spoon.x_end);
 

@@ -124,11 +124,21 @@ Candidate evaluate_plate(const HeadChuteInput& in, const Trajectory& upper,
                          const std::optional<PathPoint>& impact, const PathPoint& entry,
                          double psi_p);
 
-/// The lip's sliding and landing state from the exit speed, lip slope and thickness.
-LipState lip_state(const HeadChuteInput& in, double v_exit, double beta, double R2, double h);
+/// The lip's sliding and landing state from the exit speed, lip slope and thickness; `fall`: the
+/// lip's height above the top of the burden on the receiving belt [m].
+LipState lip_state(const HeadChuteInput& in, double v_exit, double beta, double h, double fall);
 
-/// Room for a spoon (R_2, beta) under the stream leaving the deflector at `lip` [m].
-double spoon_room(const HeadChuteInput& in, const PathPoint& lip, double R2, double beta);
+/// h_rb = mdot / (rho_b V_b2 b_s): the depth of the burden the stream lays on the receiving belt
+/// once it runs at the belt's speed, over the stream's width b_s (§4.8 "Lip height") [m].
+double receiving_burden_depth(const HeadChuteInput& in, double b_s);
+
+/// Where the spoon's lip goes: the lip clearance above the top of that burden [m].
+double lip_target_y(const HeadChuteInput& in, double b_s);
+
+/// Room for a spoon (R_2, beta) under the stream leaving the deflector at `lip`, above the lip's
+/// target height y_lip [m].
+double spoon_room(const HeadChuteInput& in, const PathPoint& lip, double R2, double beta,
+                  double y_lip);
 
 /// The verification's outputs, cleared.
 void clear_verification(HeadChuteDesign& d);

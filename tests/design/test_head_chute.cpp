@@ -3,6 +3,7 @@
 #include "core/errors.h"
 #include "design/adhesion/critical_angle.h"
 #include "design/head_chute/head_chute.h"
+#include "design/head_chute/head_chute_evaluation.h"
 #include "design/rock_box/rock_box_design.h"
 
 #include <doctest/doctest.h>
@@ -93,7 +94,8 @@ TEST_SUITE("design.head_chute") {
     CHECK(d.exit_angle >= 30 * deg - 1e-12); // critical angle + 2 deg margin
     CHECK(d.spoon.x_end >= 0.5);
     CHECK(d.spoon.x_end <= 4.5);
-    CHECK(d.spoon.y_end == doctest::Approx(-4.9).epsilon(1e-6));
+    // The lip the 0.1 m clearance above the 80.74 mm burden it lays on the belt (by hand below).
+    CHECK(d.spoon.y_end == doctest::Approx(-5.0 + 0.080743 + 0.1).epsilon(1e-6));
     // The stream delivered along the belt within 30 % of belt speed.
     CHECK(std::abs(d.exit_speed_along_belt - 4.5) / 4.5 < 0.3);
     CHECK(d.exit_thickness > 0.0);
@@ -656,7 +658,49 @@ TEST_SUITE("design.head_chute.constraints") {
     CHECK(*ff->margin == doctest::Approx(0.1 - 0.5 * 9.81 * t * t).epsilon(2e-3));
   }
 
-  TEST_CASE("landing on the receiving belt: v_n with the lip-to-belt fall and the speed ratio") {
+  TEST_CASE("the spoon lip clears the burden it lays on the receiving belt, by the clearance") {
+    // By hand: b_s = the flattened burden, 1.39 m (under the 1.6 m chute); h_rb = mdot / (rho_b
+    // V_b2 b_s) = 1111.1 / (2200 x 4.5 x 1.39) = 0.080743 m; the lip goes the 0.1 m clearance above
+    // its top: y_lip = -5 + 0.080743 + 0.1 = -4.819257 m.
+    HeadChuteInput in = typical();
+    const HeadChuteDesign d = design_head_chute(in);
+    REQUIRE(d.status == HeadChuteDesign::Status::designed);
+    CHECK(d.stream.b_s == doctest::Approx(1.39));
+    CHECK(d.receiving_burden_depth == doctest::Approx(0.080743).epsilon(1e-5));
+    CHECK(d.spoon.y_end == doctest::Approx(-4.819257).epsilon(1e-6));
+    const auto clears = find(d, "spoon lip clears the burden");
+    REQUIRE(clears);
+    REQUIRE(clears->margin);
+    CHECK(*clears->margin == doctest::Approx(0.1).epsilon(1e-6));
+    // Sweep: the burden grows as the flow over the belt speed, and the lip rises with it exactly.
+    double previous = -1.0;
+    for (const double scale : {0.7, 1.0, 1.3}) {
+      CAPTURE(scale);
+      HeadChuteInput k = typical();
+      k.load.mdot *= scale;
+      const HeadChuteDesign ds = design_head_chute(k);
+      REQUIRE(ds.spoon_built);
+      const double h_rb = k.load.mdot / (2200.0 * 4.5 * ds.stream.b_s);
+      CHECK(ds.receiving_burden_depth == doctest::Approx(h_rb).epsilon(1e-12));
+      CHECK(ds.spoon.y_end - (-5.0) == doctest::Approx(h_rb + 0.1).epsilon(1e-6));
+      CHECK(ds.receiving_burden_depth > previous);
+      previous = ds.receiving_burden_depth;
+    }
+    // The chute as built, judged under 2.5 times the flow: h_rb = 2.5 x 0.080743 = 0.201857 m,
+    // above the built lip's 0.180743 m: the lip is buried by 21.1 mm and the constraint says so.
+    HeadChuteInput more = typical();
+    more.load.mdot *= 2.5;
+    const HeadChuteDesign judged = evaluate_head_chute(more, d);
+    CHECK(judged.receiving_burden_depth == doctest::Approx(0.201857).epsilon(1e-5));
+    const auto buried = find(judged, "spoon lip clears the burden");
+    REQUIRE(buried);
+    REQUIRE(buried->margin);
+    CHECK(*buried->margin == doctest::Approx(0.180743 - 0.201857).epsilon(1e-4));
+    CHECK_FALSE(buried->satisfied());
+    CHECK(judged.status == HeadChuteDesign::Status::constrained);
+  }
+
+  TEST_CASE("landing on the receiving belt: v_n with the fall to the burden and the speed ratio") {
     HeadChuteInput in = typical();
     const HeadChuteDesign d = design_head_chute(in);
     REQUIRE(d.status == HeadChuteDesign::Status::designed);

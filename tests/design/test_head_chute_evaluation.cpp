@@ -286,7 +286,11 @@ TEST_SUITE("design.head_chute.evaluation") {
       CAPTURE(plate);
       const HeadChuteInput in = plate ? typical_plate() : typical_with_adhesion();
       const HeadChuteDesign design = design_head_chute(in);
-      int designed = 0, missed = 0;
+      // The handled end: the design's own input. The design sits on active limits (the hood's
+      // free fall, the along-belt speed ratio at 1.1), so the sweep's points, all some way off
+      // it, fail one of them or another.
+      int missed = 0;
+      CHECK(evaluate_head_chute(in, design).status == HeadChuteDesign::Status::designed);
       for (int k = 0; k < 300; ++k) {
         const auto u = [k](double a) { return std::fmod(0.5 + a * k, 1.0); };
         HeadChuteInput s = in;
@@ -300,12 +304,10 @@ TEST_SUITE("design.head_chute.evaluation") {
         HeadChuteDesign d;
         REQUIRE_NOTHROW(d = evaluate_head_chute(s, design));
         REQUIRE(all_finite(d));
-        designed += d.status == HeadChuteDesign::Status::designed;
         missed +=
             !d.constraints.empty() && d.constraints.front().name.rfind("stream meets", 0) == 0;
       }
-      // The sweep reaches both ends: some inputs the chute still handles, some it misses.
-      CHECK(designed > 0);
+      // The sweep reaches the other end: some inputs it misses.
       CHECK(missed > 0);
     }
   }
