@@ -48,7 +48,8 @@ StreamSample measure_stream(const StreamStation& st, const dem::ParticleStore& p
     const double v_along = vx * st.tx + vy * st.ty;
     if (!(v_along > 0.0) || dem::norm(v) < st.rest_speed)
       continue;
-    if (st.arriving_only && !(normal > 1.1 * R && vx * st.nx() + vy * st.ny() < 0.0))
+    if (st.arriving_only &&
+        !(normal > 1.1 * R + st.clear_height && vx * st.nx() + vy * st.ny() < 0.0))
       continue;
     const double m = p.mass[i];
     ++s.count;

@@ -37,6 +37,9 @@ struct StreamStation {
   /// edge: a falling sheet has no ore on top of it). For the receiving belt, where ore that has
   /// landed is soon dragged to the belt's speed, which says nothing of the stream's.
   bool arriving_only = false;
+  /// With arriving_only: also more than this above the surface, so that ore sinking into a
+  /// burden already on the belt (its top this high) is not read as arriving [m].
+  double clear_height = 0.0;
   /// Normal (towards the stream) = the tangent turned +90 deg: (-ty, tx).
   double nx() const { return -ty; }
   double ny() const { return tx; }

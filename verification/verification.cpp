@@ -441,12 +441,13 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   const double arc_turn = std::abs(d.spoon.psi_start - d.spoon.psi_end);
   lip.curved_length = d.spoon.radius * (arc_turn < 0.5 * pi ? std::sin(arc_turn) : 1.0);
   // The landing footprint on the receiving belt: from a diameter before the lip to a diameter
-  // past where the design's stream lands (the lip's exit state falling the lip's clearance, c):
-  // t = (sqrt(v_y^2 + 2 g c) - v_y) / g, x_land = x_lip + v_x t.
+  // past where the design's stream lands on the burden's top h_rb (the lip's exit state falling
+  // the lip's height c above it): t = (sqrt(v_y^2 + 2 g c) - v_y) / g, x_land = x_lip + v_x t.
   StreamStation& belt = s.belt_station;
   const double v_x = d.exit_speed * std::cos(d.exit_angle),
                v_y = d.exit_speed * std::sin(d.exit_angle);
-  const double clearance = std::max(0.0, d.spoon.y_end - in.receiving.surface_y);
+  const double clearance =
+      std::max(0.0, d.spoon.y_end - in.receiving.surface_y - d.receiving_burden_depth);
   const double x_land =
       d.spoon.x_end + v_x * (std::sqrt(v_y * v_y + 2.0 * in.g * clearance) - v_y) / in.g;
   const double d_max = 2.0 * R_max;
@@ -461,6 +462,7 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   // ore already on the belt takes the belt's speed within a few tenths of a metre, and ore
   // scattered off the hood lands all along the zone, so only the footprint's falling ore counts.
   belt.arriving_only = true;
+  belt.clear_height = d.receiving_burden_depth;
   // Stations in the free flight between the discharge and the hood.
   const double x0 = std::max(d.discharge.upper.launch.x, d.discharge.lower.launch.x) + 0.05;
   double x1 = d.deflector_entry().x - 0.1;

@@ -217,4 +217,11 @@ TEST_CASE("stream section: on the receiving belt only the ore landing is the str
   const verification::StreamSample all = verification::measure_stream(st, p);
   CHECK(all.count == 130);
   CHECK(all.mass_flow == doctest::Approx(m * (500.0 + 90.0 + 48.0) / 1.3).epsilon(1e-12));
+  // On a burden 0.1 m deep the falling ore counts only clear of its top: centres at 0.05 +
+  // 0.002 i m above the belt, more than 1.1 R + 0.1 = 0.111 m for i >= 31, so 69 of the 100.
+  st.arriving_only = true;
+  st.clear_height = 0.1;
+  const verification::StreamSample above = verification::measure_stream(st, p);
+  CHECK(above.count == 69);
+  CHECK(above.momentum_x == doctest::Approx(69 * m * 5.0).epsilon(1e-12));
 }
