@@ -479,11 +479,12 @@ double place_candidate(const HeadChuteInput& in, const Candidate& c, HeadChuteDe
   d.spoon.x_end = c.x_lip;
   d.spoon.y_end = d.spoon.centre_y - c.R2 * std::cos(c.beta);
   d.spoon_lead_in_end = {c.x2, c.y2};
-  // The back plate reaches at most half-way back up the fall from the deflector: a longer one
-  // would run into the stream still under the hood (or the plate) after a short fall. The
-  // verification lengthens it to catch the whole stream (catching_lead_in).
-  const double lead_in =
-      std::min(l.spoon_lead_in, 0.5 * std::hypot(c.x2 - c.lip.x, c.y2 - c.lip.y));
+  // The back plate reaches half-way back up the fall from the deflector (or the length asked
+  // for, at most that): a longer one would run into the stream still under the hood (or the
+  // plate). The falling stream spreads beyond its continuity thickness and its far part lands
+  // high up the lead-in (docs/models.md §4.8, "Lead-in").
+  const double longest = 0.5 * std::hypot(c.x2 - c.lip.x, c.y2 - c.lip.y);
+  const double lead_in = l.spoon_lead_in ? std::min(*l.spoon_lead_in, longest) : longest;
   d.spoon_lead_in_start = {c.x2 - lead_in * std::cos(c.psi_c), c.y2 + lead_in * std::sin(c.psi_c)};
   d.hood_extension_start =
       extension_start({c.entry.x, c.entry.y}, c.psi_a, *d.envelopes.upper, l.hood_extension);
@@ -494,55 +495,6 @@ double place_candidate(const HeadChuteInput& in, const Candidate& c, HeadChuteDe
   return lead_in;
 }
 } // namespace
-
-// How far up the lead-in's line from the spoon's start the stream's far face lands [m]: the
-// drag-free fall of the face a thickness h = mdot / (rho_s b_s v) from the deflector side
-// `leaving` (towards the side the deflector turns it to, far_face), crossing the line through the
-// spoon's start at its entry slope. 0 where it lands at or below the start, or never crosses.
-double far_face_landing(const HeadChuteInput& in, const HeadChuteDesign& d,
-                        const LaunchState& leaving) {
-  const double v = std::hypot(leaving.u, leaving.w);
-  if (!(v > 0.0))
-    return 0.0;
-  const PathPoint face = far_face({leaving.x, leaving.y, leaving.u, leaving.w},
-                                  in.load.mdot / (in.rho_s * d.stream.b_s * v));
-  const Point2 p2 = d.spoon_lead_in_end;
-  const double ex = -std::cos(d.spoon.psi_start), ey = std::sin(d.spoon.psi_start); // up it
-  const double nx = -ey, ny = ex;
-  // n . (X(t) - P2) = c0 + c1 t + c2 t^2 with X(t) the face's parabola.
-  const double c0 = nx * (face.x - p2.x) + ny * (face.y - p2.y);
-  const double c1 = nx * face.u + ny * face.w;
-  const double c2 = -0.5 * in.g * ny;
-  double t = -1.0;
-  if (std::abs(c2) < 1e-12) {
-    if (c1 != 0.0)
-      t = -c0 / c1;
-  } else if (const double disc = c1 * c1 - 4.0 * c2 * c0; disc >= 0.0) {
-    const double r = std::sqrt(disc);
-    const double t1 = (-c1 - r) / (2.0 * c2), t2 = (-c1 + r) / (2.0 * c2);
-    const double lo = std::min(t1, t2), hi = std::max(t1, t2);
-    t = lo > 0.0 ? lo : hi;
-  }
-  if (!(t > 0.0))
-    return 0.0;
-  const double x = face.x + face.u * t, y = face.y + face.w * t - 0.5 * in.g * t * t;
-  return std::max(0.0, ex * (x - p2.x) + ey * (y - p2.y));
-}
-
-// The lead-in that catches the whole stream (docs/models.md §4.8, "Lead-in"): the spoon is placed
-// where the stream's deflector-side face lands, so its far face lands further up the lead-in's
-// line; the lead-in reaches 10 % past that, at least `lead_in`, at most half the fall from the
-// deflector's lip `lip`. Sets the lead-in's start and returns its length [m].
-double catching_lead_in(const HeadChuteInput& in, HeadChuteDesign& d, const LaunchState& leaving,
-                        const Point2& lip, double lead_in) {
-  const Point2 p2 = d.spoon_lead_in_end;
-  const double longest = 0.5 * std::hypot(p2.x - lip.x, p2.y - lip.y);
-  const double length =
-      std::max(lead_in, std::min(1.1 * far_face_landing(in, d, leaving), longest));
-  const double psi = d.spoon.psi_start;
-  d.spoon_lead_in_start = {p2.x - length * std::cos(psi), p2.y + length * std::sin(psi)};
-  return length;
-}
 
 VerificationOptions verification_options(double g) {
   VerificationOptions o;
@@ -934,8 +886,9 @@ void validate(const HeadChuteInput& in) {
   require(l.spoon_exit_max > 0.0 && l.spoon_exit_max < 90 * deg, "design.spoon_exit_max",
           degrees(l.spoon_exit_max), "0 deg < angle < 90 deg");
   require(l.grid >= 2 && l.grid <= 15, "design.search_grid", fmt::format("{}", l.grid), "2 ... 15");
-  require(l.spoon_lead_in >= 0.0 && l.spoon_lead_in <= 3.0, "design.spoon_lead_in",
-          metres(l.spoon_lead_in), "0 ... 3 m");
+  if (l.spoon_lead_in)
+    require(*l.spoon_lead_in >= 0.05 && *l.spoon_lead_in <= 3.0, "design.spoon_lead_in",
+            metres(*l.spoon_lead_in), "0.05 ... 3 m");
   require(l.hood_extension >= 0.0 && l.hood_extension <= 3.0, "design.hood_extension",
           metres(l.hood_extension), "0 ... 3 m");
   if (const auto& p = in.impact_plate) {
@@ -1237,8 +1190,7 @@ private:
       if (verified_)
         leaving = d.hood_flow.launch();
     }
-    const double caught = catching_lead_in(in_, d, leaving, {c.lip.x, c.lip.y}, lead_in);
-    verified_ = verified_ && verify_fall_and_spoon(in_, d, leaving, caught, verification_);
+    verified_ = verified_ && verify_fall_and_spoon(in_, d, leaving, lead_in, verification_);
     LipState lip;
     if (verified_) {
       lip = verified_lip(in_, d);

@@ -69,7 +69,9 @@ struct HeadChuteLimits {
   /// constraint (c); project default, unpublished, docs/models.md §4.8).
   double speed_ratio_min = 0.9, speed_ratio_max = 1.1;
   int grid = 5;               ///< grid points per free parameter in the search
-  double spoon_lead_in = 0.5; ///< length of the spoon's straight back plate [m]
+  /// Length of the spoon's straight back plate [m]; empty: half the fall from the deflector's lip
+  /// to the spoon, the longest that stays clear of the stream under the deflector.
+  std::optional<double> spoon_lead_in;
   /// Length of the straight plate continuing the hood upstream along its entry tangent [m]: a
   /// real stream is coarser and more spread than the burden envelope the hood is fitted to, and
   /// without it the top of the stream flies over the hood's upstream edge (seen in the DEM).

@@ -27,16 +27,6 @@ struct PathPoint {
   double slope() const { return std::atan2(-w, u); } // below horizontal
 };
 
-// The stream's far face where it leaves the deflector: the free surface a thickness h from the
-// deflector side `at`, across the velocity (u, w) towards the side the deflector turns it to,
-// (w, -u) / |v| (the hood's centre; below a plate), with the same velocity [DER].
-inline PathPoint far_face(const PathPoint& at, double h) {
-  const double v = at.speed();
-  if (!(v > 0.0 && h > 0.0))
-    return at;
-  return {at.x + h * at.w / v, at.y - h * at.u / v, at.u, at.w};
-}
-
 // The ore's wall strengths as the lip's sliding check sees them: the build-up strengths of the
 // design sample when present (tau_wa0, k_wa, phi_w), else the liner's pooled tau_wa and mu_w.
 struct WallStrength {

@@ -105,14 +105,9 @@ TEST_SUITE("design.head_chute") {
     CHECK(d.exit_speed <= std::sqrt(4.5 * 4.5 + 2 * 9.81 * drop));
   }
 
-  TEST_CASE("the spoon's lead-in catches the whole stream where the fall leaves room for it") {
-    // The spoon is placed where the hood-side face of the falling stream lands; its far face,
-    // h = mdot / (rho_s b_s v) away (v the verified speed off the hood), lands further up the
-    // lead-in's line, s above the spoon's start. The lead-in reaches 1.1 s (at least the 0.5 m
-    // default), unless half the fall from the hood lip is shorter (docs/models.md §4.8,
-    // "Lead-in"). The typical transfer falls 0.48 m from its hood, so its lead-in is half of
-    // that and the far face passes behind its top onto the back plate; hoods that end flatter
-    // (hood_exit_max 75 to 45 deg) fall further and catch the whole stream.
+  TEST_CASE("the spoon's lead-in runs half-way up the fall from the hood, or as asked") {
+    // The lead-in reaches half the fall from the hood lip to the spoon's start along the spoon's
+    // entry tangent (docs/models.md §4.8, "Lead-in"), or the length asked for, at most that.
     for (const double hood_exit_max : {90.0, 75.0, 65.0, 55.0, 45.0}) {
       CAPTURE(hood_exit_max);
       HeadChuteInput in = typical();
@@ -120,48 +115,23 @@ TEST_SUITE("design.head_chute") {
       in.limits.hood_exit_min = std::min(in.limits.hood_exit_min, in.limits.hood_exit_max);
       const HeadChuteDesign d = design_head_chute(in);
       REQUIRE(d.spoon_built);
-      REQUIRE(d.hood_exit_speed > 0.0);
-      // The verified hood exit: the CVODE flow's end (speed and the lip's slope).
-      const double v = d.hood_exit_speed, psi = d.hood.psi_end;
-      const double h = in.load.mdot / (in.rho_s * d.stream.b_s * v);
-      const double u = v * std::cos(psi), w = -v * std::sin(psi);
-      const double x0 = d.hood.x_end - h * std::sin(psi), y0 = d.hood.y_end - h * std::cos(psi);
       const Point2 a = d.spoon_lead_in_start, b = d.spoon_lead_in_end;
       const double length = std::hypot(b.x - a.x, b.y - a.y);
-      const double ex = (a.x - b.x) / length, ey = (a.y - b.y) / length; // up the lead-in
-      const auto side = [&](double x, double y) { return ex * (y - b.y) - ey * (x - b.x); };
-      const auto up = [&](double x, double y) { return ex * (x - b.x) + ey * (y - b.y); };
-      // The far face's drag-free fall, stepped: where it first crosses the lead-in's line, s up
-      // it from the spoon's start.
-      std::optional<double> s_far;
-      double prev = side(x0, y0);
-      for (double t = 1e-5; t < 2.0 && !s_far; t += 1e-5) {
-        const double x = x0 + u * t, y = y0 + w * t - 0.5 * in.g * t * t;
-        const double now = side(x, y);
-        if ((now > 0.0) != (prev > 0.0))
-          s_far = std::max(0.0, up(x, y));
-        prev = now;
-      }
       const double half_fall = 0.5 * std::hypot(b.x - d.hood.x_end, b.y - d.hood.y_end);
-      if (!s_far) {
-        // It never crosses the line: it stays on the side it started, the back plate's here
-        // (the short fall of the typical hood), and the lead-in is the default, capped.
-        CHECK((side(x0, y0) > 0.0) != (side(d.spoon.centre_x, d.spoon.centre_y) > 0.0));
-        CHECK(length == doctest::Approx(std::min(0.5, half_fall)).epsilon(1e-3));
-        continue;
+      CHECK(length == doctest::Approx(half_fall).epsilon(1e-9));
+      CHECK(std::atan2(a.y - b.y, b.x - a.x) == doctest::Approx(d.spoon.psi_start).epsilon(1e-9));
+      CHECK(b.x == doctest::Approx(d.spoon.x_start).epsilon(1e-12));
+      CHECK(b.y == doctest::Approx(d.spoon.y_start).epsilon(1e-12));
+      for (const double asked : {0.05, 0.3, 10.0}) {
+        CAPTURE(asked);
+        in.limits.spoon_lead_in = std::min(asked, 3.0);
+        const HeadChuteDesign k = design_head_chute(in);
+        REQUIRE(k.spoon_built);
+        const Point2 p = k.spoon_lead_in_start, q = k.spoon_lead_in_end;
+        const double fall = 0.5 * std::hypot(q.x - k.hood.x_end, q.y - k.hood.y_end);
+        CHECK(std::hypot(q.x - p.x, q.y - p.y) ==
+              doctest::Approx(std::min(std::min(asked, 3.0), fall)).epsilon(1e-9));
       }
-      CAPTURE(h);
-      CAPTURE(*s_far);
-      CAPTURE(length);
-      CAPTURE(half_fall);
-      CHECK(length ==
-            doctest::Approx(std::max(std::min(0.5, half_fall), std::min(1.1 * *s_far, half_fall)))
-                .epsilon(1e-3));
-      // Whole stream caught: the far face lands below the top, or the lead-in is capped.
-      if (1.1 * *s_far <= half_fall)
-        CHECK(*s_far <= length);
-      else
-        CHECK(length == doctest::Approx(half_fall).epsilon(1e-3));
     }
   }
 
