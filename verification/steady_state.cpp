@@ -34,6 +34,11 @@ SteadyWindow detect_steady(const std::vector<double>& t, const std::vector<doubl
   // the batches: MSER's known end effect (a few last batch means close together by chance give
   // a small statistic) would otherwise truncate a steady series late.
   const std::size_t d_max = k / 2;
+  // Sums of deviations from the newest batch mean (MSER is shift-free): summing raw values would
+  // leave round-off of the mean's size in a constant series' spread and rank its windows by it.
+  const double ref = means[k - 1];
+  for (double& m : means)
+    m -= ref;
   double sum = 0.0, sum_sq = 0.0;
   double best = std::numeric_limits<double>::infinity();
   std::size_t best_d = 0;
@@ -64,7 +69,7 @@ SteadyWindow detect_steady(const std::vector<double>& t, const std::vector<doubl
     else if (j >= left - half)
       second_half += m;
   }
-  w.mean = all / static_cast<double>(left);
+  w.mean = all / static_cast<double>(left) + ref;
   first_half /= static_cast<double>(half);
   second_half /= static_cast<double>(half);
   const double magnitude = std::max({std::abs(w.mean), c.scale, 1e-300});

@@ -68,7 +68,7 @@ struct HeadChuteLimits {
   /// Band of r = v_exit cos(beta_exit) / V_b2, the along-belt speed over the belt speed (§4.8
   /// constraint (c); project default, unpublished, docs/models.md §4.8).
   double speed_ratio_min = 0.9, speed_ratio_max = 1.1;
-  int grid = 5;               ///< grid points per free parameter in the search
+  int grid = 5; ///< grid points per free parameter in the search
   /// Length of the spoon's straight back plate [m]; empty: half the fall from the deflector's lip
   /// to the spoon, the longest that stays clear of the stream under the deflector.
   std::optional<double> spoon_lead_in;

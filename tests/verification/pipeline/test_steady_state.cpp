@@ -79,3 +79,18 @@ TEST_CASE("steady state: a plateau from the start is steady from the start, too 
       0.5, 0.0, [](double) { return 500.0; }, t, y); // 26 samples: 5 batches < 8
   CHECK_FALSE(detect_steady(t, y).reached);
 }
+
+TEST_CASE("steady state: a constant series is steady, whatever its last digit does") {
+  // 75 samples of 4.949332710806135, the first one ulp higher (a probe's two frames): the batch
+  // means' spread is round-off, and summing raw values ranked the windows by it (MSER ended at
+  // its limit, "not steady"). From deviations it is exactly 0 once the first batch is left out.
+  std::vector<double> t, y;
+  series(
+      1.48, 0.0, [](double) { return 4.949332710806135; }, t, y);
+  y.front() = std::nextafter(y.front(), 10.0);
+  const SteadyWindow w = detect_steady(t, y);
+  CHECK(w.reached);
+  CHECK(w.onset <= 0.1 + 1e-12); // the first batch of 5 samples at most
+  CHECK(w.mean == doctest::Approx(4.949332710806135).epsilon(1e-15));
+  CHECK(w.drift == 0.0);
+}
