@@ -22,10 +22,16 @@ ores:
 - {include: ../library/ores/lcid.yaml}
 liners: {include: ../library/liners.yaml}
 # The values the calibration starts from and does not vary (example 05's hand-set block).
+# The DEM particle density is the ore's solid density, not a tuning knob: LCID's
+# particle_density of 4.00 t/m^3 in ../library/ores/lcid.yaml (the case's own value,
+# illustrative like the rest of its data). It is a physical one: channel iron ore is mostly
+# goethite (4.28 t/m^3 measured, Handbook of Mineralogy) with hematite (5.26) and kaolinite clay
+# (about 2.6) and pores in its grains, so a clay-bearing LCID lies below goethite. With it the
+# sample's 2.19 t/m^3 is a solid fraction of 2190/4000 = 0.55 (docs/calibration.md §8).
 dem:
   contact: {normal: hertz, cohesion: sjkr, rolling: epsd2}
   species:
-  - {name: LCID, youngs_modulus: 100 MPa, poisson_ratio: 0.3 -, density: 3500 kg/m^3}
+  - {name: LCID, youngs_modulus: 100 MPa, poisson_ratio: 0.3 -, density: 4000 kg/m^3}
   - {name: ceramic, wall: true, youngs_modulus: 1000 MPa, poisson_ratio: 0.25 -}
   - {name: belt_rubber, wall: true, youngs_modulus: 100 MPa, poisson_ratio: 0.45 -}
   interactions:
