@@ -55,7 +55,7 @@ calibration:
   bulk:
     vary: {cohesion_energy_density: [0 kJ/m^3, 6000 kJ/m^3]}
     consolidation: 2 kPa
-    replicates: 2
+    replicates: 4
   # Then the draw-down stage (§4a, §7) against an illustrative lab draw-down test of the same
   # sample. Slot B = 200 mm: Jenike's plane-flow arching width H sigma_c / (rho_b g) with
   # sigma_c = 2.2 kPa (the 2 kPa level's, chute material) and H = 1.3 is 0.13 m, so a 200 mm slot

@@ -83,7 +83,7 @@ if(line STREQUAL "" OR written LESS 0.1 OR written GREATER 0.5
 endif()
 # The rig's W turned into C at the DEM's spheres: at μ_r,pp = 0.1 the rig's own test (§4a, 6 mm
 # spheres, μ_r 0.1) measured C = 0.80-0.88 at k = 1.5, within ±25 % of Beverloo's 1.03; the
-# same band here, at 10 mm spheres and ρ_p = 3500 kg/m³, checks the conversion (without the
+# same band here, at 10 mm spheres and ρ_p = 4000 kg/m³, checks the conversion (without the
 # annulus C would read (4.5/6)^1.5 = 0.65 times as much, without ρ_b 2000 times as much).
 file(STRINGS ${OUT}/run/calibration_runs_LCID_draw_down.csv low_point REGEX "^0\\.1,0,")
 string(REPLACE "," ";" low_point "${low_point}")
