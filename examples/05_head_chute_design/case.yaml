@@ -38,9 +38,9 @@ receiving_belt:
 # hood (R_1 about 2.6 m) presses the stream on hard enough to stay self-cleaning while running and
 # delivers at about 1.15 times the belt speed, so this case accepts up to 1.2.
 design: {ore: LCID, liner: ceramic, chute_width: 1.6 m, limits: {belt_speed_ratio: [0.9, 1.2]}}
-# DEM verification (chute verify): LCID's particle-wall values on ceramic and belt rubber come from
-# example 09's calibration against its wall yield loci at 12 % (chute calibrate; the file records
-# the targets and that not all were met). The particles are coarse-grained (80 mm for an ore of
+# DEM verification (chute verify): LCID's values come from example 09's calibration at 12 %
+# (chute calibrate: ore-ore from its shear cell, particle-wall on ceramic and belt rubber from its
+# wall yield loci; the file records the targets and that not all were met). The particles are coarse-grained (80 mm for an ore of
 # 2.5 mm d50, 10 mm in the calibration rigs) so that 4000 t/h is a few thousand spheres; verify
 # carries the calibrated values to 80 mm by the file's coarse-graining rule.
 dem:

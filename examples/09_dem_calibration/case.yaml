@@ -10,10 +10,10 @@
 # confirmation runs check the answer (docs/calibration.md §2a, §7-8; README.md beside this file).
 #
 # Run:  chute calibrate examples/09_dem_calibration/case.yaml -o out/09
-# (10-15 min on one core, estimated; an interrupted run continues where it stopped). The result,
-# out/09/calibrated_dem.yaml, is what examples/library/dem/lcid_calibrated.yaml (the materials
-# file example 05's verification includes) should hold; that file is still the one written before
-# the bulk and draw-down stages were added (README.md beside this file).
+# (8 min 55 s measured, 2 threads on a shared 2-core machine, 2026-12-24; an interrupted run
+# continues where it stopped). Its out/09/calibrated_dem.yaml is
+# examples/library/dem/lcid_calibrated.yaml, the materials file example 05's verification
+# includes (README.md beside this file: 3 of 12 targets met).
 
 case: {name: LCID calibrated on ceramic and belt rubber, description: DEM ore-ore values of LCID
     at 12 % from its Jenike and draw-down tests and particle-wall values from its wall yield loci
@@ -47,11 +47,14 @@ calibration:
   tolerances: {slip_angle: 1 deg}
   # The ore-ore stage first (docs/calibration.md §7): the shear cell against LCID 12 %'s lowest
   # Jenike level (pre-shear 2.01 kPa, four IYL points 0.40-1.63 kPa) and its bulk density
-  # (2.19 t/m^3, reported only: a monosized sphere pack cannot reach it). Only the CED varies:
+  # (2.19 t/m^3, a solid fraction of 0.55 at the ore's 4.00 t/m^3; reported only: the cohesive
+  # monosized pack reaches 0.30-0.36, docs/calibration.md §8). Only the CED varies:
   # at the case's mu_pp 0.6 and mu_r 0.3 the exploratory 3 x 3 run of §7 found the pre-shear angle
   # 23.5 deg at no cohesion and 39.8 deg at 3000 kJ/m^3 against the test's 43.1 deg, so the box
   # reaches twice that. Then the flow function: the cell at the calibrated values at all three
-  # levels (2, 5, 10 kPa) beside the test's sigma_c(sigma_1).
+  # levels (2, 5, 10 kPa) beside the test's sigma_c(sigma_1). Four packings per point: the
+  # 500-sphere cell scatters by 3-11 deg between packings at these CEDs, and two left the
+  # surfaces' prediction error at 6-14 deg (docs/calibration.md §8).
   bulk:
     vary: {cohesion_energy_density: [0 kJ/m^3, 6000 kJ/m^3]}
     consolidation: 2 kPa
