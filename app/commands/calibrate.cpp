@@ -502,6 +502,16 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
 
   Report report = calibration_report(bulk_result, draw_down_result, results, cal,
                                      ore->samples[sample].moisture_content);
+  // The DEM pack's bulk density is φ ρ_p: a sphere density other than the ore's solid density
+  // moves ρ_b by the same factor and hides the packing's error (docs/calibration.md §8).
+  const double sphere_density = c.dem->properties.species[particle].density;
+  if (ore->particle_density &&
+      std::abs(sphere_density - *ore->particle_density) > 0.01 * *ore->particle_density)
+    report.warnings.push_back(fmt::format(
+        "dem.species[{}].density = {:g} kg/m^3 is not the ore's particle_density of {:g} "
+        "kg/m^3: the DEM pack's bulk density is its solid fraction times the sphere density, so "
+        "the rigs' spheres should have the ore's solid density (docs/calibration.md §8)",
+        cal.species, sphere_density, *ore->particle_density));
   report.html_title = fmt::format("DEM calibration: {}", c.name);
   report.case_files = source.files();
   const std::string yaml =

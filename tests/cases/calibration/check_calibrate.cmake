@@ -1,7 +1,8 @@
 # chute calibrate end to end on a small calibration (one pair, the wall friction only, a 3-point
 # design and one confirmation: 4 runs of the wall shear test): exit 0 or 3 with the report, the plots,
 # the run cache and the materials file; a second run answers every point from the cache; the
-# materials file, included as example 05's dem.materials, is read by chute verify.
+# materials file, included as example 05's dem.materials, is read by chute verify; spheres not
+# at the ore's particle_density are warned of.
 file(READ ${BASE} base)
 get_filename_component(example_dir ${BASE} DIRECTORY)
 string(REPLACE "{include: ../" "{include: ${example_dir}/../" base "${base}")
@@ -63,6 +64,26 @@ file(STRINGS ${OUT}/run/calibrated_dem.yaml parallel_pair REGEX "between: \\[LCI
 file(STRINGS ${OUT}/serial/calibrated_dem.yaml serial_pair REGEX "between: \\[LCID, ceramic\\]")
 if(NOT rc4 EQUAL rc OR NOT parallel_pair STREQUAL serial_pair OR parallel_pair STREQUAL "")
   message(FATAL_ERROR "threads: 1 gives another answer (exit ${rc4}):\n${parallel_pair}\n${serial_pair}")
+endif()
+# The spheres' density against the ore's particle_density (docs/calibration.md §8): no warning
+# for example 09's 4000 kg/m^3 (lcid.yaml's 4.00 t/m^3); with 3500 kg/m^3 a warning naming both.
+file(READ ${OUT}/run/calibrate.txt report)
+if(report MATCHES "particle_density")
+  message(FATAL_ERROR "a density warning for the ore's own density:\n${report}")
+endif()
+string(REPLACE "density: 4000 kg/m^3}" "density: 3500 kg/m^3}" light_case "${small_case}")
+if(light_case STREQUAL small_case)
+  message(FATAL_ERROR "example 09's LCID species is not 4000 kg/m^3")
+endif()
+file(WRITE ${OUT}/light_calibration.yaml "${light_case}")
+file(REMOVE_RECURSE ${OUT}/light)
+execute_process(COMMAND ${CHUTE} calibrate ${OUT}/light_calibration.yaml -o ${OUT}/light
+                RESULT_VARIABLE rc5 OUTPUT_VARIABLE out5 ERROR_VARIABLE err5)
+file(READ ${OUT}/light/calibrate.txt light_report)
+set(expected "dem\\.species\\[LCID\\]\\.density = 3500 kg/m\\^3 is not the ore's ")
+string(APPEND expected "particle_density of 4000 kg/m\\^3")
+if(NOT (rc5 EQUAL 0 OR rc5 EQUAL 3) OR NOT light_report MATCHES "${expected}")
+  message(FATAL_ERROR "no density warning for 3500 kg/m^3 spheres (exit ${rc5}):\n${light_report}")
 endif()
 # Example 05 with the calibrated materials: chute verify reads them (the set-up only).
 file(READ ${EXAMPLE05} e05)
