@@ -10,10 +10,10 @@
 # confirmation runs check the answer (docs/calibration.md §2a, §7-8; README.md beside this file).
 #
 # Run:  chute calibrate examples/09_dem_calibration/case.yaml -o out/09
-# (10-15 min on one core, estimated; an interrupted run continues where it stopped). The result,
-# out/09/calibrated_dem.yaml, is what examples/library/dem/lcid_calibrated.yaml (the materials
-# file example 05's verification includes) should hold; that file is still the one written before
-# the bulk and draw-down stages were added (README.md beside this file).
+# (8 min 55 s measured, 2 threads on a shared 2-core machine, 2026-12-24; an interrupted run
+# continues where it stopped). Its out/09/calibrated_dem.yaml is
+# examples/library/dem/lcid_calibrated.yaml, the materials file example 05's verification
+# includes (README.md beside this file: 3 of 12 targets met).
 
 case: {name: LCID calibrated on ceramic and belt rubber, description: DEM ore-ore values of LCID
     at 12 % from its Jenike and draw-down tests and particle-wall values from its wall yield loci
@@ -22,10 +22,16 @@ ores:
 - {include: ../library/ores/lcid.yaml}
 liners: {include: ../library/liners.yaml}
 # The values the calibration starts from and does not vary (example 05's hand-set block).
+# The DEM particle density is the ore's solid density, not a tuning knob: LCID's
+# particle_density of 4.00 t/m^3 in ../library/ores/lcid.yaml (the case's own value,
+# illustrative like the rest of its data). It is a physical one: channel iron ore is mostly
+# goethite (4.28 t/m^3 measured, Handbook of Mineralogy) with hematite (5.26) and kaolinite clay
+# (about 2.6) and pores in its grains, so a clay-bearing LCID lies below goethite. With it the
+# sample's 2.19 t/m^3 is a solid fraction of 2190/4000 = 0.55 (docs/calibration.md §8).
 dem:
   contact: {normal: hertz, cohesion: sjkr, rolling: epsd2}
   species:
-  - {name: LCID, youngs_modulus: 100 MPa, poisson_ratio: 0.3 -, density: 3500 kg/m^3}
+  - {name: LCID, youngs_modulus: 100 MPa, poisson_ratio: 0.3 -, density: 4000 kg/m^3}
   - {name: ceramic, wall: true, youngs_modulus: 1000 MPa, poisson_ratio: 0.25 -}
   - {name: belt_rubber, wall: true, youngs_modulus: 100 MPa, poisson_ratio: 0.45 -}
   interactions:
@@ -41,15 +47,18 @@ calibration:
   tolerances: {slip_angle: 1 deg}
   # The ore-ore stage first (docs/calibration.md §7): the shear cell against LCID 12 %'s lowest
   # Jenike level (pre-shear 2.01 kPa, four IYL points 0.40-1.63 kPa) and its bulk density
-  # (2.19 t/m^3, reported only: a monosized sphere pack cannot reach it). Only the CED varies:
+  # (2.19 t/m^3, a solid fraction of 0.55 at the ore's 4.00 t/m^3; reported only: the cohesive
+  # monosized pack reaches 0.30-0.36, docs/calibration.md §8). Only the CED varies:
   # at the case's mu_pp 0.6 and mu_r 0.3 the exploratory 3 x 3 run of §7 found the pre-shear angle
   # 23.5 deg at no cohesion and 39.8 deg at 3000 kJ/m^3 against the test's 43.1 deg, so the box
   # reaches twice that. Then the flow function: the cell at the calibrated values at all three
-  # levels (2, 5, 10 kPa) beside the test's sigma_c(sigma_1).
+  # levels (2, 5, 10 kPa) beside the test's sigma_c(sigma_1). Four packings per point: the
+  # 500-sphere cell scatters by 3-11 deg between packings at these CEDs, and two left the
+  # surfaces' prediction error at 6-14 deg (docs/calibration.md §8).
   bulk:
     vary: {cohesion_energy_density: [0 kJ/m^3, 6000 kJ/m^3]}
     consolidation: 2 kPa
-    replicates: 2
+    replicates: 4
   # Then the draw-down stage (§4a, §7) against an illustrative lab draw-down test of the same
   # sample. Slot B = 200 mm: Jenike's plane-flow arching width H sigma_c / (rho_b g) with
   # sigma_c = 2.2 kPa (the 2 kPa level's, chute material) and H = 1.3 is 0.13 m, so a 200 mm slot
