@@ -38,13 +38,15 @@ receiving_belt:
 # hood (R_1 about 2.6 m) presses the stream on hard enough to stay self-cleaning while running and
 # delivers at about 1.15 times the belt speed, so this case accepts up to 1.2.
 design: {ore: LCID, liner: ceramic, chute_width: 1.6 m, limits: {belt_speed_ratio: [0.9, 1.2]}}
-# DEM verification (chute verify): LCID's values come from example 09's calibration at 12 %
-# (chute calibrate: ore-ore from its shear cell, particle-wall on ceramic and belt rubber from its
-# wall yield loci; the file records the targets and that not all were met). The particles are coarse-grained (80 mm for an ore of
-# 2.5 mm d50, 10 mm in the calibration rigs) so that 4000 t/h is a few thousand spheres; verify
-# carries the calibrated values to 80 mm by the file's coarse-graining rule.
+# DEM verification (chute verify): LCID's particle-wall values on ceramic and belt rubber come
+# from example 09's wall pairs at 12 % (chute calibrate; the ore-ore values are hand-set, and the
+# file records the targets and that not all were met). The full calibration's file does not drain
+# the slot the ore drains, so it does not verify this chute yet (docs/calibration.md §8). The
+# particles are coarse-grained (80 mm for an ore of 2.5 mm d50, 10 mm in the calibration rigs) so
+# that 4000 t/h is a few thousand spheres; verify carries the calibrated values to 80 mm by the
+# file's coarse-graining rule.
 dem:
-  materials: {include: ../library/dem/lcid_calibrated.yaml}
+  materials: {include: ../library/dem/lcid_wall_pairs.yaml}
   output: {vtk_interval: 50 ms}
 verify:
   species: LCID

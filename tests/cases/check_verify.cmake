@@ -1,6 +1,6 @@
 # Runs `chute verify CASE --quick --json -o OUT [EXTRA_ARGS]` and checks the report: exit 0, the
 # files, a verdict for each liner part, the free-flight envelope measured at its stations, and the
-# 95th percentile of the stream's pressure on the spoon within a factor 200 of the design's peak
+# 95th percentile of the stream's pressure on the spoon within a factor 5 of the design's peak
 # stream pressure.
 execute_process(COMMAND ${CHUTE} verify ${CASE} --quick --json -o ${OUT} ${EXTRA_ARGS}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -91,15 +91,13 @@ foreach(k RANGE ${last})
     # math() is integer-only: compare whole pascals.
     string(REGEX REPLACE "\\..*" "" p_mean_pa "${p_mean}")
     string(REGEX REPLACE "\\..*" "" p_design_pa "${p_design}")
-    # A factor 200 either way: a magnitude check (a unit slip is a factor 1000). In this 1.5 s
-    # smoke run only the stream's front reaches the spoon, and the percentiles count every
-    # triangle it touched. With example 09's calibration of 2026-12-24 (ore-ore CED 2.56 MJ/m^3,
-    # LCID on belt rubber 2.78 MJ/m^3) the ore sticks to the belt, 397 of the 1673 kg inserted
-    # are carried back past the pulley by 1.5 s, and the spoon's p95 is 0.18 kPa against the
-    # design's 13.8 kPa peak, a factor 76 (with the earlier, wall-pairs-only file: 1.4 kPa, a
-    # factor 10); the full run's agreement judges the rest.
-    math(EXPR low "${p_design_pa} / 200")
-    math(EXPR high "${p_design_pa} * 200")
+    # A factor 20 either way: a magnitude check (a unit slip is a factor 1000). In this 1.5 s
+    # smoke run the stream has reached the spoon for half a second, the stream's front first
+    # strikes the back plate above it, and the percentiles count every triangle it touched:
+    # 1.4 kPa against the design's 13.8 kPa peak (the full 4 s run: 9.0 kPa); the full run's
+    # agreement judges the rest.
+    math(EXPR low "${p_design_pa} / 20")
+    math(EXPR high "${p_design_pa} * 20")
     if(NOT (p_mean_pa GREATER low AND p_mean_pa LESS high))
       message(FATAL_ERROR "spoon p95 pressure ${p_mean} Pa against the design's ${p_design} Pa")
     endif()

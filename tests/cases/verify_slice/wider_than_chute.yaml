@@ -46,7 +46,7 @@ design: {ore: LCID, liner: ceramic, chute_width: 1.6 m, limits: {belt_speed_rati
 # 2.5 mm d50, 10 mm in the calibration rigs) so that 4000 t/h is a few thousand spheres; verify
 # carries the calibrated values to 80 mm by the file's coarse-graining rule.
 dem:
-  materials: {include: ../../../examples/library/dem/lcid_calibrated.yaml}
+  materials: {include: ../../../examples/library/dem/lcid_wall_pairs.yaml}
   output: {vtk_interval: 50 ms}
 verify:
   species: LCID
