@@ -460,6 +460,14 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
               xs(d.fall.stations), ys(d.fall.stations), plot_colour::stream, true);
   draw.line("receiving belt", {in.receiving.x_min - 0.5, in.receiving.x_max + 0.5},
             {y_floor, y_floor}, plot_colour::receiving_belt);
+  if (d.spoon_built && d.receiving_burden_depth > 0.0) {
+    // The burden the stream lays, from the lip on: the lip must clear its top (§4.8).
+    const double top = y_floor + d.receiving_burden_depth;
+    draw.line(fmt::format("burden top on the receiving belt (h_rb {:.0f} mm)",
+                          d.receiving_burden_depth * 1e3),
+              {d.spoon.x_end, in.receiving.x_max + 0.5}, {top, top}, plot_colour::receiving_belt,
+              true);
+  }
   if (const auto& ip = d.impact_plate)
     draw.note(ip->impact.x + 0.15, ip->impact.y,
               fmt::format("impact plate {:.1f} deg, impact {:.1f} deg", ip->slope / deg,
