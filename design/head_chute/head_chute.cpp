@@ -652,9 +652,9 @@ void put_constraints(const HeadChuteInput& in, const Candidate& c, bool verified
   }
   put("room for the spoon above the receiving belt", c.margin[spoon_height], "m", spoon_height);
   // Met by construction in the design (the lip is placed there); a chute judged under a larger
-  // flow or a slower belt can fail it.
-  put(fmt::format("spoon lip clears the burden it lays on the receiving belt (h_rb = {:.0f} mm)",
-                  d.receiving_burden_depth * 1e3),
+  // flow or a slower belt can fail it. The name stays the same whatever h_rb: the uncertainty
+  // study counts failures by name.
+  put("spoon lip clears the burden it lays on the receiving belt (h_rb)",
       d.spoon_built
           ? std::optional<double>(d.spoon.y_end - in.receiving.surface_y - d.receiving_burden_depth)
           : std::nullopt,
