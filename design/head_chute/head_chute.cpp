@@ -479,12 +479,14 @@ double place_candidate(const HeadChuteInput& in, const Candidate& c, HeadChuteDe
   d.spoon.x_end = c.x_lip;
   d.spoon.y_end = d.spoon.centre_y - c.R2 * std::cos(c.beta);
   d.spoon_lead_in_end = {c.x2, c.y2};
-  // The back plate reaches half-way back up the fall from the deflector (or the length asked
-  // for, at most that): a longer one would run into the stream still under the hood (or the
-  // plate). The falling stream spreads beyond its continuity thickness and its far part lands
-  // high up the lead-in (docs/models.md §4.8, "Lead-in").
+  // The back plate reaches half-way back up the fall from the hood (or the length asked for, at
+  // most that): a longer one would run into the stream still under the hood. The falling stream
+  // spreads beyond its continuity thickness and its far part lands high up the lead-in. Below
+  // an impact plate the stream scatters, and a lead-in reaching up into the scatter throws it
+  // out over the chute's front: there it is 0.5 m (docs/models.md §4.8, "Lead-in").
   const double longest = 0.5 * std::hypot(c.x2 - c.lip.x, c.y2 - c.lip.y);
-  const double lead_in = l.spoon_lead_in ? std::min(*l.spoon_lead_in, longest) : longest;
+  const double by_default = in.impact_plate ? std::min(plate_lead_in, longest) : longest;
+  const double lead_in = l.spoon_lead_in ? std::min(*l.spoon_lead_in, longest) : by_default;
   d.spoon_lead_in_start = {c.x2 - lead_in * std::cos(c.psi_c), c.y2 + lead_in * std::sin(c.psi_c)};
   d.hood_extension_start =
       extension_start({c.entry.x, c.entry.y}, c.psi_a, *d.envelopes.upper, l.hood_extension);

@@ -69,14 +69,19 @@ struct HeadChuteLimits {
   /// constraint (c); project default, unpublished, docs/models.md §4.8).
   double speed_ratio_min = 0.9, speed_ratio_max = 1.1;
   int grid = 5; ///< grid points per free parameter in the search
-  /// Length of the spoon's straight back plate [m]; empty: half the fall from the deflector's lip
-  /// to the spoon, the longest that stays clear of the stream under the deflector.
+  /// Length of the spoon's straight back plate [m]; empty: half the fall from the hood's lip to
+  /// the spoon, the longest that stays clear of the stream under the hood (below an impact plate
+  /// plate_lead_in); never more than that half.
   std::optional<double> spoon_lead_in;
   /// Length of the straight plate continuing the hood upstream along its entry tangent [m]: a
   /// real stream is coarser and more spread than the burden envelope the hood is fitted to, and
   /// without it the top of the stream flies over the hood's upstream edge (seen in the DEM).
   double hood_extension = 0.5;
 };
+
+/// The spoon's lead-in below an impact plate by default [m]: the stream scatters off the plate,
+/// and a longer lead-in reaches up into the scatter (docs/models.md §4.8, "Lead-in").
+constexpr double plate_lead_in = 0.5;
 
 /// The flat impact plate that replaces the hood (docs/models.md §4.8a): its free parameters' bounds
 /// and fixed choices; defaults are typical practice.

@@ -122,6 +122,17 @@ TEST_SUITE("design.head_chute") {
       CHECK(std::atan2(a.y - b.y, b.x - a.x) == doctest::Approx(d.spoon.psi_start).epsilon(1e-9));
       CHECK(b.x == doctest::Approx(d.spoon.x_start).epsilon(1e-12));
       CHECK(b.y == doctest::Approx(d.spoon.y_start).epsilon(1e-12));
+      // Below an impact plate the default is 0.5 m, capped the same way.
+      HeadChuteInput plate = in;
+      plate.impact_plate = ImpactPlateLimits{};
+      const HeadChuteDesign with_plate = design_head_chute(plate);
+      if (with_plate.spoon_built && with_plate.impact_plate) {
+        const Point2 s = with_plate.spoon_lead_in_start, e = with_plate.spoon_lead_in_end;
+        const Point2 from = with_plate.impact_plate->impact;
+        CHECK(std::hypot(e.x - s.x, e.y - s.y) ==
+              doctest::Approx(std::min(0.5, 0.5 * std::hypot(e.x - from.x, e.y - from.y)))
+                  .epsilon(1e-9));
+      }
       for (const double asked : {0.05, 0.3, 10.0}) {
         CAPTURE(asked);
         in.limits.spoon_lead_in = std::min(asked, 3.0);
