@@ -364,6 +364,32 @@ void Simulation::particles_changed() {
 void Simulation::set_gravity(const Vec3& g) {
   state_->setup.gravity = g;
 }
+void Simulation::set_interaction(std::uint32_t a, std::uint32_t b, const Interaction& interaction) {
+  RunState& s = *state_;
+  const std::size_t n = s.setup.properties.species_count();
+  if (a >= n || b >= n)
+    throw InputError(
+        "dem.interactions",
+        fmt::format("[{}, {}] names no species pair (expected indices below {})", a, b, n));
+  ContactProperties changed = s.setup.properties;
+  changed.interaction(a, b) = interaction;
+  changed.interaction(b, a) = interaction;
+  validate(changed, s.setup.model);
+  std::visit(
+      [&](auto& engine) {
+        using Law = typename std::decay_t<decltype(engine)>::LawType;
+        if (!(Law::contact_distance_factor(changed) == engine.contact_distance_factor))
+          throw InputError(
+              "dem.interactions",
+              fmt::format("[{}, {}]: the change moves the contact distance factor from {:g} to "
+                          "{:g} (expected the same: the contact lists' cut-off is fixed)",
+                          a, b, engine.contact_distance_factor,
+                          Law::contact_distance_factor(changed)));
+        engine.table = PairTable<Law>(changed);
+      },
+      s.engine);
+  s.setup.properties = std::move(changed);
+}
 const std::vector<std::string>& Simulation::warnings() const {
   return state_->warnings;
 }

@@ -84,6 +84,14 @@ public:
   void particles_changed();
   /// Changes gravity from now on (a tilted liner, a chute test rig).
   void set_gravity(const Vec3& g);
+  /// Changes the contact parameters of the species pair (a, b), and of (b, a), from the next
+  /// force pass on: a rig's stages (a bed prepared without cohesion, then sheared with it,
+  /// docs/calibration.md §2b). The new table is validated as the constructor validates it
+  /// (InputError naming the pair's key) and mixed again once, here, not in the pair loop. A
+  /// change of the contact distance factor (a liquid bridge's range) would change the lists'
+  /// cut-off and is refused (InputError keyed "dem.interactions"). Contacts keep their history.
+  /// Parallel runs: call it on every rank with the same arguments.
+  void set_interaction(std::uint32_t a, std::uint32_t b, const Interaction& interaction);
   /// Adds an owned particle of `species` with radius R at x (mass from the species' density) and
   /// returns its store index. Parallel runs: call it on every rank with the same arguments; the
   /// rank that owns x keeps it (rank 0 before the first step), the others return `npos`.

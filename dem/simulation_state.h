@@ -34,6 +34,7 @@ namespace simulation_detail {
 /// Everything that depends on the contact law's type: its mixed parameters and the two contact
 /// lists, whose history records hold Law::history_size doubles.
 template <class Law> struct Engine {
+  using LawType = Law;
   explicit Engine(const ContactProperties& properties)
       : table(properties), pairs(Law::history_size), walls(Law::history_size),
         contact_distance_factor(Law::contact_distance_factor(properties)) {}

@@ -466,6 +466,14 @@ ShearCellResult run_shear_cell(const ShearCellSetup& rig) {
     return m;
   };
 
+  // The cohesionless preparation: the pair's table mixed again without the CED (even at CED 0,
+  // so that the switch itself is what the bit-identity test covers), restored after consolidation.
+  const Interaction& cohesive_pair = rig.materials.particle_particle;
+  if (rig.cohesionless_preparation) {
+    Interaction cohesionless = cohesive_pair;
+    cohesionless.cohesion_energy_density = 0.0;
+    sim.set_interaction(particle_species, particle_species, cohesionless);
+  }
   // Fill: the bed falls onto the base; then gravity goes and the lid comes down on it.
   run_for(rig.fill_time, no_bins);
   sim.set_gravity({0.0, 0.0, 0.0});
@@ -493,6 +501,8 @@ ShearCellResult run_shear_cell(const ShearCellSetup& rig) {
   };
   r.consolidated_solid_fraction = layer_fraction();
   r.consolidated_bed_height = cell.lid_y - cell.base_y;
+  if (rig.cohesionless_preparation)
+    sim.set_interaction(particle_species, particle_species, cohesive_pair);
 
   const double omega = rig.shear_speed / mean_radius(rig);
   // A pre-shear: steady flow at σ_pre, the mean over the window's bins.

@@ -40,6 +40,13 @@ struct ShearCellSetup {
   double lid_mass_ratio = 1.0;    ///< lid mass over the bed's mass [-]
   double lid_damping_time = 0.05; ///< the lid's dashpot, M / c [s]
   double rayleigh_fraction = 0.2; ///< Δt as a fraction of the Rayleigh time [-]
+  /// Fill and consolidate the bed with the particle-particle cohesion energy density set to zero
+  /// (the glued layers are of the same species; the cylinders and backing plane never have
+  /// cohesion), then restore it before the first pre-shear: the bed is formed as a consolidated
+  /// sample is, not frozen open by bonds made in flight (docs/calibration.md §2b). Liquid
+  /// bridges (Easo) and EEPA's adhesion are not switched off. False: the bed is poured and
+  /// consolidated with the cohesion on.
+  bool cohesionless_preparation = false;
   std::uint64_t seed = 2026;
   /// InputError naming `key` + ".<field>" before any simulation runs.
   void validate(const std::string& key = "shear_cell") const;

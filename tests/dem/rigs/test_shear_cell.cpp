@@ -45,13 +45,16 @@ ShearCellSetup small_cell(double mu_pp, double ced) {
   return rig;
 }
 
-/// Each (μ_pp, CED) runs once for the whole file.
-const ShearCellResult& cell_run(double mu_pp, double ced) {
-  static std::map<std::pair<double, double>, ShearCellResult> runs;
-  const auto key = std::make_pair(mu_pp, ced);
+/// Each (μ_pp, CED, preparation) runs once for the whole file.
+const ShearCellResult& cell_run(double mu_pp, double ced, bool cohesionless_preparation = false) {
+  static std::map<std::tuple<double, double, bool>, ShearCellResult> runs;
+  const auto key = std::make_tuple(mu_pp, ced, cohesionless_preparation);
   auto it = runs.find(key);
-  if (it == runs.end())
-    it = runs.emplace(key, run_shear_cell(small_cell(mu_pp, ced))).first;
+  if (it == runs.end()) {
+    ShearCellSetup rig = small_cell(mu_pp, ced);
+    rig.cohesionless_preparation = cohesionless_preparation;
+    it = runs.emplace(key, run_shear_cell(rig)).first;
+  }
   return it->second;
 }
 
@@ -254,4 +257,47 @@ TEST_CASE("shear cell: half-size spheres at the same SJKR k give the same bulk r
   }
   // Both sizes flowed at the pre-shear stress asked for (the lid's load over the cell area).
   CHECK(fine_run.pre_shear.normal_stress == doctest::Approx(4000.0).epsilon(0.005));
+}
+
+TEST_CASE("shear cell: a bed prepared without cohesion packs denser than one rained with it" *
+          chute::testing::release_only()) {
+  const ShearCellResult& rained = cell_run(0.5, 6e5, false);
+  const ShearCellResult& prepared = cell_run(0.5, 6e5, true);
+  for (const ShearCellResult* r : {&rained, &prepared}) {
+    MESSAGE("pre-shear (" << r->pre_shear.normal_stress << ", " << r->pre_shear.shear_stress
+                          << ") Pa, φ " << r->solid_fraction);
+    for (const ShearCellPoint& p : r->shear_points)
+      MESSAGE("  (" << p.normal_stress << ", " << p.shear_stress << ") Pa");
+  }
+  MESSAGE("consolidated φ " << rained.consolidated_solid_fraction << " rained, "
+                            << prepared.consolidated_solid_fraction << " prepared");
+  // The prepared bed is consolidated exactly as the cohesionless bed of the same friction is
+  // (the same pour, the same table but for k = 0): its consolidated fraction is the μ_pp 0.5
+  // bed's, and the bonds the rained bed made in flight hold it open by more than the margin.
+  CHECK(prepared.consolidated_solid_fraction == cell_run(0.5, 0.0).consolidated_solid_fraction);
+  CHECK(prepared.consolidated_solid_fraction > rained.consolidated_solid_fraction + 0.05);
+  CHECK(prepared.solid_fraction > rained.solid_fraction + 0.03);
+}
+
+TEST_CASE("shear cell: without cohesion the two preparations are the same run, bit for bit" *
+          chute::testing::release_only()) {
+  // At CED 0 the preparation's table (k set to 0) is the table itself; mixing it again at the
+  // stage changes must change nothing, not even the round-off.
+  const ShearCellResult& a = cell_run(0.5, 0.0, false);
+  const ShearCellResult& b = cell_run(0.5, 0.0, true);
+  CHECK(a.consolidated_solid_fraction == b.consolidated_solid_fraction);
+  CHECK(a.solid_fraction == b.solid_fraction);
+  CHECK(a.core_solid_fraction == b.core_solid_fraction);
+  CHECK(a.steps == b.steps);
+  REQUIRE(a.pre_shears.size() == b.pre_shears.size());
+  for (std::size_t k = 0; k < a.pre_shears.size(); ++k) {
+    CHECK(a.pre_shears[k].normal_stress == b.pre_shears[k].normal_stress);
+    CHECK(a.pre_shears[k].shear_stress == b.pre_shears[k].shear_stress);
+  }
+  REQUIRE(a.shear_points.size() == b.shear_points.size());
+  for (std::size_t k = 0; k < a.shear_points.size(); ++k) {
+    CHECK(a.shear_points[k].normal_stress == b.shear_points[k].normal_stress);
+    CHECK(a.shear_points[k].shear_stress == b.shear_points[k].shear_stress);
+    CHECK(a.shear_traces[k].lid_height == b.shear_traces[k].lid_height);
+  }
 }
