@@ -108,8 +108,8 @@ double bounded(const YamlNode& node, Dimension dim, double lo, double hi, double
 }
 
 CalibrationBulk bulk(const YamlNode& node, const std::string& species) {
-  node.allow_only(
-      {"vary", "consolidation", "particles", "replicates", "tolerances", "bulk_density"});
+  node.allow_only({"vary", "consolidation", "particles", "replicates", "tolerances", "bulk_density",
+                   "preparation"});
   CalibrationBulk b;
   b.key = node.path();
   read_vary(node.required("vary"), species, species, "bulk", "particle-particle", b.fields,
@@ -132,6 +132,8 @@ CalibrationBulk bulk(const YamlNode& node, const std::string& species) {
   }
   if (const auto d = node.optional("bulk_density"))
     b.fit_bulk_density = d->choice({"report", "fit"}) == "fit";
+  if (const auto p = node.optional("preparation"))
+    b.cohesionless_preparation = p->choice({"cohesionless", "cohesive"}) == "cohesionless";
   return b;
 }
 

@@ -38,7 +38,8 @@ struct CalibrationBulk {
   double angle_tolerance = 2.0 * std::numbers::pi / 180.0; ///< [rad]
   double density_tolerance = 0.05;                         ///< relative
   bool fit_bulk_density = false;                           ///< else reported only
-  std::string key;                                         ///< calibration.bulk
+  bool cohesionless_preparation = false; ///< `preparation`: the cell's bed formed without cohesion
+  std::string key;                       ///< calibration.bulk
 };
 
 /// The ore's draw-down / slot-discharge stage (`calibration.draw_down`): the ore-ore interaction

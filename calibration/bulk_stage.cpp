@@ -25,6 +25,7 @@ dem::rigs::ShearCellSetup stage_shear_cell(const BulkStage& stage) {
   rig.materials = stage.materials;
   rig.particle_radius = stage.particle_radius;
   rig.particle_count = stage.particle_count;
+  rig.cohesionless_preparation = stage.cohesionless_preparation;
   // The rig's defaults (30 and 60 mm for R = 5 mm) in sphere radii: the cell keeps its shape in
   // diameters at any sphere size, so the packing's wall layers take the same share of it.
   rig.inner_radius = 6.0 * stage.particle_radius;

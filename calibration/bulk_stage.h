@@ -37,8 +37,10 @@ struct BulkStage {
   std::string name;                   ///< prefixes the targets' names ("LCID 12 %")
   double particle_radius = 0.005;     ///< the cell's spheres [m]
   std::uint64_t particle_count = 500; ///< free spheres in the bed
-  double angle_tolerance = 2.0;       ///< on each angle target [deg]
-  double density_tolerance = 0.05;    ///< relative, on ρ_b [-]
+  /// The cell's bed filled and consolidated without cohesion (ShearCellSetup's field).
+  bool cohesionless_preparation = false;
+  double angle_tolerance = 2.0;    ///< on each angle target [deg]
+  double density_tolerance = 0.05; ///< relative, on ρ_b [-]
   /// Packings (seeds) per design point: the surfaces are fitted through every packing, which is
   /// the least-squares fit through their means, and their scatter is reported (1 to 10).
   std::size_t replicates = 2;

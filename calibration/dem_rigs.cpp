@@ -278,6 +278,9 @@ RigSet shear_cell_rig_set(const dem::rigs::ShearCellSetup& base,
       base.first_pre_shear_time, base.pre_shear_time, base.pre_shear_window, base.relax_time,
       base.shear_time, base.smoothing_time, base.lid_mass_ratio, base.lid_damping_time,
       base.rayleigh_fraction, base.seed, describe(base.materials));
+  // Only the new preparation adds a word, so that caches of the cohesive one stay valid.
+  if (base.cohesionless_preparation)
+    set.identity += "; prepared cohesionless";
   set.check = [base, fields](const std::vector<double>& p) {
     at_point(base, fields, p, 0).validate();
   };

@@ -318,6 +318,7 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     stage.name = sample_text;
     stage.particle_radius = 0.5 * cal.particle_diameter;
     stage.particle_count = b.particles;
+    stage.cohesionless_preparation = b.cohesionless_preparation;
     stage.angle_tolerance = b.angle_tolerance / degree;
     stage.density_tolerance = b.density_tolerance;
     stage.replicates = b.replicates;

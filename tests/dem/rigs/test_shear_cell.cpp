@@ -301,3 +301,39 @@ TEST_CASE("shear cell: without cohesion the two preparations are the same run, b
     CHECK(a.shear_traces[k].lid_height == b.shear_traces[k].lid_height);
   }
 }
+
+// The measurement behind docs/calibration.md §2b/§8's preparation rows (not a check: run it with
+// `test_dem_rigs -tc='*LCID*' --no-skip`): example 09's bulk-stage cell at the calibrated LCID
+// of examples/library/dem/lcid_calibrated.yaml (10 mm spheres, ρ_p 4000 kg/m³, E 100 MPa,
+// μ 0.6, μ_r 0.1 EPSD2, CED 2.56 MJ/m³) at the 2 kPa level's stresses, both preparations, three
+// packings each.
+TEST_CASE("shear cell: measurement: the preparation at the calibrated LCID" * doctest::skip()) {
+  constexpr double deg = 180.0 / std::numbers::pi;
+  for (const double rolling : {0.3, 0.1}) { // the bulk stage's μ_r (the case's), the file's
+    for (const bool cohesionless : {false, true}) {
+      for (const std::uint64_t seed : {2026U, 2027U, 2028U}) {
+        ShearCellSetup rig;
+        rig.materials.particle = {"LCID", 1e8, 0.3, 4000.0, 0.0, 0.0, false};
+        rig.materials.wall = {"ceramic", 1e9, 0.25, 0.0, 0.0, 0.0, true};
+        rig.materials.particle_particle = {0.3, 0.6, rolling, 2559.55e3};
+        rig.materials.particle_wall = {0.3, 0.7, 0.3, 1634.68e3};
+        rig.materials.model = {NormalModel::hertz, CohesionModel::sjkr, RollingModel::epsd2};
+        rig.pre_shear_stress = 2010.0;
+        rig.shear_stresses = {403.0, 803.0, 1220.0, 1630.0};
+        rig.cohesionless_preparation = cohesionless;
+        rig.seed = seed;
+        const ShearCellResult r = run_shear_cell(rig);
+        std::vector<double> angles;
+        for (const ShearCellPoint& p : r.shear_points)
+          angles.push_back(std::atan2(p.shear_stress, p.normal_stress) * deg);
+        MESSAGE(std::string(cohesionless ? "cohesionless prep" : "cohesive prep")
+                << " seed " << seed << ": consolidated φ " << r.consolidated_solid_fraction
+                << ", pre-sheared φ " << r.solid_fraction << " (core " << r.core_solid_fraction
+                << "), ρ_b " << r.bulk_density << " kg/m³, pre-shear angle "
+                << std::atan2(r.pre_shear.shear_stress, r.pre_shear.normal_stress) * deg
+                << "°, IYL secants " << angles[0] << ", " << angles[1] << ", " << angles[2] << ", "
+                << angles[3] << "°; " << r.wall_seconds << " s");
+      }
+    }
+  }
+}

@@ -1,0 +1,9 @@
+# expect: calibration.bulk.preparation
+calibration:
+  ore: LCID
+  moisture_content: 12 %
+  particle_diameter: 10 mm
+  design: {levels: 3}
+  bulk:
+    vary: {friction: [0.2 -, 0.9 -]}
+    preparation: consolidated
