@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "dem/rigs/shear_cell.h"
+#include "dem/simulation.h"
 
 #include <doctest/doctest.h>
 
@@ -277,6 +278,25 @@ TEST_CASE("shear cell: a bed prepared without cohesion packs denser than one rai
   CHECK(prepared.consolidated_solid_fraction == cell_run(0.5, 0.0).consolidated_solid_fraction);
   CHECK(prepared.consolidated_solid_fraction > rained.consolidated_solid_fraction + 0.05);
   CHECK(prepared.solid_fraction > rained.solid_fraction + 0.03);
+}
+
+TEST_CASE("Simulation::set_interaction refuses a pair that is not one and a value out of range") {
+  // The preparation's switch goes through the solver's own validation: a CED below zero names
+  // the pair's key as a case file's would, an index past the species names the table, and a
+  // refused change leaves the table as it was (the next valid change still works).
+  Simulation sim(shear_cell_setup(small_cell(0.5, 3e5)));
+  Interaction bad = small_cell(0.5, 3e5).materials.particle_particle;
+  bad.cohesion_energy_density = -1.0;
+  CHECK_THROWS_WITH_AS(sim.set_interaction(particle_species, particle_species, bad),
+                       doctest::Contains("dem.interactions[ore,ore].cohesion_energy_density"),
+                       chute::InputError);
+  CHECK_THROWS_WITH_AS(sim.set_interaction(3, 0, bad), doctest::Contains("dem.interactions"),
+                       chute::InputError);
+  CHECK(sim.setup().properties.interaction(0, 0).cohesion_energy_density == 3e5);
+  Interaction dry = bad;
+  dry.cohesion_energy_density = 0.0;
+  sim.set_interaction(particle_species, particle_species, dry);
+  CHECK(sim.setup().properties.interaction(0, 0).cohesion_energy_density == 0.0);
 }
 
 TEST_CASE("shear cell: without cohesion the two preparations are the same run, bit for bit" *
