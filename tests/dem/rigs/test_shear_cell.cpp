@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "dem/rigs/shear_cell.h"
+#include "dem/simulation.h"
 
 #include <doctest/doctest.h>
 
@@ -45,13 +46,16 @@ ShearCellSetup small_cell(double mu_pp, double ced) {
   return rig;
 }
 
-/// Each (μ_pp, CED) runs once for the whole file.
-const ShearCellResult& cell_run(double mu_pp, double ced) {
-  static std::map<std::pair<double, double>, ShearCellResult> runs;
-  const auto key = std::make_pair(mu_pp, ced);
+/// Each (μ_pp, CED, preparation) runs once for the whole file.
+const ShearCellResult& cell_run(double mu_pp, double ced, bool cohesionless_preparation = false) {
+  static std::map<std::tuple<double, double, bool>, ShearCellResult> runs;
+  const auto key = std::make_tuple(mu_pp, ced, cohesionless_preparation);
   auto it = runs.find(key);
-  if (it == runs.end())
-    it = runs.emplace(key, run_shear_cell(small_cell(mu_pp, ced))).first;
+  if (it == runs.end()) {
+    ShearCellSetup rig = small_cell(mu_pp, ced);
+    rig.cohesionless_preparation = cohesionless_preparation;
+    it = runs.emplace(key, run_shear_cell(rig)).first;
+  }
   return it->second;
 }
 
@@ -254,4 +258,102 @@ TEST_CASE("shear cell: half-size spheres at the same SJKR k give the same bulk r
   }
   // Both sizes flowed at the pre-shear stress asked for (the lid's load over the cell area).
   CHECK(fine_run.pre_shear.normal_stress == doctest::Approx(4000.0).epsilon(0.005));
+}
+
+TEST_CASE("shear cell: a bed prepared without cohesion packs denser than one rained with it" *
+          chute::testing::release_only()) {
+  const ShearCellResult& rained = cell_run(0.5, 6e5, false);
+  const ShearCellResult& prepared = cell_run(0.5, 6e5, true);
+  for (const ShearCellResult* r : {&rained, &prepared}) {
+    MESSAGE("pre-shear (" << r->pre_shear.normal_stress << ", " << r->pre_shear.shear_stress
+                          << ") Pa, φ " << r->solid_fraction);
+    for (const ShearCellPoint& p : r->shear_points)
+      MESSAGE("  (" << p.normal_stress << ", " << p.shear_stress << ") Pa");
+  }
+  MESSAGE("consolidated φ " << rained.consolidated_solid_fraction << " rained, "
+                            << prepared.consolidated_solid_fraction << " prepared");
+  // The prepared bed is consolidated exactly as the cohesionless bed of the same friction is
+  // (the same pour, the same table but for k = 0): its consolidated fraction is the μ_pp 0.5
+  // bed's, and the bonds the rained bed made in flight hold it open by more than the margin.
+  CHECK(prepared.consolidated_solid_fraction == cell_run(0.5, 0.0).consolidated_solid_fraction);
+  CHECK(prepared.consolidated_solid_fraction > rained.consolidated_solid_fraction + 0.05);
+  CHECK(prepared.solid_fraction > rained.solid_fraction + 0.03);
+}
+
+TEST_CASE("Simulation::set_interaction refuses a pair that is not one and a value out of range") {
+  // The preparation's switch goes through the solver's own validation: a CED below zero names
+  // the pair's key as a case file's would, an index past the species names the table, and a
+  // refused change leaves the table as it was (the next valid change still works).
+  Simulation sim(shear_cell_setup(small_cell(0.5, 3e5)));
+  Interaction bad = small_cell(0.5, 3e5).materials.particle_particle;
+  bad.cohesion_energy_density = -1.0;
+  CHECK_THROWS_WITH_AS(sim.set_interaction(particle_species, particle_species, bad),
+                       doctest::Contains("dem.interactions[ore,ore].cohesion_energy_density"),
+                       chute::InputError);
+  CHECK_THROWS_WITH_AS(sim.set_interaction(3, 0, bad), doctest::Contains("dem.interactions"),
+                       chute::InputError);
+  CHECK(sim.setup().properties.interaction(0, 0).cohesion_energy_density == 3e5);
+  Interaction dry = bad;
+  dry.cohesion_energy_density = 0.0;
+  sim.set_interaction(particle_species, particle_species, dry);
+  CHECK(sim.setup().properties.interaction(0, 0).cohesion_energy_density == 0.0);
+}
+
+TEST_CASE("shear cell: without cohesion the two preparations are the same run, bit for bit" *
+          chute::testing::release_only()) {
+  // At CED 0 the preparation's table (k set to 0) is the table itself; mixing it again at the
+  // stage changes must change nothing, not even the round-off.
+  const ShearCellResult& a = cell_run(0.5, 0.0, false);
+  const ShearCellResult& b = cell_run(0.5, 0.0, true);
+  CHECK(a.consolidated_solid_fraction == b.consolidated_solid_fraction);
+  CHECK(a.solid_fraction == b.solid_fraction);
+  CHECK(a.core_solid_fraction == b.core_solid_fraction);
+  CHECK(a.steps == b.steps);
+  REQUIRE(a.pre_shears.size() == b.pre_shears.size());
+  for (std::size_t k = 0; k < a.pre_shears.size(); ++k) {
+    CHECK(a.pre_shears[k].normal_stress == b.pre_shears[k].normal_stress);
+    CHECK(a.pre_shears[k].shear_stress == b.pre_shears[k].shear_stress);
+  }
+  REQUIRE(a.shear_points.size() == b.shear_points.size());
+  for (std::size_t k = 0; k < a.shear_points.size(); ++k) {
+    CHECK(a.shear_points[k].normal_stress == b.shear_points[k].normal_stress);
+    CHECK(a.shear_points[k].shear_stress == b.shear_points[k].shear_stress);
+    CHECK(a.shear_traces[k].lid_height == b.shear_traces[k].lid_height);
+  }
+}
+
+// The measurement behind docs/calibration.md §2b/§8's preparation rows (not a check: run it with
+// `test_dem_rigs -tc='*LCID*' --no-skip`): example 09's bulk-stage cell at the calibrated LCID
+// of examples/library/dem/lcid_calibrated.yaml (10 mm spheres, ρ_p 4000 kg/m³, E 100 MPa,
+// μ 0.6, μ_r 0.1 EPSD2, CED 2.56 MJ/m³) at the 2 kPa level's stresses, both preparations, three
+// packings each.
+TEST_CASE("shear cell: measurement: the preparation at the calibrated LCID" * doctest::skip()) {
+  constexpr double deg = 180.0 / std::numbers::pi;
+  for (const double rolling : {0.3, 0.1}) { // the bulk stage's μ_r (the case's), the file's
+    for (const bool cohesionless : {false, true}) {
+      for (const std::uint64_t seed : {2026U, 2027U, 2028U}) {
+        ShearCellSetup rig;
+        rig.materials.particle = {"LCID", 1e8, 0.3, 4000.0, 0.0, 0.0, false};
+        rig.materials.wall = {"ceramic", 1e9, 0.25, 0.0, 0.0, 0.0, true};
+        rig.materials.particle_particle = {0.3, 0.6, rolling, 2559.55e3};
+        rig.materials.particle_wall = {0.3, 0.7, 0.3, 1634.68e3};
+        rig.materials.model = {NormalModel::hertz, CohesionModel::sjkr, RollingModel::epsd2};
+        rig.pre_shear_stress = 2010.0;
+        rig.shear_stresses = {403.0, 803.0, 1220.0, 1630.0};
+        rig.cohesionless_preparation = cohesionless;
+        rig.seed = seed;
+        const ShearCellResult r = run_shear_cell(rig);
+        std::vector<double> angles;
+        for (const ShearCellPoint& p : r.shear_points)
+          angles.push_back(std::atan2(p.shear_stress, p.normal_stress) * deg);
+        MESSAGE(std::string(cohesionless ? "cohesionless prep" : "cohesive prep")
+                << " seed " << seed << ": consolidated φ " << r.consolidated_solid_fraction
+                << ", pre-sheared φ " << r.solid_fraction << " (core " << r.core_solid_fraction
+                << "), ρ_b " << r.bulk_density << " kg/m³, pre-shear angle "
+                << std::atan2(r.pre_shear.shear_stress, r.pre_shear.normal_stress) * deg
+                << "°, IYL secants " << angles[0] << ", " << angles[1] << ", " << angles[2] << ", "
+                << angles[3] << "°; " << r.wall_seconds << " s");
+      }
+    }
+  }
 }
