@@ -15,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -278,11 +279,21 @@ std::vector<FlowFunctionPoint> flow_function(const BulkStage& stage,
   // Runs are independent: a pool of threads takes them in turn; the results land by index, so
   // they do not depend on the thread count.
   FlowFunctionCache cache(cache_file, rigs);
-  std::vector<ShearCellFit> fits(rigs.size());
+  // A packing's DEM locus can fall with stress, which the fit refuses: the DEM's, not the case's
+  // fault, so the packing is left out and named instead of stopping the calibration.
+  std::vector<std::optional<ShearCellFit>> fits(rigs.size());
+  std::vector<std::string> refusals(rigs.size());
+  const auto fit_run = [&](std::size_t k, const dem::rigs::ShearCellResult& run) {
+    try {
+      fits[k] = fit_shear_cell(run, fmt::format("{}.levels[{}]", key, k / packings));
+    } catch (const InputError& e) {
+      refusals[k] = fmt::format("packing {}: {}", k % packings, e.detail());
+    }
+  };
   std::vector<std::size_t> to_run;
   for (std::size_t k = 0; k < rigs.size(); ++k) {
     if (const std::vector<double>* row = cache.find(k))
-      fits[k] = fit_shear_cell(result_of(*row), fmt::format("{}.levels[{}]", key, k / packings));
+      fit_run(k, result_of(*row));
     else
       to_run.push_back(k);
   }
@@ -295,7 +306,7 @@ std::vector<FlowFunctionPoint> flow_function(const BulkStage& stage,
       try {
         const dem::rigs::ShearCellResult run = dem::rigs::run_shear_cell(rigs[k]);
         cache.store(k, result_row(run));
-        fits[k] = fit_shear_cell(run, fmt::format("{}.levels[{}]", key, k / packings));
+        fit_run(k, run);
         if (after_run)
           after_run();
       } catch (...) {
@@ -318,19 +329,30 @@ std::vector<FlowFunctionPoint> flow_function(const BulkStage& stage,
     std::rethrow_exception(failure);
   for (std::size_t i = 0; i < points.size(); ++i) {
     FlowFunctionPoint& p = points[i];
-    double sum_1 = 0.0, sum_c = 0.0;
+    p.dem.clear();
     for (std::size_t r = 0; r < packings; ++r) {
-      p.dem[r] = fits[i * packings + r];
-      sum_1 += p.dem[r].sigma_1;
-      sum_c += p.dem[r].sigma_c;
+      if (const auto& f = fits[i * packings + r])
+        p.dem.push_back(*f);
+      else
+        p.refused.push_back(refusals[i * packings + r]);
     }
-    const auto n = static_cast<double>(packings);
+    if (p.dem.empty())
+      throw NoSolution(fmt::format(
+          "the flow function at {}.levels[{}]: the DEM shear cell's yield locus could not be "
+          "fitted in any of its {} packing(s) ({})",
+          key, i, packings, p.refused.front()));
+    double sum_1 = 0.0, sum_c = 0.0;
+    for (const ShearCellFit& f : p.dem) {
+      sum_1 += f.sigma_1;
+      sum_c += f.sigma_c;
+    }
+    const auto n = static_cast<double>(p.dem.size());
     p.dem_sigma_1 = sum_1 / n;
     p.dem_sigma_c = sum_c / n;
     double squares = 0.0;
     for (const ShearCellFit& f : p.dem)
       squares += (f.sigma_c - p.dem_sigma_c) * (f.sigma_c - p.dem_sigma_c);
-    p.dem_sigma_c_spread = packings > 1 ? std::sqrt(squares / (n - 1.0)) : 0.0;
+    p.dem_sigma_c_spread = p.dem.size() > 1 ? std::sqrt(squares / (n - 1.0)) : 0.0;
   }
   return points;
 }

@@ -89,8 +89,11 @@ BulkOutcome calibrate_bulk_stage(const BulkStage& stage, const std::string& key,
 /// One consolidation level of the flow function σ_c(σ_1) (docs/calibration.md §7): the lab
 /// level's and the DEM cell's, both through fit_level's linear-IYL construction.
 struct FlowFunctionPoint {
-  ShearCellFit lab;                ///< the Jenike level's σ_1, σ_c, C, φ_t
-  std::vector<ShearCellFit> dem;   ///< the cell matched to the level, one per packing
+  ShearCellFit lab;              ///< the Jenike level's σ_1, σ_c, C, φ_t
+  std::vector<ShearCellFit> dem; ///< the cell matched to the level, one per packing fitted
+  /// Packings whose DEM yield locus the linear-IYL fit refuses (a locus falling with stress),
+  /// left out of the means, each with the fit's reason.
+  std::vector<std::string> refused;
   double dem_sigma_1 = 0.0;        ///< mean over the packings [Pa]
   double dem_sigma_c = 0.0;        ///< mean over the packings [Pa]
   double dem_sigma_c_spread = 0.0; ///< sample standard deviation of σ_c (0 with one packing)

@@ -515,6 +515,12 @@ Report calibration_report(const std::optional<CalibratedBulk>& bulk,
             "{}: the DEM's sigma_c {} with consolidation where the test's {}: the calibrated "
             "values fit one level and do not carry its trend",
             who, dem_rises ? "rises" : "does not rise", lab_rises ? "rises" : "does not"));
+      for (const calibration::FlowFunctionPoint& p : ff)
+        for (const std::string& why : p.refused)
+          rep.warnings.push_back(fmt::format(
+              "{} flow function at sigma_P = {:.3g} kPa: a DEM packing left out, its yield locus "
+              "not fitted ({})",
+              who, p.lab.sigma_P / 1e3, why));
     }
   }
   if (draw_down) {

@@ -294,3 +294,44 @@ TEST_CASE("flow function: a level the cell refuses is refused before any run") {
   levels[0].points.resize(1);
   CHECK_THROWS_AS(check_flow_function(stage, levels, 2, "shear_cell"), chute::InputError);
 }
+
+TEST_CASE("flow function: a DEM locus the fit refuses is the DEM's failure, not the case's") {
+  // A bed prepared without cohesion and sheared at 600 kJ/m³ (docs/calibration.md §2b
+  // "Preparation"): at the 2 kPa level its locus falls with normal stress (slope -0.61), which
+  // the linear-IYL fit refuses. That packing is left out; with none left at the level the flow
+  // function has no answer there and says so (NoSolution naming the level and the fit's reason),
+  // where it used to blame the case's shear points (an InputError on calibration.bulk.levels[0]).
+  BulkStage stage;
+  stage.materials.particle = {"ore", 1e7, 0.3, 2500.0, 0.0, 0.0, false};
+  stage.materials.wall = stage.materials.particle;
+  stage.materials.wall.is_wall = true;
+  stage.materials.particle_wall = {0.3, 0.3, 0.1, 0.0};
+  stage.materials.model = {chute::dem::NormalModel::hertz, chute::dem::CohesionModel::sjkr,
+                           chute::dem::RollingModel::epsd2};
+  stage.particle_radius = 0.005;
+  stage.particle_count = 500;
+  stage.threads = 0;
+  stage.cohesionless_preparation = true;
+  const chute::dem::Interaction cohesive{0.3, 0.5, 0.1, 600e3};
+  std::vector<chute::design::ShearTest> levels(2);
+  levels[0].pre_shear = {2000.0, 1250.0};
+  levels[1].pre_shear = {8000.0, 4000.0};
+  for (const double f : {0.25, 0.5, 0.75}) {
+    levels[0].points.push_back({2000.0 * f, 350.0 + 0.4 * 2000.0 * f});
+    levels[1].points.push_back({8000.0 * f, 600.0 + 0.4 * 8000.0 * f});
+  }
+  std::string message;
+  bool input_error = false;
+  try {
+    (void)flow_function(stage, cohesive, levels, 1, "calibration.bulk");
+  } catch (const chute::NoSolution& e) {
+    message = e.what();
+  } catch (const chute::InputError&) {
+    input_error = true;
+  }
+  CHECK_FALSE(input_error);
+  CAPTURE(message);
+  CHECK(message.find("calibration.bulk.levels[0]") != std::string::npos);
+  CHECK(message.find("could not be fitted in any of its 1 packing(s)") != std::string::npos);
+  CHECK(message.find("packing 0: gives a yield locus with slope") != std::string::npos);
+}
