@@ -90,6 +90,35 @@ BulkCalibration closed_form(const BulkStage& stage, std::atomic<std::size_t>& ru
   return built;
 }
 
+/// The rig test's cell (tests/dem/rigs/test_shear_cell.cpp): 500 spheres of R = 5 mm, E = 10 MPa,
+/// rho_p = 2500 kg/m^3, SJKR and EPSD2; the ore-ore interaction is the test's.
+BulkStage rig_test_cell() {
+  BulkStage stage;
+  stage.materials.particle = {"ore", 1e7, 0.3, 2500.0, 0.0, 0.0, false};
+  stage.materials.wall = stage.materials.particle;
+  stage.materials.wall.is_wall = true;
+  stage.materials.particle_wall = {0.3, 0.3, 0.1, 0.0};
+  stage.materials.model = {chute::dem::NormalModel::hertz, chute::dem::CohesionModel::sjkr,
+                           chute::dem::RollingModel::epsd2};
+  stage.particle_radius = 0.005;
+  stage.particle_count = 500;
+  stage.threads = 0;
+  return stage;
+}
+
+/// Two synthetic Jenike levels four times apart (sigma_P 2 and 8 kPa, shear points at a quarter
+/// to three quarters of it): C = 350 and 600 Pa at tan phi_t = 0.4.
+std::vector<chute::design::ShearTest> synthetic_levels() {
+  std::vector<chute::design::ShearTest> levels(2);
+  levels[0].pre_shear = {2000.0, 1250.0};
+  levels[1].pre_shear = {8000.0, 4000.0};
+  for (const double f : {0.25, 0.5, 0.75}) {
+    levels[0].points.push_back({2000.0 * f, 350.0 + 0.4 * 2000.0 * f});
+    levels[1].points.push_back({8000.0 * f, 600.0 + 0.4 * 8000.0 * f});
+  }
+  return levels;
+}
+
 } // namespace
 
 TEST_CASE("bulk stage: the plan from a Jenike level, replicates and the density reported only") {
@@ -223,24 +252,9 @@ TEST_CASE("flow function: the DEM cell's σ_c rises with σ_1 for a cohesive pac
   // (a ∝ (F R / E*)^{1/3}), so the consolidated cell's cohesion and σ_c rise with σ_1 as a wet
   // ore's flow function does; at 4 kPa §2b measured σ_c = 1648 ± 418 Pa over three packings.
   // The lab levels are synthetic: C = 350 and 600 Pa at tan φ_t = 0.4.
-  BulkStage stage;
-  stage.materials.particle = {"ore", 1e7, 0.3, 2500.0, 0.0, 0.0, false};
-  stage.materials.wall = stage.materials.particle;
-  stage.materials.wall.is_wall = true;
-  stage.materials.particle_wall = {0.3, 0.3, 0.1, 0.0};
-  stage.materials.model = {chute::dem::NormalModel::hertz, chute::dem::CohesionModel::sjkr,
-                           chute::dem::RollingModel::epsd2};
-  stage.particle_radius = 0.005;
-  stage.particle_count = 500;
-  stage.threads = 0;
+  BulkStage stage = rig_test_cell();
   const chute::dem::Interaction cohesive{0.3, 0.5, 0.1, 300e3};
-  std::vector<chute::design::ShearTest> levels(2);
-  levels[0].pre_shear = {2000.0, 1250.0};
-  levels[1].pre_shear = {8000.0, 4000.0};
-  for (const double f : {0.25, 0.5, 0.75}) {
-    levels[0].points.push_back({2000.0 * f, 350.0 + 0.4 * 2000.0 * f});
-    levels[1].points.push_back({8000.0 * f, 600.0 + 0.4 * 8000.0 * f});
-  }
+  const std::vector<chute::design::ShearTest> levels = synthetic_levels();
   std::atomic<std::size_t> runs{0};
   const std::vector<FlowFunctionPoint> ff =
       flow_function(stage, cohesive, levels, 1, "calibration.bulk", [&runs] { ++runs; });
@@ -301,25 +315,10 @@ TEST_CASE("flow function: a DEM locus the fit refuses is the DEM's failure, not 
   // the linear-IYL fit refuses. That packing is left out; with none left at the level the flow
   // function has no answer there and says so (NoSolution naming the level and the fit's reason),
   // where it used to blame the case's shear points (an InputError on calibration.bulk.levels[0]).
-  BulkStage stage;
-  stage.materials.particle = {"ore", 1e7, 0.3, 2500.0, 0.0, 0.0, false};
-  stage.materials.wall = stage.materials.particle;
-  stage.materials.wall.is_wall = true;
-  stage.materials.particle_wall = {0.3, 0.3, 0.1, 0.0};
-  stage.materials.model = {chute::dem::NormalModel::hertz, chute::dem::CohesionModel::sjkr,
-                           chute::dem::RollingModel::epsd2};
-  stage.particle_radius = 0.005;
-  stage.particle_count = 500;
-  stage.threads = 0;
+  BulkStage stage = rig_test_cell();
   stage.cohesionless_preparation = true;
   const chute::dem::Interaction cohesive{0.3, 0.5, 0.1, 600e3};
-  std::vector<chute::design::ShearTest> levels(2);
-  levels[0].pre_shear = {2000.0, 1250.0};
-  levels[1].pre_shear = {8000.0, 4000.0};
-  for (const double f : {0.25, 0.5, 0.75}) {
-    levels[0].points.push_back({2000.0 * f, 350.0 + 0.4 * 2000.0 * f});
-    levels[1].points.push_back({8000.0 * f, 600.0 + 0.4 * 8000.0 * f});
-  }
+  const std::vector<chute::design::ShearTest> levels = synthetic_levels();
   std::string message;
   bool input_error = false;
   try {
