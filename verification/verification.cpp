@@ -446,8 +446,7 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   StreamStation& belt = s.belt_station;
   const double v_x = d.exit_speed * std::cos(d.exit_angle),
                v_y = d.exit_speed * std::sin(d.exit_angle);
-  const double clearance =
-      std::max(0.0, d.spoon.y_end - in.receiving.surface_y - d.receiving_burden_depth);
+  const double clearance = std::max(0.0, d.lip_over_burden(in.receiving.surface_y));
   const double x_land =
       d.spoon.x_end + v_x * (std::sqrt(v_y * v_y + 2.0 * in.g * clearance) - v_y) / in.g;
   const double d_max = 2.0 * R_max;

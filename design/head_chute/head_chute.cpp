@@ -596,8 +596,8 @@ LipState verified_lip(const HeadChuteInput& in, HeadChuteDesign& d) {
     d.max_pressure = std::max(d.max_pressure, st.p);
   if (d.impact_plate)
     d.max_pressure = std::max(d.max_pressure, d.impact_plate->pressure);
-  const double fall = d.spoon.y_end - in.receiving.surface_y - d.receiving_burden_depth;
-  return lip_state(in, d.exit_speed, d.exit_angle, d.exit_thickness, fall);
+  return lip_state(in, d.exit_speed, d.exit_angle, d.exit_thickness,
+                   d.lip_over_burden(in.receiving.surface_y));
 }
 
 // The lip's values in the design, where the stream reaches the lip.
@@ -657,9 +657,8 @@ void put_constraints(const HeadChuteInput& in, const Candidate& c, bool verified
   // flow or a slower belt can fail it. The name stays the same whatever h_rb: the uncertainty
   // study counts failures by name.
   put("spoon lip clears the burden it lays on the receiving belt (h_rb)",
-      d.spoon_built
-          ? std::optional<double>(d.spoon.y_end - in.receiving.surface_y - d.receiving_burden_depth)
-          : std::nullopt,
+      d.spoon_built ? std::optional<double>(d.lip_over_burden(in.receiving.surface_y))
+                    : std::nullopt,
       "m", std::nullopt);
   put("spoon lip over the receiving belt's loading zone", c.margin[zone], "m", zone);
   put("stream does not stall on the spoon (closed-form v^2 > 0)", c.margin[spoon_flow], "m^2/s^2",

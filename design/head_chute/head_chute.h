@@ -231,6 +231,11 @@ struct HeadChuteDesign {
   const char* deflector_name() const { return impact_plate ? "impact plate" : "hood"; }
   /// The spoon as built: the lead-in back plate, then the arc.
   std::vector<Point2> spoon_outline(double step = 0.02) const;
+  /// The spoon lip's height above the top of the burden on a receiving belt whose surface is at
+  /// belt_y (receiving_burden_depth above it) [m]; negative: the lip is buried.
+  double lip_over_burden(double belt_y) const {
+    return spoon.y_end - belt_y - receiving_burden_depth;
+  }
   // Free parameters chosen.
   double hood_entry_x = 0.0; ///< [m]
   // Predictions (closed forms in the search, CVODE in the verification).
