@@ -17,14 +17,17 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -100,15 +103,53 @@ void write_lammps_pack(const Simulation& sim, const std::string& path) {
   }
 }
 
-double timed_phase(Simulation& sim, std::uint64_t steps) {
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Wall-clock and process CPU seconds of one phase. On a loaded machine the wall clock scatters
+// with the other jobs; the CPU time of the same work (the STATE hash says it is the same) does
+// much less, so comparisons of two builds read the CPU time.
+struct PhaseTime {
+  double wall = 0.0;
+  double cpu = 0.0;
+};
+
+PhaseTime timed_phase(Simulation& sim, std::uint64_t steps) {
   if (sim.communicator() != nullptr)
     sim.communicator()->barrier();
   const auto t0 = Clock::now();
+  const double c0 = process_cpu_seconds();
   for (std::uint64_t k = 0; k < steps; ++k)
     sim.step();
   if (sim.communicator() != nullptr)
     sim.communicator()->barrier();
-  return std::chrono::duration<double>(Clock::now() - t0).count();
+  return {std::chrono::duration<double>(Clock::now() - t0).count(), process_cpu_seconds() - c0};
+}
+
+// FNV-1a over the bytes of every owned particle's id, position, velocity and angular velocity in
+// id order: two builds that give the same hash computed the same trajectory to the bit.
+std::uint64_t state_hash(const ParticleStore& p) {
+  std::vector<std::size_t> order(p.n_local);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  std::uint64_t h = 1469598103934665603ULL;
+  auto add = [&h](const void* data, std::size_t bytes) {
+    const auto* c = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k)
+      h = (h ^ c[k]) * 1099511628211ULL;
+  };
+  for (const std::size_t i : order) {
+    add(&p.id[i], sizeof(p.id[i]));
+    add(&p.position[i], sizeof(Vec3));
+    add(&p.velocity[i], sizeof(Vec3));
+    add(&p.angular_velocity[i], sizeof(Vec3));
+  }
+  return h;
 }
 
 } // namespace
@@ -143,9 +184,11 @@ int main(int argc, char** argv) {
     write_lammps_pack(sim, pack_path);
   const double N = static_cast<double>(sim.particle_count());
 
-  const double t_collapse = timed_phase(sim, n_collapse);
+  const PhaseTime collapse = timed_phase(sim, n_collapse);
+  const double t_collapse = collapse.wall;
   const Diagnostics after_collapse = sim.diagnostics();
-  const double t_dense = timed_phase(sim, n_dense);
+  const PhaseTime dense = timed_phase(sim, n_dense);
+  const double t_dense = dense.wall;
   const Diagnostics d = sim.diagnostics();
   double z_max = 0.0;
   for (std::size_t i = 0; i < sim.particles().n_local; ++i)
@@ -160,13 +203,15 @@ int main(int argc, char** argv) {
   fmt::print("chute settle: {} particles, {}, dt = {:g} s, setup {:.2f} s, {} rank(s)\n", N,
              sim.contact_law_name(), sim.time_step(), t_setup, ranks);
   fmt::print("PHASE collapse steps={} seconds={:.3f} particle_steps_per_second={:.4g} "
-             "contacts={}\n",
+             "contacts={} cpu_seconds={:.3f}\n",
              n_collapse, t_collapse, N * static_cast<double>(n_collapse) / t_collapse,
-             after_collapse.pair_contacts);
+             after_collapse.pair_contacts, collapse.cpu);
   fmt::print("PHASE dense steps={} seconds={:.3f} particle_steps_per_second={:.4g} contacts={} "
-             "wall_contacts={} zmax={:.4f} list_builds={}\n",
+             "wall_contacts={} zmax={:.4f} list_builds={} cpu_seconds={:.3f}\n",
              n_dense, t_dense, N * static_cast<double>(n_dense) / t_dense, d.pair_contacts,
-             d.wall_contacts, z_max, d.list_builds);
+             d.wall_contacts, z_max, d.list_builds, dense.cpu);
+  if (!comm)
+    fmt::print("STATE hash={:016x}\n", state_hash(sim.particles()));
   if (comm)
     fmt::print("HALO ranks={} ghosts={} max_ghosts_per_rank={} ghost_fraction={:.4f} "
                "max_neighbours={} max_bytes_per_step={} imbalance={:.3f} rebalances={}\n",
