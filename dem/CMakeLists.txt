@@ -22,5 +22,11 @@ target_link_libraries(chute_dem
   PUBLIC chute_dem_types chute_dem_contact chute_dem_io
   PRIVATE chute_dem_neighbour chute_dem_wall chute_dem_insertion chute_dem_parallel fmt::fmt)
 chute_target_defaults(chute_dem)
+# The batched pair pass (force_pass.h) computes both outcomes of each of the law's choices and
+# selects one; under the default -ftrapping-math GCC may not execute a floating-point operation
+# that the scalar code would have skipped, so it would keep the branches and not vectorise. The
+# flag changes no result: no code of ours enables or reads floating-point exceptions.
+# PUBLIC: whatever includes force_pass.h (the force-pass tests) compiles the same pass.
+target_compile_options(chute_dem PUBLIC -fno-trapping-math)
 
 add_subdirectory(rigs) # uses chute_dem

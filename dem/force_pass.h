@@ -11,6 +11,7 @@
 #include "dem/wall/wall_set.h"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <numbers>
@@ -36,37 +37,45 @@ struct ContactCounts {
   std::size_t wall = 0; ///< particle-wall contacts that exert a force
 };
 
-/// Kinematics of the pair (i, j) at centre distance r along d = x_i − x_j (docs/dem/contact-laws.md
-/// §0, §3.2).
-CHUTE_DEM_HOT ContactGeometry pair_geometry(const ParticleStore& p, std::size_t i, std::size_t j,
-                                            const Vec3& d, double r, double dt) {
+/// Kinematics of a pair at centre distance r along d = x_i − x_j from the two particles' values
+/// (docs/dem/contact-laws.md §0, §3.2); v_rel = v_i − v_j.
+CHUTE_DEM_HOT ContactGeometry pair_geometry(const Vec3& d, double r, double R_i, double R_j,
+                                            double m_i, double m_j, const Vec3& v_rel,
+                                            const Vec3& w_i, const Vec3& w_j, double liquid_i,
+                                            double liquid_j, double dt) {
   ContactGeometry g;
   g.n = d * (1.0 / r);
   g.r = r;
-  g.R_i = p.radius[i];
-  g.R_j = p.radius[j];
-  g.delta_n = g.R_i + g.R_j - r;
-  g.m_i = p.mass[i];
-  g.m_j = p.mass[j];
+  g.R_i = R_i;
+  g.R_j = R_j;
+  g.delta_n = R_i + R_j - r;
+  g.m_i = m_i;
+  g.m_j = m_j;
   // R* and m* from one division (the pair loop's divisions are a visible share of its time).
-  const double R_sum = g.R_i + g.R_j;
-  const double m_sum = g.m_i + g.m_j;
+  const double R_sum = R_i + R_j;
+  const double m_sum = m_i + m_j;
   const double inv = 1.0 / (R_sum * m_sum);
-  g.R_star = g.R_i * g.R_j * m_sum * inv;
-  g.m_star = g.m_i * g.m_j * R_sum * inv;
-  g.c_i = g.R_i - 0.5 * g.delta_n;
-  g.c_j = g.R_j - 0.5 * g.delta_n;
-  const Vec3 v_rel = p.velocity[i] - p.velocity[j];
+  g.R_star = R_i * R_j * m_sum * inv;
+  g.m_star = m_i * m_j * R_sum * inv;
+  g.c_i = R_i - 0.5 * g.delta_n;
+  g.c_j = R_j - 0.5 * g.delta_n;
   g.v_n = dot(v_rel, g.n);
   // Slip of i's contact point over j's: the centre velocities' tangential part minus the
   // surface speeds (c_i ω_i + c_j ω_j) × n.
-  g.v_t = v_rel - g.v_n * g.n -
-          cross(g.c_i * p.angular_velocity[i] + g.c_j * p.angular_velocity[j], g.n);
-  g.omega_rel = p.angular_velocity[i] - p.angular_velocity[j];
-  g.liquid_i = p.liquid[i];
-  g.liquid_j = p.liquid[j];
+  g.v_t = v_rel - g.v_n * g.n - cross(g.c_i * w_i + g.c_j * w_j, g.n);
+  g.omega_rel = w_i - w_j;
+  g.liquid_i = liquid_i;
+  g.liquid_j = liquid_j;
   g.dt = dt;
   return g;
+}
+
+/// The same for the pair (i, j) of the store.
+CHUTE_DEM_HOT ContactGeometry pair_geometry(const ParticleStore& p, std::size_t i, std::size_t j,
+                                            const Vec3& d, double r, double dt) {
+  return pair_geometry(d, r, p.radius[i], p.radius[j], p.mass[i], p.mass[j],
+                       p.velocity[i] - p.velocity[j], p.angular_velocity[i], p.angular_velocity[j],
+                       p.liquid[i], p.liquid[j], dt);
 }
 
 /// Liquid volume ΔV gained by particle i as a rate of its content s: ds/dt = ΔV / (V_i Δt).
@@ -74,11 +83,163 @@ inline double liquid_rate(double volume, double R, double dt) {
   return volume / ((4.0 / 3.0) * std::numbers::pi * R * R * R * dt);
 }
 
-/// Adds every pair force to the owned particles (a pair with a ghost updates only its owned side).
+/// Contacts of the batched pair pass, gathered into structure-of-arrays lanes so that the law runs
+/// on several of them at once (SIMD). Lanes past `size` hold stale but finite values: the law runs
+/// on every lane and their results are never read. Every contact of a batch has the same species
+/// pair, so the parameters are one set (a bool per lane would make the vectoriser count bytes).
+template <class Law> struct PairBatch {
+  static constexpr std::size_t lanes = 16;
+  static constexpr std::size_t hs = Law::history_size;
+  std::size_t size = 0;
+  std::array<std::uint32_t, lanes> k{}, i{}, j{};
+  std::array<double, lanes> dx{}, dy{}, dz{}, r2{}, R_i{}, R_j{}, m_i{}, m_j{}, s_i{}, s_j{};
+  std::array<double, lanes> vx{}, vy{}, vz{}, wix{}, wiy{}, wiz{}, wjx{}, wjy{}, wjz{};
+  const typename Law::Params* params = nullptr;
+  std::array<double, lanes * hs> history{};
+  std::array<double, lanes> fx{}, fy{}, fz{}, tix{}, tiy{}, tiz{}, tjx{}, tjy{}, tjz{};
+  std::array<double, lanes> delta_n{}; ///< touching while > 0
+};
+
+/// The law on every lane of a batch: each lane does the scalar pass's operations in the same
+/// order, so the results are its bits.
+template <class Law> CHUTE_DEM_HOT void evaluate_batch(PairBatch<Law>& b, double dt) {
+  constexpr std::size_t hs = PairBatch<Law>::hs;
+  const typename Law::Params& params = *b.params;
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < PairBatch<Law>::lanes; ++l) {
+    const double r = std::sqrt(b.r2[l]);
+    const ContactGeometry g =
+        pair_geometry(Vec3{b.dx[l], b.dy[l], b.dz[l]}, r, b.R_i[l], b.R_j[l], b.m_i[l], b.m_j[l],
+                      Vec3{b.vx[l], b.vy[l], b.vz[l]}, Vec3{b.wix[l], b.wiy[l], b.wiz[l]},
+                      Vec3{b.wjx[l], b.wjy[l], b.wjz[l]}, b.s_i[l], b.s_j[l], dt);
+    const ContactForce c = Law::evaluate_touching(params, g, b.history.data() + l * hs);
+    b.fx[l] = c.force.x;
+    b.fy[l] = c.force.y;
+    b.fz[l] = c.force.z;
+    b.tix[l] = c.torque_i.x;
+    b.tiy[l] = c.torque_i.y;
+    b.tiz[l] = c.torque_i.z;
+    b.tjx[l] = c.torque_j.x;
+    b.tjy[l] = c.torque_j.y;
+    b.tjz[l] = c.torque_j.z;
+    b.delta_n[l] = g.delta_n;
+  }
+}
+
+/// Evaluates a batch and adds its forces in list order, as the scalar pass would.
 template <class Law>
-CHUTE_DEM_PAIR_CLONES std::size_t add_pair_forces(ParticleStore& p, PairList& list,
-                                                  const PairTable<Law>& table,
-                                                  double contact_distance_factor, double dt) {
+CHUTE_DEM_HOT std::size_t flush_batch(PairBatch<Law>& b, ParticleStore& p, PairList& list,
+                                      double dt) {
+  constexpr std::size_t hs = PairBatch<Law>::hs;
+  if (b.size == 0)
+    return 0;
+  for (std::size_t l = 0; l < b.size; ++l) {
+    const std::size_t i = b.i[l];
+    const std::size_t j = b.j[l];
+    b.R_i[l] = p.radius[i];
+    b.R_j[l] = p.radius[j];
+    b.m_i[l] = p.mass[i];
+    b.m_j[l] = p.mass[j];
+    b.s_i[l] = p.liquid[i];
+    b.s_j[l] = p.liquid[j];
+    const Vec3 v_rel = p.velocity[i] - p.velocity[j];
+    b.vx[l] = v_rel.x;
+    b.vy[l] = v_rel.y;
+    b.vz[l] = v_rel.z;
+    const Vec3& w_i = p.angular_velocity[i];
+    const Vec3& w_j = p.angular_velocity[j];
+    b.wix[l] = w_i.x;
+    b.wiy[l] = w_i.y;
+    b.wiz[l] = w_i.z;
+    b.wjx[l] = w_j.x;
+    b.wjy[l] = w_j.y;
+    b.wjz[l] = w_j.z;
+    const double* history = list.history(b.k[l]);
+    for (std::size_t h = 0; h < hs; ++h)
+      b.history[l * hs + h] = history[h];
+  }
+  evaluate_batch(b, dt);
+  std::size_t touching = 0;
+  const std::size_t n_local = p.n_local;
+  for (std::size_t l = 0; l < b.size; ++l) {
+    const std::size_t k = b.k[l];
+    double* history = list.history(k);
+    // A lane that does not touch (r rounded to R_i + R_j) ends its contact, as evaluate().
+    const bool on = b.delta_n[l] > 0.0;
+    list.set_active(k, on);
+    for (std::size_t h = 0; h < hs; ++h)
+      history[h] = on ? b.history[l * hs + h] : 0.0;
+    if (!on)
+      continue;
+    ++touching;
+    const std::size_t i = b.i[l];
+    const std::size_t j = b.j[l];
+    const Vec3 force{b.fx[l], b.fy[l], b.fz[l]};
+    if (i < n_local) {
+      p.force[i] += force;
+      p.torque[i] += Vec3{b.tix[l], b.tiy[l], b.tiz[l]};
+    }
+    if (j < n_local) {
+      p.force[j] -= force;
+      p.torque[j] += Vec3{b.tjx[l], b.tjy[l], b.tjz[l]};
+    }
+  }
+  b.size = 0;
+  return touching;
+}
+
+/// add_pair_forces() for a law whose slots are all branch_free: the distance test per pair, the
+/// law on batches of the pairs in range.
+template <class Law>
+CHUTE_DEM_PAIR_CLONES std::size_t
+add_pair_forces_batched(ParticleStore& p, PairList& list, const PairTable<Law>& table,
+                        double contact_distance_factor, double dt) {
+  std::size_t touching = 0;
+  const std::size_t n_pairs = list.size();
+  PairBatch<Law> b;
+  for (std::size_t k = 0; k < n_pairs; ++k) {
+    const std::size_t i = list.first(k);
+    const std::size_t j = list.second(k);
+    const Vec3 d = p.position[i] - p.position[j];
+    const double r2 = norm2(d);
+    const double reach = contact_distance_factor * (p.radius[i] + p.radius[j]);
+    // About half the listed pairs are in reach, at random: a branch on it would mispredict
+    // often, so every pair is written to the next lane and only a pair in reach keeps it. The
+    // branches left are rare (a contact that just ended, a new species pair, a full batch).
+    const bool in_reach = r2 < reach * reach;
+    if (!in_reach & list.is_active(k)) {
+      // Beyond any interaction: the contact ends here, its history with it.
+      double* history = list.history(k);
+      for (std::size_t h = 0; h < Law::history_size; ++h)
+        history[h] = 0.0;
+      list.set_active(k, false);
+    }
+    const typename Law::Params* params = &table(p.species[i], p.species[j]);
+    if (in_reach & (params != b.params)) {
+      touching += flush_batch(b, p, list, dt);
+      b.params = params;
+    }
+    const std::size_t l = b.size;
+    b.k[l] = static_cast<std::uint32_t>(k);
+    b.i[l] = static_cast<std::uint32_t>(i);
+    b.j[l] = static_cast<std::uint32_t>(j);
+    b.dx[l] = d.x;
+    b.dy[l] = d.y;
+    b.dz[l] = d.z;
+    b.r2[l] = r2;
+    b.size = l + (in_reach ? 1U : 0U);
+    if (b.size == PairBatch<Law>::lanes)
+      touching += flush_batch(b, p, list, dt);
+  }
+  touching += flush_batch(b, p, list, dt);
+  return touching;
+}
+
+/// add_pair_forces() one pair at a time, for any law.
+template <class Law>
+CHUTE_DEM_PAIR_CLONES std::size_t
+add_pair_forces_scalar(ParticleStore& p, PairList& list, const PairTable<Law>& table,
+                       double contact_distance_factor, double dt) {
   std::size_t touching = 0;
   const std::size_t n_local = p.n_local;
   const std::size_t n_pairs = list.size();
@@ -120,6 +281,17 @@ CHUTE_DEM_PAIR_CLONES std::size_t add_pair_forces(ParticleStore& p, PairList& li
     }
   }
   return touching;
+}
+
+/// Adds every pair force to the owned particles (a pair with a ghost updates only its owned side).
+/// Both passes give the same bits (tests/dem/test_force_pass.cpp).
+template <class Law>
+std::size_t add_pair_forces(ParticleStore& p, PairList& list, const PairTable<Law>& table,
+                            double contact_distance_factor, double dt) {
+  if constexpr (Law::batched)
+    return add_pair_forces_batched(p, list, table, contact_distance_factor, dt);
+  else
+    return add_pair_forces_scalar(p, list, table, contact_distance_factor, dt);
 }
 
 /// Adds every wall force to the owned particles.

@@ -2,7 +2,9 @@
 // The DEM's own 3-vector: a plain aggregate of three doubles with inline arithmetic, so the pair
 // loop compiles to straight-line code (no Eigen expression templates in the hot path).
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace chute::dem {
 
@@ -61,6 +63,22 @@ constexpr double norm2(const Vec3& a) {
 }
 inline double norm(const Vec3& a) {
   return std::sqrt(dot(a, a));
+}
+/// `pick ? a : b` per component: a select the vectoriser turns into a blend, not a branch.
+constexpr Vec3 select(bool pick, const Vec3& a, const Vec3& b) {
+  return {pick ? a.x : b.x, pick ? a.y : b.y, pick ? a.z : b.z};
+}
+
+/// `option ? a : b` for an option that is the same for every contact (a model switch). GCC 12
+/// does not vectorise a ?: whose condition is loop-invariant; this bitwise blend is the same
+/// value to the bit, and it does.
+inline double choose(bool option, double a, double b) {
+  const std::uint64_t m = option ? ~std::uint64_t{0} : std::uint64_t{0};
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) |
+                               (std::bit_cast<std::uint64_t>(b) & ~m));
+}
+inline Vec3 choose(bool option, const Vec3& a, const Vec3& b) {
+  return {choose(option, a.x, b.x), choose(option, a.y, b.y), choose(option, a.z, b.z)};
 }
 
 } // namespace chute::dem

@@ -72,6 +72,10 @@ template <NormalSlot N, CohesionSlot C = NoCohesion, RollingSlot R = NoRolling> 
   static constexpr std::size_t rolling_offset = cohesion_offset + C::history_size;
   static constexpr std::size_t history_size = rolling_offset + R::history_size;
   static constexpr const char* name = detail::LawName<N, C, R>::text.data();
+  /// Touching contacts only exert forces and every slot is branch_free (slots.h): the pair pass
+  /// may evaluate the law on batches of contacts (dem/force_pass.h).
+  static constexpr bool batched =
+      !C::has_range && branch_free<N>() && branch_free<C>() && branch_free<R>();
 
   /// The model choice this law implements, named by the slots' case-file words.
   static constexpr ContactModelSpec spec() {
@@ -92,14 +96,13 @@ template <NormalSlot N, CohesionSlot C = NoCohesion, RollingSlot R = NoRolling> 
 
   CHUTE_DEM_HOT static ContactForce evaluate(const Params& p, const ContactGeometry& g,
                                              double* history) {
-    double* h_n = history + normal_offset;
-    double* h_t = history + tangential_offset;
-    double* h_c = history + cohesion_offset;
-    double* h_r = history + rolling_offset;
-    ContactForce out;
-
     if (!g.touching()) {
+      ContactForce out;
       if constexpr (C::has_range) {
+        double* h_n = history + normal_offset;
+        double* h_t = history + tangential_offset;
+        double* h_c = history + cohesion_offset;
+        double* h_r = history + rolling_offset;
         const CohesionResult c = C::separated(p.cohesion, g, h_c);
         // LIGGGHTS' surfacesClose: normal, tangential and rolling history restart.
         detail::zero(h_n, N::history_size);
@@ -124,9 +127,21 @@ template <NormalSlot N, CohesionSlot C = NoCohesion, RollingSlot R = NoRolling> 
       }
     }
 
+    return evaluate_touching(p, g, history);
+  }
+
+  /// evaluate() for a touching contact (g.delta_n > 0). When every slot is branch_free this has
+  /// no branch, and the batched pair pass runs it on several contacts at once.
+  CHUTE_DEM_HOT static ContactForce evaluate_touching(const Params& p, const ContactGeometry& g,
+                                                      double* history) {
+    double* h_n = history + normal_offset;
+    double* h_t = history + tangential_offset;
+    double* h_c = history + cohesion_offset;
+    double* h_r = history + rolling_offset;
+    ContactForce out;
     const NormalResult nr = N::force(p.normal, g, h_n);
     const CohesionResult c = C::touching(p.cohesion, g, h_c);
-    const double coulomb = p.tangential.reduce ? nr.force + c.normal : nr.force;
+    const double coulomb = choose(p.tangential.reduce, nr.force + c.normal, nr.force);
     const Vec3 f_t = Mindlin::force(p.tangential, g, nr, coulomb, h_t);
     const Vec3 m_r = R::torque(p.rolling, g, nr, coulomb, h_r);
 

@@ -48,6 +48,16 @@ struct LiggghtsKeyword {
   std::string_view wall_note = {};
 };
 
+/// A slot model may declare `static constexpr bool branch_free = true` when its force function,
+/// on a touching contact, takes no branch that depends on the contact (its outcomes are
+/// selects), so the compiler can run it on several contacts in SIMD lanes; the default is false.
+template <class M> constexpr bool branch_free() {
+  if constexpr (requires { M::branch_free; })
+    return M::branch_free;
+  else
+    return false;
+}
+
 /// Traits every slot model carries.
 template <class M>
 concept SlotTraits = requires {

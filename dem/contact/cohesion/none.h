@@ -13,6 +13,7 @@ struct NoCohesion {
   static constexpr std::string_view word = "none";
   static constexpr const char* name = "";
   static constexpr bool has_range = false;
+  static constexpr bool branch_free = true;
   static constexpr bool moves_liquid = false;
   static constexpr LiggghtsKeyword liggghts{.pair = "", .wall = ""};
 

@@ -28,6 +28,7 @@ template <SjkrArea Area> struct SjkrCohesion {
   static constexpr std::string_view word = Area == SjkrArea::exact ? "sjkr" : "sjkr2";
   static constexpr const char* name = Area == SjkrArea::exact ? "sjkr" : "sjkr2";
   static constexpr bool has_range = false;
+  static constexpr bool branch_free = true;
   static constexpr bool moves_liquid = false;
   static constexpr LiggghtsKeyword liggghts{.pair = word, .wall = word};
 

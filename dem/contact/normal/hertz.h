@@ -8,6 +8,7 @@
 #include "dem/contact/mixing.h"
 #include "dem/contact/slots.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -25,6 +26,7 @@ struct Hertz {
   static constexpr std::string_view word = "hertz";
   static constexpr const char* name = "hertz";
   static constexpr bool own_adhesion = false;
+  static constexpr bool branch_free = true;
   static constexpr LiggghtsKeyword liggghts{.pair = "hertz", .wall = "hertz"};
 
   static Params mix(const ContactProperties& props, std::uint32_t a, std::uint32_t b) {
@@ -53,8 +55,7 @@ struct Hertz {
     NormalResult r;
     r.elastic = k_n * g.delta_n;
     r.force = r.elastic - gamma_n * g.v_n;
-    if (p.limit_force && r.force < 0.0)
-      r.force = 0.0;
+    r.force = choose(p.limit_force, std::max(r.force, 0.0), r.force);
     r.k_t = 8.0 * p.G_star * root;
     r.gamma_t = gamma_n * p.gamma_ratio; // −2√(5/6) β √(k_t m*) without a second root
 

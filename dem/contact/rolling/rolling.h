@@ -21,6 +21,7 @@ struct NoRolling {
   struct Params {};
   static constexpr std::size_t history_size = 0;
   static constexpr std::string_view word = "none";
+  static constexpr bool branch_free = true;
   static constexpr const char* name = "";
   static constexpr LiggghtsKeyword liggghts{.pair = "", .wall = ""};
 
@@ -48,6 +49,7 @@ struct Cdt {
   };
   static constexpr std::size_t history_size = 0;
   static constexpr std::string_view word = "cdt";
+  static constexpr bool branch_free = true;
   static constexpr const char* name = "cdt";
   static constexpr LiggghtsKeyword liggghts{.pair = "cdt", .wall = "cdt"};
 
@@ -57,11 +59,9 @@ struct Cdt {
   CHUTE_DEM_HOT static Vec3 torque(const Params& p, const ContactGeometry& g,
                                    const NormalResult& normal, double, double*) {
     const double w = norm(g.omega_rel);
-    if (!(w > 0.0))
-      return {};
     Vec3 m = (p.mu_r * g.R_star * std::abs(normal.elastic) / w) * g.omega_rel;
     m -= dot(m, g.n) * g.n;
-    return m;
+    return select(w > 0.0, m, Vec3{});
   }
 };
 
@@ -71,6 +71,7 @@ struct Epsd2 {
   };
   static constexpr std::size_t history_size = 3;
   static constexpr std::string_view word = "epsd2";
+  static constexpr bool branch_free = true;
   static constexpr const char* name = "epsd2";
   static constexpr LiggghtsKeyword liggghts{.pair = "epsd2", .wall = "epsd2"};
 
@@ -89,8 +90,7 @@ struct Epsd2 {
     m += (k_r * g.dt) * w_t;
     const double limit = p.mu_r * g.R_star * std::abs(coulomb_normal);
     const double mag = norm(m);
-    if (mag > limit)
-      m *= limit / mag;
+    m = select(mag > limit, m * (limit / mag), m);
     h[0] = m.x;
     h[1] = m.y;
     h[2] = m.z;

@@ -28,6 +28,7 @@ struct Mindlin {
   static constexpr std::string_view word = "mindlin";
   static constexpr const char* name = "mindlin";
   static constexpr LiggghtsKeyword liggghts{.pair = "history", .wall = "history"};
+  static constexpr bool branch_free = true;
 
   static Params mix(const ContactProperties& props, std::uint32_t a, std::uint32_t b) {
     contact_checks::require_pair(props, a, b);
@@ -49,21 +50,23 @@ struct Mindlin {
     xi -= dot(xi, g.n) * g.n;
     const double k_t = normal.k_t;
     const double limit = p.friction * std::abs(coulomb_normal);
-    Vec3 f = -k_t * xi;
-    const double spring = std::sqrt(norm2(f));
-    if (spring > limit) {
-      f *= limit / spring;
-      xi = f * (-1.0 / k_t);
-    } else if (p.damping) {
-      f -= normal.gamma_t * g.v_t;
-      const double total = std::sqrt(norm2(f));
-      if (total > limit)
-        f *= limit / total;
-    }
+    const Vec3 spring_force = -k_t * xi;
+    const double spring = std::sqrt(norm2(spring_force));
+    // Every branch is computed and the outcome selected, so that the batched pair pass
+    // (dem/force_pass.h) can run this on several contacts at once; the selected values are the
+    // ones the branches would give, to the bit (an unselected quotient may be 0/0, never used).
+    const bool slips = spring > limit;
+    const Vec3 slip_force = spring_force * (limit / spring);
+    const Vec3 slip_xi = slip_force * (-1.0 / k_t);
+    Vec3 damped = spring_force - normal.gamma_t * g.v_t;
+    const double total = std::sqrt(norm2(damped));
+    damped = select(total > limit, damped * (limit / total), damped);
+    const Vec3 stick_force = choose(p.damping, damped, spring_force);
+    xi = select(slips, slip_xi, xi);
     h[0] = xi.x;
     h[1] = xi.y;
     h[2] = xi.z;
-    return f;
+    return select(slips, slip_force, stick_force);
   }
 };
 
