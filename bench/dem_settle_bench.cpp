@@ -207,9 +207,9 @@ int main(int argc, char** argv) {
              n_collapse, t_collapse, N * static_cast<double>(n_collapse) / t_collapse,
              after_collapse.pair_contacts, collapse.cpu);
   fmt::print("PHASE dense steps={} seconds={:.3f} particle_steps_per_second={:.4g} contacts={} "
-             "wall_contacts={} zmax={:.4f} list_builds={} cpu_seconds={:.3f}\n",
+             "wall_contacts={} zmax={:.4f} list_builds={} listed_pairs={} cpu_seconds={:.3f}\n",
              n_dense, t_dense, N * static_cast<double>(n_dense) / t_dense, d.pair_contacts,
-             d.wall_contacts, z_max, d.list_builds, dense.cpu);
+             d.wall_contacts, z_max, d.list_builds, d.neighbour_pairs, dense.cpu);
   if (!comm)
     fmt::print("STATE hash={:016x}\n", state_hash(sim.particles()));
   if (comm)
