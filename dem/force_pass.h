@@ -84,9 +84,10 @@ inline double liquid_rate(double volume, double R, double dt) {
 }
 
 /// Contacts of the batched pair pass, gathered into structure-of-arrays lanes so that the law runs
-/// on several of them at once (SIMD). Lanes past `size` hold stale but finite values: the law runs
-/// on every lane and their results are never read. Every contact of a batch has the same species
-/// pair, so the parameters are one set (a bool per lane would make the vectoriser count bytes).
+/// on several of them at once (SIMD). Lanes past `size` hold an earlier batch's values or zeros:
+/// the law runs on every lane, and their results (NaN for the zeros) are never read. Every contact
+/// of a batch has the same species pair, so the parameters are one set (a bool per lane would make
+/// the vectoriser count bytes).
 template <class Law> struct PairBatch {
   static constexpr std::size_t lanes = 16;
   static constexpr std::size_t hs = Law::history_size;
