@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -40,10 +41,9 @@ void add_common(CLI::App& sub, chute::app::CommonOptions& o) {
 
 /// True when a launcher (mpirun / mpiexec of Open MPI, MPICH or a PMIx-based one) started us.
 bool launched_by_mpi() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
-    if (std::getenv(v) != nullptr)
-      return true;
-  return false;
+  constexpr std::array<const char*, 3> variables = {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE",
+                                                    "PMIX_RANK"};
+  return std::ranges::any_of(variables, [](const char* v) { return std::getenv(v) != nullptr; });
 }
 
 /// `chute verify --np N`: runs this same command again under `mpirun -np N` (without --np), so
@@ -72,6 +72,7 @@ int relaunch_under_mpirun(int ranks, int argc, char** argv) {
     setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
   }
   std::vector<char*> c_args;
+  c_args.reserve(args.size() + 1);
   for (auto& a : args)
     c_args.push_back(a.data());
   c_args.push_back(nullptr);
@@ -154,9 +155,8 @@ CLI::App* find_command(CLI::App& cli, const std::vector<std::string>& words) {
   return current;
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
+/// The command line's work; main() adds the last catch.
+int run(int argc, char** argv) {
   // A run stopped by SIGTERM, SIGINT or SIGHUP leaves no half-written output
   // (core/partial_files.h).
   chute::remove_partial_files_on_signals();
@@ -247,8 +247,11 @@ int main(int argc, char** argv) {
       return 2;
     // The usage line names the whole command ("Usage: chute export liggghts ..."), as `--help`.
     std::string parents;
-    for (const CLI::App* up = command->get_parent(); up != nullptr; up = up->get_parent())
-      parents = up->get_name() + (parents.empty() ? "" : " " + parents);
+    for (const CLI::App* up = command->get_parent(); up != nullptr; up = up->get_parent()) {
+      if (!parents.empty())
+        parents.insert(0, " ");
+      parents.insert(0, up->get_name());
+    }
     std::cout << command->help(parents);
     return 0;
   }
@@ -319,4 +322,19 @@ int main(int argc, char** argv) {
     std::cerr << "internal error: " << e.what() << "\n";
     return 1;
   }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  // Anything run() lets through (its own set-up, MPI's start, a catch clause's formatting) is an
+  // internal error too: exit code 1, not std::terminate.
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "internal error: an exception of unknown type\n";
+  }
+  return 1;
 }
