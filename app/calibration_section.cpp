@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -20,7 +21,7 @@ struct VariedField {
 };
 
 // The particle-wall properties a calibration may vary (dem::Interaction's fields).
-constexpr VariedField varied_fields[] = {
+constexpr auto varied_fields = std::to_array<VariedField>({
     {"friction", Dimension::fraction, false},
     {"rolling_friction", Dimension::fraction, false},
     {"restitution", Dimension::fraction, false},
@@ -28,7 +29,7 @@ constexpr VariedField varied_fields[] = {
     {"unloading_stiffness_ratio", Dimension::fraction, false},
     {"pull_off_force", Dimension::force, false},
     {"surface_energy", Dimension::surface_energy, false},
-};
+});
 
 double value_of(const YamlNode& node, std::optional<Dimension> dim) {
   return dim ? node.quantity(*dim) : node.number();

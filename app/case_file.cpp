@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -322,7 +323,7 @@ std::pair<double, double> length_range(const YamlNode& node) {
   // dimensions: beyond 100 m a value is a slip (1e300 m ran the search to "no solution").
   constexpr double max_chute_dimension = 100.0;
   std::pair<double, double> r;
-  double* ends[] = {&r.first, &r.second};
+  const std::array<double*, 2> ends = {&r.first, &r.second};
   for (std::size_t k = 0; k < 2; ++k) {
     *ends[k] = items[k].quantity(Dimension::length);
     if (!(std::abs(*ends[k]) <= max_chute_dimension))

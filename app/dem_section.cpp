@@ -234,12 +234,12 @@ void walls(const YamlNode& node, const SpeciesNames& names, const std::string& c
     const dem::Box bx{vec3(b->required("min"), Dimension::length),
                       vec3(b->required("max"), Dimension::length)};
     const std::uint32_t sp = wall_species(b->required("species"));
-    const char* names6[] = {"box_x_min", "box_x_max", "box_y_min",
-                            "box_y_max", "box_z_min", "box_z_max"};
-    const dem::Vec3 normals[] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
-                                 {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
-    const dem::Vec3 points[] = {bx.lo, bx.hi, bx.lo, bx.hi, bx.lo, bx.hi};
-    for (int k = 0; k < 6; ++k)
+    const std::array<const char*, 6> names6 = {"box_x_min", "box_x_max", "box_y_min",
+                                               "box_y_max", "box_z_min", "box_z_max"};
+    const std::array<dem::Vec3, 6> normals = {
+        {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
+    const std::array<dem::Vec3, 6> points = {bx.lo, bx.hi, bx.lo, bx.hi, bx.lo, bx.hi};
+    for (std::size_t k = 0; k < 6; ++k)
       s.planes.push_back({names6[k], sp, points[k], normals[k]});
   }
   if (const auto list = node.optional("planes"))

@@ -237,8 +237,8 @@ std::string SourceMap::locate(const std::string& key, const std::string& message
   return fmt::format("{}: {}{}", place(at), message, chain);
 }
 
-YamlNode::YamlNode(YAML::Node node, std::string path, SourceMap* source, int file)
-    : node_(std::move(node)), path_(std::move(path)), source_(source), file_(file) {
+YamlNode::YamlNode(const YAML::Node& node, std::string path, SourceMap* source, int file)
+    : node_(node), path_(std::move(path)), source_(source), file_(file) {
   if (source_ && node_.IsDefined()) {
     source_->record(path_, app::line_of(node_), file_);
     resolve_includes();
@@ -282,7 +282,8 @@ void YamlNode::resolve_includes() {
     // A file that includes itself, directly or through others, would never end.
     std::string chain = resolved.string();
     for (int f = file_; f >= 0; f = source_->included_from(f).file) {
-      chain = source_->file_name(f) + " -> " + chain;
+      chain.insert(0, " -> ");
+      chain.insert(0, source_->file_name(f));
       if (fs::weakly_canonical(source_->file_name(f), ec).string() == canonical)
         throw InputError(key, fmt::format("= '{}' includes a file that is already being read "
                                           "(a cycle: {})",
@@ -440,7 +441,7 @@ std::optional<double> YamlNode::optional_quantity(const char* key,
 }
 
 std::string YamlNode::choice(std::initializer_list<const char*> options) const {
-  const std::string s = text();
+  std::string s = text();
   std::string list;
   for (const char* o : options) {
     if (s == o)

@@ -61,7 +61,7 @@ public:
 
   /// An included file parsed once per case: its root node, or nothing yet.
   std::optional<YAML::Node> cached(const std::string& canonical) const;
-  void cache(const std::string& canonical, YAML::Node root) { parsed_[canonical] = root; }
+  void cache(const std::string& canonical, const YAML::Node& root) { parsed_[canonical] = root; }
 
 private:
   struct File {
@@ -78,7 +78,7 @@ class YamlNode {
 public:
   /// `file` is the SourceMap index of the file `node` was read from. A mapping that is a single
   /// `include: PATH` is replaced by the root of that file (relative to `file`'s folder) here.
-  YamlNode(YAML::Node node, std::string path, SourceMap* source, int file = 0);
+  YamlNode(const YAML::Node& node, std::string path, SourceMap* source, int file = 0);
 
   const std::string& path() const { return path_; }
   /// The file this value was read from (the case file or an included one): relative paths

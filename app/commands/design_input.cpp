@@ -83,8 +83,8 @@ DesignContext design_context(const CaseFile& c) {
     la.settings.impact_velocity = belt.belt_speed;
     la.settings.feed_throughput = belt.throughput;
     la.settings.feed_belt_width = belt.belt_width;
-    ctx.notes.push_back("no liner_angle section: the critical angle is for a stream at the belt "
-                        "speed");
+    ctx.notes.emplace_back("no liner_angle section: the critical angle is for a stream at the belt "
+                           "speed");
   }
   if (!belt.belt_liner.empty())
     la.settings.belt = belt;

@@ -214,8 +214,8 @@ int run_mesh(const CommonOptions& options, const std::string& edge_length, Sourc
     if (!box.sized) {
       warnings.push_back("rock box: " + box.reason + "; no rock-box mesh written");
     } else if (box.recommendation == design::RockBoxRecommendation::trajectory_misses_static_zone) {
-      warnings.push_back("rock box: the stream does not land on the static zone of any box "
-                         "searched (trajectory_misses_static_zone); no rock-box mesh written");
+      warnings.emplace_back("rock box: the stream does not land on the static zone of any box "
+                            "searched (trajectory_misses_static_zone); no rock-box mesh written");
     } else {
       geometry::RockBoxMeshOptions ro;
       ro.mesh = mo;

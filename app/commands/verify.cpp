@@ -24,6 +24,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -330,9 +331,9 @@ std::string mass_svg(const VerificationResult& r) {
       return plot_colour::deflector;
     if (part.rfind("spoon", 0) == 0)
       return plot_colour::spoon;
-    constexpr int free_colours[] = {5, 6, 8};
+    constexpr std::array<int, 3> free_colours = {5, 6, 8};
     const int k = other++;
-    return free_colours[k % 3] + 10 * (k / 3);
+    return free_colours[static_cast<std::size_t>(k % 3)] + 10 * (k / 3);
   };
   for (std::size_t k = 0; k < r.parts.size(); ++k) {
     std::vector<double> m;
@@ -354,9 +355,10 @@ void carry_over_materials(const CaseFile& c, const std::vector<dem::SizeClass>& 
                           dem::SimulationSetup& setup, std::vector<std::string>& notes,
                           std::vector<std::string>& warnings) {
   if (!c.dem_calibration) {
-    warnings.push_back("the DEM materials are hand-set, not calibrated against this case's tests "
-                       "(chute calibrate writes a calibrated dem.materials block; "
-                       "docs/calibration.md §8)");
+    warnings.emplace_back(
+        "the DEM materials are hand-set, not calibrated against this case's tests "
+        "(chute calibrate writes a calibrated dem.materials block; "
+        "docs/calibration.md §8)");
     return;
   }
   const CalibratedMaterials& cal = *c.dem_calibration;
@@ -556,8 +558,8 @@ Findings findings_of(const VerificationResult& r, double blockage_fill_fraction)
     const auto& last = r.history.back();
     out.table.add_row({std::string("mass balance"), std::string("-"), last.balance_residual(),
                        last.t,
-                       "inserted - (delivered + retained + in the stream + spilled + carried "
-                       "back) at the end"});
+                       std::string("inserted - (delivered + retained + in the stream + spilled + "
+                                   "carried back) at the end")});
   }
   return out;
 }

@@ -25,6 +25,7 @@ DrawPoint at(const Point2& p) {
 }
 std::vector<DrawPoint> polyline(const std::vector<Point2>& pts) {
   std::vector<DrawPoint> out;
+  out.reserve(pts.size());
   for (const auto& p : pts)
     out.push_back(at(p));
   return out;

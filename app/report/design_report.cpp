@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -73,12 +74,14 @@ nlohmann::json summary_json(const std::vector<SummaryQuantity>& q) {
 
 std::vector<double> xs(const std::vector<design::TrajectoryStation>& st) {
   std::vector<double> v;
+  v.reserve(st.size());
   for (const auto& s : st)
     v.push_back(s.x);
   return v;
 }
 std::vector<double> ys(const std::vector<design::TrajectoryStation>& st) {
   std::vector<double> v;
+  v.reserve(st.size());
   for (const auto& s : st)
     v.push_back(s.y);
   return v;
@@ -438,9 +441,10 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
   draw.equal_aspect();
   draw_conveyor(draw, ctx, d.discharge);
   const double y_floor = in.receiving.surface_y;
-  const char* names[] = {"stream lower boundary", "stream centroid", "stream upper boundary"};
+  const std::array<const char*, 3> names = {"stream lower boundary", "stream centroid",
+                                            "stream upper boundary"};
   const design::Point2 entry = d.deflector_entry();
-  int k = 0;
+  std::size_t k = 0;
   for (const auto* t : {&d.envelopes.lower, &d.envelopes.centroid, &d.envelopes.upper}) {
     if (*t) {
       const auto st = flight_up_to(**t, d.hood_outline(), entry.x + 0.3, entry.y - 0.5);
@@ -685,9 +689,10 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
           rock_box->landing->v_along, rock_box->landing->v_normal, rbi.belt_speed,
           rock_box->landing->slip));
     if (rock_box->gate.cohesive() && rock_box->gate.overridden)
-      rep.warnings.push_back("rock box: sized for cohesive ore by design.rock_box.allow_cohesive; "
-                             "rock boxes with cohesive ore are among the top three chute mistakes "
-                             "(Jenike & Johanson)");
+      rep.warnings.emplace_back(
+          "rock box: sized for cohesive ore by design.rock_box.allow_cohesive; "
+          "rock boxes with cohesive ore are among the top three chute mistakes "
+          "(Jenike & Johanson)");
   }
   rep.warnings.insert(rep.warnings.begin(), ctx.notes.begin(), ctx.notes.end());
   if (d.adhesion && d.adhesion->shutdown_station) {
@@ -757,9 +762,9 @@ Report design_report(const DesignContext& ctx, const HeadChuteDesign& d,
                   {"build_up.svg", "Build-up growth on the spoon"}};
   rep.captions.insert(rep.captions.end(), extra.captions.begin(), extra.captions.end());
   if (!designed) {
-    rep.summary.push_back("INFEASIBLE: no drawing, profile or DXF is written for a design that "
-                          "does not meet its constraints; the tables show the least-bad "
-                          "candidate and what it misses.");
+    rep.summary.emplace_back("INFEASIBLE: no drawing, profile or DXF is written for a design that "
+                             "does not meet its constraints; the tables show the least-bad "
+                             "candidate and what it misses.");
   }
   rep.extra_json["design"] = summary_json(q);
   rep.extra_json["status"] = design::name_of(d.status);
@@ -814,8 +819,8 @@ Report trajectory_report(const DesignContext& ctx, const design::PulleyDischarge
                "x [m] (forward from the head-pulley centre)", "y [m]");
   draw.equal_aspect();
   draw_conveyor(draw, ctx, dis);
-  const char* names[] = {"lower boundary", "centroid", "upper boundary"};
-  int k = 0;
+  const std::array<const char*, 3> names = {"lower boundary", "centroid", "upper boundary"};
+  std::size_t k = 0;
   for (const auto* t : {&env.lower, &env.centroid, &env.upper}) {
     if (*t) {
       const auto st = clip((*t)->stations, 1e9, ctx.input.receiving.surface_y);

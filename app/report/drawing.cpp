@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -244,11 +245,11 @@ Drawing::Layout Drawing::layout() const {
   struct Area {
     double x0, y0, x1, y1;
   };
-  const Area areas[] = {{frame_x0, frame_y0, frame_x1, notes_y0 - 2.0},
-                        {frame_x0, frame_y0, block_x0 - 2.0, frame_y1}};
-  const double scales[] = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000};
+  const std::array<Area, 2> areas = {{{frame_x0, frame_y0, frame_x1, notes_y0 - 2.0},
+                                      {frame_x0, frame_y0, block_x0 - 2.0, frame_y1}}};
+  const std::array<double, 12> scales = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000};
   double best_N = std::numeric_limits<double>::infinity();
-  const Area* best = &areas[0];
+  const Area* best = areas.data();
   double best_room = -1.0;
   for (const auto& a : areas)
     for (double N : scales) {
@@ -277,12 +278,8 @@ Drawing::Layout Drawing::layout() const {
   std::vector<Box> taken{{block_x0, frame_x1, notes_y0, frame_y1}};
   const auto free_at = [&](const SheetText& t) {
     const Box b = t.box();
-    if (!b.inside(frame))
-      return false;
-    for (const auto& o : taken)
-      if (b.overlaps(o))
-        return false;
-    return true;
+    return b.inside(frame) &&
+           std::ranges::none_of(taken, [&](const Box& o) { return b.overlaps(o); });
   };
   // Moves a text to the nearest free place (along its baseline first, for dimension texts),
   // and takes its box.
@@ -293,8 +290,8 @@ Drawing::Layout Drawing::layout() const {
       for (int k = 1; k <= 40 && !found; ++k) {
         const double s = 1.5 * k;
         std::vector<std::pair<double, double>> tries;
-        const std::pair<double, double> along[] = {{s, 0}, {-s, 0}};
-        const std::pair<double, double> across[] = {{0, -s}, {0, s}};
+        const std::array<std::pair<double, double>, 2> along = {{{s, 0}, {-s, 0}}};
+        const std::array<std::pair<double, double>, 2> across = {{{0, -s}, {0, s}}};
         for (auto [dx, dy] : along_first ? along : across)
           tries.emplace_back(t.vertical ? dy : dx, t.vertical ? -dx : dy);
         for (auto [dx, dy] : along_first ? across : along)
@@ -542,10 +539,9 @@ std::string Drawing::svg() const {
                    "stroke=\"#000\" stroke-width=\"0.7\"/>\n",
                    frame_x0, frame_y0, frame_x1 - frame_x0, frame_y1 - frame_y0);
   const auto stroke = [](const DrawingLayer& l) {
-    return fmt::format("fill=\"{}\" stroke=\"{}\" stroke-width=\"{}\"{} stroke-linejoin=\"round\"",
-                       l.fill, l.stroke, l.width,
-                       l.dash.empty() ? std::string()
-                                      : fmt::format(" stroke-dasharray=\"{}\"", l.dash));
+    return fmt::format(
+        R"(fill="{}" stroke="{}" stroke-width="{}"{} stroke-linejoin="round")", l.fill, l.stroke,
+        l.width, l.dash.empty() ? std::string() : fmt::format(" stroke-dasharray=\"{}\"", l.dash));
   };
   // Parts, layer by layer in the order declared (filled liner bands first, outlines over them).
   for (const auto& layer : layers_) {
@@ -574,17 +570,16 @@ std::string Drawing::svg() const {
     const char* anchor = t.anchor == Anchor::middle ? "middle"
                          : t.anchor == Anchor::end  ? "end"
                                                     : "start";
-    const std::string place =
-        t.vertical
-            ? fmt::format("transform=\"translate({},{}) rotate(-90)\"", number(t.x), number(t.y))
-            : fmt::format("x=\"{}\" y=\"{}\"", number(t.x), number(t.y));
+    const std::string place = t.vertical
+                                  ? fmt::format(R"svg(transform="translate({},{}) rotate(-90)")svg",
+                                                number(t.x), number(t.y))
+                                  : fmt::format(R"(x="{}" y="{}")", number(t.x), number(t.y));
     return fmt::format("<text {} font-size=\"{}\" text-anchor=\"{}\"{}{}>{}</text>\n", place,
                        t.size, anchor, t.bold ? " font-weight=\"bold\"" : "", extra,
                        xml_escape(t.text));
   };
   s += "<g data-layer=\"DIMENSIONS\" stroke=\"#000\" stroke-width=\"0.18\" fill=\"none\">\n";
-  for (std::size_t i = 0; i < L.dimensions.size(); ++i) {
-    const auto& d = L.dimensions[i];
+  for (const auto& d : L.dimensions) {
     for (const auto& line : d.lines) {
       std::string pts;
       for (const auto& p : line)
@@ -602,7 +597,7 @@ std::string Drawing::svg() const {
   s += "</g>\n<g fill=\"#000\">\n";
   for (std::size_t i = 0; i < L.dimensions.size(); ++i)
     s += text(L.dimensions[i].text,
-              fmt::format(" data-dimension=\"{}\" data-value=\"{:.6g}\"", i, dimensions_[i].value));
+              fmt::format(R"( data-dimension="{}" data-value="{:.6g}")", i, dimensions_[i].value));
   for (const auto& t : L.labels)
     s += text(t, " data-label=\"1\"");
   s += "</g>\n<g data-layer=\"TITLE\" fill=\"none\" stroke=\"#000\" stroke-width=\"0.35\">\n";

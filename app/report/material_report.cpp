@@ -273,7 +273,7 @@ Report material_report(const design::MaterialInput& input,
                        s.K_c, cell(s.omega_CED)});
       for (std::size_t k = 0; k < s.levels.size(); ++k) {
         const LevelResult& l = s.levels[k];
-        const double lvl = static_cast<double>(k + 1);
+        const auto lvl = static_cast<double>(k + 1);
         const auto& ws = l.warren_spring;
         loci.add_row({r.ore, s.moisture_content, lvl, l.pre_shear.sigma, l.pre_shear.tau,
                       l.linear ? Cell(l.linear->b) : Cell(),

@@ -133,7 +133,7 @@ std::string Table::to_text() const {
   for (std::size_t r = 0; r < grid.size(); ++r) {
     for (std::size_t i = 0; i < grid[r].size(); ++i) {
       const bool left = r > 1 && !columns[i].dimension && !columns[i].provenance;
-      out += i ? "  " : "  ";
+      out += "  ";
       out += left ? fmt::format("{:<{}}", grid[r][i], width[i])
                   : fmt::format("{:>{}}", grid[r][i], width[i]);
     }

@@ -103,7 +103,10 @@ std::vector<std::string> wrap(const std::string& text, double size, double room,
         --keep;
       word = first_code_points(word, keep) + "…";
     }
-    const std::string joined = current.empty() ? word : current + " " + word;
+    std::string joined = current;
+    if (!joined.empty())
+      joined += ' ';
+    joined += word;
     if (!current.empty() && text_width(joined, size, bold) > room) {
       lines.push_back(current);
       current = word;
@@ -340,10 +343,9 @@ std::string SvgPlot::render(int width_min, int height_min) const {
     const double x = std::max(left + 3, std::min(X(n.x), left + pw - 3 - w));
     const double y_lo = top + note_size + 2, y_hi = top + ph - 4;
     const auto free_at = [&](double y) {
-      for (const auto& b : placed)
-        if (x < b.x1 && b.x0 < x + w && y - note_size < b.y1 && b.y0 < y + 3)
-          return false;
-      return true;
+      return std::ranges::none_of(placed, [&](const Box& b) {
+        return x < b.x1 && b.x0 < x + w && y - note_size < b.y1 && b.y0 < y + 3;
+      });
     };
     const double wanted = std::clamp(Y(n.y), y_lo, y_hi);
     double y = wanted;
