@@ -133,8 +133,8 @@ struct RefinedCalibration {
 /// Sequential response surfaces (Myers, Montgomery & Anderson-Cook ch. 5-6): a quadratic over a
 /// wide box is a coarse map; where it misses a target of positive weight, the next design runs in a
 /// box a quarter of the previous width per side, centred on the previous solution and kept inside
-/// the first box (0 to 3 refinements).
-RefinedCalibration calibrate_refined(const CalibrationPlan& plan, const RigSet& rigs,
+/// the first box, `first`'s (0 to 3 refinements).
+RefinedCalibration calibrate_refined(const CalibrationPlan& first, const RigSet& rigs,
                                      std::size_t refinements);
 
 } // namespace chute::calibration

@@ -35,16 +35,16 @@ double SurfaceFit::value(const Eigen::VectorXd& coded) const {
   return coefficients.dot(quadratic_basis(coded));
 }
 
-Eigen::VectorXd SurfaceFit::gradient(const Eigen::VectorXd& x) const {
-  const Eigen::Index d = x.size();
+Eigen::VectorXd SurfaceFit::gradient(const Eigen::VectorXd& coded) const {
+  const Eigen::Index d = coded.size();
   Eigen::VectorXd g(d);
   for (Eigen::Index j = 0; j < d; ++j)
-    g(j) = coefficients(1 + j) + 2.0 * coefficients(1 + d + j) * x(j);
+    g(j) = coefficients(1 + j) + 2.0 * coefficients(1 + d + j) * coded(j);
   Eigen::Index k = 1 + 2 * d;
   for (Eigen::Index j = 0; j < d; ++j)
     for (Eigen::Index l = j + 1; l < d; ++l, ++k) {
-      g(j) += coefficients(k) * x(l);
-      g(l) += coefficients(k) * x(j);
+      g(j) += coefficients(k) * coded(l);
+      g(l) += coefficients(k) * coded(j);
     }
   return g;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Escapes text for XML and HTML: the report pages and SVG plots (app/) and the VTK files (dem/io).
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -36,8 +37,8 @@ inline std::string xml_escape(std::string_view s) {
 
 /// The inverse of xml_escape for the five entities it writes (other text is left as it is).
 inline std::string xml_unescape(std::string_view s) {
-  static constexpr std::pair<std::string_view, char> entities[] = {
-      {"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}};
+  static constexpr std::array<std::pair<std::string_view, char>, 5> entities = {
+      {{"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}}};
   std::string out;
   out.reserve(s.size());
   for (std::size_t i = 0; i < s.size();) {
