@@ -28,8 +28,7 @@
 #include <type_traits>
 #include <variant>
 
-namespace chute::dem {
-namespace simulation_detail {
+namespace chute::dem::simulation_detail {
 
 /// Everything that depends on the contact law's type: its mixed parameters and the two contact
 /// lists, whose history records hold Law::history_size doubles.
@@ -276,8 +275,7 @@ struct RunState {
   double wall_horizon() const { return 0.5 * skin; }
 };
 
-} // namespace simulation_detail
-} // namespace chute::dem
+} // namespace chute::dem::simulation_detail
 
 #include "dem/mpi_exchange.h"
 #include "dem/serial_exchange.h"
