@@ -465,8 +465,7 @@ void check_particles(const std::vector<RankBlock>& blocks, const SimulationSetup
           fmt::format("{}{} ({})", particle_species.empty() ? "" : ", ", k, species[k].name);
   std::vector<ParticleId> ids;
   ids.reserve(count_particles(blocks));
-  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
-    const RankBlock& b = blocks[bi];
+  for (const RankBlock& b : blocks) {
     check_amount(b.mass_out, "mass out", "kg");
     const ParticleStore& p = b.particles;
     for (std::size_t i = 0; i < p.n_local; ++i) {

@@ -54,7 +54,7 @@ struct MpiExchange {
   }
 
   /// Collective: the rebuild trigger of any rank.
-  bool any(const RunState& s, bool local) const { return s.comm->any(local); }
+  static bool any(const RunState& s, bool local) { return s.comm->any(local); }
 
   void before_removal(RunState&) const {} // a parallel run has no periodic axis
 

@@ -135,8 +135,8 @@ private:
   template <class T> void permute(std::vector<T>& a, const std::vector<std::size_t>& order) {
     std::vector<T> out;
     out.reserve(a.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-      out.push_back(a[order[k]]);
+    for (const std::size_t k : order)
+      out.push_back(a[k]);
     for (std::size_t k = order.size(); k < a.size(); ++k)
       out.push_back(a[k]); // ghosts keep their place
     a.swap(out);

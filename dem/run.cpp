@@ -147,7 +147,7 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
   double& next_vtk = cadence[vtk_at];
   double& next_sample = cadence[sample_at];
   double& next_checkpoint = cadence[checkpoint_at];
-  std::size_t snapshot = static_cast<std::size_t>(cadence[snapshots]);
+  auto snapshot = static_cast<std::size_t>(cadence[snapshots]);
   if (write_checkpoints && root)
     summary.files.emplace_back("checkpoint.bin");
   const auto checkpoint = [&] {
@@ -196,7 +196,7 @@ RunSummary run_with_output(Simulation& sim, const std::filesystem::path& out_dir
   // The rates and the snapshots written, also for a run that stops early.
   const auto account = [&] {
     summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
-    const double steps = static_cast<double>(sim.steps() - first_step);
+    const auto steps = static_cast<double>(sim.steps() - first_step);
     if (summary.wall_seconds > 0.0) {
       summary.steps_per_second = steps / summary.wall_seconds;
       summary.particle_steps_per_second = particle_steps / summary.wall_seconds;

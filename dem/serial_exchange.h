@@ -29,13 +29,13 @@ struct SerialExchange {
   std::vector<Vec3> image_shift;
   ParticleStore scratch; ///< a periodic run's stream insertion: the particles and images nearby
 
-  bool any(const RunState&, bool local) const { return local; }
+  static bool any(const RunState&, bool local) { return local; }
 
   /// Owned particles beyond a periodic face are moved back by the domain's extent, so that they
   /// re-enter at the other face with the same velocity (and spin, liquid, contact history, which
   /// are keyed by id). Between builds a particle may be outside by up to skin/2: its images and
   /// the pair list's skin cover it.
-  void before_removal(RunState& s) const {
+  static void before_removal(RunState& s) {
     if (!s.periodic_any)
       return;
     for (int a = 0; a < 3; ++a) {
@@ -129,7 +129,7 @@ struct SerialExchange {
 
   /// Spheres placed in the run's store are wetted there; those placed in the scratch store join
   /// the owned particles (the images are remade at the rebuild that follows).
-  void keep_inserted(RunState& s, const ParticleStore& placed, std::size_t first) const {
+  static void keep_inserted(RunState& s, const ParticleStore& placed, std::size_t first) {
     if (&placed == &s.particles) {
       s.wet(first);
       return;

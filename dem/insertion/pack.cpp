@@ -72,7 +72,7 @@ std::size_t insert_pack(ParticleStore& store, const PackInsertion& pack, double 
                                  "diameter, {:.6g} m)",
                                  show(box.lo), show(box.hi), 2.0 * R_max));
   const double region_volume = extent.x * extent.y * extent.z;
-  const double count_d = static_cast<double>(pack.count);
+  const auto count_d = static_cast<double>(pack.count);
   const double expected_fraction = count_d * sizes.mean_volume() / region_volume;
   if (expected_fraction > hopeless_fraction) // refused before any is placed: no "placed 0"
     throw InputError(

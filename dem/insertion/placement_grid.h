@@ -84,10 +84,7 @@ public:
           for (std::size_t p = head_[(c * ny_ + b) * nx_ + a]; p != none; p = next_[p])
             if (overlaps(p, x, R))
               return false;
-    for (const std::size_t p : large_)
-      if (overlaps(p, x, R))
-        return false;
-    return true;
+    return std::ranges::none_of(large_, [&](std::size_t p) { return overlaps(p, x, R); });
   }
 
 private:

@@ -177,12 +177,11 @@ void StreamInserter::set_up_lattice() {
 }
 
 InputError StreamInserter::blocked(const std::string& what) const {
-  return InputError(
-      key_ + ".mass_flow_rate",
-      fmt::format("= {:.6g} kg/s, the normal speed {:.6g} m/s and the rectangle {:.6g} m x "
-                  "{:.6g} m do not fit: {} (particles already there block it; expected a lower "
-                  "rate, a higher speed or a larger rectangle)",
-                  stream_.mass_flow_rate, normal_speed_, 2.0 * half_u_, 2.0 * half_v_, what));
+  return {key_ + ".mass_flow_rate",
+          fmt::format("= {:.6g} kg/s, the normal speed {:.6g} m/s and the rectangle {:.6g} m x "
+                      "{:.6g} m do not fit: {} (particles already there block it; expected a lower "
+                      "rate, a higher speed or a larger rectangle)",
+                      stream_.mass_flow_rate, normal_speed_, 2.0 * half_u_, 2.0 * half_v_, what)};
 }
 
 double StreamInserter::layer_time(std::uint64_t k) const {
@@ -242,7 +241,7 @@ std::size_t StreamInserter::insert_lattice(ParticleStore& store, double time, do
     std::shuffle(order_.begin(), order_.end(), rng);
     const std::uint64_t first_site = sites_before(k);
     for (std::size_t p = 0; p < order_.size(); ++p) {
-      const double g = static_cast<double>(first_site + p);
+      const auto g = static_cast<double>(first_site + p);
       const double u = std::fmod(0.5 + g * inverse_golden_ratio, 1.0);
       const double R = sizes_.radius(sizes_.class_at(u));
       const LatticeSite& site = sites[order_[p]];

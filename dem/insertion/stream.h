@@ -7,6 +7,7 @@
 #include "dem/particles.h"
 #include "dem/setup.h"
 
+#include <array>
 #include <cstddef>
 #include <random>
 #include <string>
@@ -151,7 +152,7 @@ private:
   double inserted_mass_ = 0.0;
   double pending_radius_ = 0.0; ///< next sphere in the queue, 0 = not drawn yet
   insertion_detail::PlacementGrid grid_;
-  std::vector<LatticeSite> sites_[2]; ///< lattice: the A and B layers' sites
+  std::array<std::vector<LatticeSite>, 2> sites_; ///< lattice: the A and B layers' sites
   double layer_spacing_ = 0.0;
   std::uint64_t next_layer_ = 0;
   double skipped_mass_ = 0.0;

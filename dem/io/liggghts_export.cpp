@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <functional>
@@ -77,7 +78,7 @@ std::string identifier(std::string_view s, std::string_view fallback) {
 /// Makes `name` unique among `taken` by appending _2, _3, ...
 std::string unique(std::string name, std::set<std::string>& taken) {
   std::string candidate = name;
-  for (int k = 2; taken.count(candidate) != 0; ++k)
+  for (int k = 2; taken.contains(candidate); ++k)
     candidate = fmt::format("{}_{}", name, k);
   taken.insert(candidate);
   return candidate;
@@ -272,12 +273,17 @@ std::string scalar(const std::string& id, const std::string& name, const std::st
 /// triangles with normal n, pulled a hair inside the box so LIGGGHTS sees every node in it.
 geometry::TriMesh clipped_plane(const PlaneWall& w, const Box& box, const std::string& part) {
   const Vec3 n = w.normal / norm(w.normal);
-  const Vec3 c[8] = {{box.lo.x, box.lo.y, box.lo.z}, {box.hi.x, box.lo.y, box.lo.z},
-                     {box.lo.x, box.hi.y, box.lo.z}, {box.hi.x, box.hi.y, box.lo.z},
-                     {box.lo.x, box.lo.y, box.hi.z}, {box.hi.x, box.lo.y, box.hi.z},
-                     {box.lo.x, box.hi.y, box.hi.z}, {box.hi.x, box.hi.y, box.hi.z}};
-  const int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
-                            {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  const std::array<Vec3, 8> c = {{{box.lo.x, box.lo.y, box.lo.z},
+                                  {box.hi.x, box.lo.y, box.lo.z},
+                                  {box.lo.x, box.hi.y, box.lo.z},
+                                  {box.hi.x, box.hi.y, box.lo.z},
+                                  {box.lo.x, box.lo.y, box.hi.z},
+                                  {box.hi.x, box.lo.y, box.hi.z},
+                                  {box.lo.x, box.hi.y, box.hi.z},
+                                  {box.hi.x, box.hi.y, box.hi.z}}};
+  using Edge = std::array<std::size_t, 2>;
+  const std::array<Edge, 12> edges = {Edge{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
+                                      {4, 6},     {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   const double diag = norm(box.hi - box.lo);
   std::vector<Vec3> pts;
   const auto add = [&](const Vec3& q) {
@@ -332,8 +338,9 @@ geometry::TriMesh clipped_plane(const PlaneWall& w, const Box& box, const std::s
 geometry::TriMesh insertion_face(const StreamInsertion& st, const std::string& part) {
   geometry::TriMesh m;
   m.part = part;
-  const Vec3 corners[4] = {st.centre - st.half_u - st.half_v, st.centre + st.half_u - st.half_v,
-                           st.centre + st.half_u + st.half_v, st.centre - st.half_u + st.half_v};
+  const std::array<Vec3, 4> corners = {
+      st.centre - st.half_u - st.half_v, st.centre + st.half_u - st.half_v,
+      st.centre + st.half_u + st.half_v, st.centre - st.half_u + st.half_v};
   for (const Vec3& q : corners)
     m.vertices.push_back({q.x, q.y, q.z});
   const Vec3 n = cross(st.half_u, st.half_v) / norm(cross(st.half_u, st.half_v));

@@ -6,6 +6,7 @@
 
 #include "dem/vec3.h"
 
+#include <array>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -36,12 +37,12 @@ public:
     if constexpr (std::endian::native == std::endian::little || sizeof(T) == 1) {
       write(data, count * sizeof(T));
     } else {
-      unsigned char bytes[sizeof(T)];
+      std::array<unsigned char, sizeof(T)> bytes;
       for (std::size_t i = 0; i < count; ++i) {
         const auto* p = reinterpret_cast<const unsigned char*>(data + i);
         for (std::size_t b = 0; b < sizeof(T); ++b)
           bytes[b] = p[sizeof(T) - 1 - b];
-        write(bytes, sizeof(T));
+        write(bytes.data(), sizeof(T));
       }
     }
   }

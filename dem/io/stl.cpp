@@ -39,10 +39,10 @@ geometry::Vec3 facet_normal(const geometry::TriMesh& mesh, std::size_t t) {
   const auto& a = mesh.vertices[tri[0]];
   const auto& b = mesh.vertices[tri[1]];
   const auto& c = mesh.vertices[tri[2]];
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-                       u[0] * v[1] - u[1] * v[0]};
+  const std::array<double, 3> u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const std::array<double, 3> v = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const std::array<double, 3> n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                                   u[0] * v[1] - u[1] * v[0]};
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   if (!(len > 0.0))
     return {0.0, 0.0, 0.0};

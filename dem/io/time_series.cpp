@@ -29,9 +29,9 @@ bool csv_safe(const std::string& s) {
 TimeSeriesCsv::TimeSeriesCsv(const std::filesystem::path& file, std::vector<Column> columns)
     : TimeSeriesCsv(file, std::move(columns), -std::numeric_limits<double>::infinity()) {}
 
-TimeSeriesCsv::TimeSeriesCsv(const std::filesystem::path& file, std::vector<Column> columns,
+TimeSeriesCsv::TimeSeriesCsv(std::filesystem::path file, std::vector<Column> columns,
                              double keep_until)
-    : file_(file), columns_(std::move(columns)) {
+    : file_(std::move(file)), columns_(std::move(columns)) {
   CHUTE_REQUIRE(!columns_.empty(), "a time series has at least one column");
   std::string header;
   for (std::size_t k = 0; k < columns_.size(); ++k) {

@@ -29,7 +29,7 @@ public:
   /// Continues a restarted run's series: keeps the rows of an existing `file` with the same
   /// header whose first value is at most `keep_until` (the restart time) and appends from there;
   /// starts afresh when there is no such file.
-  TimeSeriesCsv(const std::filesystem::path& file, std::vector<Column> columns, double keep_until);
+  TimeSeriesCsv(std::filesystem::path file, std::vector<Column> columns, double keep_until);
 
   /// Writes one row; `values` has one entry per column. Throws InputError("output", ...) if it
   /// cannot be written whole, after cutting the file back to its complete rows; every later row

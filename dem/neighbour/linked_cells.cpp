@@ -56,7 +56,7 @@ void LinkedCells::build(const ParticleStore& p, std::size_t count, double cell_s
       return 1;
     }
     const double q = L / h; // +inf for h == 0
-    const double cap = static_cast<double>(max_cells_per_axis);
+    const auto cap = static_cast<double>(max_cells_per_axis);
     const std::uint32_t n =
         q >= cap ? max_cells_per_axis : std::max<std::uint32_t>(1, static_cast<std::uint32_t>(q));
     edge = L / static_cast<double>(n);
@@ -126,7 +126,7 @@ std::vector<std::size_t> cell_order(const ParticleStore& p, double cell_size) {
   LinkedCells cells;
   cells.build(p, p.n_local, cell_size);
   const auto order = cells.order();
-  return std::vector<std::size_t>(order.begin(), order.end());
+  return {order.begin(), order.end()};
 }
 
 } // namespace chute::dem

@@ -53,7 +53,7 @@ constexpr std::uint64_t hash_multiplier = 0x9E3779B97F4A7C15ULL; // 2^64 / golde
 
 std::uint32_t PairList::index_of(ParticleId id) const {
   const std::size_t mask = slot_used_.size() - 1;
-  std::size_t h = static_cast<std::size_t>((id * hash_multiplier) >> slot_shift_);
+  auto h = static_cast<std::size_t>((id * hash_multiplier) >> slot_shift_);
   while (slot_used_[h] != 0) {
     if (slot_id_[h] == id)
       return slot_index_[h];
@@ -93,7 +93,7 @@ void PairList::collect_carried(const ParticleStore& p, bool images) {
     const std::size_t mask = T - 1;
     for (std::size_t i = 0; i < n; ++i) {
       const ParticleId id = p.id[i];
-      std::size_t h = static_cast<std::size_t>((id * hash_multiplier) >> slot_shift_);
+      auto h = static_cast<std::size_t>((id * hash_multiplier) >> slot_shift_);
       while (slot_used_[h] != 0 && slot_id_[h] != id)
         h = (h + 1) & mask;
       if (slot_used_[h] != 0)

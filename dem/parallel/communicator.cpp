@@ -291,7 +291,7 @@ ErrorText describe(std::exception_ptr e, int rank) {
 
 } // namespace
 
-void Communicator::rethrow_collective(std::exception_ptr local) const {
+void Communicator::rethrow_collective(const std::exception_ptr& local) const {
   const auto P = static_cast<std::uint64_t>(impl_->size);
   const std::uint64_t first = min(local ? static_cast<std::uint64_t>(impl_->rank) : P);
   if (first == P)

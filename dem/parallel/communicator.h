@@ -100,7 +100,7 @@ public:
     rethrow_collective(error);
   }
   /// The check of collective(): `local` is this rank's exception or null.
-  void rethrow_collective(std::exception_ptr local) const;
+  void rethrow_collective(const std::exception_ptr& local) const;
 
   /// For work that communicates (a time step): an exception escaping f() on one rank, while the
   /// others may be waiting for it, aborts the whole job with "chute: rank r: what" on stderr

@@ -52,6 +52,9 @@ struct Work {
   double cut = 0.0;
   std::size_t first_search = 0; ///< this node's searches: [first_search, first_search + searches)
   std::size_t searches = 0;
+  /// The ranks of the lower child, the lower half rounded down, and of the upper child.
+  int lower_ranks() const { return ranks / 2; }
+  int upper_ranks() const { return ranks - lower_ranks(); }
 };
 
 /// The search for one node's cut across one axis.
@@ -166,7 +169,7 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
       w.searches = 0;
       const double* b = bb.data() + 6 * k;
       if (b[0] == inf) { // no particles: halve geometrically
-        const double frac = static_cast<double>(w.ranks / 2) / static_cast<double>(w.ranks);
+        const double frac = static_cast<double>(w.lower_ranks()) / static_cast<double>(w.ranks);
         w.axis = longest_axis(w.box.hi - w.box.lo);
         const double lo = coord(w.box.lo, w.axis), hi = coord(w.box.hi, w.axis);
         w.cut = lo + (hi - lo) * frac;
@@ -251,7 +254,7 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
           std::uint64_t total = 0;
           for (std::size_t j = 0; j < B; ++j)
             total += wh[j];
-          w.target = static_cast<double>(total) * static_cast<double>(node.ranks / 2) /
+          w.target = static_cast<double>(total) * static_cast<double>(node.lower_ranks()) /
                      static_cast<double>(node.ranks);
         }
         // The bin where the running weight reaches the target.
@@ -311,8 +314,8 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
       const auto real = [](std::uint64_t v) { return static_cast<double>(v); };
       for (std::size_t k = 0; k < A; ++k) {
         Work& w = level[k];
-        const double nl = static_cast<double>(w.ranks / 2);
-        const double nu = static_cast<double>(w.ranks - w.ranks / 2);
+        const auto nl = static_cast<double>(w.lower_ranks());
+        const auto nu = static_cast<double>(w.upper_ranks());
         double best = inf;
         for (std::size_t t = w.first_search; t < w.first_search + w.searches; ++t) {
           const std::uint64_t* f = sums.data() + F * t;
@@ -348,7 +351,7 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
         Node& parent = d.tree_[static_cast<std::size_t>(w.parent)];
         (w.upper_side ? parent.upper : parent.lower) = t;
       }
-      const int nl = w.ranks / 2;
+      const int nl = w.lower_ranks();
       Work lower, upper;
       lower.box = w.box;
       upper.box = w.box;
@@ -357,7 +360,7 @@ Decomposition Decomposition::rcb(const Communicator& comm, const Box& domain,
       lower.rank_begin = w.rank_begin;
       lower.ranks = nl;
       upper.rank_begin = w.rank_begin + nl;
-      upper.ranks = w.ranks - nl;
+      upper.ranks = w.upper_ranks();
       lower.parent = upper.parent = t;
       upper.upper_side = true;
       for (Work* c : {&lower, &upper}) {

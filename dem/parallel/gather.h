@@ -54,7 +54,9 @@ std::vector<Record> gather_by_id(const Communicator& comm, std::span<const Recor
   if (to == GatherTo::all) {
     received = comm.allgather(std::span<const std::byte>(bytes));
   } else { // an all-to-all whose messages to the other ranks are empty
-    std::vector<Bytes> send(1, std::move(bytes));
+    std::vector<Bytes> send;
+    send.reserve(static_cast<std::size_t>(comm.size()));
+    send.push_back(std::move(bytes));
     send.resize(static_cast<std::size_t>(comm.size()));
     received = comm.alltoall(send);
   }

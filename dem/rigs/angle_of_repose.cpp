@@ -143,9 +143,9 @@ SimulationSetup angle_of_repose_setup(const AngleOfReposeSetup& rig) {
   const double side = rig.base_radius + 4.0 * R;
   s.domain = {{-side, std::min(-4.0 * R, y0 - 2.0 * R), -side},
               {side, y1 + rig.lift_speed * s.end_time + 4.0 * R, side}};
-  s.meshes.push_back({polygon_disc(rig.base_radius, rig.segments, "base"), wall_species});
-  s.meshes.push_back({polygon_tube(rig.cylinder_radius, y0, y1, rig.segments, "cylinder"),
-                      wall_species, MeshMotion{{0.0, rig.lift_speed, 0.0}, {}, {}}});
+  s.meshes.emplace_back(polygon_disc(rig.base_radius, rig.segments, "base"), wall_species);
+  s.meshes.emplace_back(polygon_tube(rig.cylinder_radius, y0, y1, rig.segments, "cylinder"),
+                        wall_species, MeshMotion{{0.0, rig.lift_speed, 0.0}, {}, {}});
   s.output.progress_interval = 0.0;
   return s;
 }

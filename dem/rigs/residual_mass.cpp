@@ -124,7 +124,7 @@ SimulationSetup residual_mass_setup(const ResidualMassSetup& rig, double plate_a
       box.hi.y = std::max(box.hi.y, corner.y + margin);
     }
   s.domain = box;
-  s.meshes.push_back({flat_coupon(half, plate_divisions, "plate"), wall_species});
+  s.meshes.emplace_back(flat_coupon(half, plate_divisions, "plate"), wall_species);
   s.output.progress_interval = 0.0;
   return s;
 }

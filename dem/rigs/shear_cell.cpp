@@ -346,10 +346,10 @@ SimulationSetup shear_cell_setup(const ShearCellSetup& rig) {
   const int n_inner =
       std::max(24, static_cast<int>(std::ceil(2.0 * pi * rig.inner_radius / (1.5 * R))));
   const int n_outer = std::max(24, static_cast<int>(std::ceil(2.0 * pi * ro / (1.5 * R))));
-  s.meshes.push_back({cylinder_wall(rig.inner_radius, 0.0, top, n_inner, true, "inner_cylinder"),
-                      cell_wall_species});
-  s.meshes.push_back(
-      {cylinder_wall(ro, 0.0, top, n_outer, false, "outer_cylinder"), cell_wall_species});
+  s.meshes.emplace_back(cylinder_wall(rig.inner_radius, 0.0, top, n_inner, true, "inner_cylinder"),
+                        cell_wall_species);
+  s.meshes.emplace_back(cylinder_wall(ro, 0.0, top, n_outer, false, "outer_cylinder"),
+                        cell_wall_species);
   s.output.progress_interval = 0.0;
   return s;
 }

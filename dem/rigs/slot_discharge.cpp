@@ -101,7 +101,7 @@ LineFit fit_line(std::span<const double> x, std::span<const double> y) {
     sxx += x[i] * x[i];
     sxy += x[i] * y[i];
   }
-  const double n = static_cast<double>(f.n);
+  const auto n = static_cast<double>(f.n);
   const double det = n * sxx - sx * sx;
   if (f.n < 2 || !(det > 0.0))
     return f;
@@ -251,8 +251,8 @@ SimulationSetup slot_discharge_open_setup(const SlotDischargeSetup& rig) {
   const double hz = 0.5 * rig.box_depth + 2.0 * R; // past the periodic faces: a sphere beyond
                                                    // a face until the next wrap still has base
   const double hb = 0.5 * rig.slot_width;
-  s.meshes.push_back({base_plate(-hx, -hb, -hz, hz, true, "base_left"), wall_species});
-  s.meshes.push_back({base_plate(hb, hx, -hz, hz, false, "base_right"), wall_species});
+  s.meshes.emplace_back(base_plate(-hx, -hb, -hz, hz, true, "base_left"), wall_species);
+  s.meshes.emplace_back(base_plate(hb, hx, -hz, hz, false, "base_right"), wall_species);
   s.end_time = rig.discharge_time;
   s.end_time_key = "slot_discharge.discharge_time";
   // The settling stage's Δt: its pack and its domain's free-fall speed, as the Simulation

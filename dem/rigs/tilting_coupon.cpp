@@ -93,7 +93,7 @@ SimulationSetup tilting_coupon_setup(const TiltingCouponSetup& rig) {
                      {{-b + R, 0.1 * R, -b + R}, {b - R, top, b - R}},
                      rig.particle_count,
                      {}});
-  s.meshes.push_back({flat_coupon(half, coupon_divisions, "coupon"), wall_species});
+  s.meshes.emplace_back(flat_coupon(half, coupon_divisions, "coupon"), wall_species);
   s.output.progress_interval = 0.0;
   return s;
 }
@@ -148,7 +148,7 @@ TiltingCouponResult run_tilting_coupon(const TiltingCouponSetup& rig) {
     return mass > 0.0 ? std::pair{moment / mass, momentum / mass} : std::pair{0.0, 0.0};
   };
   const double x0 = slope_state().first;
-  const std::uint64_t step_count =
+  const auto step_count =
       static_cast<std::uint64_t>(std::ceil((rig.max_tilt - rig.start_tilt) / rig.tilt_step));
   for (std::uint64_t k = 1; k <= step_count; ++k) {
     const double angle =

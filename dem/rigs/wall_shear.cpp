@@ -112,7 +112,7 @@ SimulationSetup wall_shear_setup(const WallShearSetup& rig) {
               {"frame_z_hi", frame_species, {0.0, 0.0, b}, {0.0, 0.0, -1.0}}};
   MeshMotion slide;
   slide.velocity = {rig.shear_speed, 0.0, 0.0};
-  s.meshes.push_back({flat_coupon(half, 16, "coupon"), wall_species, slide});
+  s.meshes.emplace_back(flat_coupon(half, 16, "coupon"), wall_species, slide);
   s.output.progress_interval = 0.0;
   return s;
 }

@@ -77,8 +77,8 @@ public:
     if (!(sx >= 0.0 && sx < static_cast<double>(dims_[0]) && sy >= 0.0 &&
           sy < static_cast<double>(dims_[1]) && sz >= 0.0 && sz < static_cast<double>(dims_[2])))
       return {};
-    const std::uint64_t ix = static_cast<std::uint64_t>(sx), iy = static_cast<std::uint64_t>(sy),
-                        iz = static_cast<std::uint64_t>(sz);
+    const auto ix = static_cast<std::uint64_t>(sx), iy = static_cast<std::uint64_t>(sy),
+               iz = static_cast<std::uint64_t>(sz);
     const std::uint64_t key = (iz * dims_[1] + iy) * dims_[0] + ix;
     std::uint32_t b = 0, e = 0;
     if (!dense_start_.empty()) {
