@@ -58,7 +58,7 @@ TauWaCalibration back_calculate_tau_wa(std::span<const ResidualMassTest> tests, 
   }
   if (r.n_estimates == 0)
     return r;
-  const double n = static_cast<double>(r.n_estimates);
+  const auto n = static_cast<double>(r.n_estimates);
   r.mean = sum / n;
   if (r.n_estimates >= 2) {
     double ss = 0.0;
@@ -86,6 +86,7 @@ EffectiveAngleFromTests effective_angle_from_tests(std::span<const ResidualMassT
     ++count;
   }
   std::vector<std::pair<double, double>> pts; // (beta, mean areal mass)
+  pts.reserve(by_angle.size());
   for (const auto& [beta, sc] : by_angle)
     pts.emplace_back(beta, sc.first / sc.second);
 

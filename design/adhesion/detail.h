@@ -61,7 +61,7 @@ struct ThicknessSearch {
 inline std::vector<double> scan_points(double t_max) {
   constexpr int n = 800;
   std::vector<double> ts;
-  ts.reserve(2 * n);
+  ts.reserve(2 * static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k)
     ts.push_back(std::min(t_max, t_max * std::pow(10.0, -9.0 + 9.0 * k / (n - 1))));
   for (int k = 1; k < n; ++k)

@@ -513,6 +513,7 @@ MoistureThreshold threshold_of(std::vector<const LinerAngleRow*> rows,
   std::sort(rows.begin(), rows.end(),
             [](const auto* a, const auto* b) { return a->moisture_content < b->moisture_content; });
   std::vector<bool> clean;
+  clean.reserve(rows.size());
   for (const auto* r : rows)
     clean.push_back(is_self_cleaning(*r, installed, g));
   const auto n_clean = std::count(clean.begin(), clean.end(), true);

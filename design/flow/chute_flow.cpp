@@ -79,7 +79,7 @@ template <class F> std::optional<double> first_non_positive(F&& f, double x0, do
 struct Model {
   double g, mu, c_sw, e, mdot, rho_s, b_w;
   double side; // +1: stream on top of the surface; -1: on its underside (a hood)
-  double speed(double E) const { return std::sqrt(std::max(2.0 * E, 0.0)); }
+  static double speed(double E) { return std::sqrt(std::max(2.0 * E, 0.0)); }
   double normal(double psi, double kappa, double E) const {
     return side * g * std::cos(psi) + 2.0 * kappa * E;
   }
@@ -93,7 +93,7 @@ FlowStation make_station(const Model& m, double s, std::span<const double> y, do
   st.x = y[1];
   st.y = y[2];
   st.psi = y[3];
-  st.v = m.speed(y[0]);
+  st.v = Model::speed(y[0]);
   st.h = st.v > 0.0 ? m.mdot / (m.rho_s * m.b_w * st.v) : inf;
   st.p = st.v > 0.0 ? m.rho_s * st.h * std::max(m.normal(st.psi, kappa, y[0]), 0.0) : 0.0;
   st.mu_E = st.v > 0.0 ? m.mu_E(st.v) : m.mu;
@@ -381,12 +381,12 @@ ChuteFlowResult chute_flow(const ChuteProfile& profile, const ChuteInflow& in,
   r.status = FlowStatus::exits;
   for (std::size_t i = 0; i < profile.segments.size(); ++i) {
     const ChuteSegment& seg = profile.segments[i];
-    const double psi_in = y[3], v_in = m.speed(y[0]);
+    const double psi_in = y[3], v_in = Model::speed(y[0]);
     const auto rhs = [&m, &seg](double s, std::span<const double> q, std::span<double> dq) {
       const double E = q[0], psi = q[3], kappa = seg.curvature(s);
       if (E <= 0.0 && m.c_sw > 0.0)
         throw RecoverableError("side-wall friction is singular at v = 0");
-      const double v = m.speed(E);
+      const double v = Model::speed(E);
       const double N = std::max(m.normal(psi, kappa, E), 0.0);
       dq[0] = m.g * std::sin(psi) - (v > 0.0 ? m.mu_E(v) : m.mu) * N - m.e * v;
       dq[1] = std::cos(psi);

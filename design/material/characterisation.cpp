@@ -249,7 +249,7 @@ void validate_ore(const Ore& ore, const std::set<std::string>& liner_names) {
     std::set<std::string> seen;
     for (const WallData& wall : sample.walls) {
       const std::string wk = fmt::format("{}.wall_tests.{}", key, wall.liner);
-      if (!liner_names.count(wall.liner)) {
+      if (!liner_names.contains(wall.liner)) {
         std::string known;
         for (const auto& n : liner_names)
           known += (known.empty() ? "" : ", ") + n;

@@ -133,8 +133,9 @@ ConsolidationCircle major_consolidation_circle(const YieldLocus& locus, StressPo
   }
   out.delta = effective_angle(out.circle);
   if (!out.delta)
-    out.warnings.push_back("sigma_2 <= 0: no effective yield locus through the origin is tangent "
-                           "to the consolidation circle, so delta is undefined");
+    out.warnings.emplace_back(
+        "sigma_2 <= 0: no effective yield locus through the origin is tangent "
+        "to the consolidation circle, so delta is undefined");
   return out;
 }
 

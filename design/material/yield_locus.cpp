@@ -190,8 +190,8 @@ WarrenSpringFit fit_warren_spring(std::span<const StressPoint> points, const cha
                                        "for a value outside [1, 2]",
                                        std::round(fit.n)));
   if (lnT > lnT_hi - 1e-3)
-    fit.warnings.push_back("tensile strength T ran to the search limit: the locus is nearly "
-                           "straight and T is poorly determined");
+    fit.warnings.emplace_back("tensile strength T ran to the search limit: the locus is nearly "
+                              "straight and T is poorly determined");
 
   // Linearised confidence intervals from the Jacobian at the optimum (free parameters only).
   const int free_params = (fixed_n > 0.0 || fit.n_on_bound) ? 2 : 3;

@@ -74,7 +74,7 @@ struct CvodeSolver::Impl {
                                     flag_name(CVodeGetReturnFlagName(flag)), flag,
                                     last_message.empty() ? "" : ": " + last_message));
   }
-  void check_ls(int flag, const char* function) const {
+  static void check_ls(int flag, const char* function) {
     if (flag >= 0)
       return;
     throw InternalError(fmt::format("CVODE: {} failed with {} ({})", function,
@@ -212,7 +212,7 @@ CvodeSolver::CvodeSolver(std::size_t n, Rhs rhs, Options options)
   m.check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
   m.A.reset(m.check_ptr(SUNDenseMatrix(len, len, ctx), "SUNDenseMatrix"));
   m.ls.reset(m.check_ptr(SUNLinSol_Dense(m.y.get(), m.A.get(), ctx), "SUNLinSol_Dense"));
-  m.check_ls(CVodeSetLinearSolver(mem, m.ls.get(), m.A.get()), "CVodeSetLinearSolver");
+  Impl::check_ls(CVodeSetLinearSolver(mem, m.ls.get(), m.A.get()), "CVodeSetLinearSolver");
   m.check(CVodeSetMaxNumSteps(mem, options.max_steps), "CVodeSetMaxNumSteps");
   if (options.max_step > 0.0)
     m.check(CVodeSetMaxStep(mem, options.max_step), "CVodeSetMaxStep");

@@ -105,7 +105,7 @@ CohesiveOreGate cohesive_ore_gate(const RockBoxDesignInput& in) {
     g.reasons.push_back(fmt::format("wet and sticky, with wall adhesion tau_wa = {:.3g} kPa > 0",
                                     in.tau_wa / 1000.0));
   if (in.liner_coats)
-    g.reasons.push_back("the liner study says the ore coats or builds up on the liner");
+    g.reasons.emplace_back("the liner study says the ore coats or builds up on the liner");
   return g;
 }
 

@@ -200,6 +200,7 @@ DesignUnderUncertainty design_under_uncertainty(const DesignUncertaintyInput& in
   const std::vector<double> mdots = operating(u.throughput, mdot0);
   const std::vector<double> speeds = operating(u.belt_speed, V0);
   std::vector<LinerAngleRow> node_rows;
+  node_rows.reserve(mcs.size());
   for (const double mc : mcs)
     node_rows.push_back(row_at(*model, sampled, u, mc, settings));
   std::vector<std::size_t> node_row; // per node: its row in node_rows
@@ -234,7 +235,7 @@ DesignUnderUncertainty design_under_uncertainty(const DesignUncertaintyInput& in
   }
   if (out.candidates.empty()) {
     out.outcome = DesignUnderUncertainty::Outcome::no_design;
-    out.warnings.push_back("the burden does not discharge at any node: no head chute to judge");
+    out.warnings.emplace_back("the burden does not discharge at any node: no head chute to judge");
     return out;
   }
 
@@ -274,7 +275,7 @@ DesignUnderUncertainty design_under_uncertainty(const DesignUncertaintyInput& in
       parallel_for(m, u.threads, [&](std::size_t i) {
         bool clipped = false;
         const auto [x, mc] = draw_input(i, clipped, nullptr);
-        built[i] = !self_cleaning(evaluate_head_chute(x, c.design), t_min);
+        built[i] = static_cast<char>(!self_cleaning(evaluate_head_chute(x, c.design), t_min));
       });
       c.build_up =
           probability(static_cast<std::size_t>(std::count(built.begin(), built.end(), 1)), m);
@@ -377,9 +378,12 @@ DesignUnderUncertainty design_under_uncertainty(const DesignUncertaintyInput& in
             // Under flow: a layer that grows, or one thicker than t_min; after a stop: the
             // shut-down layer that stays (reported, not a failure: §4.8b).
             const bool grows = !std::isfinite(st.bond.t_b) || st.verdict == Verdict::builds_up;
-            dr.part_builds[k] |= grows;
-            dr.part_coats[k] |= !grows && st.bond.effective_t_b() > t_min;
-            dr.part_shut_down[k] |= st.shutdown_coats;
+            if (grows)
+              dr.part_builds[k] = 1;
+            if (!grows && st.bond.effective_t_b() > t_min)
+              dr.part_coats[k] = 1;
+            if (st.shutdown_coats)
+              dr.part_shut_down[k] = 1;
           }
       }
   });
@@ -442,7 +446,7 @@ DesignUnderUncertainty design_under_uncertainty(const DesignUncertaintyInput& in
   std::vector<char> built(n);
   std::vector<double> built_value(n);
   for (std::size_t i = 0; i < n; ++i) {
-    built[i] = draws[i].built;
+    built[i] = static_cast<char>(draws[i].built);
     built_value[i] = draws[i].built ? 1.0 : 0.0;
   }
   const auto add = [&](std::string name, std::string source, std::vector<double> values) {

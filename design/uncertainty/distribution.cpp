@@ -109,6 +109,30 @@ std::string truncation_text(const Distribution& d, std::string_view unit) {
   return {};
 }
 
+/// describe() at scale 1.
+std::string described(const Distribution& d, std::string_view unit) {
+  switch (d.kind) {
+  case Distribution::Kind::fixed:
+    return fmt::format("fixed {}", num(d.value, unit));
+  case Distribution::Kind::uniform:
+    return fmt::format("uniform {} to {}", num(d.low, unit), num(d.high, unit));
+  case Distribution::Kind::triangular:
+    return fmt::format("triangular {} to {}, mode {}", num(d.low, unit), num(d.high, unit),
+                       num(d.mode, unit));
+  case Distribution::Kind::normal:
+    return fmt::format("normal (mean {}, sd {}){}", num(d.mu, unit), num(d.sigma, unit),
+                       truncation_text(d, unit));
+  case Distribution::Kind::lognormal:
+    return fmt::format("lognormal (median {}, sigma_ln {:.4g}){}", num(std::exp(d.mu), unit),
+                       d.sigma, truncation_text(d, unit));
+  case Distribution::Kind::histogram:
+    return fmt::format("histogram of {} bins on [{}, {}]", d.weights.size(),
+                       num(d.edges.empty() ? 0.0 : d.edges.front(), unit),
+                       num(d.edges.empty() ? 0.0 : d.edges.back(), unit));
+  }
+  return "unknown distribution";
+}
+
 } // namespace
 
 Distribution Distribution::fixed(double v) {
@@ -271,28 +295,9 @@ std::string Distribution::describe(std::string_view unit, double scale) const {
     for (auto* b : {&d.lower, &d.upper})
       if (*b)
         **b *= scale;
-    return d.describe(unit);
+    return described(d, unit);
   }
-  switch (kind) {
-  case Kind::fixed:
-    return fmt::format("fixed {}", num(value, unit));
-  case Kind::uniform:
-    return fmt::format("uniform {} to {}", num(low, unit), num(high, unit));
-  case Kind::triangular:
-    return fmt::format("triangular {} to {}, mode {}", num(low, unit), num(high, unit),
-                       num(mode, unit));
-  case Kind::normal:
-    return fmt::format("normal (mean {}, sd {}){}", num(mu, unit), num(sigma, unit),
-                       truncation_text(*this, unit));
-  case Kind::lognormal:
-    return fmt::format("lognormal (median {}, sigma_ln {:.4g}){}", num(std::exp(mu), unit), sigma,
-                       truncation_text(*this, unit));
-  case Kind::histogram:
-    return fmt::format("histogram of {} bins on [{}, {}]", weights.size(),
-                       num(edges.empty() ? 0.0 : edges.front(), unit),
-                       num(edges.empty() ? 0.0 : edges.back(), unit));
-  }
-  return "unknown distribution";
+  return described(*this, unit);
 }
 
 void validate(const Distribution& d, std::string_view key) {

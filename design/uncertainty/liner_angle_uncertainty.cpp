@@ -292,7 +292,7 @@ SampledStudy sampled_study(const LinerAngleInput& input, const LinerAngleStudy& 
         if (cal.ore == row.ore && cal.liner == row.liner &&
             std::abs(cal.moisture_content - row.moisture_content) <= 1e-12 && cal.tau_wa.std_dev &&
             cal.tau_wa.n_estimates >= 2) {
-          const double n = static_cast<double>(cal.tau_wa.n_estimates);
+          const auto n = static_cast<double>(cal.tau_wa.n_estimates);
           smp.calibrated_se = std::pair{*cal.tau_wa.std_dev / std::sqrt(n),
                                         static_cast<int>(cal.tau_wa.n_estimates) - 1};
           smp.col_cal = take(1);
@@ -405,8 +405,9 @@ LinerAngleUncertainty liner_angle_uncertainty(const LinerAngleInput& input,
   const SampledStudy sampled = sampled_study(input, study, u);
   out.dimensions = sampled.dimensions;
   if (u.throughput && input.settings.stream_thickness)
-    out.warnings.push_back("liner_angle.stream_thickness fixes the study's stream thickness: the "
-                           "throughput range varies the design only, not the liner-angle rows");
+    out.warnings.emplace_back(
+        "liner_angle.stream_thickness fixes the study's stream thickness: the "
+        "throughput range varies the design only, not the liner-angle rows");
   for (const auto& ore : input.material->ores)
     if (!moisture_of(u, ore.name))
       out.warnings.push_back(fmt::format("ore '{}' has no uncertainty.moisture_content: it is not "
@@ -507,7 +508,7 @@ LinerAngleUncertainty liner_angle_uncertainty(const LinerAngleInput& input,
       coats += o.verdict == 1;
       builds += o.verdict == 2;
       stalls += o.stalls;
-      not_clean[i] = o.verdict > 0;
+      not_clean[i] = static_cast<char>(o.verdict > 0);
       r.clipped += o.clipped;
     }
     r.running_p50 = quantile(running, 0.5);

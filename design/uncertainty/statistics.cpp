@@ -71,9 +71,7 @@ QuantileEstimate quantile(std::span<const double> values, double level) {
   const double h = static_cast<double>(n - 1) * level;
   const auto j = static_cast<std::size_t>(std::floor(h));
   const double f = h - static_cast<double>(j);
-  if (j + 1 >= n || f == 0.0 || x[j] == x[j + 1])
-    q.value = x[j];
-  else if (std::isinf(x[j]))
+  if (j + 1 >= n || f == 0.0 || x[j] == x[j + 1] || std::isinf(x[j]))
     q.value = x[j];
   else if (std::isinf(x[j + 1]))
     q.value = x[j + 1];
