@@ -268,7 +268,7 @@ ImportedMesh import_mesh(const std::filesystem::path& path, const ImportOptions&
     const std::vector<Polygon> before = polygons;
     const std::vector<Point3> points_before = points;
     if (!PMP::orient_polygon_soup(points, polygons))
-      out.repairs.push_back("duplicated vertices at non-manifold points to orient the faces");
+      out.repairs.emplace_back("duplicated vertices at non-manifold points to orient the faces");
     std::size_t flipped = 0;
     for (std::size_t i = 0; i < polygons.size() && i < before.size(); ++i) {
       const auto normal = [](const std::vector<Point3>& p, const Polygon& f) {
@@ -291,7 +291,7 @@ ImportedMesh import_mesh(const std::filesystem::path& path, const ImportOptions&
     check_self_intersection(part, mesh);
     if (borders == 0 && !PMP::is_outward_oriented(mesh)) {
       PMP::reverse_face_orientations(mesh);
-      out.repairs.push_back("reversed every face so that the closed surface faces outward");
+      out.repairs.emplace_back("reversed every face so that the closed surface faces outward");
     }
     TriMesh like;
     like.part = part;

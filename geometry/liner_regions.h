@@ -39,8 +39,8 @@ struct LinerRegion {
 /// an angle outside (0, 180] deg.
 void validate(const std::vector<LinerRegion>& regions, const std::string& key);
 
-/// True when region `r` accepts the triangle with this centroid and unit normal.
-bool accepts(const LinerRegion& r, const Vec3& centroid, const Vec3& unit_normal);
+/// True when region `r` accepts the triangle with centroid `c` and unit normal `n`.
+bool accepts(const LinerRegion& r, const Vec3& c, const Vec3& n);
 
 struct RegionSplit {
   /// The regions that got triangles, in region order, then the triangles no region claimed (the

@@ -3,6 +3,7 @@
 #include "geometry/vec3.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -102,10 +103,10 @@ std::vector<Point2> convex_hull(std::vector<Point2> p) {
     return p;
   std::vector<Point2> h(2 * p.size());
   std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0.0)
+  for (const Point2& q : p) {
+    while (k >= 2 && cross2(h[k - 2], h[k - 1], q) <= 0.0)
       --k;
-    h[k++] = p[i];
+    h[k++] = q;
   }
   for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
     while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0.0)
@@ -190,13 +191,12 @@ TriMesh closed_box(const Vec3& lo, const Vec3& hi, std::string part, std::string
     m.vertices.push_back(
         {(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]});
   // Each face counter-clockwise seen from outside.
-  const int quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  using Quad = std::array<std::size_t, 4>;
+  const std::array<Quad, 6> quads = {Quad{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                     {2, 6, 7, 3},     {0, 2, 3, 1}, {4, 5, 7, 6}};
   for (const auto& q : quads) {
-    add_triangle(m, static_cast<std::size_t>(q[0]), static_cast<std::size_t>(q[1]),
-                 static_cast<std::size_t>(q[2]), false);
-    add_triangle(m, static_cast<std::size_t>(q[0]), static_cast<std::size_t>(q[2]),
-                 static_cast<std::size_t>(q[3]), false);
+    add_triangle(m, q[0], q[1], q[2], false);
+    add_triangle(m, q[0], q[2], q[3], false);
   }
   compute_normals(m);
   m.closed = true;

@@ -20,6 +20,7 @@
 #pragma GCC diagnostic pop
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -90,9 +91,9 @@ std::string stl_ascii(const TriMesh& m) {
 
 void put_float(std::string& s, double x) {
   const auto f = static_cast<float>(x);
-  char b[4];
-  std::memcpy(b, &f, 4);
-  s.append(b, 4);
+  std::array<char, 4> b{};
+  std::memcpy(b.data(), &f, 4);
+  s.append(b.data(), 4);
 }
 
 std::string stl_binary(const TriMesh& m) {
@@ -100,9 +101,9 @@ std::string stl_binary(const TriMesh& m) {
   const std::string head = "chute binary STL: " + m.part;
   std::copy_n(head.begin(), std::min<std::size_t>(head.size(), 80), s.begin());
   const auto n = static_cast<std::uint32_t>(m.triangles.size());
-  char b[4];
-  std::memcpy(b, &n, 4);
-  s.append(b, 4);
+  std::array<char, 4> b{};
+  std::memcpy(b.data(), &n, 4);
+  s.append(b.data(), 4);
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     for (const double x : normal_of(m, t))
       put_float(s, x);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -76,8 +77,8 @@ PolygonSoup read_stl_binary(const std::string& data, const std::string& part,
     const char* rec = data.data() + 84 + 50 * t;
     std::vector<std::size_t> f;
     for (std::size_t k = 0; k < 3; ++k) {
-      float xyz[3];
-      std::memcpy(xyz, rec + 12 + 12 * k, 12);
+      std::array<float, 3> xyz{};
+      std::memcpy(xyz.data(), rec + 12 + 12 * k, 12);
       f.push_back(add_point(soup, {xyz[0], xyz[1], xyz[2]}, part, name));
     }
     add_polygon(soup, f);

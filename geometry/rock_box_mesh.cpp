@@ -32,11 +32,11 @@ std::vector<design::Point2> rock_box_side_outline(const design::RockBoxDesign& b
 
 MeshAssembly mesh_rock_box(const design::RockBoxDesign& box,
                            const design::RockBoxDesignInput& box_in,
-                           const design::HeadChuteInput& in, const RockBoxMeshOptions& ro) {
+                           const design::HeadChuteInput& input, const RockBoxMeshOptions& options) {
   if (box.recommendation == design::RockBoxRecommendation::trajectory_misses_static_zone)
     throw chute::NoSolution("the stream does not land on the rock box's static zone "
                             "(trajectory_misses_static_zone): no rock box to mesh");
-  const HeadChuteMeshOptions& o = ro.mesh;
+  const HeadChuteMeshOptions& o = options.mesh;
   if (!(o.target_edge_length > 0.0) || !std::isfinite(o.target_edge_length))
     throw InvalidMesh("rock_box", "target edge length",
                       fmt::format("{} m is not a positive length", o.target_edge_length));
@@ -47,13 +47,13 @@ MeshAssembly mesh_rock_box(const design::RockBoxDesign& box,
                       fmt::format("width {} m, lip {} m and floor {} m to ceiling {} m do not "
                                   "make a box (expected W_rb > 0, h_s > 0, ceiling above the lip)",
                                   W, h_s, y0, y_top));
-  if (!(ro.side_freeboard >= 0.0) || !std::isfinite(ro.side_freeboard))
+  if (!(options.side_freeboard >= 0.0) || !std::isfinite(options.side_freeboard))
     throw InvalidMesh("rock_box_side_left", "outline",
-                      fmt::format("side freeboard {} m is not >= 0", ro.side_freeboard));
-  const double w = in.chute_width, z0 = -0.5 * w, z1 = 0.5 * w;
+                      fmt::format("side freeboard {} m is not >= 0", options.side_freeboard));
+  const double w = input.chute_width, z0 = -0.5 * w, z1 = 0.5 * w;
   const double h = o.target_edge_length;
   const int nz = std::max(1, static_cast<int>(std::ceil(w / h)));
-  const std::string& liner = ro.box_liner.empty() ? in.liner.name : ro.box_liner;
+  const std::string& liner = options.box_liner.empty() ? input.liner.name : options.box_liner;
   MeshAssembly a;
 
   // Floor (+y), lip (+x, toward the retained ore), back wall (-x): flat plates across the width.
@@ -69,7 +69,8 @@ MeshAssembly mesh_rock_box(const design::RockBoxDesign& box,
                        o));
 
   // Side plates: the box's vertical section, facing inward.
-  const std::vector<design::Point2> outline = rock_box_side_outline(box, box_in, ro.side_freeboard);
+  const std::vector<design::Point2> outline =
+      rock_box_side_outline(box, box_in, options.side_freeboard);
   a.parts.push_back(internal::checked(
       planar_polygon(outline, z0, true, h, "rock_box_side_left", liner, o.flat_angle), o));
   a.parts.push_back(internal::checked(
@@ -77,8 +78,8 @@ MeshAssembly mesh_rock_box(const design::RockBoxDesign& box,
 
   // The ore drains over the lip onto the receiving belt: the belt covers the loading zone and the
   // box.
-  internal::append_belts_and_pulley(a, in, std::min(in.receiving.x_min, x0),
-                                    std::max(in.receiving.x_max, x0 + W), o);
+  internal::append_belts_and_pulley(a, input, std::min(input.receiving.x_min, x0),
+                                    std::max(input.receiving.x_max, x0 + W), o);
   return a;
 }
 
