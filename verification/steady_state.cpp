@@ -48,7 +48,7 @@ SteadyWindow detect_steady(const std::vector<double>& t, const std::vector<doubl
     const std::size_t left = k - j;
     if (j > d_max)
       continue;
-    const double n = static_cast<double>(left);
+    const auto n = static_cast<double>(left);
     const double ss = std::max(0.0, sum_sq - sum * sum / n); // sum of squared deviations
     const double mser = ss / (n * n);
     if (mser <= best) { // ties go to the earlier truncation (the longer window)

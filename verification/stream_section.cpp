@@ -118,7 +118,7 @@ std::optional<StreamAverage> average_stream(const StreamStation& st,
     my += py[k];
     f += flux[k];
   }
-  const double n = static_cast<double>(a.samples);
+  const auto n = static_cast<double>(a.samples);
   const double vx = mx / m, vy = my / m;
   a.speed = std::hypot(vx, vy);
   a.direction = std::atan2(-vy, vx);

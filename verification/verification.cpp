@@ -90,7 +90,7 @@ std::vector<Nearest> gather_nearest(const dem::parallel::Communicator& c,
 std::optional<double> quantile(std::vector<double> v, double q) {
   if (v.empty())
     return std::nullopt;
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  const auto k = static_cast<std::size_t>(std::round(q * static_cast<double>(v.size() - 1)));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
@@ -148,12 +148,12 @@ bool is_side_part(const std::string& part) {
          part == "skirt_right";
 }
 
-double slice_flow_scale(const VerifySettings& v, const design::HeadChuteDesign& d) {
-  return v.slice_width ? d.stream.b_s / *v.slice_width : 1.0;
+double slice_flow_scale(const VerifySettings& settings, const design::HeadChuteDesign& d) {
+  return settings.slice_width ? d.stream.b_s / *settings.slice_width : 1.0;
 }
 
-void check_slice_width(double w, const VerifySettings& v, double chute_width) {
-  const double d_max = v.sizes.empty() ? 0.0 : 2.0 * largest_radius(v.sizes);
+void check_slice_width(double w, const VerifySettings& settings, double chute_width) {
+  const double d_max = settings.sizes.empty() ? 0.0 : 2.0 * largest_radius(settings.sizes);
   const double lo = min_slice_diameters * d_max;
   if (!(w >= lo && w <= chute_width))
     throw InputError("verify.slice_width",
@@ -181,7 +181,8 @@ double inflow_solid_fraction(const design::HeadChuteDesign& d, const design::Hea
   return std::min(rho_b / rho_p, max_inflow_solid_fraction);
 }
 
-dem::SimulationSetup verification_setup(const dem::SimulationSetup& dem, const VerifySettings& v,
+dem::SimulationSetup verification_setup(const dem::SimulationSetup& dem,
+                                        const VerifySettings& settings,
                                         const design::HeadChuteDesign& d,
                                         const design::HeadChuteInput& in,
                                         const geometry::MeshAssembly& chute, double end_time) {
@@ -193,13 +194,14 @@ dem::SimulationSetup verification_setup(const dem::SimulationSetup& dem, const V
         return static_cast<std::uint32_t>(k);
     return std::nullopt;
   };
-  const auto particle = find_species(v.species);
+  const auto particle = find_species(settings.species);
   if (!particle || species[*particle].is_wall)
-    throw InputError("verify.species",
-                     fmt::format("= '{}' is not a particle species of dem.species", v.species));
+    throw InputError(
+        "verify.species",
+        fmt::format("= '{}' is not a particle species of dem.species", settings.species));
   // A periodic slice (docs/verification.md "Periodic slice") has no side walls or skirts: the
   // slice stands for the middle of the stream, far from them.
-  const std::optional<double> slice = v.slice_width;
+  const std::optional<double> slice = settings.slice_width;
   s.meshes.clear();
   for (const auto& part : chute.parts) {
     if (slice && is_side_part(part.part))
@@ -226,11 +228,11 @@ dem::SimulationSetup verification_setup(const dem::SimulationSetup& dem, const V
   // Packed: a block at the design's bulk density (at most a random pack's 0.6), its rectangle
   // the burden's cross-section, its lowest spheres on the belt. Loose: a cloud at a solid
   // fraction of 0.2 that settles onto the belt.
-  const double R_max = largest_radius(v.sizes);
+  const double R_max = largest_radius(settings.sizes);
   const double R_s = in.pulley.R_h + in.pulley.t_belt;
   const double rho_p = species[*particle].density;
   if (slice)
-    check_slice_width(*slice, v, in.chute_width);
+    check_slice_width(*slice, settings, in.chute_width);
   // The slice takes the design's mass flow per unit width of its stream, b_s on hood and spoon,
   // over its whole width.
   const double width =
@@ -242,18 +244,18 @@ dem::SimulationSetup verification_setup(const dem::SimulationSetup& dem, const V
                                  "burden",
                                  2e3 * R_max, 1e3 * d.discharge.burden.b_w));
   const double height =
-      v.packed_inflow
+      settings.packed_inflow
           ? packed_inflow_height(mdot, inflow_solid_fraction(d, in, rho_p), rho_p, in.load.V_b,
-                                 width, v.sizes)
+                                 width, settings.sizes)
           : std::max(4.0 * R_max,
                      mdot / (0.2 * rho_p * in.load.V_b * (width - 2.0 * R_max)) + 2.0 * R_max);
   dem::StreamInsertion st;
   st.species = *particle;
-  st.sizes = v.sizes;
+  st.sizes = settings.sizes;
   st.key = "verify"; // its sizes are verify.sizes
-  st.packing = v.packed_inflow ? dem::StreamPacking::lattice : dem::StreamPacking::random;
-  const double x_in = -v.feed_belt_length + std::max(0.3, 4.0 * R_max);
-  const double clearance = v.packed_inflow ? 0.02 * R_max : 1.1 * R_max;
+  st.packing = settings.packed_inflow ? dem::StreamPacking::lattice : dem::StreamPacking::random;
+  const double x_in = -settings.feed_belt_length + std::max(0.3, 4.0 * R_max);
+  const double clearance = settings.packed_inflow ? 0.02 * R_max : 1.1 * R_max;
   st.centre = {x_in, R_s + clearance + 0.5 * height, 0.0};
   st.half_u = {0.0, 0.5 * height, 0.0};
   st.half_v = {0.0, 0.0, 0.5 * width};
