@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
   const double t_setup = std::chrono::duration<double>(Clock::now() - t0).count();
   if (!pack_path.empty() && !comm)
     write_lammps_pack(sim, pack_path);
-  const double N = static_cast<double>(sim.particle_count());
+  const auto N = static_cast<double>(sim.particle_count());
 
   const double t_collapse = timed_phase(sim, n_collapse);
   const Diagnostics after_collapse = sim.diagnostics();

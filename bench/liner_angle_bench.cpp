@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -21,14 +22,14 @@ constexpr double deg = std::numbers::pi / 180.0;
 // Synthetic but realistic data: Warren Spring loci and wall loci whose strengths rise with MC.
 MaterialInput make_input() {
   MaterialInput in;
-  const char* liners[] = {"ceramic", "uhmwpe", "steel_400"};
-  const double phi_w[] = {25.0, 18.0, 30.0};
+  const std::array<const char*, 3> liners = {"ceramic", "uhmwpe", "steel_400"};
+  const std::array<double, 3> phi_w = {25.0, 18.0, 30.0};
   for (const char* l : liners)
     in.liners.push_back({l, "", std::nullopt});
-  const char* ores[] = {"UCID", "LCID", "Denatured"};
+  const std::array<const char*, 3> ores = {"UCID", "LCID", "Denatured"};
   for (int o = 0; o < 3; ++o) {
     Ore ore;
-    ore.name = ores[o];
+    ore.name = ores[static_cast<std::size_t>(o)];
     ore.key = fmt::format("ores[{}]", o);
     ore.d50 = 4e-3;
     ore.particle_density = 4200.0;
@@ -48,13 +49,14 @@ MaterialInput make_input() {
       }
       for (int k = 0; k < 3; ++k) {
         WallData w;
-        w.liner = liners[k];
+        w.liner = liners[static_cast<std::size_t>(k)];
         for (const double cons : {4000.0, 8000.0}) {
           WallTest t;
           t.consolidation = cons;
           const double tau_wa = 80.0 + 0.01 * cons + (2000.0 + 800.0 * o) * mc;
           for (const double sw : {1000.0, 2500.0, 4000.0, 5500.0})
-            t.points.push_back({sw, tau_wa + sw * std::tan(phi_w[k] * deg)});
+            t.points.push_back(
+                {sw, tau_wa + sw * std::tan(phi_w[static_cast<std::size_t>(k)] * deg)});
           w.tests.push_back(t);
         }
         s.walls.push_back(w);

@@ -21,7 +21,9 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -62,9 +64,9 @@ Stats stats(const std::vector<double>& v) {
 }
 
 void scaled_pack(double fine_radius) {
-  std::vector<double> ratio[2], secant[2], phi[2];
-  const double radii[2] = {0.005, fine_radius};
-  for (int size = 0; size < 2; ++size)
+  std::array<std::vector<double>, 2> ratio, secant, phi;
+  const std::array<double, 2> radii = {0.005, fine_radius};
+  for (std::size_t size = 0; size < 2; ++size)
     for (const std::uint64_t seed : {2026U, 2027U, 2028U}) {
       ShearCellSetup rig = small_cell(0.5, 3e5);
       rig.particle_radius = radii[size];

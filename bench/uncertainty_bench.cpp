@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <chrono>
 #include <string>
 
@@ -56,7 +57,7 @@ int main() {
                           {"LCID", Distribution::triangular(0.08, 0.10, 0.12)},
                           {"Denatured", Distribution::normal(0.11, 0.01, 0.09, 0.13)}};
     u.throughput = Distribution::uniform(5000 / 3.6, 6000 / 3.6);
-    double t[2];
+    std::array<double, 2> t{};
     for (unsigned threads : {1u, 2u}) {
       u.threads = threads;
       const auto t0 = std::chrono::steady_clock::now();
@@ -79,7 +80,7 @@ int main() {
     ui.liner = ctx.liner;
     ui.settings = *c.uncertainty;
     ui.settings.plan.samples = n;
-    double t[2];
+    std::array<double, 2> t{};
     for (unsigned threads : {1u, 2u}) {
       ui.settings.threads = threads;
       const auto t0 = std::chrono::steady_clock::now();
