@@ -13,6 +13,7 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <regex>
 #include <string>
@@ -91,18 +92,19 @@ TEST_SUITE("app.drawing") {
     // In the documented order: x_1, y_1, x_lip, y_lip, drop, pulley, hood and spoon radii, the
     // hood lip and spoon lip angles.
     const design::Point2 entry = d.deflector_entry();
-    const double expected[] = {1e3 * entry.x,
-                               1e3 * std::abs(entry.y),
-                               1e3 * d.spoon.x_end,
-                               1e3 * std::abs(d.spoon.y_end),
-                               5000.0, // receiving_belt.elevation -5.0 m
-                               625.0,  // pulley_diameter 1250 mm / 2
-                               1e3 * d.hood.radius,
-                               1e3 * d.spoon.radius,
-                               d.hood.psi_end * 180 / std::numbers::pi,
-                               d.exit_angle * 180 / std::numbers::pi};
-    const K kinds[] = {K::horizontal, K::vertical, K::horizontal, K::vertical, K::vertical,
-                       K::radius,     K::radius,   K::radius,     K::angle,    K::angle};
+    const std::array<double, 10> expected = {1e3 * entry.x,
+                                             1e3 * std::abs(entry.y),
+                                             1e3 * d.spoon.x_end,
+                                             1e3 * std::abs(d.spoon.y_end),
+                                             5000.0, // receiving_belt.elevation -5.0 m
+                                             625.0,  // pulley_diameter 1250 mm / 2
+                                             1e3 * d.hood.radius,
+                                             1e3 * d.spoon.radius,
+                                             d.hood.psi_end * 180 / std::numbers::pi,
+                                             d.exit_angle * 180 / std::numbers::pi};
+    const std::array<K, 10> kinds = {K::horizontal, K::vertical, K::horizontal, K::vertical,
+                                     K::vertical,   K::radius,   K::radius,     K::radius,
+                                     K::angle,      K::angle};
     for (std::size_t i = 0; i < dims.size(); ++i) {
       INFO("dimension " << i << " '" << dims[i].text << "'");
       CHECK(dims[i].kind == kinds[i]);

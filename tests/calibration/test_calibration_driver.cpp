@@ -64,7 +64,7 @@ CalibrationPlan three_parameter_plan(const RigSet& rigs) {
 }
 
 std::filesystem::path fresh_file(const std::string& name) {
-  const std::filesystem::path path =
+  std::filesystem::path path =
       std::filesystem::temp_directory_path() / ("chute_calibration_test_" + name + ".csv");
   std::filesystem::remove(path);
   return path;

@@ -20,7 +20,7 @@ namespace {
 double known_quadratic(double x1, double x2) {
   return 3.0 + 0.5 * x1 - 2.0 * x2 + 1.5 * x1 * x1 - 0.7 * x2 * x2 + 0.9 * x1 * x2;
 }
-const double known_coefficients[] = {3.0, 0.5, -2.0, 1.5, -0.7, 0.9};
+const Eigen::Vector<double, 6> known_coefficients(3.0, 0.5, -2.0, 1.5, -0.7, 0.9);
 
 std::vector<Parameter> two_parameters() {
   return {{"a", "interactions[ore,liner].friction", 0.2, 0.8, false},
@@ -37,10 +37,10 @@ TEST_CASE("response surface: the basis and the term count") {
   x << 2.0, 3.0, 5.0;
   const Eigen::VectorXd b = quadratic_basis(x);
   // 1, x1, x2, x3, x1², x2², x3², x1x2, x1x3, x2x3
-  const double expected[] = {1, 2, 3, 5, 4, 9, 25, 6, 10, 15};
+  const Eigen::Vector<double, 10> expected(1, 2, 3, 5, 4, 9, 25, 6, 10, 15);
   REQUIRE(b.size() == 10);
   for (Eigen::Index k = 0; k < 10; ++k)
-    CHECK(b(k) == expected[k]);
+    CHECK(b(k) == expected(k));
 }
 
 TEST_CASE("response surface: a known quadratic is recovered exactly") {
@@ -57,7 +57,7 @@ TEST_CASE("response surface: a known quadratic is recovered exactly") {
     y(i) = known_quadratic(coded(i, 0), coded(i, 1));
   const SurfaceFit fit = fit_quadratic(coded, y, "y");
   for (Eigen::Index k = 0; k < 6; ++k)
-    CHECK(fit.coefficients(k) == doctest::Approx(known_coefficients[k]).epsilon(1e-12));
+    CHECK(fit.coefficients(k) == doctest::Approx(known_coefficients(k)).epsilon(1e-12));
   CHECK(fit.r_squared == doctest::Approx(1.0).epsilon(1e-12));
   CHECK(fit.rmse < 1e-12);
   REQUIRE(fit.loo_rmse.has_value());
@@ -92,9 +92,9 @@ TEST_CASE("response surface: three parameters on a Latin hypercube") {
     y(i) = 1.0 - a + 2.0 * c + 0.5 * b * b - a * c + 0.25 * b * c;
   }
   const SurfaceFit fit = fit_quadratic(coded, y, "y");
-  const double expected[] = {1, -1, 0, 2, 0, 0.5, 0, 0, -1, 0.25};
+  const Eigen::Vector<double, 10> expected(1, -1, 0, 2, 0, 0.5, 0, 0, -1, 0.25);
   for (Eigen::Index k = 0; k < 10; ++k)
-    CHECK(fit.coefficients(k) == doctest::Approx(expected[k]).epsilon(1e-9).scale(1.0));
+    CHECK(fit.coefficients(k) == doctest::Approx(expected(k)).epsilon(1e-9).scale(1.0));
 }
 
 TEST_CASE("response surface: a noisy quadratic is recovered within its noise") {
@@ -115,7 +115,7 @@ TEST_CASE("response surface: a noisy quadratic is recovered within its noise") {
     y(i) = known_quadratic(coded(i, 0), coded(i, 1)) + noise(rng);
   const SurfaceFit fit = fit_quadratic(coded, y, "y");
   for (Eigen::Index k = 0; k < 6; ++k)
-    CHECK(std::abs(fit.coefficients(k) - known_coefficients[k]) < 4.0 * 0.019);
+    CHECK(std::abs(fit.coefficients(k) - known_coefficients(k)) < 4.0 * 0.019);
   CHECK(fit.rmse > 0.6 * sigma);
   CHECK(fit.rmse < 1.3 * sigma);
   REQUIRE(fit.loo_rmse.has_value());

@@ -405,8 +405,8 @@ TEST_SUITE("design.adhesion") {
     // Q = Psi at the glancing/stall junction phi_c = atan(1/mu) (mu = 0.9 < tan(45 + phi_w/2)):
     // the stall closed form lands a rounding error below phi_c, fails its validity test, and the
     // bisection fallback finds the edge.
-    const double mu2 = 0.9, pw2 = 22 * deg, phi_c = std::atan(1 / mu2);
-    const auto j = dynamic_window(rho_s, v, pw2, psi(phi_c, mu2, pw2) * rho_s * v * v, mu2);
+    const double mu2 = 0.9, phi_w2 = 22 * deg, phi_c = std::atan(1 / mu2);
+    const auto j = dynamic_window(rho_s, v, phi_w2, psi(phi_c, mu2, phi_w2) * rho_s * v * v, mu2);
     REQUIRE(j.status == DynamicWindowStatus::window);
     CHECK(j.edges->phi_lo == doctest::Approx(phi_c).epsilon(1e-12));
     CHECK(j.edges->phi_hi == doctest::Approx(phi_c).epsilon(1e-12));
@@ -751,8 +751,9 @@ TEST_SUITE("design.adhesion") {
 
   TEST_CASE("effective angle from tests: interpolated, bounds and scatter") {
     const double A = 0.01, rho = 2000, d50 = 0.005; // threshold 10 kg/m^2
-    const auto make = [&](std::vector<std::pair<double, double>> pts) {
+    const auto make = [&](const std::vector<std::pair<double, double>>& pts) {
       std::vector<ResidualMassTest> t;
+      t.reserve(pts.size());
       for (const auto& [b, am] : pts)
         t.push_back({b * deg, am * A, A, {}});
       return t;

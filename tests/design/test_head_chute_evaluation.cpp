@@ -9,6 +9,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -336,14 +337,14 @@ TEST_SUITE("design.head_chute.evaluation") {
     HeadChuteInput other = in;
     other.load.V_b *= 1.02;
     const HeadChuteDesign serial_other = evaluate_head_chute(other, design);
-    bool ok[2] = {true, true};
-    const auto work = [&](int t) {
+    std::array<bool, 2> ok = {true, true};
+    const auto work = [&](std::size_t t) {
       for (int i = 0; i < 20; ++i) {
         ok[t] = ok[t] && same(evaluate_head_chute(k, design), a) &&
                 same(evaluate_head_chute(other, design), serial_other);
       }
     };
-    std::thread t0(work, 0), t1(work, 1);
+    std::thread t0(work, std::size_t{0}), t1(work, std::size_t{1});
     t0.join();
     t1.join();
     CHECK(ok[0]);

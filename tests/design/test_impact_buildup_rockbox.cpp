@@ -8,6 +8,7 @@
 
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -74,9 +75,9 @@ std::vector<TrajectoryPoint> line(double x0, double y0, double x1, double y1, do
 TEST_SUITE("design.impact") {
 
   TEST_CASE("2-D impact angles equal the 3-D construction for the in-plane cases") {
-    const double alphas[] = {5, 25, 50, 70, 85};
-    const double betas[] = {0, 15, 35, 55, 75};
-    const double azimuths[] = {0, 37, -120, 200};
+    const std::array<double, 5> alphas = {5, 25, 50, 70, 85};
+    const std::array<double, 5> betas = {0, 15, 35, 55, 75};
+    const std::array<double, 4> azimuths = {0, 37, -120, 200};
     int turned_down = 0;
     for (const double a : alphas)
       for (const double b : betas)

@@ -48,7 +48,7 @@ LinerAngleStudy study_of(const MaterialInput& material, LinerAngleSettings setti
                          std::vector<std::vector<ResidualMassData>> residual = {}) {
   LinerAngleInput in;
   in.material = &material;
-  in.settings = settings;
+  in.settings = std::move(settings);
   in.residual_mass = std::move(residual);
   for (const auto& ore : material.ores)
     in.characterised.push_back(characterise(ore, material.liners));

@@ -13,8 +13,9 @@ using namespace chute::design;
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
-std::vector<StressPoint> sample(const YieldLocus& l, std::vector<double> sigmas) {
+std::vector<StressPoint> sample(const YieldLocus& l, const std::vector<double>& sigmas) {
   std::vector<StressPoint> p;
+  p.reserve(sigmas.size());
   for (const double s : sigmas)
     p.push_back({s, l.tau(s)});
   return p;

@@ -11,6 +11,7 @@
 
 #include <doctest/doctest.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -96,7 +97,7 @@ TEST_SUITE("geometry.liner_regions") {
                                          normal_region("z_plus", {0, 0, 1}, 30 * deg),
                                          normal_region("z_minus", {0, 0, -5}, 30 * deg)};
     const RegionSplit s = split_by_regions(box, faces);
-    const double expected[] = {b * c, b * c, a * c, a * c, a * b, a * b};
+    const std::array<double, 6> expected = {b * c, b * c, a * c, a * c, a * b, a * b};
     REQUIRE(s.parts.size() == 6);
     CHECK(s.unclaimed_triangles == 0);
     CHECK(part_named(s, "box") == nullptr); // every triangle claimed: the import's part is dropped
@@ -251,7 +252,7 @@ TEST_SUITE("geometry.liner_regions") {
     CHECK(s.region_triangles[0] == 8);
     // Unsplit flags: the border (2 x 4 along x, 2 x 2 across at the ends: 12 edges) and the fold
     // (2 edges, counted once per side) are active; inner edges of each panel are not.
-    const std::size_t border_uses = 12, fold_uses = 2 * 2;
+    const std::size_t border_uses = 12, fold_uses = 4;
     CHECK(active_edge_count(s.parts[0]) + active_edge_count(s.parts[1]) == border_uses + fold_uses);
   }
 

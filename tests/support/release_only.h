@@ -17,7 +17,7 @@ inline constexpr bool sanitized_build = false;
 
 /// Decorator: TEST_CASE("..." * chute::testing::release_only()).
 inline doctest::skip release_only() {
-  return doctest::skip(sanitized_build);
+  return {sanitized_build};
 }
 
 } // namespace chute::testing

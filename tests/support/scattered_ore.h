@@ -5,7 +5,9 @@
 
 #include "design/material/characterisation.h"
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 
 namespace chute::testing {
@@ -18,12 +20,12 @@ inline design::MaterialInput scattered_ore() {
   Ore ore;
   ore.name = "ore";
   ore.d50 = 4e-3;
-  const double wiggle[] = {0.04, -0.03, 0.02, -0.05, 0.03, -0.01, 0.05, -0.04};
+  const std::array<double, 8> wiggle = {0.04, -0.03, 0.02, -0.05, 0.03, -0.01, 0.05, -0.04};
   for (const auto& [mc, tau_wa] : {std::pair{0.06, 30.0}, std::pair{0.12, 450.0}}) {
     OreSample s;
     s.moisture_content = mc;
     s.bulk_density = 2100.0;
-    int k = 0;
+    std::size_t k = 0;
     for (const double sigma_pre : {3000.0, 6000.0, 10000.0}) {
       ShearTest t;
       t.pre_shear = {sigma_pre, 500.0 + 0.75 * sigma_pre};

@@ -29,7 +29,7 @@ Simulation sphere_on_plate(double theta, const Interaction& in, ContactModelSpec
       make_setup({particle_material("ore", ore), wall_material("liner", liner_E, 0.3)}, in, 2e-5);
   s.model = model;
   s.gravity = {g * std::sin(theta), -g * std::cos(theta), 0.0};
-  s.meshes.push_back({meshed_plate(0.5, 10), 1});
+  s.meshes.emplace_back(meshed_plate(0.5, 10), 1U);
   Simulation sim(s);
   // Start over an inner vertex of the mesh, just touching.
   sim.add_particle(0, R, {0.0, R, 0.0});
@@ -238,8 +238,8 @@ TEST_CASE("Easo bridges: liquid is conserved to round-off while it moves between
   // spheres exchange liquid when their bridges rupture.
   for (int k = 0; k < 48; ++k) {
     const double r = k % 2 == 0 ? R : 0.6 * R;
-    const Vec3 x{-0.0225 + 0.015 * (k % 4), -0.0225 + 0.015 * ((k / 4) % 4),
-                 -0.015 + 0.015 * (k / 16)};
+    const int ix = k % 4, iy = (k / 4) % 4, iz = k / 16; // the lattice's cell
+    const Vec3 x{-0.0225 + 0.015 * ix, -0.0225 + 0.015 * iy, -0.015 + 0.015 * iz};
     sim.add_particle(0, r, x, {0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng)});
   }
   const double V0 = sim.diagnostics().liquid_volume;
@@ -306,7 +306,7 @@ TEST_CASE("a cohesive sphere sticks on a meshed liner below its critical angle, 
     s.model = model;
     // Settle on the level liner first, then tilt: the contact is formed as on a real chute.
     s.gravity = {0.0, -g, 0.0};
-    s.meshes.push_back({meshed_plate(0.5, 10), 1});
+    s.meshes.emplace_back(meshed_plate(0.5, 10), 1U);
     Simulation sim(s);
     sim.add_particle(0, R, {0.0, R, 0.0});
     sim.run_until(0.05);
@@ -334,7 +334,7 @@ TEST_CASE(
   SimulationSetup s =
       make_setup({particle_material("ore", ore), wall_material("liner", 1.0e7, 0.3)}, in, 1e-5);
   const double u = 0.4;
-  s.meshes.push_back({meshed_plate(0.1, 4), 1, MeshMotion{{0.0, u, 0.0}, {}, {}}});
+  s.meshes.emplace_back(meshed_plate(0.1, 4), 1U, MeshMotion{{0.0, u, 0.0}, {}, {}});
   Simulation sim(s);
   sim.add_particle(0, R, {0.013, 0.02, -0.021});
   sim.run_until(0.2);

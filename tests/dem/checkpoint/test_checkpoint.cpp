@@ -13,6 +13,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -296,7 +297,7 @@ fs::path forge(const fs::path& good, const std::string& name,
   const auto n = static_cast<std::size_t>(u64_at(block + 24));
   REQUIRE(n > 2);
   edit(payload, block, n);
-  const fs::path file = scratch(name + ".bin");
+  fs::path file = scratch(name + ".bin");
   write_checkpoint_file(file, payload);
   return file;
 }
@@ -377,10 +378,10 @@ TEST_CASE("a forged checkpoint (valid checksum, impossible state) is refused nam
                  });
   // The time: the 16 bytes of (t, step) right after the fingerprint.
   expect_refused("time_negative", "time = -", [&](auto& p, std::size_t, std::size_t) {
-    std::byte pattern[16];
-    std::memcpy(pattern, &time, 8);
-    std::memcpy(pattern + 8, &steps, 8);
-    const auto at = std::search(p.begin(), p.end(), std::begin(pattern), std::end(pattern));
+    std::array<std::byte, 16> pattern{};
+    std::memcpy(pattern.data(), &time, 8);
+    std::memcpy(pattern.data() + 8, &steps, 8);
+    const auto at = std::search(p.begin(), p.end(), pattern.begin(), pattern.end());
     REQUIRE(at != p.end());
     put_at(p, static_cast<std::size_t>(at - p.begin()), -time);
   });
@@ -389,6 +390,6 @@ TEST_CASE("a forged checkpoint (valid checksum, impossible state) is refused nam
 TEST_CASE("the checkpoint frame's checksum is FNV-1a 64") {
   // Published FNV-1a 64 test vectors (Fowler, Noll and Vo): "" and "a".
   CHECK(fnv1a64({}) == 0xcbf29ce484222325ULL);
-  const std::byte a[] = {std::byte{'a'}};
+  const std::array a = {std::byte{'a'}};
   CHECK(fnv1a64(a) == 0xaf63dc4c8601ec8cULL);
 }

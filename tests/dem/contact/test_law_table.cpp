@@ -47,7 +47,7 @@ InputError error_of(auto&& f) {
     return e;
   }
   FAIL("no InputError thrown");
-  return InputError("", "");
+  return {"", ""};
 }
 
 /// Two equal spheres (E = 10 MPa, ν = 0.25, ρ = 2500 kg/m³) and f_o = −0.1 N.

@@ -48,7 +48,7 @@ InputError error_of(const std::function<void()>& f) {
     return e;
   }
   FAIL("no InputError thrown");
-  return InputError("", "");
+  return {"", ""};
 }
 
 bool contains(const std::string& s, const std::string& part) {

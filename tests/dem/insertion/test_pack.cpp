@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -137,7 +138,8 @@ TEST_SUITE("dem.insertion.pack") {
     insert_pack(s, pack, rho, next, rng, "p");
     REQUIRE(s.size() == 20000);
     CHECK(all_inside(s, 0, pack.region));
-    double mass[3] = {0, 0, 0}, total = 0.0;
+    std::array<double, 3> mass = {0, 0, 0};
+    double total = 0.0;
     for (std::size_t i = 0; i < s.size(); ++i) {
       for (std::size_t k = 0; k < 3; ++k)
         if (s.radius[i] == classes[k].radius)

@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -20,7 +21,7 @@ TEST_SUITE("dem.insertion.size_distribution") {
   TEST_CASE("number probability is the mass fraction over R cubed") {
     // w = 0.2, 0.3, 0.5 at R = 1, 2, 3 mm: p_k ∝ w_k / R_k³ = 0.2, 0.0375, 0.018519 (per mm³).
     const SizeSampler s({{1e-3, 0.2}, {2e-3, 0.3}, {3e-3, 0.5}}, "sizes");
-    const double q[] = {0.2 / 1.0, 0.3 / 8.0, 0.5 / 27.0};
+    const std::array<double, 3> q = {0.2 / 1.0, 0.3 / 8.0, 0.5 / 27.0};
     const double sum = q[0] + q[1] + q[2];
     for (std::size_t k = 0; k < 3; ++k) {
       CAPTURE(k);
@@ -39,7 +40,7 @@ TEST_SUITE("dem.insertion.size_distribution") {
     const SizeSampler s(classes, "sizes");
     std::mt19937_64 rng(7);
     const std::size_t n = 20000;
-    double mass[3] = {0, 0, 0};
+    std::array<double, 3> mass = {0, 0, 0};
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = s.sample_class(rng);
       mass[k] += sphere_volume(s.radius(k));

@@ -54,7 +54,7 @@ Material material(const std::string& name, const Mat& m, bool wall = false) {
 }
 
 /// A run with one particle species and a pack of the given radii (equal mass fractions).
-SimulationSetup one_species(const Mat& m, std::vector<double> radii) {
+SimulationSetup one_species(const Mat& m, const std::vector<double>& radii) {
   SimulationSetup s;
   s.properties.species = {material("ore", m)};
   s.properties.interactions.resize(1);

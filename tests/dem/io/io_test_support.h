@@ -38,7 +38,7 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   static ScratchFolders folders;
   static int counter = 0;
   const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-  const std::filesystem::path dir =
+  std::filesystem::path dir =
       std::filesystem::temp_directory_path() /
       ("chute_dem_io_" + name + "_" + std::to_string(stamp) + "_" + std::to_string(++counter));
   std::filesystem::create_directories(dir);

@@ -39,7 +39,7 @@ std::vector<Tokens> commands(const fs::path& script) {
       pending += line.substr(0, amp) + " ";
       continue;
     }
-    line = pending + line;
+    line.insert(0, pending);
     pending.clear();
     std::istringstream words(line);
     Tokens t;
@@ -81,7 +81,7 @@ Tokens after(const Tokens& t, const std::string& key, std::size_t n) {
   const auto it = std::find(t.begin(), t.end(), key);
   REQUIRE(it != t.end());
   REQUIRE(static_cast<std::size_t>(t.end() - it) > n);
-  return Tokens(it + 1, it + 1 + static_cast<std::ptrdiff_t>(n));
+  return {it + 1, it + 1 + static_cast<std::ptrdiff_t>(n)};
 }
 
 double value_after(const Tokens& t, const std::string& key) {
@@ -129,8 +129,8 @@ SimulationSetup base_setup() {
   p.interactions.resize(9);
   for (std::size_t a = 0; a < 3; ++a)
     for (std::size_t b = 0; b < 3; ++b) {
-      const double sum = static_cast<double>(a + b);
-      const double prod = static_cast<double>(a * b);
+      const auto sum = static_cast<double>(a + b);
+      const auto prod = static_cast<double>(a * b);
       Interaction& x = p.interaction(a, b);
       x.restitution = 0.2 + 0.1 * sum;
       x.friction = 0.3 + 0.05 * sum + 0.01 * prod;

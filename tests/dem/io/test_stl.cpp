@@ -4,7 +4,9 @@
 
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <numbers>
 
@@ -66,8 +68,9 @@ TEST_SUITE("dem.io.stl") {
     std::uint32_t count = 0;
     std::memcpy(&count, bytes.data() + 80, 4);
     CHECK(count == 3);
-    float record[12];
-    std::memcpy(record, bytes.data() + 84 + 50 * 2, sizeof record); // the third facet
+    std::array<float, 12> record{};
+    const std::size_t third_facet = 84 + 50 * std::size_t{2}; // after the header and two facets
+    std::memcpy(record.data(), bytes.data() + third_facet, sizeof record);
     CHECK(record[0] == 1.0f);
     CHECK(record[3 + 3 * 1 + 1] == static_cast<float>(1.0 / 3.0));
     CHECK(record[3 + 3 * 2 + 2] == static_cast<float>(std::numbers::pi));

@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <numbers>
@@ -19,7 +20,7 @@ namespace {
 ParticleStore sample_store() {
   ParticleStore p;
   for (std::uint32_t i = 0; i < 5; ++i) {
-    const double k = static_cast<double>(i);
+    const auto k = static_cast<double>(i);
     p.add_local(1000 + 7 * i, i % 3, 0.001 * (k + 1.0), 1e-3 * (k + 1.0),
                 {0.1 * k, -0.25 * k, std::numbers::pi * k}, {k, 2.0 * k, -k},
                 {-3.0 * k, 0.5, k * k}, 0.01 * k);
@@ -121,7 +122,7 @@ TEST_SUITE("dem.io.vtk") {
       CHECK(tags_balanced(text)); // valid before the first snapshot
       CHECK(elements(text, "DataSet").empty());
     }
-    const double times[] = {0.0, 0.001, 1.0 / 3.0};
+    const std::array<double, 3> times = {0.0, 0.001, 1.0 / 3.0};
     for (std::size_t k = 0; k < 3; ++k) {
       pvd.add(times[k], fs::path("particles") / ("p_" + std::to_string(k) + ".vtu"));
       const std::string text = read_file(dir / "particles.pvd");

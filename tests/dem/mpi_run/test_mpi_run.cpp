@@ -239,7 +239,7 @@ TEST_CASE("spheres sliding on a meshed liner across rank boundaries match the se
   const double g = 9.81, v0 = 1.0;
   s.gravity = {0.0, -g, 0.0};
   s.domain = {{-0.5, -0.05, -0.5}, {0.5, 0.1, 0.5}};
-  s.meshes.push_back({chute::dem::verification::meshed_plate(0.5, 10), 1});
+  s.meshes.emplace_back(chute::dem::verification::meshed_plate(0.5, 10), 1U);
   s.end_time = 0.1;
   const auto place = [&](Simulation& sim) {
     for (int k = 0; k < 6; ++k)
@@ -275,8 +275,8 @@ TEST_CASE("a moving meshed plate is whole on every rank, and restarts carry its 
   const double g = 9.81, V = 0.3;
   s.gravity = {0.0, -g, 0.0};
   s.domain = {{-0.5, -0.05, -0.5}, {0.5, 0.1, 0.5}};
-  s.meshes.push_back(MeshWall{chute::dem::verification::meshed_plate(0.4, 10), 1,
-                              MeshMotion{{V, 0.0, 0.0}, {}, {}}});
+  s.meshes.emplace_back(chute::dem::verification::meshed_plate(0.4, 10), 1U,
+                        MeshMotion{{V, 0.0, 0.0}, {}, {}});
   const double t1 = 0.008, t2 = 0.04; // slip ends at V / (3.5 mu g) = 0.0175 s
   s.end_time = t2;
   const auto place = [&](Simulation& sim) {

@@ -562,8 +562,8 @@ TEST_CASE("cell_order keeps tight clusters contiguous") {
   ParticleStore p;
   for (std::size_t k = 0; k < cluster.size(); ++k) {
     const std::size_t c = cluster[k];
-    const Vec3 centre{static_cast<double>(c % 3), static_cast<double>((c / 3) % 3),
-                      static_cast<double>(c / 9)};
+    const std::size_t cx = c % 3, cy = (c / 3) % 3, cz = c / 9; // the 3 x 3 x 3 grid's cell
+    const Vec3 centre{static_cast<double>(cx), static_cast<double>(cy), static_cast<double>(cz)};
     p.add_local(k, 0, 0.001, 1.0, centre + Vec3{u(rng), u(rng), u(rng)});
   }
   const auto order = cell_order(p, 0.35);

@@ -36,6 +36,16 @@ bool is_message(const Bytes& b, int from, int to, std::size_t length) {
   return b == message(from, to, length);
 }
 
+/// The alltoall test's message length from rank `from` to rank `to`: 2 to + from bytes.
+std::size_t alltoall_length(int from, int to) {
+  return 2 * static_cast<std::size_t>(to) + static_cast<std::size_t>(from);
+}
+
+/// The ring test's message length from rank `from`: 100 + 13 from bytes.
+std::size_t ring_length(int from) {
+  return 100 + 13 * static_cast<std::size_t>(from);
+}
+
 } // namespace
 
 TEST_CASE("reductions over the ranks equal the closed-form sums") {
@@ -95,11 +105,11 @@ TEST_CASE("alltoall sends buffer s of every rank to rank s") {
   CAPTURE(r);
   std::vector<Bytes> send(static_cast<std::size_t>(P));
   for (int s = 0; s < P; ++s) // length 2 s + r, so some are empty (0 -> 0)
-    send[static_cast<std::size_t>(s)] = message(r, s, static_cast<std::size_t>(2 * s + r));
+    send[static_cast<std::size_t>(s)] = message(r, s, alltoall_length(r, s));
   const std::vector<Bytes> recv = comm().alltoall(send);
   REQUIRE(recv.size() == static_cast<std::size_t>(P));
   for (int s = 0; s < P; ++s)
-    CHECK(is_message(recv[static_cast<std::size_t>(s)], s, r, static_cast<std::size_t>(2 * r + s)));
+    CHECK(is_message(recv[static_cast<std::size_t>(s)], s, r, alltoall_length(s, r)));
 }
 
 TEST_CASE("pairwise exchange with ring neighbours, with and without known sizes") {
@@ -113,26 +123,27 @@ TEST_CASE("pairwise exchange with ring neighbours, with and without known sizes"
   }
   const std::vector<int> peers(ring.begin(), ring.end());
   std::vector<Bytes> send;
+  send.reserve(peers.size());
   for (const int s : peers)
-    send.push_back(message(r, s, static_cast<std::size_t>(100 + 13 * r)));
+    send.push_back(message(r, s, ring_length(r)));
   std::vector<Bytes> recv;
   comm().exchange(peers, send, recv);
   REQUIRE(recv.size() == peers.size());
   for (std::size_t k = 0; k < peers.size(); ++k)
-    CHECK(is_message(recv[k], peers[k], r, static_cast<std::size_t>(100 + 13 * peers[k])));
+    CHECK(is_message(recv[k], peers[k], r, ring_length(peers[k])));
 
   // Same messages into pre-sized buffers.
   std::vector<Bytes> into(peers.size());
   std::vector<std::span<const std::byte>> out_spans;
   std::vector<std::span<std::byte>> in_spans;
   for (std::size_t k = 0; k < peers.size(); ++k) {
-    into[k].resize(static_cast<std::size_t>(100 + 13 * peers[k]));
+    into[k].resize(ring_length(peers[k]));
     out_spans.emplace_back(send[k]);
     in_spans.emplace_back(into[k]);
   }
   comm().exchange_sized(peers, out_spans, in_spans);
   for (std::size_t k = 0; k < peers.size(); ++k)
-    CHECK(is_message(into[k], peers[k], r, static_cast<std::size_t>(100 + 13 * peers[k])));
+    CHECK(is_message(into[k], peers[k], r, ring_length(peers[k])));
 }
 
 TEST_CASE("an input error on rank 1 only is reported on every rank, without a hang") {

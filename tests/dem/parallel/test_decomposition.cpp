@@ -95,7 +95,7 @@ TEST_CASE("RCB of particles on a line gives every rank exactly N/P, in order alo
   for (std::size_t k = 0; k < N; ++k)
     xs.push_back({3.0 * (static_cast<double>(k) + 0.5) / N, 0.5, 0.5});
   std::vector<Vec3> mine;
-  for (std::size_t k = static_cast<std::size_t>(r); k < N; k += static_cast<std::size_t>(P))
+  for (auto k = static_cast<std::size_t>(r); k < N; k += static_cast<std::size_t>(P))
     mine.push_back(xs[k]);
   const Decomposition d = Decomposition::rcb(comm(), domain, mine);
   REQUIRE(d.ranks() == P);

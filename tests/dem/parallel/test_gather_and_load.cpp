@@ -30,7 +30,8 @@ struct Tagged {
 std::vector<Tagged> dealt(int rank, int ranks) {
   std::vector<Tagged> mine;
   for (int k = 2 + rank; k >= 0; --k) {
-    const auto id = static_cast<ParticleId>(rank + k * ranks);
+    const auto id =
+        static_cast<ParticleId>(rank) + static_cast<ParticleId>(k) * static_cast<ParticleId>(ranks);
     mine.push_back({id, rank, 0.5 * static_cast<double>(id)});
   }
   return mine;
@@ -70,7 +71,7 @@ TEST_CASE("gather_by_id brings every rank's records in id order, to the root or 
   const int ranks = comm().size();
   const std::vector<Tagged> mine = dealt(comm().rank(), ranks);
   // Rank r holds 3 + r records: sum over r < N of (3 + r) = 3 N + N (N - 1) / 2 = N (N + 5) / 2.
-  const std::size_t total = static_cast<std::size_t>(ranks * (ranks + 5) / 2);
+  const auto total = static_cast<std::size_t>(ranks * (ranks + 5) / 2);
   for (const GatherTo to : {GatherTo::all, GatherTo::root}) {
     CAPTURE(static_cast<int>(to));
     const std::vector<Tagged> got = gather_by_id(comm(), std::span<const Tagged>(mine), to);

@@ -102,7 +102,7 @@ TEST_CASE("every neighbour-list partner of an owned particle is on its rank") {
       const double reach = f_c * (s.p.radius[i] + q.radius) + skin;
       if (norm2(q.x - s.p.position[i]) > reach * reach)
         continue;
-      missing += here.count(q.id) == 0 ? 1U : 0U;
+      missing += !here.contains(q.id) ? 1U : 0U;
       cross += q.rank != r ? 1U : 0U;
     }
   CHECK(missing == 0);

@@ -39,7 +39,7 @@ double pair_code(ParticleId a, ParticleId b, std::size_t j) {
 /// Stand-in for WallContacts with the two hooks the lead adds (docs/dem/parallel.md §4.3).
 struct FakeWalls {
   std::map<std::pair<ParticleId, std::uint32_t>, std::vector<double>> active;
-  std::size_t history_size() const { return 2; }
+  static std::size_t history_size() { return 2; }
   template <class F> void for_each_active_history(F&& f) const {
     for (const auto& [key, h] : active)
       f(key.first, key.second, std::span<const double>(h));
@@ -215,7 +215,7 @@ TEST_CASE("pair and wall history records travel with migrated particles, complet
 
   std::set<ParticleId> arrived;
   for (const ParticleId id : owned_ids(p))
-    if (mine_before.count(id) == 0)
+    if (!mine_before.contains(id))
       arrived.insert(id);
   CHECK(arrived.size() == st.received);
   if (comm().size() > 1)

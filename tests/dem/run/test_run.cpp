@@ -77,7 +77,7 @@ fs::path scratch(const std::string& name) {
     }
   };
   static const Folder folder;
-  const fs::path p = folder.dir / name;
+  fs::path p = folder.dir / name;
   fs::remove_all(p);
   return p;
 }

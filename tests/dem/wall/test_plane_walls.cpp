@@ -11,7 +11,6 @@
 
 using namespace chute::dem;
 using namespace chute::dem::testing;
-namespace geometry = chute::geometry;
 
 TEST_SUITE("dem.wall.plane") {
   TEST_CASE("a plane wall: overlap R - h and the plane normal, also for an oblique plane") {

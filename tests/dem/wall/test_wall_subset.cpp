@@ -11,6 +11,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -44,10 +45,10 @@ ParticleStore spheres_near(const WallSet& whole, const Box& inner, unsigned seed
   const std::size_t n_still = whole.part_triangle_begin[2];
   for (std::size_t t = 0; t < n_still; ++t)
     for (int k = 0; k < 6; ++k) {
-      double b[3] = {u(rng), u(rng), u(rng)};
+      std::array<double, 3> b = {u(rng), u(rng), u(rng)};
       const int snap = k % 3; // 0: face, 1: edge, 2: vertex
       if (snap >= 1)
-        b[k % 3 == 1 ? 2 : 1] = 0.0;
+        b[k % 3 == 1 ? 2U : 1U] = 0.0;
       if (snap == 2)
         b[0] = 0.0;
       const double sum = b[0] + b[1] + b[2] > 0.0 ? b[0] + b[1] + b[2] : 1.0;

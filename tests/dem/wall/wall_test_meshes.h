@@ -12,6 +12,7 @@
 #include "geometry/tri_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -122,8 +123,9 @@ inline geometry::TriMesh closed_box(const GVec& lo, const GVec& hi) {
   for (int i = 0; i < 8; ++i)
     m.vertices.push_back(
         {(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]});
-  const std::uint32_t quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
-                                     {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  using Quad = std::array<std::uint32_t, 4>;
+  const std::array<Quad, 6> quads = {Quad{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                     {2, 6, 7, 3},     {0, 2, 3, 1}, {4, 5, 7, 6}};
   for (const auto& q : quads) {
     m.triangles.push_back({q[0], q[1], q[2]});
     m.triangles.push_back({q[0], q[2], q[3]});
@@ -221,7 +223,7 @@ inline std::vector<MeshWall> three_parts() {
   geometry::TriMesh pulley = cylinder(0.1, 1.0, 24);
   for (auto& v : pulley.vertices)
     v[0] += 2.2;
-  m.push_back(MeshWall{pulley, 1, MeshMotion{{}, {0.0, 0.0, 3.0}, {2.2, 0.0, 0.0}}});
+  m.emplace_back(pulley, 1U, MeshMotion{{}, {0.0, 0.0, 3.0}, {2.2, 0.0, 0.0}});
   return m;
 }
 

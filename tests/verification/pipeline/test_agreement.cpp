@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -40,7 +41,7 @@ TEST_CASE("agreement: every quantity within the band agrees, the headline gives 
   // (46 - 50) / 50 = -8 %; (4.8 - 5) / 5 = -4 %; (1.9 - 2) / 1.6 = -6.25 %.
   const AgreementSummary a = judge_agreement(five(5.3, 33.0, 46.0, 4.8, 1.9), true, "", 0.10);
   REQUIRE(a.items.size() == 5);
-  const double expected[] = {6.0, 5.235987755982989, -8.0, -4.0, -6.25};
+  const std::array<double, 5> expected = {6.0, 5.235987755982989, -8.0, -4.0, -6.25};
   for (std::size_t k = 0; k < 5; ++k) {
     CAPTURE(a.items[k].quantity);
     REQUIRE(a.items[k].deviation);

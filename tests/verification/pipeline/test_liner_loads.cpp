@@ -24,7 +24,7 @@ dem::MeshWall strip(const std::string& part, int n) {
     m.vertices.push_back({x, 2.0, 0.0});
     m.triangles.push_back({base, base + 1, base + 2});
   }
-  return dem::MeshWall(m, 0);
+  return {m, 0};
 }
 
 } // namespace
