@@ -90,13 +90,16 @@ inline double liquid_rate(double volume, double R, double dt) {
 /// the vectoriser count bytes).
 template <class Law> struct PairBatch {
   static constexpr std::size_t lanes = 16;
-  static constexpr std::size_t hs = Law::history_size;
   std::size_t size = 0;
   std::array<std::uint32_t, lanes> k{}, i{}, j{};
   std::array<double, lanes> dx{}, dy{}, dz{}, r2{}, R_i{}, R_j{}, m_i{}, m_j{}, s_i{}, s_j{};
   std::array<double, lanes> vx{}, vy{}, vz{}, wix{}, wiy{}, wiz{}, wjx{}, wjy{}, wjz{};
   const typename Law::Params* params = nullptr;
-  std::array<double, lanes * hs> history{};
+  // Each slot's history apart, a slot's values of one contact together (see evaluate_touching).
+  std::array<double, lanes * Law::Normal::history_size> h_n{};
+  std::array<double, lanes * Mindlin::history_size> h_t{};
+  std::array<double, lanes * Law::Cohesion::history_size> h_c{};
+  std::array<double, lanes * Law::Rolling::history_size> h_r{};
   std::array<double, lanes> fx{}, fy{}, fz{}, tix{}, tiy{}, tiz{}, tjx{}, tjy{}, tjz{};
   std::array<double, lanes> delta_n{}; ///< touching while > 0
 };
@@ -104,7 +107,6 @@ template <class Law> struct PairBatch {
 /// The law on every lane of a batch: each lane does the scalar pass's operations in the same
 /// order, so the results are its bits.
 template <class Law> CHUTE_DEM_HOT void evaluate_batch(PairBatch<Law>& b, double dt) {
-  constexpr std::size_t hs = PairBatch<Law>::hs;
   const typename Law::Params& params = *b.params;
 #pragma GCC ivdep
   for (std::size_t l = 0; l < PairBatch<Law>::lanes; ++l) {
@@ -113,7 +115,10 @@ template <class Law> CHUTE_DEM_HOT void evaluate_batch(PairBatch<Law>& b, double
         pair_geometry(Vec3{b.dx[l], b.dy[l], b.dz[l]}, r, b.R_i[l], b.R_j[l], b.m_i[l], b.m_j[l],
                       Vec3{b.vx[l], b.vy[l], b.vz[l]}, Vec3{b.wix[l], b.wiy[l], b.wiz[l]},
                       Vec3{b.wjx[l], b.wjy[l], b.wjz[l]}, b.s_i[l], b.s_j[l], dt);
-    const ContactForce c = Law::evaluate_touching(params, g, b.history.data() + l * hs);
+    const ContactForce c = Law::evaluate_touching(
+        params, g, b.h_n.data() + l * Law::Normal::history_size,
+        b.h_t.data() + l * Mindlin::history_size, b.h_c.data() + l * Law::Cohesion::history_size,
+        b.h_r.data() + l * Law::Rolling::history_size);
     b.fx[l] = c.force.x;
     b.fy[l] = c.force.y;
     b.fz[l] = c.force.z;
@@ -128,10 +133,42 @@ template <class Law> CHUTE_DEM_HOT void evaluate_batch(PairBatch<Law>& b, double
 }
 
 /// Evaluates a batch and adds its forces in list order, as the scalar pass would.
+/// Copies contact k's history from the list into lane l of the batch (in) or back (out; zeros for
+/// a contact that ended).
+template <class Law> struct BatchHistory {
+  template <std::size_t n, std::size_t lanes>
+  CHUTE_DEM_HOT static void in(std::array<double, lanes * n>& a, std::size_t l, const double* h) {
+    for (std::size_t c = 0; c < n; ++c)
+      a[l * n + c] = h[c];
+  }
+  template <std::size_t n, std::size_t lanes>
+  CHUTE_DEM_HOT static void out(const std::array<double, lanes * n>& a, std::size_t l, double* h,
+                                bool keep) {
+    for (std::size_t c = 0; c < n; ++c)
+      h[c] = keep ? a[l * n + c] : 0.0;
+  }
+  static constexpr std::size_t L = PairBatch<Law>::lanes;
+  static constexpr std::size_t n_n = Law::Normal::history_size;
+  static constexpr std::size_t n_t = Mindlin::history_size;
+  static constexpr std::size_t n_c = Law::Cohesion::history_size;
+  static constexpr std::size_t n_r = Law::Rolling::history_size;
+  CHUTE_DEM_HOT static void in(PairBatch<Law>& b, std::size_t l, const double* h) {
+    in<n_n, L>(b.h_n, l, h + Law::normal_offset);
+    in<n_t, L>(b.h_t, l, h + Law::tangential_offset);
+    in<n_c, L>(b.h_c, l, h + Law::cohesion_offset);
+    in<n_r, L>(b.h_r, l, h + Law::rolling_offset);
+  }
+  CHUTE_DEM_HOT static void out(const PairBatch<Law>& b, std::size_t l, double* h, bool keep) {
+    out<n_n, L>(b.h_n, l, h + Law::normal_offset, keep);
+    out<n_t, L>(b.h_t, l, h + Law::tangential_offset, keep);
+    out<n_c, L>(b.h_c, l, h + Law::cohesion_offset, keep);
+    out<n_r, L>(b.h_r, l, h + Law::rolling_offset, keep);
+  }
+};
+
 template <class Law>
 CHUTE_DEM_HOT std::size_t flush_batch(PairBatch<Law>& b, ParticleStore& p, PairList& list,
                                       double dt) {
-  constexpr std::size_t hs = PairBatch<Law>::hs;
   if (b.size == 0)
     return 0;
   for (std::size_t l = 0; l < b.size; ++l) {
@@ -155,21 +192,17 @@ CHUTE_DEM_HOT std::size_t flush_batch(PairBatch<Law>& b, ParticleStore& p, PairL
     b.wjx[l] = w_j.x;
     b.wjy[l] = w_j.y;
     b.wjz[l] = w_j.z;
-    const double* history = list.history(b.k[l]);
-    for (std::size_t h = 0; h < hs; ++h)
-      b.history[l * hs + h] = history[h];
+    BatchHistory<Law>::in(b, l, list.history(b.k[l]));
   }
   evaluate_batch(b, dt);
   std::size_t touching = 0;
   const std::size_t n_local = p.n_local;
   for (std::size_t l = 0; l < b.size; ++l) {
     const std::size_t k = b.k[l];
-    double* history = list.history(k);
     // A lane that does not touch (r rounded to R_i + R_j) ends its contact, as evaluate().
     const bool on = b.delta_n[l] > 0.0;
     list.set_active(k, on);
-    for (std::size_t h = 0; h < hs; ++h)
-      history[h] = on ? b.history[l * hs + h] : 0.0;
+    BatchHistory<Law>::out(b, l, list.history(k), on);
     if (!on)
       continue;
     ++touching;

@@ -134,10 +134,15 @@ template <NormalSlot N, CohesionSlot C = NoCohesion, RollingSlot R = NoRolling> 
   /// no branch, and the batched pair pass runs it on several contacts at once.
   CHUTE_DEM_HOT static ContactForce evaluate_touching(const Params& p, const ContactGeometry& g,
                                                       double* history) {
-    double* h_n = history + normal_offset;
-    double* h_t = history + tangential_offset;
-    double* h_c = history + cohesion_offset;
-    double* h_r = history + rolling_offset;
+    return evaluate_touching(p, g, history + normal_offset, history + tangential_offset,
+                             history + cohesion_offset, history + rolling_offset);
+  }
+
+  /// The same with each slot's history apart (the batched pass keeps each slot's in its own
+  /// array: a group of 3 doubles per contact vectorises, the whole 6 of Mindlin + EPSD2 does not).
+  CHUTE_DEM_HOT static ContactForce evaluate_touching(const Params& p, const ContactGeometry& g,
+                                                      double* h_n, double* h_t, double* h_c,
+                                                      double* h_r) {
     ContactForce out;
     const NormalResult nr = N::force(p.normal, g, h_n);
     const CohesionResult c = C::touching(p.cohesion, g, h_c);

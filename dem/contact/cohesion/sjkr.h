@@ -43,7 +43,7 @@ template <SjkrArea Area> struct SjkrCohesion {
   static double contact_distance_factor(const ContactProperties&) { return 1.0; }
 
   /// Contact area A [m²] of a touching contact.
-  static double area(const ContactGeometry& g) {
+  CHUTE_DEM_HOT static double area(const ContactGeometry& g) {
     constexpr double pi = std::numbers::pi;
     if constexpr (Area == SjkrArea::exact) {
       if (g.is_wall)
