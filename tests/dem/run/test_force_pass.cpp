@@ -15,9 +15,10 @@
 
 #include <doctest/doctest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstddef>
-#include <cstring>
+#include <cstdint>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -82,8 +83,17 @@ ParticleStore random_pack(std::mt19937_64& rng) {
   return p;
 }
 
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
 bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+  if (a.size() != b.size())
+    return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!same_bits(a[i].x, b[i].x) || !same_bits(a[i].y, b[i].y) || !same_bits(a[i].z, b[i].z))
+      return false;
+  return true;
 }
 
 template <class Law> void check_same_bits(const ContactOptions& options) {
@@ -119,8 +129,9 @@ template <class Law> void check_same_bits(const ContactOptions& options) {
     bool same_history = true, same_active = true;
     for (std::size_t k = 0; k < scalar_list.size(); ++k) {
       same_active = same_active && batched_list.is_active(k) == scalar_list.is_active(k);
-      same_history = same_history && std::memcmp(batched_list.history(k), scalar_list.history(k),
-                                                 Law::history_size * sizeof(double)) == 0;
+      for (std::size_t h = 0; h < Law::history_size; ++h)
+        same_history =
+            same_history && same_bits(batched_list.history(k)[h], scalar_list.history(k)[h]);
     }
     CHECK(same_active);
     CHECK(same_history);
