@@ -83,6 +83,14 @@ inline double liquid_rate(double volume, double R, double dt) {
   return volume / ((4.0 / 3.0) * std::numbers::pi * R * R * R * dt);
 }
 
+/// Contact k ends: its history is zeroed and it is no longer active.
+template <std::size_t history_size> void end_contact(PairList& list, std::size_t k) {
+  double* history = list.history(k);
+  for (std::size_t h = 0; h < history_size; ++h)
+    history[h] = 0.0;
+  list.set_active(k, false);
+}
+
 /// Contacts of the batched pair pass, gathered into structure-of-arrays lanes so that the law runs
 /// on several of them at once (SIMD). Lanes past `size` hold an earlier batch's values or zeros:
 /// the law runs on every lane, and their results (NaN for the zeros) are never read. Every contact
@@ -241,13 +249,8 @@ add_pair_forces_batched(ParticleStore& p, PairList& list, const PairTable<Law>& 
     // often, so every pair is written to the next lane and only a pair in reach keeps it. The
     // branches left are rare (a contact that just ended, a new species pair, a full batch).
     const bool in_reach = r2 < reach * reach;
-    if (!in_reach & list.is_active(k)) {
-      // Beyond any interaction: the contact ends here, its history with it.
-      double* history = list.history(k);
-      for (std::size_t h = 0; h < Law::history_size; ++h)
-        history[h] = 0.0;
-      list.set_active(k, false);
-    }
+    if (!in_reach & list.is_active(k))
+      end_contact<Law::history_size>(list, k); // beyond any interaction
     const typename Law::Params* params = &table(p.species[i], p.species[j]);
     if (in_reach & (params != b.params)) {
       touching += flush_batch(b, p, list, dt);
@@ -285,12 +288,8 @@ add_pair_forces_scalar(ParticleStore& p, PairList& list, const PairTable<Law>& t
     const double reach = contact_distance_factor * (p.radius[i] + p.radius[j]);
     double* history = list.history(k);
     if (r2 >= reach * reach) {
-      // Beyond any interaction: the contact ends here, its history with it.
-      if (list.is_active(k)) {
-        for (std::size_t h = 0; h < Law::history_size; ++h)
-          history[h] = 0.0;
-        list.set_active(k, false);
-      }
+      if (list.is_active(k))
+        end_contact<Law::history_size>(list, k); // beyond any interaction
       continue;
     }
     const double r = std::sqrt(r2);
