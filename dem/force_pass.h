@@ -22,7 +22,8 @@
 // AVX2 clone is not given FMA: a fused multiply-add rounds once where the baseline rounds twice,
 // so with it the bits would depend on the machine. Without it both clones do the same IEEE
 // operations in the same order and give the same bits everywhere; what the clone gains is the
-// three-operand VEX forms (fewer register copies and spills), see bench/HISTORY.md.
+// three-operand VEX forms (fewer register copies and spills) and, in the batched pass, 4 contacts
+// per 256-bit operation instead of 2; see bench/HISTORY.md.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define CHUTE_DEM_PAIR_CLONES __attribute__((target_clones("default", "avx2")))
 #else
@@ -30,12 +31,6 @@
 #endif
 
 namespace chute::dem {
-
-/// Contact counts of one pass.
-struct ContactCounts {
-  std::size_t pair = 0; ///< particle-particle contacts that exert a force
-  std::size_t wall = 0; ///< particle-wall contacts that exert a force
-};
 
 /// Kinematics of a pair at centre distance r along d = x_i − x_j from the two particles' values
 /// (docs/dem/contact-laws.md §0, §3.2); v_rel = v_i − v_j.
@@ -110,6 +105,36 @@ template <class Law> struct PairBatch {
   std::array<double, lanes * Law::Rolling::history_size> h_r{};
   std::array<double, lanes> fx{}, fy{}, fz{}, tix{}, tiy{}, tiz{}, tjx{}, tjy{}, tjz{};
   std::array<double, lanes> delta_n{}; ///< touching while > 0
+
+  /// Lane l takes a contact's history from the list's layout (Law's offsets) ...
+  CHUTE_DEM_HOT void load_history(std::size_t l, const double* h) {
+    copy_in(h_n, l, h + Law::normal_offset);
+    copy_in(h_t, l, h + Law::tangential_offset);
+    copy_in(h_c, l, h + Law::cohesion_offset);
+    copy_in(h_r, l, h + Law::rolling_offset);
+  }
+  /// ... and gives it back, or zeros for a contact that ended.
+  CHUTE_DEM_HOT void store_history(std::size_t l, double* h, bool keep) const {
+    copy_out(h_n, l, h + Law::normal_offset, keep);
+    copy_out(h_t, l, h + Law::tangential_offset, keep);
+    copy_out(h_c, l, h + Law::cohesion_offset, keep);
+    copy_out(h_r, l, h + Law::rolling_offset, keep);
+  }
+
+private:
+  template <std::size_t size>
+  CHUTE_DEM_HOT static void copy_in(std::array<double, size>& a, std::size_t l, const double* h) {
+    constexpr std::size_t n = size / lanes;
+    for (std::size_t c = 0; c < n; ++c)
+      a[l * n + c] = h[c];
+  }
+  template <std::size_t size>
+  CHUTE_DEM_HOT static void copy_out(const std::array<double, size>& a, std::size_t l, double* h,
+                                     bool keep) {
+    constexpr std::size_t n = size / lanes;
+    for (std::size_t c = 0; c < n; ++c)
+      h[c] = keep ? a[l * n + c] : 0.0;
+  }
 };
 
 /// The law on every lane of a batch: each lane does the scalar pass's operations in the same
@@ -141,39 +166,6 @@ template <class Law> CHUTE_DEM_HOT void evaluate_batch(PairBatch<Law>& b, double
 }
 
 /// Evaluates a batch and adds its forces in list order, as the scalar pass would.
-/// Copies contact k's history from the list into lane l of the batch (in) or back (out; zeros for
-/// a contact that ended).
-template <class Law> struct BatchHistory {
-  template <std::size_t n, std::size_t lanes>
-  CHUTE_DEM_HOT static void in(std::array<double, lanes * n>& a, std::size_t l, const double* h) {
-    for (std::size_t c = 0; c < n; ++c)
-      a[l * n + c] = h[c];
-  }
-  template <std::size_t n, std::size_t lanes>
-  CHUTE_DEM_HOT static void out(const std::array<double, lanes * n>& a, std::size_t l, double* h,
-                                bool keep) {
-    for (std::size_t c = 0; c < n; ++c)
-      h[c] = keep ? a[l * n + c] : 0.0;
-  }
-  static constexpr std::size_t L = PairBatch<Law>::lanes;
-  static constexpr std::size_t n_n = Law::Normal::history_size;
-  static constexpr std::size_t n_t = Mindlin::history_size;
-  static constexpr std::size_t n_c = Law::Cohesion::history_size;
-  static constexpr std::size_t n_r = Law::Rolling::history_size;
-  CHUTE_DEM_HOT static void in(PairBatch<Law>& b, std::size_t l, const double* h) {
-    in<n_n, L>(b.h_n, l, h + Law::normal_offset);
-    in<n_t, L>(b.h_t, l, h + Law::tangential_offset);
-    in<n_c, L>(b.h_c, l, h + Law::cohesion_offset);
-    in<n_r, L>(b.h_r, l, h + Law::rolling_offset);
-  }
-  CHUTE_DEM_HOT static void out(const PairBatch<Law>& b, std::size_t l, double* h, bool keep) {
-    out<n_n, L>(b.h_n, l, h + Law::normal_offset, keep);
-    out<n_t, L>(b.h_t, l, h + Law::tangential_offset, keep);
-    out<n_c, L>(b.h_c, l, h + Law::cohesion_offset, keep);
-    out<n_r, L>(b.h_r, l, h + Law::rolling_offset, keep);
-  }
-};
-
 template <class Law>
 CHUTE_DEM_HOT std::size_t flush_batch(PairBatch<Law>& b, ParticleStore& p, PairList& list,
                                       double dt) {
@@ -200,7 +192,7 @@ CHUTE_DEM_HOT std::size_t flush_batch(PairBatch<Law>& b, ParticleStore& p, PairL
     b.wjx[l] = w_j.x;
     b.wjy[l] = w_j.y;
     b.wjz[l] = w_j.z;
-    BatchHistory<Law>::in(b, l, list.history(b.k[l]));
+    b.load_history(l, list.history(b.k[l]));
   }
   evaluate_batch(b, dt);
   std::size_t touching = 0;
@@ -210,7 +202,7 @@ CHUTE_DEM_HOT std::size_t flush_batch(PairBatch<Law>& b, ParticleStore& p, PairL
     // A lane that does not touch (r rounded to R_i + R_j) ends its contact, as evaluate().
     const bool on = b.delta_n[l] > 0.0;
     list.set_active(k, on);
-    BatchHistory<Law>::out(b, l, list.history(k), on);
+    b.store_history(l, list.history(k), on);
     if (!on)
       continue;
     ++touching;
@@ -245,7 +237,7 @@ add_pair_forces_batched(ParticleStore& p, PairList& list, const PairTable<Law>& 
     const Vec3 d = p.position[i] - p.position[j];
     const double r2 = norm2(d);
     const double reach = contact_distance_factor * (p.radius[i] + p.radius[j]);
-    // About half the listed pairs are in reach, at random: a branch on it would mispredict
+    // About 40 % of the listed pairs are in reach, at random: a branch on it would mispredict
     // often, so every pair is written to the next lane and only a pair in reach keeps it. The
     // branches left are rare (a contact that just ended, a new species pair, a full batch).
     const bool in_reach = r2 < reach * reach;

@@ -127,19 +127,14 @@ template <NormalSlot N, CohesionSlot C = NoCohesion, RollingSlot R = NoRolling> 
       }
     }
 
-    return evaluate_touching(p, g, history);
-  }
-
-  /// evaluate() for a touching contact (g.delta_n > 0). When every slot is branch_free this has
-  /// no branch, and the batched pair pass runs it on several contacts at once.
-  CHUTE_DEM_HOT static ContactForce evaluate_touching(const Params& p, const ContactGeometry& g,
-                                                      double* history) {
     return evaluate_touching(p, g, history + normal_offset, history + tangential_offset,
                              history + cohesion_offset, history + rolling_offset);
   }
 
-  /// The same with each slot's history apart (the batched pass keeps each slot's in its own
-  /// array: a group of 3 doubles per contact vectorises, the whole 6 of Mindlin + EPSD2 does not).
+  /// evaluate() for a touching contact (g.delta_n > 0), each slot's history by its own pointer
+  /// (the batched pass keeps each slot's in its own array: a group of 3 doubles per contact
+  /// vectorises, the 6 of Mindlin + EPSD2 together do not). When every slot is branch_free this
+  /// has no branch, and the batched pair pass runs it on several contacts at once.
   CHUTE_DEM_HOT static ContactForce evaluate_touching(const Params& p, const ContactGeometry& g,
                                                       double* h_n, double* h_t, double* h_c,
                                                       double* h_r) {
