@@ -352,6 +352,13 @@ HeadChuteDesign evaluate_head_chute(const HeadChuteInput& in, const HeadChuteDes
 
   Entry e = plate ? plate_entry(in, d, carried, topt)
                   : hood_entry(in, d, d.discharge.upper, carried, topt);
+  // The envelopes the entry did not fly, flown freely as the design's are: the verification's
+  // free-flight stations, its hold-up estimate and the plots read the lower boundary and the
+  // centroid (the entry flew the upper boundary, and on a plate the centroid, to the outline).
+  if (leaves(d.discharge.lower))
+    d.envelopes.lower = fly(d.discharge.lower.launch, carried, in.drag, std::nullopt, topt);
+  if (!d.envelopes.centroid)
+    d.envelopes.centroid = fly(d.discharge.centroid.launch, carried, in.drag, std::nullopt, topt);
   Candidate& c = e.c;
   std::vector<DesignConstraint> misses;
   if (e.missed)

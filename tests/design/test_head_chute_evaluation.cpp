@@ -147,6 +147,27 @@ TEST_SUITE("design.head_chute.evaluation") {
     CHECK(self.candidates == 0);
     for (const DesignConstraint& c : self.constraints)
       CHECK_FALSE(c.active);
+    // The evaluated design carries the free-flight envelopes the verification and the plots
+    // read: the lower boundary and the centroid fly as the design's, so at 0.2 s of flight
+    // (a station of both output intervals, 10 and 50 ms) they stand where the design's do.
+    // The upper boundary ends on the hood.
+    for (const auto layer : {&StreamTrajectories::lower, &StreamTrajectories::centroid}) {
+      const auto& mine = self.envelopes.*layer;
+      const auto& theirs = design.envelopes.*layer;
+      REQUIRE(mine.has_value());
+      REQUIRE(theirs.has_value());
+      const auto at = [](const Trajectory& t, double time) {
+        return *std::find_if(t.stations.begin(), t.stations.end(),
+                             [&](const TrajectoryStation& s) { return s.t >= time - 1e-9; });
+      };
+      const TrajectoryStation a = at(*mine, 0.2), b = at(*theirs, 0.2);
+      CHECK(a.t == doctest::Approx(0.2));
+      CHECK(b.t == doctest::Approx(0.2));
+      CHECK(a.x == doctest::Approx(b.x).epsilon(1e-6));
+      CHECK(a.y == doctest::Approx(b.y).epsilon(1e-6));
+    }
+    REQUIRE(self.envelopes.upper.has_value());
+    CHECK(self.envelopes.upper->status == TrajectoryStatus::hits);
   }
 
   TEST_CASE("an impact-plate design evaluated at its own input reproduces itself") {
