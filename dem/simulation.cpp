@@ -97,28 +97,6 @@ void validate_domain(const SimulationSetup& s) {
                        "is a wall material; insert a particle species");
 }
 
-/// The fastest a particle is expected to move: inserted speeds, belt surfaces and a free fall
-/// across the domain.
-double expected_max_speed(const SimulationSetup& s) {
-  const Vec3 span = s.domain.hi - s.domain.lo;
-  double v = std::sqrt(2.0 * norm(s.gravity) * norm(span));
-  for (const auto& pk : s.packs)
-    v = std::max(v, norm(pk.velocity));
-  for (const auto& st : s.streams)
-    v = std::max(v, norm(st.velocity) + std::sqrt(2.0 * norm(s.gravity) * norm(span)));
-  for (const auto& m : s.meshes)
-    if (m.mesh.surface_velocity) {
-      const auto& sv = *m.mesh.surface_velocity;
-      double reach = 0.0;
-      for (const auto& p : m.mesh.vertices)
-        reach = std::max(reach, std::hypot(p[0] - sv.axis_point[0], p[1] - sv.axis_point[1],
-                                           p[2] - sv.axis_point[2]));
-      v = std::max(v, std::hypot(sv.linear[0], sv.linear[1], sv.linear[2]) +
-                          std::hypot(sv.angular[0], sv.angular[1], sv.angular[2]) * reach);
-    }
-  return v;
-}
-
 double smallest_radius(const SimulationSetup& s) {
   double r = std::numeric_limits<double>::infinity(); // no sphere inserted: no limit
   for (const auto& pk : s.packs)

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -69,6 +70,46 @@ double hertz_contact_time(double m_star, double R_star, double E_star, double v)
   CHUTE_REQUIRE(m_star > 0.0 && R_star > 0.0 && E_star > 0.0 && v > 0.0,
                 "Hertz contact time of a valid contact");
   return hertz_time_constant * std::pow(m_star * m_star / (R_star * E_star * E_star * v), 0.2);
+}
+
+double expected_max_speed(const SimulationSetup& s) {
+  // The fastest source of speed: an insertion, or a wall's surface (a belt, a turning pulley, a
+  // moving mesh) at its farthest vertex from the axis.
+  double source = 0.0;
+  for (const auto& pk : s.packs)
+    source = std::max(source, norm(pk.velocity));
+  for (const auto& st : s.streams)
+    source = std::max(source, norm(st.velocity));
+  const auto reach = [](const auto& mesh, const std::array<double, 3>& axis_point) {
+    double r = 0.0;
+    for (const auto& p : mesh.vertices)
+      r = std::max(r, std::hypot(p[0] - axis_point[0], p[1] - axis_point[1], p[2] - axis_point[2]));
+    return r;
+  };
+  for (const auto& m : s.meshes) {
+    if (m.mesh.surface_velocity) {
+      const auto& sv = *m.mesh.surface_velocity;
+      source = std::max(source, std::hypot(sv.linear[0], sv.linear[1], sv.linear[2]) +
+                                    std::hypot(sv.angular[0], sv.angular[1], sv.angular[2]) *
+                                        reach(m.mesh, sv.axis_point));
+    }
+    if (m.motion) {
+      const std::array<double, 3> centre{m.motion->centre.x, m.motion->centre.y,
+                                         m.motion->centre.z};
+      source = std::max(source, norm(m.motion->velocity) +
+                                    norm(m.motion->angular_velocity) * reach(m.mesh, centre));
+    }
+  }
+  // Energy: no particle falls farther than the domain's extent along gravity, so none moves
+  // faster than its source speed plus that fall, sqrt(v^2 + 2 g h).
+  const double g = norm(s.gravity);
+  const Vec3 span = s.domain.hi - s.domain.lo;
+  const double drop =
+      g > 0.0 ? (std::abs(span.x * s.gravity.x) + std::abs(span.y * s.gravity.y) +
+                 std::abs(span.z * s.gravity.z)) /
+                    g
+              : 0.0;
+  return std::sqrt(source * source + 2.0 * g * drop);
 }
 
 TimeStepReport choose_time_step(const SimulationSetup& setup, double expected_max_speed) {

@@ -38,6 +38,11 @@ struct TimeStepReport {
   std::vector<std::string> warnings;
 };
 
+/// The fastest a particle of the run is expected to move (docs/dem/insertion-and-time-step.md
+/// §4): sqrt(v_s² + 2 g h), v_s the fastest insertion speed or wall surface speed (belts, moving
+/// meshes at their farthest vertex), h the domain's extent along gravity.
+double expected_max_speed(const SimulationSetup& setup);
+
 /// Chooses and checks Δt for a run.
 /// - t_R: minimum over the particle species used by packs and streams at the smallest radius of
 ///   each.

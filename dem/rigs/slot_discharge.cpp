@@ -263,8 +263,7 @@ SimulationSetup slot_discharge_open_setup(const SlotDischargeSetup& rig) {
   // The settling stage's Δt: its pack and its domain's free-fall speed, as the Simulation
   // chooses it (docs/dem/insertion-and-time-step.md).
   const SimulationSetup settling = slot_discharge_settle_setup(rig);
-  const double fall = std::sqrt(2.0 * rig.gravity * norm(settling.domain.hi - settling.domain.lo));
-  s.time_step = choose_time_step(settling, fall).time_step;
+  s.time_step = choose_time_step(settling, expected_max_speed(settling)).time_step;
   return s;
 }
 

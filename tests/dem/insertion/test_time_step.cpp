@@ -264,6 +264,37 @@ TEST_SUITE("dem.insertion.time_step") {
     check_quoted(r.rayleigh_time, 10.6e-9, 0.05e-9);
   }
 
+  TEST_CASE("the expected largest speed: the fastest source plus the fall along gravity") {
+    // An 8 m x 6 m x 1.6 m domain under gravity along -y, a stream fed at 4.5 m/s: no particle
+    // gains more than the 6 m fall, sqrt(4.5^2 + 2 g 6) = 11.746 m/s (by hand), not the fall
+    // along the domain's diagonal (10.13 m).
+    auto setup = one_species(glass, {0.01});
+    setup.packs.clear();
+    setup.domain.lo = {0.0, -6.0, -0.8};
+    setup.domain.hi = {8.0, 0.0, 0.8};
+    setup.gravity = {0.0, -9.81, 0.0};
+    setup.streams.push_back({});
+    setup.streams.back().velocity = {4.5, 0.0, 0.0};
+    CHECK(expected_max_speed(setup) == doctest::Approx(11.7460).epsilon(1e-4));
+    // A belt whose surface runs faster than the feed is the source: sqrt(36 + 2 g 6) = 12.398.
+    MeshWall belt;
+    belt.mesh.vertices = {{0.0, -6.0, 0.0}, {8.0, -6.0, 0.0}, {0.0, -6.0, 1.0}};
+    belt.mesh.surface_velocity = chute::geometry::SurfaceVelocity{{6.0, 0.0, 0.0}, {}, {}};
+    setup.meshes.push_back(belt);
+    CHECK(expected_max_speed(setup) == doctest::Approx(12.3985).epsilon(1e-4));
+    // A mesh turning at 2 rad/s about the origin, its farthest vertex 10 m away: 20 m/s.
+    setup.meshes.back().motion = MeshMotion{{}, {0.0, 0.0, 2.0}, {0.0, 0.0, 0.0}};
+    CHECK(expected_max_speed(setup) == doctest::Approx(std::sqrt(400.0 + 2 * 9.81 * 6.0)));
+    // Gravity at 45 deg in the x-y plane: the domain's extent along it is (8 + 6) / sqrt 2.
+    setup.meshes.clear();
+    setup.gravity = {9.81 / std::sqrt(2.0), -9.81 / std::sqrt(2.0), 0.0};
+    CHECK(expected_max_speed(setup) ==
+          doctest::Approx(std::sqrt(4.5 * 4.5 + 2 * 9.81 * 14.0 / std::sqrt(2.0))));
+    // No gravity: the source speed itself.
+    setup.gravity = {0.0, 0.0, 0.0};
+    CHECK(expected_max_speed(setup) == doctest::Approx(4.5));
+  }
+
   TEST_CASE("a thin skin is a warning") {
     auto setup = one_species(glass, {0.01});
     setup.skin = 1e-5; // 1e-5 / (20 · 2.59e-6) = 0.19 steps

@@ -176,7 +176,7 @@ Touching touching_pairs(const ParticleStore& p, const Box& domain,
 TEST_CASE("a settled bed periodic along x and z keeps its mass and rests across the faces") {
   // 150 spheres of 5 mm radius dropped on a floor in a 0.1 m x 0.1 m box periodic along x and z
   // (edges and corners imaged twice). The pack region is inset by R from the periodic faces so
-  // that no sphere starts overlapping an image. After 0.4 s the bed rests: mass in the domain =
+  // that no sphere starts overlapping an image. After 0.5 s the bed rests: mass in the domain =
   // mass inserted = 150 m exactly, nothing out; it holds contacts across the faces, the contact
   // count of the run (each pair once) matches a brute-force minimum-image count, and no sphere
   // was pushed into a neighbour across a face (largest overlap a few per cent of R, as inside).
@@ -187,7 +187,7 @@ TEST_CASE("a settled bed periodic along x and z keeps its mass and rests across 
   const double r = 0.005;
   SimulationSetup s =
       make_setup({particle_material("ore", {5.0e6, 0.25, rho}), wall_material("steel", 2.0e8, 0.3)},
-                 in, 0.0, 0.4);
+                 in, 0.0, 0.5);
   s.gravity = {0.0, -9.81, 0.0};
   s.skin = 0.0;
   s.domain = {{-0.05, -0.01, -0.05}, {0.05, 0.3, 0.05}};
@@ -196,7 +196,7 @@ TEST_CASE("a settled bed periodic along x and z keeps its mass and rests across 
   s.packs.push_back(
       {0, {{r, 1.0}}, {{-0.05 + r, 0.01, -0.05 + r}, {0.05 - r, 0.12, 0.05 - r}}, 150, {}});
   Simulation sim(s);
-  sim.run_until(0.4);
+  sim.run_until(0.5);
   const Diagnostics d = sim.diagnostics();
   const double m = sphere_mass(rho, r);
   CHECK(d.particles == 150);
