@@ -860,7 +860,8 @@ nlohmann::json verify_json(const RunFacts& f, const VerifySection& v,
                             {"dem_inflow_kg_per_s", f.inflow},
                             {"dem_outflow_kg_per_s", r.outflow_rate},
                             {"outflow_full_width_kg_per_s", f.flow_scale * r.outflow_rate},
-                            {"design_exit_speed_without_side_walls_m_per_s", compared.exit_speed},
+                            {"design_exit_speed_as_slice_m_per_s", compared.exit_speed},
+                            {"design_slice_burden_depth_m", compared.discharge.burden.h_b},
                             {"design_exit_speed_m_per_s", d.exit_speed},
                             {"note", f.slice_line}}
            : nlohmann::json()},
@@ -979,13 +980,13 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   const double end_time = quick ? v.quick_end_time : v.end_time;
   std::optional<dem::SimulationSetup> setup;
   std::vector<std::string> material_notes, material_warnings;
-  // A periodic slice (docs/verification.md "Periodic slice") is set beside the design run without
-  // side-wall friction: the same chute, its stream without the side-wall term.
+  // A periodic slice (docs/verification.md "Periodic slice") is set beside the same chute judged
+  // as the slice runs it: no side-wall term, and the slice's own uniform burden.
   std::optional<design::HeadChuteDesign> frictionless;
   on_every_rank([&] {
     CHUTE_REQUIRE(c.dem, "verify needs the dem section");
     if (v.slice_width)
-      frictionless.emplace(design::without_side_wall_friction(ctx.input, d));
+      frictionless.emplace(design::as_periodic_slice(ctx.input, d));
     try {
       setup.emplace(verification::verification_setup(*c.dem, v, d, ctx.input, chute, end_time));
     } catch (const InputError& e) {
@@ -1049,11 +1050,13 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
                         "diameters; no side walls or skirts), fed {:.4g} kg/s, the design's "
                         "{:.0f} kg/s over its {:.3g} m stream, per unit width; DEM mass flows are "
                         "scaled by b_s / w = {:.4g} to the full stream; compared with the design "
-                        "without side-wall friction (exit speed {:.3g} m/s against {:.3g} m/s "
-                        "with it)",
+                        "judged as the slice runs it, without side-wall friction and from the "
+                        "slice's uniform {:.0f} mm burden (exit speed {:.3g} m/s against the "
+                        "design's {:.3g} m/s)",
                         *v.slice_width, *v.slice_width / std::max(2.0 * max_radius(v.sizes), 1e-12),
                         ctx.input.load.mdot / flow_scale, ctx.input.load.mdot, d.stream.b_s,
-                        flow_scale, compared.exit_speed, d.exit_speed)
+                        flow_scale, 1e3 * compared.discharge.burden.h_b, compared.exit_speed,
+                        d.exit_speed)
           : std::string();
   if (root && v.slice_width)
     std::cerr << "verify: " << slice_line << '\n';

@@ -416,4 +416,20 @@ HeadChuteDesign without_side_wall_friction(const HeadChuteInput& in, const HeadC
   return evaluate_head_chute(frictionless, built);
 }
 
+HeadChuteInput periodic_slice_input(const HeadChuteInput& in, const HeadChuteDesign& built) {
+  HeadChuteInput slice = in;
+  slice.liner.K_v = 0.0;
+  if (!(built.stream.b_s > 0.0))
+    return slice; // no stream was carried (no discharge): nothing to reshape
+  // The stream's width on the chute becomes the burden's (a width the case gave stays as given).
+  slice.load.section = BeltSection::rectangular;
+  slice.load.b_w = built.stream.b_s;
+  slice.load.y_c.reset();
+  return slice;
+}
+
+HeadChuteDesign as_periodic_slice(const HeadChuteInput& in, const HeadChuteDesign& built) {
+  return evaluate_head_chute(periodic_slice_input(in, built), built);
+}
+
 } // namespace chute::design

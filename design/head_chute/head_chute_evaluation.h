@@ -36,4 +36,14 @@ HeadChuteDesign evaluate_head_chute(const HeadChuteInput& in, const HeadChuteDes
 /// no side-wall friction anyway and comes out as evaluate_head_chute(in, built).
 HeadChuteDesign without_side_wall_friction(const HeadChuteInput& in, const HeadChuteDesign& built);
 
+/// The built chute judged as a DEM slice periodic across the chute width runs it
+/// (docs/verification.md "Periodic slice"): without side-wall friction, and from the burden the
+/// slice carries, a rectangle as wide as the stream on the chute surfaces (b_s) with the whole
+/// mass flow, i.e. the slice's uniform depth ṁ / (ρ_b V_b b_s), instead of the troughed
+/// section's crest and centroid. The discharge, the free flight and the deflector's entry then
+/// start from the slice's own burden; b_s, and so every thickness and pressure on the chute, is
+/// unchanged.
+HeadChuteInput periodic_slice_input(const HeadChuteInput& in, const HeadChuteDesign& built);
+HeadChuteDesign as_periodic_slice(const HeadChuteInput& in, const HeadChuteDesign& built);
+
 } // namespace chute::design

@@ -134,6 +134,45 @@ TEST_SUITE("design.head_chute.evaluation") {
           evaluate_head_chute(free_in, free_design).exit_speed);
   }
 
+  TEST_CASE("as a periodic slice runs it: the burden a uniform layer of the stream's width, the "
+            "stream's top lower, the hood met farther on") {
+    // A slice across the middle of the stream is fed the chute's mass flow per unit width of
+    // b_s, a uniform layer ṁ / (ρ_b V_b b_s) deep on the belt, not the troughed section whose
+    // crest the design's upper boundary leaves from. Judged from that burden, the stream's top
+    // leaves lower, and since it meets the hood at a glancing angle it meets it farther on; the
+    // stream on the chute keeps its width b_s, so every thickness there is still ṁ/(ρ_s b_s v).
+    // The typical transfer on example 05's troughed belt (600 mm centre roll, 35 deg idlers,
+    // 20 deg surcharge): the section's crest 170 mm, the flattened stream b_s = 0.925 m wide.
+    HeadChuteInput in = chute::testing::typical_head_chute();
+    in.load.section = BeltSection::cema_troughed;
+    in.load.trough = {1.6, 0.6, 35 * deg, 20 * deg, std::nullopt};
+    const HeadChuteDesign design = design_head_chute(in);
+    REQUIRE(design.status != HeadChuteDesign::Status::no_discharge);
+    const HeadChuteDesign slice = as_periodic_slice(in, design);
+    const double b_s = design.stream.b_s;
+    const double depth = in.load.mdot / (in.load.rho_bulk * in.load.V_b * b_s);
+    CHECK(slice.stream.b_s == doctest::Approx(b_s).epsilon(1e-12));
+    CHECK(slice.discharge.burden.h_b == doctest::Approx(depth).epsilon(1e-12));
+    CHECK(slice.discharge.burden.h_top == doctest::Approx(depth).epsilon(1e-12));
+    CHECK(slice.discharge.burden.y_c == doctest::Approx(0.5 * depth).epsilon(1e-12));
+    CHECK(design.discharge.burden.h_top > depth); // the troughed crest stands above the layer
+    CHECK(slice.discharge.upper.launch.y < design.discharge.upper.launch.y);
+    REQUIRE(!slice.hood_flow.stations.empty());
+    CHECK(slice.hood_flow.stations.front().x > design.hood_flow.stations.front().x);
+    for (const FlowStation& st : slice.hood_flow.stations)
+      CHECK(st.h == doctest::Approx(in.load.mdot / (in.rho_s * b_s * st.v)).epsilon(1e-9));
+    // The chute is the one built.
+    CHECK(slice.spoon.x_end == design.spoon.x_end);
+    CHECK(slice.hood.x_start == design.hood.x_start);
+    // A rectangular burden as wide as its stream is already the slice's: the judgement is the
+    // one without side-wall friction, to the bit.
+    const HeadChuteInput flat = chute::testing::typical_head_chute();
+    const HeadChuteDesign flat_design = design_head_chute(flat);
+    REQUIRE(flat_design.stream.b_s == doctest::Approx(flat.load.b_w));
+    CHECK(as_periodic_slice(flat, flat_design).exit_speed ==
+          without_side_wall_friction(flat, flat_design).exit_speed);
+  }
+
   TEST_CASE("a hood design evaluated at its own input reproduces its verified constraints") {
     const HeadChuteInput in = typical_with_adhesion();
     const HeadChuteDesign design = design_head_chute(in);
