@@ -3,6 +3,8 @@
 #include "core/errors.h"
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <numeric>
 
 namespace chute::verification {
@@ -88,6 +90,64 @@ std::vector<PartLoads> part_loads(const std::vector<dem::MeshWall>& walls,
     out.push_back(pl);
   }
   return out;
+}
+
+const std::vector<double>& wall_friction_band_edges() {
+  static const std::vector<double> edges{0.0, 2e3, 5e3, 10e3, 20e3};
+  return edges;
+}
+
+std::optional<PartWallFriction> wall_friction(const std::vector<dem::MeshWall>& walls,
+                                              const TriangleLoads& loads, const std::string& part,
+                                              const WallLocus& locus) {
+  const std::vector<double>& edges = wall_friction_band_edges();
+  std::size_t t = 0;
+  for (const dem::MeshWall& w : walls) {
+    const std::size_t n = w.mesh.triangles.size();
+    if (w.mesh.part != part) {
+      t += n;
+      continue;
+    }
+    // Per band: Σ A, Σ p A, Σ τ A, Σ τ_w(p) A.
+    std::vector<std::array<double, 4>> sums(edges.size(), {0.0, 0.0, 0.0, 0.0});
+    for (std::size_t k = t; k < t + n; ++k) {
+      const double p = loads.pressure[k];
+      if (!(p > 0.0))
+        continue;
+      const auto band = static_cast<std::size_t>(std::upper_bound(edges.begin(), edges.end(), p) -
+                                                 edges.begin() - 1);
+      std::array<double, 4>& s = sums[band];
+      const double a = loads.area[k];
+      s[0] += a;
+      s[1] += p * a;
+      s[2] += loads.shear[k] * a;
+      s[3] += (locus.tau_wa + p * locus.tan_phi_w) * a;
+    }
+    PartWallFriction out;
+    out.part = part;
+    double shear = 0.0, locus_shear = 0.0;
+    for (std::size_t b = 0; b < edges.size(); ++b) {
+      const std::array<double, 4>& s = sums[b];
+      if (!(s[0] > 0.0))
+        continue;
+      WallFrictionBand band;
+      band.p_low = edges[b];
+      band.p_high = b + 1 < edges.size() ? edges[b + 1] : std::numeric_limits<double>::infinity();
+      band.area = s[0];
+      band.mean_pressure = s[1] / s[0];
+      band.dem_ratio = s[2] / s[1];
+      band.locus_ratio = s[3] / s[1];
+      out.bands.push_back(band);
+      out.loaded_area += s[0];
+      shear += s[2];
+      locus_shear += s[3];
+    }
+    if (out.bands.empty() || !(locus_shear > 0.0))
+      return std::nullopt;
+    out.excess = shear / locus_shear - 1.0;
+    return out;
+  }
+  return std::nullopt;
 }
 
 } // namespace chute::verification

@@ -8,6 +8,7 @@
 #include "dem/setup.h"
 #include "dem/simulation.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,41 @@ struct PartLoads {
 /// The percentiles of each wall's loaded triangles, area-weighted.
 std::vector<PartLoads> part_loads(const std::vector<dem::MeshWall>& walls,
                                   const TriangleLoads& loads);
+
+/// The wall yield locus the design slides its stream on: τ_w = τ_wa + p tan φ_w.
+struct WallLocus {
+  double tan_phi_w = 0.0;
+  double tau_wa = 0.0; ///< [Pa]
+};
+
+/// The loaded triangles of one part whose time-averaged pressure lies in [p_low, p_high).
+struct WallFrictionBand {
+  double p_low = 0.0, p_high = 0.0; ///< [Pa]
+  double area = 0.0;                ///< [m^2]
+  double mean_pressure = 0.0;       ///< area-weighted [Pa]
+  double dem_ratio = 0.0;           ///< Σ τ A / Σ p A: the DEM wall's shear over its pressure
+  double locus_ratio = 0.0;         ///< Σ τ_w(p) A / Σ p A: the locus's at the same pressures
+};
+
+/// One part's wall friction in the run against the locus (docs/verification.md "Wall friction
+/// in the run"): `excess` = Σ τ A / Σ τ_w(p) A − 1 over every loaded triangle, the share by which
+/// the DEM's wall drags the stream more (> 0) or less than the design's locus at the pressures
+/// the run put on it; the bands say where.
+struct PartWallFriction {
+  std::string part;
+  double loaded_area = 0.0; ///< [m^2]
+  double excess = 0.0;
+  std::vector<WallFrictionBand> bands; ///< the non-empty ones, by pressure
+};
+
+/// Band edges [Pa]: 0, 2, 5, 10, 20 kPa and above.
+const std::vector<double>& wall_friction_band_edges();
+
+/// The wall friction of `part` (a part of `walls`, whose triangles `loads` holds in the walls'
+/// order) against `locus`; nullopt when the part is not among the walls or carries no load.
+std::optional<PartWallFriction> wall_friction(const std::vector<dem::MeshWall>& walls,
+                                              const TriangleLoads& loads, const std::string& part,
+                                              const WallLocus& locus);
 
 /// The q-quantile (0..1) of `values` weighted by `weights`: the smallest value below which at
 /// least a fraction q of the total weight lies; 0 for an empty sample.

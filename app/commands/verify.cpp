@@ -477,6 +477,76 @@ Table liner_loads_table(const std::vector<verification::PartLoads>& part_loads,
   return liner_loads;
 }
 
+/// The DEM's wall friction on the deflector and the spoon against the wall yield locus the
+/// design slides its stream on (docs/verification.md "Wall friction in the run"), by pressure
+/// band and overall, with a line for each part whose wall drags by more than the agreement band
+/// off the locus.
+struct WallFrictionReport {
+  Table table;
+  std::vector<std::string> lines;
+};
+
+WallFrictionReport wall_friction_report(const std::vector<dem::MeshWall>& walls,
+                                        const verification::TriangleLoads& loads,
+                                        const design::HeadChuteDesign& d,
+                                        const design::HeadChuteInput& in, double band_percent) {
+  const auto ratio = [](const char* key, const char* title) {
+    return Column(key, title, std::nullopt, "", Provenance::derived);
+  };
+  WallFrictionReport out{
+      Table("wall_friction",
+            fmt::format("Wall friction in the run (DEM, second half) against the design's wall "
+                        "yield locus tau_w = {:.0f} Pa + p x {:.3f} at the same pressures",
+                        in.liner.tau_wa, in.liner.mu_w),
+            {Column("part", "part"), Column("band", "pressure band"),
+             Column("area", "loaded area", units::Dimension::area, "m^2", Provenance::derived),
+             Column("mean_pressure", "mean pressure", units::Dimension::stress, "kPa",
+                    Provenance::derived),
+             ratio("dem_ratio", "DEM tau / p"), ratio("locus_ratio", "locus tau_w / p"),
+             Column("excess", "DEM against locus", units::Dimension::fraction, "%",
+                    Provenance::derived)}),
+      {}};
+  const verification::WallLocus locus{in.liner.mu_w, in.liner.tau_wa};
+  const auto band_label = [](const verification::WallFrictionBand& b) {
+    return std::isfinite(b.p_high) ? fmt::format("{:g}-{:g} kPa", b.p_low / 1e3, b.p_high / 1e3)
+                                   : fmt::format("above {:g} kPa", b.p_low / 1e3);
+  };
+  for (const std::string& part : {std::string(d.deflector_part()), std::string("spoon")}) {
+    const auto f = verification::wall_friction(walls, loads, part, locus);
+    if (!f)
+      continue;
+    for (const verification::WallFrictionBand& b : f->bands)
+      out.table.add_row({part, band_label(b), b.area, b.mean_pressure, b.dem_ratio, b.locus_ratio,
+                         b.dem_ratio / b.locus_ratio - 1.0});
+    out.table.add_row({part, std::string("all"), f->loaded_area, Cell(std::monostate{}),
+                       Cell(std::monostate{}), Cell(std::monostate{}), f->excess});
+    if (std::abs(f->excess) * 100.0 <= band_percent)
+      continue;
+    // The bands that carry a quarter or more of the locus's shear force on the part (the drag
+    // the stream feels), each with its share and its own excess.
+    const auto locus_force = [](const verification::WallFrictionBand& b) {
+      return b.locus_ratio * b.mean_pressure * b.area;
+    };
+    double total = 0.0;
+    for (const verification::WallFrictionBand& b : f->bands)
+      total += locus_force(b);
+    std::string where;
+    for (const verification::WallFrictionBand& b : f->bands)
+      if (locus_force(b) >= 0.25 * total)
+        where += fmt::format("{}{}, {:.0f} % of the shear, {:+.0f} %", where.empty() ? "" : "; ",
+                             band_label(b), 100.0 * locus_force(b) / total,
+                             100.0 * (b.dem_ratio / b.locus_ratio - 1.0));
+    out.lines.push_back(fmt::format(
+        "wall friction: the DEM's wall on the {} carries {:.0f} % {} shear than the design's wall "
+        "yield locus (tau_wa {:.0f} Pa, tan phi_w {:.3f}) at the pressures of the run ({}); the "
+        "DEM stream there is slowed {} than the design's by its material, whatever the flow "
+        "model: set its speeds against this before reading them as the design's error",
+        part, 100.0 * std::abs(f->excess), f->excess > 0.0 ? "MORE" : "LESS", in.liner.tau_wa,
+        in.liner.mu_w, where, f->excess > 0.0 ? "more" : "less"));
+  }
+  return out;
+}
+
 Table agreement_table(const VerificationResult& r) {
   // The agreement (docs/verification.md "Agreement"): each prediction's deviation from the DEM
   // over the steady window, its band and judgement; the headline heads the summary.
@@ -1129,13 +1199,16 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   const Table parts = parts_table(r);
   const Table stations = envelope_table(r);
   const Table liner_loads = liner_loads_table(part_loads, d);
+  const WallFrictionReport wall_friction = wall_friction_report(
+      sim.setup().meshes, stress, compared, ctx.input, v.agreement_tolerance * 100.0);
   const Table agreement = agreement_table(r);
   const Findings found = findings_of(r, v.blockage_fill_fraction);
   const Table balance = mass_balance_table(r);
   const std::optional<CriticalAngleByDem> critical =
       quick ? std::nullopt : critical_angle_by_dem(c, ctx, v.species);
   Report rep;
-  rep.tables = {found.table, agreement, compare, parts, balance, stations, liner_loads};
+  rep.tables = {found.table, agreement, compare,     parts,
+                balance,     stations,  liner_loads, wall_friction.table};
   rep.warnings = sim.warnings();
   if (critical && !critical->table.rows.empty()) {
     rep.tables.push_back(critical->table);
@@ -1143,6 +1216,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
       rep.warnings.push_back(critical->line);
   }
   for (const auto& line : found.lines)
+    rep.warnings.push_back(line);
+  for (const auto& line : wall_friction.lines)
     rep.warnings.push_back(line);
   for (const std::string& w : material_warnings)
     rep.warnings.push_back(w);

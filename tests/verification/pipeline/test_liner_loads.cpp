@@ -75,6 +75,46 @@ TEST_CASE("liner loads: pressure, shear and the Archard indicator per triangle, 
   CHECK(b.mean_pressure == doctest::Approx(5.0));
 }
 
+TEST_CASE("wall friction in the run: the DEM's shear against the wall yield locus's at the same "
+          "pressures, by band") {
+  // Part "hood": 4 triangles of 1 m^2 at 1, 3, 8 and 15 kPa (one per band: <2, 2-5, 5-10,
+  // 10-20 kPa), shearing at 1.2 times the locus tau_w = 300 Pa + 0.5 p: the DEM drags 20 % more
+  // than the locus in every band, and overall. By hand, band by band, tau_w(p) / p = 0.8, 0.6,
+  // 0.5375, 0.52. A fifth triangle unloaded, a second part "spoon" shearing at 0.9 times the
+  // locus at 12 kPa: -10 %. A part not among the walls, or an unloaded one: no answer.
+  const std::vector<dem::MeshWall> walls = {strip("hood", 5), strip("spoon", 1), strip("back", 1)};
+  const verification::WallLocus locus{0.5, 300.0};
+  const auto tau_w = [&](double p) { return locus.tau_wa + locus.tan_phi_w * p; };
+  verification::TriangleLoads t;
+  for (const double p : {1e3, 3e3, 8e3, 15e3, 0.0, 12e3, 0.0}) {
+    t.area.push_back(1.0);
+    t.pressure.push_back(p);
+    t.shear.push_back(p > 0.0 ? (t.pressure.size() == 6 ? 0.9 : 1.2) * tau_w(p) : 0.0);
+  }
+  const auto hood = verification::wall_friction(walls, t, "hood", locus);
+  REQUIRE(hood);
+  CHECK(hood->loaded_area == doctest::Approx(4.0));
+  CHECK(hood->excess == doctest::Approx(0.2));
+  REQUIRE(hood->bands.size() == 4);
+  const double by_hand[] = {0.8, 0.6, 0.5375, 0.52};
+  for (std::size_t b = 0; b < 4; ++b) {
+    CAPTURE(b);
+    CHECK(hood->bands[b].locus_ratio == doctest::Approx(by_hand[b]));
+    CHECK(hood->bands[b].dem_ratio == doctest::Approx(1.2 * by_hand[b]));
+    CHECK(hood->bands[b].area == doctest::Approx(1.0));
+  }
+  CHECK(hood->bands[1].p_low == 2e3);
+  CHECK(hood->bands[1].p_high == 5e3);
+  CHECK(hood->bands[2].mean_pressure == doctest::Approx(8e3));
+  const auto spoon = verification::wall_friction(walls, t, "spoon", locus);
+  REQUIRE(spoon);
+  CHECK(spoon->excess == doctest::Approx(-0.1));
+  REQUIRE(spoon->bands.size() == 1);
+  CHECK(spoon->bands[0].p_low == 10e3);
+  CHECK_FALSE(verification::wall_friction(walls, t, "back", locus));
+  CHECK_FALSE(verification::wall_friction(walls, t, "chute", locus));
+}
+
 TEST_CASE("weighted quantile: weights shift the quantile, empty is 0") {
   // Values 1, 2, 3 with weights 1, 1, 8: 80 % of the weight is on 3, so the median is 3 and the
   // 0.1-quantile is 1, the 0.2-quantile 2.
