@@ -9,6 +9,7 @@ add_library(chute_dem_rigs STATIC
   angle_of_repose.cpp
   slot_discharge.cpp
   wall_shear.cpp
+  sliding_layer.cpp
   shear_cell.cpp)
 target_link_libraries(chute_dem_rigs PUBLIC chute_dem chute_geometry_types PRIVATE chute_dem_insertion fmt::fmt)
 chute_target_defaults(chute_dem_rigs)

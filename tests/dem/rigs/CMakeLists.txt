@@ -7,6 +7,7 @@ chute_add_test_executable(test_dem_rigs
   test_angle_of_repose.cpp
   test_slot_discharge.cpp
   test_wall_shear.cpp
+  test_sliding_layer.cpp
   test_shear_cell.cpp)
 # The shear cell's points meet the IYL fit of `chute material` through calibration/shear_cell_fit.h.
 target_link_libraries(test_dem_rigs PRIVATE chute_calibration)
