@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 namespace chute::calibration {
 
@@ -89,6 +91,116 @@ WallPairCalibration wall_pair_calibration(const WallPairStage& stage, const std:
 }
 
 } // namespace
+
+dem::rigs::SlidingLayerSetup stage_sliding_layer(const WallPairStage& stage) {
+  dem::rigs::SlidingLayerSetup rig;
+  rig.materials = stage.materials;
+  rig.particle_radius = stage.particle_radius;
+  rig.particle_count = 600;
+  rig.box_length = 20.0 * stage.particle_radius;
+  rig.box_width = 10.0 * stage.particle_radius;
+  return rig;
+}
+
+namespace {
+
+/// One line of text that fixes an in-flow check's result: the rig, both materials, the stresses.
+std::string in_flow_identity(const dem::rigs::SlidingLayerSetup& rig,
+                             const std::vector<double>& stresses) {
+  const dem::rigs::RigMaterials& m = rig.materials;
+  const auto pair = [](const dem::Interaction& i) {
+    return fmt::format("e {} mu {} mu_r {} ced {} k2/k1 {} f0 {} dgamma {}", i.restitution,
+                       i.friction, i.rolling_friction, i.cohesion_energy_density,
+                       i.unloading_stiffness_ratio, i.pull_off_force, i.surface_energy);
+  };
+  std::string s = fmt::format(
+      "# chute wall pair in flow v1: R {} n {} box {} {} settle {} run {} sample {} window {} "
+      "dt {} seed {}; particle E {} nu {} rho {}; wall E {} nu {}; pp {}; pw {}; law {}/{}/{}; "
+      "stresses",
+      rig.particle_radius, rig.particle_count, rig.box_length, rig.box_width, rig.settle_time,
+      rig.run_time, rig.sample_interval, rig.window, rig.rayleigh_fraction, rig.seed,
+      m.particle.youngs_modulus, m.particle.poisson_ratio, m.particle.density,
+      m.wall.youngs_modulus, m.wall.poisson_ratio, pair(m.particle_particle), pair(m.particle_wall),
+      m.model.normal.word, m.model.cohesion.word, m.model.rolling.word);
+  for (const double sigma : stresses)
+    s += fmt::format(" {}", sigma);
+  return s + "\n";
+}
+
+/// The points of a cache file written for `identity`; empty for another or an unreadable one.
+std::vector<WallFlowPoint> read_in_flow(const std::filesystem::path& path,
+                                        const std::string& identity, std::size_t count) {
+  std::ifstream in(path, std::ios::binary);
+  std::string header;
+  if (!in || !std::getline(in, header) || header + "\n" != identity)
+    return {};
+  std::vector<WallFlowPoint> points;
+  std::string line;
+  while (std::getline(in, line)) {
+    WallFlowPoint p;
+    int slid = 0;
+    std::istringstream row(line);
+    char c1 = 0, c2 = 0, c3 = 0, c4 = 0, c5 = 0, c6 = 0;
+    if (!(row >> p.normal_stress >> c1 >> p.slope >> c2 >> slid >> c3 >> p.dem_ratio >> c4 >>
+          p.locus_ratio >> c5 >> p.speed_low >> c6 >> p.speed_high))
+      return {};
+    p.slid = slid != 0;
+    points.push_back(p);
+  }
+  return points.size() == count ? points : std::vector<WallFlowPoint>{};
+}
+
+} // namespace
+
+std::vector<WallFlowPoint> wall_pair_in_flow(const WallPairStage& stage,
+                                             const dem::Interaction& calibrated,
+                                             const std::function<void()>& after_run,
+                                             const std::filesystem::path& cache_file) {
+  dem::rigs::SlidingLayerSetup base = stage_sliding_layer(stage);
+  base.materials.particle_wall = calibrated;
+  const std::string identity = in_flow_identity(base, stage.normal_stresses);
+  if (!cache_file.empty()) {
+    std::vector<WallFlowPoint> cached =
+        read_in_flow(cache_file, identity, stage.normal_stresses.size());
+    if (!cached.empty())
+      return cached;
+  }
+  std::vector<WallFlowPoint> out;
+  for (const double sigma : stage.normal_stresses) {
+    dem::rigs::SlidingLayerSetup rig = base;
+    rig.normal_stress = sigma;
+    WallFlowPoint pt;
+    pt.normal_stress = sigma;
+    pt.locus_ratio = std::tan(stage.lab.phi_w) + stage.lab.tau_wa / sigma;
+    // Twice the locus drives the layer as hard as it resists, the slopes of the measurements in
+    // docs/calibration.md §2c (the reading moves with the drive by up to about 12 %).
+    pt.slope = std::min(std::atan(2.0 * pt.locus_ratio), 75.0 * degree);
+    rig.slope = pt.slope;
+    const dem::rigs::SlidingLayerResult r = dem::rigs::run_sliding_layer(rig);
+    pt.dem_ratio = dem::rigs::sliding_wall_friction(r, rig.slope);
+    pt.slid = r.slid && pt.dem_ratio < std::tan(rig.slope);
+    bool first = true;
+    for (const dem::rigs::SlidingLayerPoint& p : r.points)
+      if (p.speed > 0.0 && p.wall_speed >= 0.9 * p.speed) {
+        pt.speed_low = first ? p.speed : std::min(pt.speed_low, p.speed);
+        pt.speed_high = std::max(pt.speed_high, p.speed);
+        first = false;
+      }
+    out.push_back(pt);
+    if (after_run)
+      after_run();
+  }
+  if (!cache_file.empty()) {
+    std::ofstream file(cache_file, std::ios::binary | std::ios::trunc);
+    file << identity;
+    for (const WallFlowPoint& p : out)
+      file << fmt::format("{},{},{},{},{},{},{}\n", p.normal_stress, p.slope, p.slid ? 1 : 0,
+                          p.dem_ratio, p.locus_ratio, p.speed_low, p.speed_high);
+    if (!file)
+      throw Error("calibration: cannot write " + cache_file.string());
+  }
+  return out;
+}
 
 void check_wall_pair(const WallPairStage& stage, const std::string& key) {
   const WallPairCalibration built = wall_pair_calibration(stage, key);

@@ -8,6 +8,7 @@
 #include "calibration/lab_targets.h"
 
 #include "dem/rigs/rig_common.h"
+#include "dem/rigs/sliding_layer.h"
 #include "dem/rigs/wall_shear.h"
 
 #include <cstdint>
@@ -59,6 +60,21 @@ struct WallShearLoad {
   std::string response;       ///< wall_shear.secant_angle[<σ>kPa]
 };
 
+/// The calibrated pair in flow (docs/calibration.md §2c): the sliding layer at one of the stage's
+/// normal stresses.
+struct WallFlowPoint {
+  double normal_stress = 0.0; ///< p [Pa]
+  double slope = 0.0;         ///< θ, tan θ twice the locus's τ_w / p there [rad]
+  bool slid = false;          ///< false: the layer held, τ/p ≥ tan θ (dem_ratio is tan θ)
+  double dem_ratio = 0.0;     ///< the sliding layer's τ/p (sliding_wall_friction)
+  double locus_ratio = 0.0;   ///< the wall yield locus's τ_w / p = tan φ_w + τ_wa / p
+  double speed_low = 0.0, speed_high = 0.0; ///< the layer's speeds over the windows read [m/s]
+};
+
+/// Outside ±10 % of the locus in flow a calibrated pair is reported: about what it moves a
+/// stream's speed on a chute (the verification's agreement band).
+inline constexpr double wall_flow_band = 0.10;
+
 struct WallPairOutcome {
   CalibrationResult result;
   dem::Interaction calibrated; ///< the particle-wall interaction at the solution
@@ -86,6 +102,21 @@ dem::rigs::ResidualMassSetup stage_plate(const WallPairStage& stage);
 /// thread that ran it: the caller's progress line, which must be safe to call concurrently.
 WallPairOutcome calibrate_wall_pair(const WallPairStage& stage, const std::string& key,
                                     const std::function<void()>& after_run = {});
+
+/// The sliding layer a stage reads its calibrated pair in flow with: spheres of the stage's
+/// radius, 600 in a period of 20 R x 10 R, the rig's default procedure.
+dem::rigs::SlidingLayerSetup stage_sliding_layer(const WallPairStage& stage);
+
+/// The calibrated pair (`calibrated`, the particle-wall interaction) in the sliding layer at
+/// each of the stage's normal stresses, one run each, on a slope of tan θ = 2 τ_w / p of the
+/// locus there (capped at 75°), so the layer slides unless the pair drags twice the locus.
+/// `after_run` after every run. With a `cache_file` the points are written to it, and a second
+/// call for the same rig and values answers from it without a run (another rig or other values:
+/// run afresh and rewritten).
+std::vector<WallFlowPoint> wall_pair_in_flow(const WallPairStage& stage,
+                                             const dem::Interaction& calibrated,
+                                             const std::function<void()>& after_run = {},
+                                             const std::filesystem::path& cache_file = {});
 
 /// Everything calibrate_wall_pair checks before its first rig run, without running one (the
 /// stage, the matched rigs, the plan, the rigs' checks over the box): a caller with several

@@ -506,7 +506,17 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     CalibratedPair done{
         stage.lab.liner,
         calibration::calibrate_wall_pair(stage, cal.pairs[i].key, [&progress] { progress.step(); }),
-        stage};
+        stage,
+        {}};
+    // The calibrated pair in flow (docs/calibration.md §2c): the wall shear test is a slow one.
+    Progress in_flow(fmt::format("{} on {} (in flow)", cal.species, stage.lab.liner),
+                     stage.normal_stresses.size());
+    done.in_flow = calibration::wall_pair_in_flow(
+        stage, done.outcome.calibrated, [&in_flow] { in_flow.step(); },
+        options.output_dir.empty()
+            ? std::filesystem::path()
+            : std::filesystem::path(options.output_dir) /
+                  fmt::format("calibration_runs_{}_in_flow.csv", stage.lab.liner));
     const std::size_t wall = species_index(*c.dem, stage.lab.liner, true, cal.pairs[i].key);
     calibrated.properties.interaction(particle, wall) = done.outcome.calibrated;
     calibrated.properties.interaction(wall, particle) = done.outcome.calibrated;

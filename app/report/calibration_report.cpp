@@ -185,6 +185,31 @@ Table rigs_table(const std::vector<CalibratedPair>& pairs) {
   return t;
 }
 
+/// The calibrated pairs in the sliding layer (docs/calibration.md §2c) against the locus.
+Table in_flow_table(const std::vector<CalibratedPair>& pairs) {
+  const auto ratio = [](const char* key, const char* title) {
+    return Column(key, title, std::nullopt, "", Provenance::derived);
+  };
+  Table t(
+      "wall_pairs_in_flow",
+      "The calibrated pairs in flow: the sliding layer's wall shear over pressure against the "
+      "wall yield locus's at the same stress",
+      {columns::text("liner", "liner"),
+       Column("normal_stress", "p", Dimension::stress, "kPa", Provenance::measured),
+       columns::angle("slope", "slope"), columns::text("slid", "slid"),
+       Column("speed_low", "speeds from", Dimension::velocity, "m/s", Provenance::derived),
+       Column("speed_high", "to", Dimension::velocity, "m/s", Provenance::derived),
+       ratio("dem_ratio", "DEM tau / p"), ratio("locus_ratio", "locus tau_w / p"),
+       Column("deviation", "DEM against locus", Dimension::fraction, "%", Provenance::derived)});
+  for (const CalibratedPair& p : pairs)
+    for (const calibration::WallFlowPoint& f : p.in_flow)
+      t.add_row({p.liner, f.normal_stress, f.slope,
+                 std::string(f.slid ? "yes" : "no: held, tau/p at least tan slope"),
+                 f.slid ? Cell(f.speed_low) : Cell(), f.slid ? Cell(f.speed_high) : Cell(),
+                 f.dem_ratio, f.locus_ratio, f.dem_ratio / f.locus_ratio - 1.0});
+  return t;
+}
+
 Table shear_cell_table(const CalibratedBulk& b) {
   Table t("shear_cell", "Shear cell and the Jenike level its targets come from",
           {Column("pre_shear_stress", "sigma_P", Dimension::stress, "kPa", Provenance::measured),
@@ -461,8 +486,22 @@ Report calibration_report(const std::optional<CalibratedBulk>& bulk,
   Report rep;
   rep.tables = {targets_table(bulk, draw_down, pairs), parameters_table(bulk, draw_down, pairs),
                 surfaces_table(bulk, draw_down, pairs)};
-  if (!pairs.empty())
+  if (!pairs.empty()) {
     rep.tables.push_back(rigs_table(pairs));
+    rep.tables.push_back(in_flow_table(pairs));
+  }
+  for (const CalibratedPair& p : pairs)
+    for (const calibration::WallFlowPoint& f : p.in_flow)
+      if (std::abs(f.dem_ratio / f.locus_ratio - 1.0) > calibration::wall_flow_band)
+        rep.warnings.push_back(fmt::format(
+            "{} on {} in flow at {:g} kPa: the sliding layer's tau/p is {}{:.3f} against the "
+            "wall yield locus's {:.3f} ({:+.0f} %): a stream on this liner is held {} than the "
+            "locus says (docs/calibration.md §2c)",
+            p.stage.materials.particle.name.empty() ? std::string("the ore")
+                                                    : p.stage.materials.particle.name,
+            p.liner, f.normal_stress / 1e3, f.slid ? "" : "at least ", f.dem_ratio, f.locus_ratio,
+            100.0 * (f.dem_ratio / f.locus_ratio - 1.0),
+            f.dem_ratio > f.locus_ratio ? "harder" : "less"));
   if (bulk) {
     rep.tables.push_back(shear_cell_table(*bulk));
     const calibration::CalibrationResult& r = bulk->outcome.result;

@@ -21,6 +21,8 @@ struct CalibratedPair {
   std::string liner;
   calibration::WallPairOutcome outcome;
   calibration::WallPairStage stage;
+  /// The calibrated pair in the sliding layer at the stage's normal stresses (§2c).
+  std::vector<calibration::WallFlowPoint> in_flow;
 };
 
 /// The ore's particle-particle stage (the shear cell against a Jenike level).

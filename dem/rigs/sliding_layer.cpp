@@ -75,6 +75,19 @@ double sliding_shear_over_pressure(double slope, double gravity, double accelera
   return std::tan(slope) - acceleration / (gravity * std::cos(slope));
 }
 
+double sliding_wall_friction(const SlidingLayerResult& r, double slope) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const SlidingLayerPoint& p : r.points)
+    if (p.speed > 0.0 && p.wall_speed >= 0.9 * p.speed) {
+      sum += p.shear_over_pressure;
+      ++n;
+    }
+  if (!r.slid || n == 0)
+    return std::tan(slope);
+  return sum / static_cast<double>(n);
+}
+
 SimulationSetup sliding_layer_setup(const SlidingLayerSetup& rig) {
   rig.validate();
   const double R = rig.particle_radius;

@@ -74,4 +74,10 @@ SlidingLayerResult run_sliding_layer(const SlidingLayerSetup& rig);
 /// τ/p from a window's fitted acceleration a on slope θ under |g|: tan θ − a / (g cos θ).
 double sliding_shear_over_pressure(double slope, double gravity, double acceleration);
 
+/// The wall's τ/p of a run: the mean over the windows where the wall layer slides with the layer
+/// (its speed at least 0.9 of the layer's), where the momentum balance reads the wall's friction
+/// rather than the layer's internal shear; tan θ, a lower bound, when the layer did not slide or
+/// never slid as a block.
+double sliding_wall_friction(const SlidingLayerResult& r, double slope);
+
 } // namespace chute::dem::rigs

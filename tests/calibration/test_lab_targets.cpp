@@ -4,6 +4,7 @@
 #include "calibration/dem_rigs.h"
 #include "calibration/lab_targets.h"
 #include "calibration/wall_pair.h"
+#include "tests/support/release_only.h"
 
 #include "core/errors.h"
 #include "dem/contact/coarse_graining.h"
@@ -200,4 +201,38 @@ TEST_CASE("lab targets: the shear cell matched to a Jenike level, its targets an
   level.points.push_back({2500.0, 2000.0});
   CHECK_THROWS_WITH_AS(matched_shear_cell_rig(base, level, "t").validate(),
                        doctest::Contains("shear_cell.shear_stresses[4]"), chute::InputError);
+}
+
+TEST_CASE("lab targets: the calibrated pair in flow, a Coulomb wall read at its mu_pw on a slope "
+          "of twice the locus" *
+          chute::testing::release_only()) {
+  // A cohesionless ore (μ_pp 0.8, μ_r 0.6: the layer cannot shear) on a wall of μ_pw 0.3 with no
+  // adhesion, against a locus of φ_w = atan 0.3 and no τ_wa: the sliding layer runs at tan θ =
+  // 0.6 (30.96°) and reads τ/p = μ_pw at every stress (docs/calibration.md §2c).
+  WallPairStage stage;
+  stage.materials = lcid_on_ceramic();
+  stage.materials.particle_particle = {0.3, 0.8, 0.6, 0.0};
+  stage.particle_radius = 0.005;
+  stage.lab.liner = "ceramic";
+  stage.lab.phi_w = std::atan(0.3);
+  stage.lab.tau_wa = 0.0;
+  const SlidingLayerSetup rig = stage_sliding_layer(stage);
+  CHECK(rig.particle_count == 600);
+  CHECK(rig.box_length == doctest::Approx(0.1));
+  CHECK(rig.box_width == doctest::Approx(0.05));
+  const Interaction wall{0.3, 0.3, 0.6, 0.0};
+  int runs = 0;
+  const std::vector<WallFlowPoint> flow = wall_pair_in_flow(stage, wall, [&runs] { ++runs; });
+  CHECK(runs == 2);
+  REQUIRE(flow.size() == 2);
+  for (const WallFlowPoint& f : flow) {
+    CAPTURE(f.normal_stress);
+    CHECK(f.slope == doctest::Approx(std::atan(0.6)));
+    CHECK(f.locus_ratio == doctest::Approx(0.3));
+    CHECK(f.slid);
+    CHECK(f.speed_high > f.speed_low);
+    CHECK(f.dem_ratio == doctest::Approx(0.3).epsilon(0.05));
+  }
+  CHECK(flow[0].normal_stress == 1000.0);
+  CHECK(flow[1].normal_stress == 4000.0);
 }

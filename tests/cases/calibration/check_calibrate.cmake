@@ -1,5 +1,6 @@
 # chute calibrate end to end on a small calibration (one pair, the wall friction only, a 3-point
-# design and one confirmation: 4 runs of the wall shear test): exit 0 or 3 with the report, the plots,
+# design and one confirmation: 4 runs of the wall shear test, then 2 of the sliding layer for the
+# calibrated pair in flow): exit 0 or 3 with the report, the plots,
 # the run cache and the materials file; a second run answers every point from the cache; the
 # materials file, included as example 05's dem.materials, is read by chute verify; spheres not
 # at the ore's particle_density are warned of.
@@ -27,21 +28,32 @@ if(NOT (rc EQUAL 0 OR rc EQUAL 3))
   message(FATAL_ERROR "chute calibrate: exit code ${rc}\n${out}\n${err}")
 endif()
 foreach(f calibrate.json calibrate.txt calibrate.html calibrated_dem.yaml
-          calibration_runs_ceramic.csv calibration_ceramic_wall_friction_1kPa_friction.svg)
+          calibration_runs_ceramic.csv calibration_ceramic_wall_friction_1kPa_friction.svg
+          calibration_runs_ceramic_in_flow.csv)
   if(NOT EXISTS ${OUT}/run/${f})
     message(FATAL_ERROR "missing output ${OUT}/run/${f}")
   endif()
 endforeach()
 string(REGEX MATCHALL "rig run [0-9]+ of" runs "${err}")
 list(LENGTH runs run_count)
-if(NOT run_count EQUAL 4)
-  message(FATAL_ERROR "expected 4 rig runs with progress lines, got ${run_count}:\n${err}")
+# 3 design points and a confirmation, then the calibrated pair in flow at the 2 normal stresses.
+if(NOT run_count EQUAL 6)
+  message(FATAL_ERROR "expected 6 rig runs with progress lines, got ${run_count}:\n${err}")
+endif()
+string(REGEX MATCHALL "LCID on ceramic \\(in flow\\): rig run [0-9]+ of" flow_runs "${err}")
+list(LENGTH flow_runs flow_count)
+if(NOT flow_count EQUAL 2)
+  message(FATAL_ERROR "expected the pair in flow at 2 stresses, got ${flow_count}:\n${err}")
 endif()
 file(READ ${OUT}/run/calibrated_dem.yaml materials)
 if(NOT materials MATCHES "provenance: calibrated" OR NOT materials MATCHES "between: \\[LCID, ceramic\\]")
   message(FATAL_ERROR "the materials file lacks its provenance or the pair:\n${materials}")
 endif()
 file(READ ${OUT}/run/calibrate.json json)
+string(JSON n_flow ERROR_VARIABLE e LENGTH "${json}" tables wall_pairs_in_flow rows)
+if(e OR NOT n_flow EQUAL 2)
+  message(FATAL_ERROR "the pairs-in-flow table has ${n_flow} rows (expected 2) ${e}")
+endif()
 string(JSON status GET "${json}" tables targets rows 0 status)
 string(JSON mu GET "${json}" tables parameters rows 0 calibrated)
 message(STATUS "first target ${status}; calibrated friction ${mu}")
