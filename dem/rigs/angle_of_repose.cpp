@@ -15,9 +15,6 @@ namespace chute::dem::rigs {
 
 namespace {
 
-/// Volume fraction of the loose pack poured into the cylinder (as the tilting coupon's).
-constexpr double pour_fraction = 0.2;
-
 /// Half side of the square pack region inside the polygon tube: the inscribed circle's
 /// inscribed square.
 double pack_half_side(const AngleOfReposeSetup& rig) {
@@ -44,9 +41,7 @@ double tube_foot(const AngleOfReposeSetup& rig) {
 void AngleOfReposeSetup::validate(const std::string& key) const {
   materials.validate(key + ".materials");
   require_positive(particle_radius, key + ".particle_radius", "m");
-  if (particle_count < 1 || particle_count > 100000)
-    throw InputError(key + ".particle_count",
-                     fmt::format("= {} is out of range (expected 1 to 100000)", particle_count));
+  require_particle_count(particle_count, key + ".particle_count");
   if (segments < 8 || segments > 720)
     throw InputError(key + ".segments",
                      fmt::format("= {} is out of range (expected 8 to 720)", segments));

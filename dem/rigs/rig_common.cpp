@@ -111,4 +111,9 @@ Vec3 tilted_gravity(double g, double angle) {
   return {g * std::sin(angle), -g * std::cos(angle), 0.0};
 }
 
+void require_particle_count(std::uint64_t count, const std::string& key) {
+  if (count < 1 || count > 100000)
+    throw InputError(key, fmt::format("= {} is out of range (expected 1 to 100000)", count));
+}
+
 } // namespace chute::dem::rigs

@@ -40,6 +40,13 @@ geometry::TriMesh flat_coupon(double half, int n, const std::string& part);
 /// centrifugal or Euler forces, which a slow tilt makes negligible anyway).
 Vec3 tilted_gravity(double g, double angle);
 
+/// Volume fraction of the loose pack a rig pours: well below the 0.3-0.38 at which a random
+/// sequential placement jams (dem/insertion/pack.cpp), so the placement always succeeds.
+inline constexpr double pour_fraction = 0.2;
+
+/// InputError naming `key` unless 1 <= count <= 100000 (a rig is a small DEM run).
+void require_particle_count(std::uint64_t count, const std::string& key);
+
 // Checks that throw InputError(key, "= <value> <unit> is out of range (expected ...)").
 void require_positive(double value, const std::string& key, const char* unit);
 void require_non_negative(double value, const std::string& key, const char* unit);

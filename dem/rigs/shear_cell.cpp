@@ -19,8 +19,6 @@ namespace chute::dem::rigs {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-/// The bed is poured at this solid fraction: loose enough that random placement succeeds fast.
-constexpr double pour_fraction = 0.2;
 /// The trace's bin [s]: short against the stages, long against the lid's oscillation.
 constexpr double bin_time = 0.005;
 

@@ -14,9 +14,6 @@ namespace chute::dem::rigs {
 
 namespace {
 
-/// Volume fraction of the loose pack poured above the plane (as the other rigs pour).
-constexpr double pour_fraction = 0.2;
-
 /// A wall layer slower than this at the end has not slid [m/s].
 constexpr double sliding_speed = 0.05;
 
@@ -37,9 +34,7 @@ double gravity_for(const SlidingLayerSetup& rig) {
 void SlidingLayerSetup::validate(const std::string& key) const {
   materials.validate(key + ".materials");
   require_positive(particle_radius, key + ".particle_radius", "m");
-  if (particle_count < 1 || particle_count > 100000)
-    throw InputError(key + ".particle_count",
-                     fmt::format("= {} is out of range (expected 1 to 100000)", particle_count));
+  require_particle_count(particle_count, key + ".particle_count");
   // The periodic images must not meet themselves: five diameters per period at least.
   for (const auto& [value, name] :
        {std::pair{box_length, "box_length"}, std::pair{box_width, "box_width"}}) {

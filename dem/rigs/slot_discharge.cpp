@@ -18,7 +18,7 @@ namespace {
 
 /// Volume fraction of the loose pack poured into the box: below the 0.3–0.38 a random
 /// sequential placement jams at (dem/insertion/pack.cpp), so placement never fails.
-constexpr double pour_fraction = 0.25;
+constexpr double slot_pour_fraction = 0.25;
 
 /// The pack's region keeps R from the periodic faces (docs/dem/periodic.md, insertion) and
 /// from the side walls.
@@ -29,7 +29,7 @@ Box pack_region(const SlotDischargeSetup& rig) {
   const double solid =
       static_cast<double>(rig.particle_count) * 4.0 / 3.0 * std::numbers::pi * R * R * R;
   const double y0 = 0.1 * R;
-  const double height = std::max(solid / (pour_fraction * 4.0 * hx * hz), 2.0 * R);
+  const double height = std::max(solid / (slot_pour_fraction * 4.0 * hx * hz), 2.0 * R);
   return {{-hx, y0, -hz}, {hx, y0 + height, hz}};
 }
 
@@ -153,9 +153,7 @@ void SlotDischargeSetup::validate(const std::string& key) const {
   materials.validate(key + ".materials");
   require_positive(particle_radius, key + ".particle_radius", "m");
   const double R = particle_radius;
-  if (particle_count < 1 || particle_count > 100000)
-    throw InputError(key + ".particle_count",
-                     fmt::format("= {} is out of range (expected 1 to 100000)", particle_count));
+  require_particle_count(particle_count, key + ".particle_count");
   // Three diameters along the periodic slot: wider than two neighbour cut-offs (2 (2 R + 0.4
   // R)), and a sphere meets neighbours, not its own image, across the face.
   // (A relative slack of 1e-9: 6 x 0.003 is not 0.018 in binary.)

@@ -15,10 +15,6 @@ namespace chute::dem::rigs {
 
 namespace {
 
-/// Volume fraction of the loose pack poured above the coupon: well below the 0.3-0.38 at which a
-/// random sequential pack jams, so the placement always succeeds.
-constexpr double pour_fraction = 0.2;
-
 /// Coupon triangles per side: enough that the bed spans several, so the run exercises the mesh
 /// walls as a liner does, few enough to cost nothing.
 constexpr int coupon_divisions = 8;
@@ -37,9 +33,7 @@ double pack_height(const TiltingCouponSetup& rig) {
 void TiltingCouponSetup::validate(const std::string& key) const {
   materials.validate(key + ".materials");
   require_positive(particle_radius, key + ".particle_radius", "m");
-  if (particle_count < 1 || particle_count > 100000)
-    throw InputError(key + ".particle_count",
-                     fmt::format("= {} is out of range (expected 1 to 100000)", particle_count));
+  require_particle_count(particle_count, key + ".particle_count");
   require_positive(bed_half_length, key + ".bed_half_length", "m");
   if (!(bed_half_length >= 2.0 * particle_radius))
     throw InputError(key + ".bed_half_length",

@@ -14,9 +14,6 @@ namespace chute::dem::rigs {
 
 namespace {
 
-/// As the tilting coupon's pour: loose enough that random placement always succeeds.
-constexpr double pour_fraction = 0.2;
-
 double sphere_mass(const WallShearSetup& rig) {
   const double R = rig.particle_radius;
   return rig.materials.particle.density * 4.0 / 3.0 * std::numbers::pi * R * R * R;
@@ -37,9 +34,7 @@ double total_time(const WallShearSetup& rig) {
 void WallShearSetup::validate(const std::string& key) const {
   materials.validate(key + ".materials");
   require_positive(particle_radius, key + ".particle_radius", "m");
-  if (particle_count < 1 || particle_count > 100000)
-    throw InputError(key + ".particle_count",
-                     fmt::format("= {} is out of range (expected 1 to 100000)", particle_count));
+  require_particle_count(particle_count, key + ".particle_count");
   if (!(frame_half_length >= 3.0 * particle_radius))
     throw InputError(key + ".frame_half_length",
                      fmt::format("= {:g} m is out of range (expected >= 3 R = {:g} m)",
