@@ -104,11 +104,10 @@ double expected_max_speed(const SimulationSetup& s) {
   // faster than its source speed plus that fall, sqrt(v^2 + 2 g h).
   const double g = norm(s.gravity);
   const Vec3 span = s.domain.hi - s.domain.lo;
-  const double drop =
-      g > 0.0 ? (std::abs(span.x * s.gravity.x) + std::abs(span.y * s.gravity.y) +
-                 std::abs(span.z * s.gravity.z)) /
-                    g
-              : 0.0;
+  const double drop = g > 0.0 ? (std::abs(span.x * s.gravity.x) + std::abs(span.y * s.gravity.y) +
+                                 std::abs(span.z * s.gravity.z)) /
+                                    g
+                              : 0.0;
   return std::sqrt(source * source + 2.0 * g * drop);
 }
 

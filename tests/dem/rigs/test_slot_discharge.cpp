@@ -197,8 +197,9 @@ TEST_CASE("slot discharge: the drained angle and the retained mass rise with rol
     CHECK(r->drained_angle > 15.0 * deg);
     CHECK(r->drained_angle < 55.0 * deg);
   }
-  // Measured 24.1° and 39.6° (26.1° and 41.0° at the longer step); seeds 2027 and 2028 gave 23.9° and 27.0° (μ_r 0.1) and 44.1° and
-  // 34.7° (μ_r 0.5): the smallest difference of a pair was 7.7°, so a margin of 5°.
+  // Measured 24.1° and 39.6° (26.1° and 41.0° at the longer step); seeds 2027 and 2028 gave 23.9°
+  // and 27.0° (μ_r 0.1) and 44.1° and 34.7° (μ_r 0.5): the smallest difference of a pair was 7.7°,
+  // so a margin of 5°.
   CHECK(resisting.drained_angle > smooth.drained_angle + 5.0 * deg);
   // Steeper flanks keep more (measured 0.141 and 0.216; seeds: 0.129-0.132 and 0.180-0.205).
   CHECK(resisting.retained_fraction > smooth.retained_fraction + 0.03);

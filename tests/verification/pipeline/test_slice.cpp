@@ -59,8 +59,7 @@ Run run(const design::HeadChuteInput& in, const design::HeadChuteDesign& d,
   mo.target_edge_length = std::clamp(4.0 * R, 0.05, 0.15);
   mo.side_wall_liner = side_wall_liner;
   const geometry::MeshAssembly chute = geometry::mesh_head_chute(d, in, mo);
-  const design::HeadChuteDesign compared =
-      v.slice_width ? design::as_periodic_slice(in, d) : d;
+  const design::HeadChuteDesign compared = v.slice_width ? design::as_periodic_slice(in, d) : d;
   return testing::run_pipeline(materials(), in, d, compared, v, chute, mo);
 }
 
