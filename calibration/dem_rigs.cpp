@@ -97,6 +97,8 @@ std::string describe(const dem::Interaction& in) {
                      in.unloading_stiffness_ratio, in.pull_off_force, in.surface_energy);
 }
 
+} // namespace
+
 /// Every material value and the contact law (the calibrated fields included: the base values
 /// they replace do not matter, but listing them all keeps the text one simple rule).
 std::string describe(const RigMaterials& m) {
@@ -106,8 +108,6 @@ std::string describe(const RigMaterials& m) {
                      describe(m.particle_wall), m.model.normal.word, m.model.cohesion.word,
                      m.model.rolling.word);
 }
-
-} // namespace
 
 const std::vector<std::string>& rig_material_fields() {
   static const std::vector<std::string> fields = [] {

@@ -37,6 +37,10 @@ void set_rig_material(dem::rigs::RigMaterials& materials, const std::string& fie
 double rig_material(const dem::rigs::RigMaterials& materials, const std::string& field,
                     const std::string& key = "calibration.rig_fields");
 
+/// Every material value and the contact law as one line of text: the part of a rig's identity
+/// (its run cache's header) the materials fix.
+std::string describe(const dem::rigs::RigMaterials& m);
+
 /// `rigs` whose every evaluation then calls `after_run` (a progress line); unchanged when it is
 /// empty.
 RigSet with_after_run(RigSet rigs, const std::function<void()>& after_run);

@@ -107,21 +107,12 @@ namespace {
 /// One line of text that fixes an in-flow check's result: the rig, both materials, the stresses.
 std::string in_flow_identity(const dem::rigs::SlidingLayerSetup& rig,
                              const std::vector<double>& stresses) {
-  const dem::rigs::RigMaterials& m = rig.materials;
-  const auto pair = [](const dem::Interaction& i) {
-    return fmt::format("e {} mu {} mu_r {} ced {} k2/k1 {} f0 {} dgamma {}", i.restitution,
-                       i.friction, i.rolling_friction, i.cohesion_energy_density,
-                       i.unloading_stiffness_ratio, i.pull_off_force, i.surface_energy);
-  };
   std::string s = fmt::format(
       "# chute wall pair in flow v1: R {} n {} box {} {} settle {} run {} sample {} window {} "
-      "dt {} seed {}; particle E {} nu {} rho {}; wall E {} nu {}; pp {}; pw {}; law {}/{}/{}; "
-      "stresses",
+      "dt {} seed {}; {}; stresses",
       rig.particle_radius, rig.particle_count, rig.box_length, rig.box_width, rig.settle_time,
       rig.run_time, rig.sample_interval, rig.window, rig.rayleigh_fraction, rig.seed,
-      m.particle.youngs_modulus, m.particle.poisson_ratio, m.particle.density,
-      m.wall.youngs_modulus, m.wall.poisson_ratio, pair(m.particle_particle), pair(m.particle_wall),
-      m.model.normal.word, m.model.cohesion.word, m.model.rolling.word);
+      describe(rig.materials));
   for (const double sigma : stresses)
     s += fmt::format(" {}", sigma);
   return s + "\n";

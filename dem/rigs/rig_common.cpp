@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <span>
 
 namespace chute::dem::rigs {
 
@@ -114,6 +115,32 @@ Vec3 tilted_gravity(double g, double angle) {
 void require_particle_count(std::uint64_t count, const std::string& key) {
   if (count < 1 || count > 100000)
     throw InputError(key, fmt::format("= {} is out of range (expected 1 to 100000)", count));
+}
+
+LineFit fit_line(std::span<const double> x, std::span<const double> y) {
+  LineFit f;
+  f.n = x.size();
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    sxy += x[i] * y[i];
+  }
+  const auto n = static_cast<double>(f.n);
+  const double det = n * sxx - sx * sx;
+  if (f.n < 2 || !(det > 0.0))
+    return f;
+  f.slope = (n * sxy - sx * sy) / det;
+  const double intercept = (sy - f.slope * sx) / n;
+  double ss_res = 0.0, ss_tot = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double e = y[i] - (intercept + f.slope * x[i]);
+    ss_res += e * e;
+    ss_tot += (y[i] - sy / n) * (y[i] - sy / n);
+  }
+  f.r2 = ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : 0.0;
+  return f;
 }
 
 } // namespace chute::dem::rigs

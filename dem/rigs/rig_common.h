@@ -7,7 +7,9 @@
 #include "dem/setup.h"
 #include "geometry/tri_mesh.h"
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 
 namespace chute::dem::rigs {
@@ -39,6 +41,16 @@ geometry::TriMesh flat_coupon(double half, int n, const std::string& part);
 /// gravity about a level coupon is the quasi-static equivalent of tilting the coupon (no
 /// centrifugal or Euler forces, which a slow tilt makes negligible anyway).
 Vec3 tilted_gravity(double g, double angle);
+
+/// A least-squares line through points, as the rigs fit their measurements.
+struct LineFit {
+  double slope = 0.0;
+  double r2 = 0.0; ///< coefficient of determination
+  std::size_t n = 0;
+};
+
+/// Least-squares line y(x) through the points; slope 0 for fewer than two distinct x.
+LineFit fit_line(std::span<const double> x, std::span<const double> y);
 
 /// Volume fraction of the loose pack a rig pours: well below the 0.3-0.38 at which a random
 /// sequential placement jams (dem/insertion/pack.cpp), so the placement always succeeds.

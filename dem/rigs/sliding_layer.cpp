@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <numeric>
+#include <span>
 
 namespace chute::dem::rigs {
 
@@ -162,23 +164,14 @@ SlidingLayerResult run_sliding_layer(const SlidingLayerSetup& rig) {
   // Consecutive windows: dV/dt by least squares over each window's samples.
   for (std::size_t first = 0; first + rig.window <= t.size(); first += rig.window) {
     const std::size_t n = rig.window;
-    double st = 0.0, sv = 0.0, sw = 0.0;
-    for (std::size_t k = first; k < first + n; ++k) {
-      st += t[k];
-      sv += v[k];
-      sw += v_wall[k];
-    }
-    const double tm = st / static_cast<double>(n), vm = sv / static_cast<double>(n);
-    double stt = 0.0, stv = 0.0;
-    for (std::size_t k = first; k < first + n; ++k) {
-      stt += (t[k] - tm) * (t[k] - tm);
-      stv += (t[k] - tm) * (v[k] - vm);
-    }
+    const std::span<const double> tw(t.data() + first, n), vw(v.data() + first, n);
     SlidingLayerPoint pt;
-    pt.time = tm;
-    pt.speed = vm;
-    pt.wall_speed = sw / static_cast<double>(n);
-    pt.acceleration = stv / stt;
+    pt.time = std::accumulate(tw.begin(), tw.end(), 0.0) / static_cast<double>(n);
+    pt.speed = std::accumulate(vw.begin(), vw.end(), 0.0) / static_cast<double>(n);
+    pt.wall_speed = std::accumulate(v_wall.begin() + static_cast<std::ptrdiff_t>(first),
+                                    v_wall.begin() + static_cast<std::ptrdiff_t>(first + n), 0.0) /
+                    static_cast<double>(n);
+    pt.acceleration = fit_line(tw, vw).slope;
     pt.shear_over_pressure = sliding_shear_over_pressure(rig.slope, r.gravity, pt.acceleration);
     r.points.push_back(pt);
   }

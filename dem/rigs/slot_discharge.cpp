@@ -84,39 +84,6 @@ geometry::TriMesh base_plate(double x0, double x1, double z0, double z1, bool ac
   return m;
 }
 
-struct LineFit {
-  double slope = 0.0;
-  double r2 = 0.0;
-  std::size_t n = 0;
-};
-
-/// Least-squares line y(x) through the points; slope 0 for fewer than two distinct x.
-LineFit fit_line(std::span<const double> x, std::span<const double> y) {
-  LineFit f;
-  f.n = x.size();
-  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    sx += x[i];
-    sy += y[i];
-    sxx += x[i] * x[i];
-    sxy += x[i] * y[i];
-  }
-  const auto n = static_cast<double>(f.n);
-  const double det = n * sxx - sx * sx;
-  if (f.n < 2 || !(det > 0.0))
-    return f;
-  f.slope = (n * sxy - sx * sy) / det;
-  const double intercept = (sy - f.slope * sx) / n;
-  double ss_res = 0.0, ss_tot = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double e = y[i] - (intercept + f.slope * x[i]);
-    ss_res += e * e;
-    ss_tot += (y[i] - sy / n) * (y[i] - sy / n);
-  }
-  f.r2 = ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : 0.0;
-  return f;
-}
-
 DrainedFlank fit_flank(const SurfaceProfile& p, double slot_width, bool left, double toe_height,
                        double fit_from, double fit_to) {
   DrainedFlank flank;

@@ -416,20 +416,24 @@ HeadChuteDesign without_side_wall_friction(const HeadChuteInput& in, const HeadC
   return evaluate_head_chute(frictionless, built);
 }
 
-HeadChuteInput periodic_slice_input(const HeadChuteInput& in, const HeadChuteDesign& built) {
+namespace {
+
+/// `in` with the burden a periodic slice is fed: a rectangle as wide as the stream on the chute
+/// (b_s) with the whole mass flow. A chute that carried no stream keeps its burden.
+HeadChuteInput with_slice_burden(const HeadChuteInput& in, const HeadChuteDesign& built) {
   HeadChuteInput slice = in;
-  slice.liner.K_v = 0.0;
   if (!(built.stream.b_s > 0.0))
-    return slice; // no stream was carried (no discharge): nothing to reshape
-  // The stream's width on the chute becomes the burden's (a width the case gave stays as given).
+    return slice;
   slice.load.section = BeltSection::rectangular;
   slice.load.b_w = built.stream.b_s;
   slice.load.y_c.reset();
   return slice;
 }
 
+} // namespace
+
 HeadChuteDesign as_periodic_slice(const HeadChuteInput& in, const HeadChuteDesign& built) {
-  return evaluate_head_chute(periodic_slice_input(in, built), built);
+  return without_side_wall_friction(with_slice_burden(in, built), built);
 }
 
 } // namespace chute::design

@@ -43,7 +43,6 @@ HeadChuteDesign without_side_wall_friction(const HeadChuteInput& in, const HeadC
 /// section's crest and centroid. The discharge, the free flight and the deflector's entry then
 /// start from the slice's own burden; b_s, and so every thickness and pressure on the chute, is
 /// unchanged.
-HeadChuteInput periodic_slice_input(const HeadChuteInput& in, const HeadChuteDesign& built);
 HeadChuteDesign as_periodic_slice(const HeadChuteInput& in, const HeadChuteDesign& built);
 
 } // namespace chute::design
