@@ -271,7 +271,7 @@ dem:                          # the DEM run (docs/dem/)
     max: [0.3 m, 0.35 m, 0.06 m]      # highest corner
   contact:                    # the contact law
     normal: hertz             # hertz or eepa
-    cohesion: sjkr            # none, sjkr, sjkr2, easo or sjkr+easo
+    cohesion: sjkr            # none, sjkr, sjkr2, easo, sjkr+easo, dmt or sjkr+dmt
     rolling: epsd2            # none, cdt or epsd2
   species:                    # particle materials, and walls (wall: true)
   - name: ore

@@ -97,13 +97,15 @@ inline constexpr NormalModel NormalModel::eepa{"eepa"};
 struct CohesionModel {
   std::string_view word;
   friend constexpr bool operator==(const CohesionModel&, const CohesionModel&) = default;
-  static const CohesionModel none, sjkr, sjkr2, easo, sjkr_easo;
+  static const CohesionModel none, sjkr, sjkr2, easo, sjkr_easo, dmt, sjkr_dmt;
 };
 inline constexpr CohesionModel CohesionModel::none{"none"};
 inline constexpr CohesionModel CohesionModel::sjkr{"sjkr"};
 inline constexpr CohesionModel CohesionModel::sjkr2{"sjkr2"};
 inline constexpr CohesionModel CohesionModel::easo{"easo"};
 inline constexpr CohesionModel CohesionModel::sjkr_easo{"sjkr+easo"};
+inline constexpr CohesionModel CohesionModel::dmt{"dmt"};
+inline constexpr CohesionModel CohesionModel::sjkr_dmt{"sjkr+dmt"};
 
 struct RollingModel {
   std::string_view word;

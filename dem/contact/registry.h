@@ -6,10 +6,11 @@
 // table.
 //
 // Adding a model: its header, and its type in one of the lists below (docs/ARCHITECTURE.md
-// "Adding a contact model"). Today: hertz x {none, sjkr, sjkr2, easo, sjkr + easo} x {none, cdt,
-// epsd2} and eepa x {none, cdt, epsd2} (EEPA carries its own adhesion: `allowed` admits no
-// cohesion term with it), 18 laws.
+// "Adding a contact model"). Today: hertz x {none, sjkr, sjkr2, easo, sjkr + easo, dmt,
+// sjkr + dmt} x {none, cdt, epsd2} and eepa x {none, cdt, epsd2} (EEPA carries its own adhesion:
+// `allowed` admits no cohesion term with it), 24 laws.
 
+#include "dem/contact/cohesion/dmt.h"
 #include "dem/contact/cohesion/easo.h"
 #include "dem/contact/cohesion/none.h"
 #include "dem/contact/cohesion/sjkr.h"
@@ -32,7 +33,7 @@ namespace chute::dem {
 
 /// The slot models a case file can name, in the order of their words in error messages.
 using NormalModels = TypeList<Hertz, Eepa>;
-using CohesionModels = TypeList<NoCohesion, Sjkr, Sjkr2, Easo, SjkrEaso>;
+using CohesionModels = TypeList<NoCohesion, Sjkr, Sjkr2, Easo, SjkrEaso, Dmt, SjkrDmt>;
 using RollingModels = TypeList<NoRolling, Cdt, Epsd2>;
 
 using ContactLaws = LawTable<NormalModels, CohesionModels, RollingModels>;
@@ -70,7 +71,7 @@ std::string describe(const ContactModelSpec& spec);
 std::vector<std::string> supported_contact_laws();
 
 /// Reads the three case-file words (the models' `word` traits): normal "hertz" | "eepa"; cohesion
-/// "none" | "sjkr" | "sjkr2" | "easo" | "sjkr+easo"; rolling "none" | "cdt" | "epsd2". An unknown
+/// "none" | "sjkr" | "sjkr2" | "easo" | "sjkr+easo" | "dmt" | "sjkr+dmt"; rolling "none" | "cdt" | "epsd2". An unknown
 /// word is an InputError keyed key_prefix + ".normal" (".cohesion", ".rolling") listing the
 /// choices; EEPA with a cohesion term is an InputError keyed key_prefix + ".cohesion".
 ContactModelSpec parse_contact_model(const std::string& normal, const std::string& cohesion,

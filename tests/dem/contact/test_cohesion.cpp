@@ -1,7 +1,9 @@
-// SJKR / SJKR2 (docs/dem/contact-laws.md §3.4), the Easo liquid bridge (§3.5) and their sum (§3.6).
+// SJKR / SJKR2 (docs/dem/contact-laws.md §3.4), the Easo liquid bridge (§3.5), their sum (§3.6)
+// and DMT with SJKR + DMT (§3.8).
 
 #include "tests/dem/contact/contact_test_support.h"
 
+#include "dem/contact/cohesion/dmt.h"
 #include "dem/contact/cohesion/easo.h"
 #include "dem/contact/cohesion/sjkr.h"
 #include "dem/contact/cohesion/sum.h"
@@ -91,6 +93,8 @@ using EasoLaw = ContactLaw<Hertz, Easo>;
 using SjkrLaw = ContactLaw<Hertz, Sjkr>;
 using SumLaw = ContactLaw<Hertz, SjkrEaso>;
 using PlainLaw = ContactLaw<Hertz>;
+using DmtLaw = ContactLaw<Hertz, Dmt>;
+using SjkrDmtLaw = ContactLaw<Hertz, SjkrDmt>;
 
 } // namespace
 
@@ -360,5 +364,87 @@ TEST_SUITE("dem.contact.sjkr_easo") {
       CHECK(s.liquid_to_i == b.liquid_to_i);
     }
     CHECK(SumLaw::contact_distance_factor(props) == EasoLaw::contact_distance_factor(props));
+  }
+}
+
+TEST_SUITE("dem.contact.dmt") {
+  TEST_CASE("DMT pulls with 2 pi dgamma R* at every overlap, the wall with R* = R_i") {
+    Interaction in;
+    in.restitution = 1.0;
+    in.surface_energy = 0.05; // J/m^2
+    const ContactProperties props =
+        properties({particle("ore", 5.0e6, 0.3, 4000.0), wall("liner", 5.0e6, 0.3)}, in);
+    const double m = sphere_mass(4000.0, R);
+    const double Rj = 3e-3;
+    const double Rs = R * Rj / (R + Rj);
+    const double pair_pull = 2.0 * pi * 0.05 * Rs; // 1.178e-3 N
+    const double wall_pull = 2.0 * pi * 0.05 * R;  // 1.571e-3 N
+    std::vector<double> h0(PlainLaw::history_size, 0.0), h(DmtLaw::history_size, 0.0);
+    for (const double delta : {1e-7, 1e-5, 1e-4}) {
+      CAPTURE(delta);
+      // The pull does not change with the overlap: the difference from plain Hertz is constant.
+      const ContactGeometry g = pair_contact(R, Rj, m, sphere_mass(4000.0, Rj), delta);
+      const double with = dot(DmtLaw::evaluate(DmtLaw::mix(props, 0, 0), g, h.data()).force, g.n);
+      const double without =
+          dot(PlainLaw::evaluate(PlainLaw::mix(props, 0, 0), g, h0.data()).force, g.n);
+      CHECK(without - with == doctest::Approx(pair_pull).epsilon(1e-12));
+      const ContactGeometry w = wall_contact(R, m, delta);
+      const double wall_with =
+          dot(DmtLaw::evaluate(DmtLaw::mix(props, 0, 1), w, h.data()).force, w.n);
+      const double wall_without =
+          dot(PlainLaw::evaluate(PlainLaw::mix(props, 0, 1), w, h0.data()).force, w.n);
+      CHECK(wall_without - wall_with == doctest::Approx(wall_pull).epsilon(1e-12));
+    }
+    // Quasi-static pull-off: the most tensile force of an overlap scan is the DMT pull itself.
+    ContactProperties equal = props;
+    CHECK(pull_off<DmtLaw>(equal, true) == doctest::Approx(wall_pull).epsilon(1e-6));
+    CHECK(pull_off<DmtLaw>(equal, false) == doctest::Approx(2.0 * pi * 0.05 * R / 2).epsilon(1e-6));
+    // Nothing across a gap.
+    ContactGeometry gap = wall_contact(R, m, -1e-6);
+    CHECK(!DmtLaw::evaluate(DmtLaw::mix(props, 0, 1), gap, h.data()).active);
+  }
+
+  TEST_CASE("SJKR + DMT is the sum of the two single laws, each pair taking its own term") {
+    Interaction in;
+    in.restitution = 0.5;
+    in.friction = 0.5;
+    in.cohesion_energy_density = 2e5;
+    in.surface_energy = 0.08;
+    const ContactProperties props =
+        properties({particle("ore", 5.0e6, 0.3, 4000.0), wall("liner", 5.0e6, 0.3)}, in);
+    const double m = sphere_mass(4000.0, R);
+    std::vector<double> hs(SjkrDmtLaw::history_size, 0.0), h1(SjkrLaw::history_size, 0.0),
+        h2(DmtLaw::history_size, 0.0), h0(PlainLaw::history_size, 0.0);
+    for (const bool is_wall : {false, true})
+      for (const double delta : {1e-6, 5e-5, 2e-4}) {
+        CAPTURE(is_wall);
+        CAPTURE(delta);
+        const ContactGeometry g =
+            is_wall ? wall_contact(R, m, delta) : pair_contact(R, R, m, m, delta);
+        const std::uint32_t b = is_wall ? 1U : 0U;
+        const double s =
+            dot(SjkrDmtLaw::evaluate(SjkrDmtLaw::mix(props, 0, b), g, hs.data()).force, g.n);
+        const double a1 =
+            dot(SjkrLaw::evaluate(SjkrLaw::mix(props, 0, b), g, h1.data()).force, g.n);
+        const double a2 = dot(DmtLaw::evaluate(DmtLaw::mix(props, 0, b), g, h2.data()).force, g.n);
+        const double a0 =
+            dot(PlainLaw::evaluate(PlainLaw::mix(props, 0, b), g, h0.data()).force, g.n);
+        CHECK(s == doctest::Approx(a1 + a2 - a0).epsilon(1e-12));
+      }
+  }
+
+  TEST_CASE("a negative surface energy is refused naming the pair") {
+    Interaction in;
+    in.restitution = 0.5;
+    in.surface_energy = -0.01;
+    const ContactProperties props =
+        properties({particle("ore", 5.0e6, 0.3, 4000.0), wall("liner", 5.0e6, 0.3)}, in);
+    try {
+      (void)Dmt::mix(props, 0, 1);
+      FAIL("expected an InputError");
+    } catch (const chute::InputError& e) {
+      CHECK(e.key() == "dem.interactions[ore,liner].surface_energy");
+      CHECK(std::string(e.detail()).find("-0.01") != std::string::npos);
+    }
   }
 }

@@ -28,16 +28,16 @@ using ExtendedLaws = LawTable<NormalModels, AppendT<CohesionModels, ConstantPull
 
 constexpr CohesionModel constant_pull{ConstantPull::word};
 
-// Production: Hertz takes each of the 5 cohesion terms with each of the 3 rolling models (15
-// laws), EEPA no cohesion term (3 laws): 18. The new cohesion term adds one per rolling model
-// with Hertz and none with EEPA (the `allowed` rule): 18 + 3 = 21.
-static_assert(ContactLaws::count == 18);
+// Production: Hertz takes each of the 7 cohesion terms with each of the 3 rolling models (21
+// laws), EEPA no cohesion term (3 laws): 24. The new cohesion term adds one per rolling model
+// with Hertz and none with EEPA (the `allowed` rule): 24 + 3 = 27.
+static_assert(ContactLaws::count == 24);
 static_assert(ExtendedLaws::count == ContactLaws::count + 3);
 static_assert(ExtendedLaws::knows(constant_pull) && !ContactLaws::knows(constant_pull));
-// List order, normal slowest: Hertz's 6 x 3 laws (the new ones at 15-17), then EEPA's 3.
-static_assert(std::is_same_v<std::variant_alternative_t<15, ExtendedLaws::AnyLaw>,
+// List order, normal slowest: Hertz's 8 x 3 laws (the new ones at 21-23), then EEPA's 3.
+static_assert(std::is_same_v<std::variant_alternative_t<21, ExtendedLaws::AnyLaw>,
                              ContactLaw<Hertz, ConstantPull, NoRolling>>);
-static_assert(std::is_same_v<std::variant_alternative_t<18, ExtendedLaws::AnyLaw>,
+static_assert(std::is_same_v<std::variant_alternative_t<24, ExtendedLaws::AnyLaw>,
                              ContactLaw<Eepa, NoCohesion, NoRolling>>);
 
 InputError error_of(auto&& f) {
@@ -74,10 +74,10 @@ TEST_SUITE("dem.contact.law_table") {
         error_of([] { parse_contact_model("hertz", "constant", "none", "dem.contact"); });
     CHECK(e.key() == "dem.contact.cohesion");
     CHECK(e.detail() == "= 'constant' is not a known cohesion model (expected one of: none, sjkr, "
-                        "sjkr2, easo, sjkr+easo)");
+                        "sjkr2, easo, sjkr+easo, dmt, sjkr+dmt)");
     e = error_of([] { ExtendedLaws::parse("hertz", "glue", "none", "dem.contact"); });
     CHECK(e.detail() == "= 'glue' is not a known cohesion model (expected one of: none, sjkr, "
-                        "sjkr2, easo, sjkr+easo, constant)");
+                        "sjkr2, easo, sjkr+easo, dmt, sjkr+dmt, constant)");
     // The rule holds for the new model too: EEPA takes no cohesion term.
     e = error_of([] { ExtendedLaws::parse("eepa", "constant", "none", "dem.contact"); });
     CHECK(e.key() == "dem.contact.cohesion");
@@ -85,16 +85,16 @@ TEST_SUITE("dem.contact.law_table") {
                         "its own adhesion; expected 'none')");
 
     const std::vector<std::string> names = ExtendedLaws::supported();
-    REQUIRE(names.size() == 21);
+    REQUIRE(names.size() == 27);
     // The production laws, in their order, with the three new ones among them.
     std::vector<std::string> without_new;
     for (const std::string& n : names)
       if (n.find("constant") == std::string::npos)
         without_new.push_back(n);
     CHECK(without_new == supported_contact_laws());
-    CHECK(names[15] == "hertz + mindlin + constant");
-    CHECK(names[16] == "hertz + mindlin + constant + cdt");
-    CHECK(names[17] == "hertz + mindlin + constant + epsd2");
+    CHECK(names[21] == "hertz + mindlin + constant");
+    CHECK(names[22] == "hertz + mindlin + constant + cdt");
+    CHECK(names[23] == "hertz + mindlin + constant + epsd2");
   }
 
   TEST_CASE("make picks the new laws and rejects what the rule excludes") {

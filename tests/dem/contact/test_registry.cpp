@@ -81,7 +81,7 @@ TEST_SUITE("dem.contact.registry") {
     CHECK(e.detail() == "= 'hooke' is not a known normal model (expected one of: hertz, eepa)");
     e = error_of([] { parse_contact_model("hertz", "jkr", "none", "dem.contact"); });
     CHECK(e.key() == "dem.contact.cohesion");
-    CHECK(contains(e.detail(), "none, sjkr, sjkr2, easo, sjkr+easo"));
+    CHECK(contains(e.detail(), "none, sjkr, sjkr2, easo, sjkr+easo, dmt, sjkr+dmt"));
     e = error_of([] { parse_contact_model("hertz", "none", "epsd", "dem.contact"); });
     CHECK(e.key() == "dem.contact.rolling");
     CHECK(contains(e.detail(), "none, cdt, epsd2"));
@@ -90,13 +90,14 @@ TEST_SUITE("dem.contact.registry") {
     CHECK(contains(e.detail(), "'eepa'"));
   }
 
-  TEST_CASE("make_contact_law covers the 18 supported combinations and rejects the rest") {
+  TEST_CASE("make_contact_law covers the 24 supported combinations and rejects the rest") {
     const std::vector<std::string> names = supported_contact_laws();
-    CHECK(names.size() == 18);
+    CHECK(names.size() == 24);
     int made = 0;
     for (const NormalModel n : {NormalModel::hertz, NormalModel::eepa})
       for (const CohesionModel c : {CohesionModel::none, CohesionModel::sjkr, CohesionModel::sjkr2,
-                                    CohesionModel::easo, CohesionModel::sjkr_easo})
+                                    CohesionModel::easo, CohesionModel::sjkr_easo, CohesionModel::dmt,
+                                    CohesionModel::sjkr_dmt})
         for (const RollingModel r : {RollingModel::none, RollingModel::cdt, RollingModel::epsd2}) {
           const ContactModelSpec spec{n, c, r};
           CAPTURE(describe(spec));
@@ -119,7 +120,7 @@ TEST_SUITE("dem.contact.registry") {
               law);
           ++made;
         }
-    CHECK(made == 18);
+    CHECK(made == 24);
     CHECK(describe({NormalModel::hertz, CohesionModel::sjkr, RollingModel::epsd2}) ==
           "hertz + mindlin + sjkr + epsd2");
     CHECK(describe({NormalModel::hertz, CohesionModel::none, RollingModel::none}) ==
