@@ -228,8 +228,8 @@ CalibrationDrawDown draw_down(const YamlNode& node, const std::string& species) 
 
 CalibrationSection read_calibration_section(const YamlNode& node, const std::string& only_ore) {
   node.allow_only({"ore", "species", "moisture_content", "particle_diameter", "coarse_graining",
-                   "normal_stresses", "design", "confirmations", "refinements", "threads",
-                   "tolerances", "bulk", "draw_down", "pairs", "output"});
+                   "normal_stresses", "wall_rig", "design", "confirmations", "refinements",
+                   "threads", "tolerances", "bulk", "draw_down", "pairs", "output"});
   CalibrationSection s;
   if (const auto o = node.optional("ore"))
     s.ore = o->text();
@@ -262,6 +262,10 @@ CalibrationSection read_calibration_section(const YamlNode& node, const std::str
       s.normal_stresses.push_back(sigma);
     }
   }
+  if (const auto w = node.optional("wall_rig"))
+    s.wall_rig = w->choice({"wall_shear", "sliding_layer"}) == "sliding_layer"
+                     ? calibration::WallRig::sliding_layer
+                     : calibration::WallRig::wall_shear;
   if (const auto r = node.optional("coarse_graining"))
     s.rule = dem::parse_coarse_grain_rule(r->choice({"cohesive_stress", "bond_number"}), r->path());
   if (const auto des = node.optional("design")) {

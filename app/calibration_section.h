@@ -5,6 +5,7 @@
 
 #include "calibration/design_of_experiments.h"
 #include "calibration/parameters.h"
+#include "calibration/wall_pair.h"
 
 #include "app/yaml_reader.h"
 #include "dem/contact/coarse_graining.h"
@@ -73,12 +74,13 @@ struct CalibrationSection {
   std::size_t refinements = 1;             ///< designs in narrowed boxes while a target is missed
   unsigned threads = 0;                    ///< rig runs at once; 0: one per core
   double slip_angle_tolerance = 0.0174533; ///< [rad]
-  std::vector<double> normal_stresses = {1000.0, 4000.0}; ///< of the wall shear test [Pa]
-  double retained_mass_tolerance = 0.3;                   ///< relative [-]
-  std::optional<CalibrationBulk> bulk;                    ///< runs first: the pairs use its values
-  std::optional<CalibrationDrawDown> draw_down;           ///< after the bulk, before the pairs
-  std::vector<CalibrationPair> pairs;         ///< may be empty when there is a bulk stage
-  std::string output = "calibrated_dem.yaml"; ///< the materials file written into -o
+  std::vector<double> normal_stresses = {1000.0, 4000.0};           ///< of the wall pairs' rig [Pa]
+  calibration::WallRig wall_rig = calibration::WallRig::wall_shear; ///< the wall pairs' rig
+  double retained_mass_tolerance = 0.3;                             ///< relative [-]
+  std::optional<CalibrationBulk> bulk;          ///< runs first: the pairs use its values
+  std::optional<CalibrationDrawDown> draw_down; ///< after the bulk, before the pairs
+  std::vector<CalibrationPair> pairs;           ///< may be empty when there is a bulk stage
+  std::string output = "calibrated_dem.yaml";   ///< the materials file written into -o
 };
 
 /// Reads the section; `ore` falls back on `only_ore` (the case's only ore, else empty: then the

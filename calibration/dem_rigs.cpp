@@ -254,6 +254,55 @@ RigSet wall_shear_rig_set(const dem::rigs::WallShearSetup& base,
   return set;
 }
 
+std::string sliding_layer_response(double sigma) {
+  return fmt::format("sliding_layer.secant_angle[{:g}kPa]", sigma / 1e3);
+}
+
+RigSet sliding_layer_rig_set(const dem::rigs::SlidingLayerSetup& base,
+                             const std::vector<double>& stresses, const std::vector<double>& slopes,
+                             const std::vector<std::string>& fields) {
+  check_fields(fields);
+  if (stresses.empty() || slopes.size() != stresses.size())
+    throw InputError("sliding_layer.slopes",
+                     fmt::format("holds {} slopes for {} stresses (expected one per stress, at "
+                                 "least one)",
+                                 slopes.size(), stresses.size()));
+  const auto setup = [base, stresses, slopes, fields](const std::vector<double>& p,
+                                                      std::size_t replicate, std::size_t k) {
+    dem::rigs::SlidingLayerSetup rig = at_point(base, fields, p, replicate);
+    rig.normal_stress = stresses[k];
+    rig.slope = slopes[k];
+    return rig;
+  };
+  RigSet set;
+  std::string loads;
+  for (std::size_t k = 0; k < stresses.size(); ++k) {
+    setup(std::vector<double>(fields.size(), 0.0), 0, k).validate();
+    set.responses.push_back(sliding_layer_response(stresses[k]));
+    loads += fmt::format(" {}@{}", stresses[k], slopes[k]);
+  }
+  set.identity = fmt::format(
+      "sliding_layer R {} n {} box {} {} loads{} settle {} run {} sample {} window {} dt {} seed "
+      "{}; {}",
+      base.particle_radius, base.particle_count, base.box_length, base.box_width, loads,
+      base.settle_time, base.run_time, base.sample_interval, base.window, base.rayleigh_fraction,
+      base.seed, describe(base.materials));
+  set.check = [setup, n = stresses.size()](const std::vector<double>& p) {
+    for (std::size_t k = 0; k < n; ++k)
+      setup(p, 0, k).validate();
+  };
+  set.evaluate = [setup, n = stresses.size()](const std::vector<double>& p, std::size_t replicate) {
+    std::vector<double> y;
+    for (std::size_t k = 0; k < n; ++k) {
+      const dem::rigs::SlidingLayerSetup rig = setup(p, replicate, k);
+      const dem::rigs::SlidingLayerResult r = dem::rigs::run_sliding_layer(rig);
+      y.push_back(std::atan(dem::rigs::sliding_wall_friction(r, rig.slope)) * degrees_per_radian);
+    }
+    return y;
+  };
+  return set;
+}
+
 std::string shear_cell_response(double sigma) {
   return fmt::format("shear_cell.secant_angle[{:g}kPa]", sigma / 1e3);
 }

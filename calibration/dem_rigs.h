@@ -11,6 +11,7 @@
 #include "dem/rigs/residual_mass.h"
 #include "dem/rigs/rig_common.h"
 #include "dem/rigs/shear_cell.h"
+#include "dem/rigs/sliding_layer.h"
 #include "dem/rigs/slot_discharge.h"
 #include "dem/rigs/tilting_coupon.h"
 #include "dem/rigs/wall_shear.h"
@@ -95,6 +96,18 @@ RigSet wall_shear_rig_set(const dem::rigs::WallShearSetup& base,
 
 /// The response name wall_shear_rig_set gives the stress σ [Pa].
 std::string wall_shear_response(double sigma);
+
+/// The sliding layer (§2c) at several normal stresses, one run each: stresses[k] on its own
+/// slope slopes[k] [rad] (steep enough for the layer to slide), one response per stress,
+/// `sliding_layer.secant_angle[<p in kPa>kPa]` = atan(τ/p) [deg] with τ/p from
+/// sliding_wall_friction (a layer that holds gives its slope: a lower bound). Seeds as for the
+/// coupon. InputError naming "sliding_layer.slopes" when the two lists differ in length.
+RigSet sliding_layer_rig_set(const dem::rigs::SlidingLayerSetup& base,
+                             const std::vector<double>& stresses, const std::vector<double>& slopes,
+                             const std::vector<std::string>& fields);
+
+/// The response name sliding_layer_rig_set gives the stress p [Pa].
+std::string sliding_layer_response(double sigma);
 
 /// The shear cell (§2b): the particle-particle parameters' rig. Responses, all from one run:
 /// `shear_cell.pre_shear_angle` = atan(τ_P / σ_P), then one per stress σ of

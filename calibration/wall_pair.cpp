@@ -18,6 +18,15 @@ namespace {
 constexpr double degree = std::numbers::pi / 180.0;
 } // namespace
 
+const char* name_of(WallRig rig) {
+  return rig == WallRig::sliding_layer ? "sliding_layer" : "wall_shear";
+}
+
+double in_flow_slope(const WallPairStage& stage, double sigma) {
+  const double locus = std::tan(stage.lab.phi_w) + stage.lab.tau_wa / sigma;
+  return std::min(std::atan(2.0 * locus), 75.0 * degree);
+}
+
 dem::rigs::WallShearSetup stage_wall_shear(const WallPairStage& stage) {
   dem::rigs::WallShearSetup rig;
   rig.materials = stage.materials;
@@ -62,15 +71,25 @@ WallPairCalibration wall_pair_calibration(const WallPairStage& stage, const std:
   std::vector<RigSet> sets;
   plan.parameters = stage.parameters;
   out.wall_shear_rig = stage_wall_shear(stage);
-  sets.push_back(wall_shear_rig_set(out.wall_shear_rig, rig_fields));
+  const bool in_flow = stage.rig == WallRig::sliding_layer;
+  if (in_flow) {
+    std::vector<double> slopes;
+    for (const double sigma : stage.normal_stresses)
+      slopes.push_back(in_flow_slope(stage, sigma));
+    sets.push_back(sliding_layer_rig_set(stage_sliding_layer(stage), stage.normal_stresses, slopes,
+                                         rig_fields));
+  } else {
+    sets.push_back(wall_shear_rig_set(out.wall_shear_rig, rig_fields));
+  }
   for (const double sigma : stage.normal_stresses) {
     WallShearLoad load;
     load.normal_stress = sigma;
     load.target = wall_locus_slip_angle(stage.lab.phi_w, stage.lab.tau_wa, sigma);
-    load.response = wall_shear_response(sigma);
-    plan.targets.push_back(
-        {fmt::format("wall friction on {} at {:g} kPa", stage.lab.liner, sigma / 1e3),
-         load.response, load.target / degree, stage.slip_angle_tolerance / degree, 1.0});
+    load.response = in_flow ? sliding_layer_response(sigma) : wall_shear_response(sigma);
+    plan.targets.push_back({fmt::format("wall friction on {} at {:g} kPa{}", stage.lab.liner,
+                                        sigma / 1e3, in_flow ? " in flow" : ""),
+                            load.response, load.target / degree,
+                            stage.slip_angle_tolerance / degree, 1.0});
     out.loads.push_back(load);
   }
   if (stage.lab.residual_mass) {
@@ -163,9 +182,7 @@ std::vector<WallFlowPoint> wall_pair_in_flow(const WallPairStage& stage,
     WallFlowPoint pt;
     pt.normal_stress = sigma;
     pt.locus_ratio = std::tan(stage.lab.phi_w) + stage.lab.tau_wa / sigma;
-    // Twice the locus drives the layer as hard as it resists, the slopes of the measurements in
-    // docs/calibration.md §2c (the reading moves with the drive by up to about 12 %).
-    pt.slope = std::min(std::atan(2.0 * pt.locus_ratio), 75.0 * degree);
+    pt.slope = in_flow_slope(stage, sigma);
     rig.slope = pt.slope;
     const dem::rigs::SlidingLayerResult r = dem::rigs::run_sliding_layer(rig);
     pt.dem_ratio = dem::rigs::sliding_wall_friction(r, rig.slope);

@@ -28,6 +28,14 @@ struct WallLab {
   std::optional<ResidualMassLab> residual_mass;
 };
 
+/// The rig a wall pair is calibrated in (docs/calibration.md §7): the Jenike-type wall shear test
+/// (§2a, the laboratory's own procedure, a bed sheared slowly on a coupon) or the sliding layer
+/// (§2c, the bed sliding over the liner at metres per second, as a chute's stream does).
+enum class WallRig { wall_shear, sliding_layer };
+
+/// "wall_shear" or "sliding_layer".
+const char* name_of(WallRig rig);
+
 struct WallPairStage {
   /// Species 0 the ore's DEM species, species 1 the liner's, at the values before calibration.
   dem::rigs::RigMaterials materials;
@@ -42,6 +50,7 @@ struct WallPairStage {
   /// σ_w of the wall shear test, in the order applied [Pa]: the low end of a Jenike wall test's
   /// range, where adhesion weighs most, and four times it.
   std::vector<double> normal_stresses = {1000.0, 4000.0};
+  WallRig rig = WallRig::wall_shear;    ///< where the locus is matched
   double retained_mass_tolerance = 0.3; ///< relative, on each residual-mass target [-]
   DesignPlan design;
   std::size_t confirmations = 1;
@@ -52,12 +61,12 @@ struct WallPairStage {
   std::filesystem::path cache_file; ///< empty: in memory
 };
 
-/// One normal load of the wall shear test: the stress, the slip angle the wall yield locus
-/// predicts there and the rig's response name.
+/// One normal load of the stage's rig: the stress, the slip angle the wall yield locus predicts
+/// there and the rig's response name.
 struct WallShearLoad {
   double normal_stress = 0.0; ///< σ_w [Pa]
   double target = 0.0;        ///< atan(tan φ_w + τ_wa / σ_w) [rad]
-  std::string response;       ///< wall_shear.secant_angle[<σ>kPa]
+  std::string response; ///< wall_shear.secant_angle[<σ>kPa] or sliding_layer.secant_angle[...]
 };
 
 /// The calibrated pair in flow (docs/calibration.md §2c): the sliding layer at one of the stage's
@@ -106,6 +115,11 @@ WallPairOutcome calibrate_wall_pair(const WallPairStage& stage, const std::strin
 /// The sliding layer a stage reads its calibrated pair in flow with: spheres of the stage's
 /// radius, 600 in a period of 20 R x 10 R, the rig's default procedure.
 dem::rigs::SlidingLayerSetup stage_sliding_layer(const WallPairStage& stage);
+
+/// The slope the sliding layer reads the stage's pair on at normal stress σ: tan θ twice the
+/// locus's τ_w / σ there, capped at 75°, so the layer slides unless the pair drags twice the
+/// locus (the slopes of the measurements in docs/calibration.md §2c).
+double in_flow_slope(const WallPairStage& stage, double sigma);
 
 /// The calibrated pair (`calibrated`, the particle-wall interaction) in the sliding layer at
 /// each of the stage's normal stresses, one run each, on a slope of tan θ = 2 τ_w / p of the

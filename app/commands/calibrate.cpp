@@ -422,6 +422,7 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     stage.particle_radius = 0.5 * cal.particle_diameter;
     stage.slip_angle_tolerance = cal.slip_angle_tolerance;
     stage.normal_stresses = cal.normal_stresses;
+    stage.rig = cal.wall_rig;
     stage.retained_mass_tolerance = cal.retained_mass_tolerance;
     // One packing per point: the wall shear test scatters a hundredth of the coupon's (§7).
     stage_run_options(stage, cal, 1, options.output_dir,

@@ -236,3 +236,43 @@ TEST_CASE("lab targets: the calibrated pair in flow, a Coulomb wall read at its 
   CHECK(flow[0].normal_stress == 1000.0);
   CHECK(flow[1].normal_stress == 4000.0);
 }
+
+TEST_CASE("lab targets: a Coulomb wall calibrated in flow recovers mu_pw = tan phi_w" *
+          chute::testing::release_only()) {
+  // The same cohesionless ore and adhesion-free wall, now calibrated in the sliding layer
+  // (wall_rig: sliding_layer) against the locus φ_w = atan 0.3: with no τ_wa, the targets are
+  // atan 0.3 = 16.70° at 1 and 4 kPa, and the one parameter, μ_pw over [0.1, 0.6], must come out
+  // at 0.3 (docs/calibration.md §2c, §7).
+  WallPairStage stage;
+  stage.materials = lcid_on_ceramic();
+  stage.materials.particle_particle = {0.3, 0.8, 0.6, 0.0};
+  stage.materials.particle_wall = {0.3, 0.45, 0.6, 0.0};
+  stage.particle_radius = 0.005;
+  stage.lab.liner = "ceramic";
+  stage.lab.phi_w = std::atan(0.3);
+  stage.lab.tau_wa = 0.0;
+  stage.rig = WallRig::sliding_layer;
+  stage.fields = {"friction"};
+  stage.parameters = {{"friction (ceramic)", "dem.interactions[LCID,ceramic].friction", 0.1, 0.6}};
+  stage.design.levels = 3;
+  stage.refinements = 0;
+  const WallPairOutcome out = calibrate_wall_pair(stage, "calibration.pairs[0]");
+  REQUIRE(out.loads.size() == 2);
+  CHECK(out.loads[0].response == "sliding_layer.secant_angle[1kPa]");
+  CHECK(out.loads[1].response == "sliding_layer.secant_angle[4kPa]");
+  CHECK(out.loads[0].target == doctest::Approx(std::atan(0.3)));
+  REQUIRE(out.result.targets.size() == 2);
+  CHECK(out.result.targets[0].name == "wall friction on ceramic at 1 kPa in flow");
+  MESSAGE("mu_pw in flow " << out.calibrated.friction << "; achieved "
+                           << out.result.targets[0].achieved << ", "
+                           << out.result.targets[1].achieved << " deg");
+  CHECK(out.calibrated.friction == doctest::Approx(0.3).epsilon(0.05));
+  for (const ConfirmedTarget& t : out.result.targets)
+    CHECK(t.achieved == doctest::Approx(std::atan(0.3) / deg).epsilon(0.05));
+  // One slope per stress, twice the locus: tan θ = 0.6.
+  CHECK(in_flow_slope(stage, 1000.0) == doctest::Approx(std::atan(0.6)));
+  const SlidingLayerSetup layer = stage_sliding_layer(stage);
+  CHECK_THROWS_WITH_AS(
+      sliding_layer_rig_set(layer, {1000.0, 4000.0}, {0.5}, {"particle_wall.friction"}),
+      doctest::Contains("sliding_layer.slopes"), chute::InputError);
+}
