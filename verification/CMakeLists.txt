@@ -6,6 +6,7 @@
 # command and the report. Data flows one way: design -> geometry -> dem -> verification -> app.
 add_library(chute_verification
   verification.cpp
+  blockage.cpp
   steady_state.cpp
   stream_section.cpp
   chute_envelope.cpp

@@ -1,5 +1,6 @@
 #include "verification/verification.h"
 
+#include "verification/blockage.h"
 #include "verification/chute_envelope.h"
 #include "verification/steady_state.h"
 #include "verification/stream_section.h"
@@ -743,38 +744,11 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
       carried.push_back(s.history[k].carried_back);
     }
   r.outflow_rate = slope(t, out);
-  // Blockage (docs/verification.md "Blockage"): from some time to the end, over every window the
-  // outflow stays below a fraction of the inflow while the hold-up grows by a fraction of what
-  // came in, once the first ore has left (or after a time without any).
-  constexpr double window = 0.5;                // [s]
-  constexpr double onset_without_outflow = 3.0; // [s]
-  constexpr double blocked_outflow_fraction = 0.5;
-  constexpr double blocked_growth_fraction = 0.25;
-  bool any_out = false;
-  for (std::size_t k = 0; k < n_samples; ++k) {
-    const auto& h = s.history[k];
-    any_out = any_out || h.mass_out > 0.0;
-    if (!(any_out || h.t > onset_without_outflow) || h.t + window > s.end_time + 1e-9)
-      continue;
-    bool holds = true;
-    for (std::size_t m = k; m < n_samples && holds; ++m) {
-      std::size_t e = m;
-      while (e + 1 < n_samples && s.history[e].t < s.history[m].t + window)
-        ++e;
-      if (s.history[e].t < s.history[m].t + window - 1e-9)
-        break;
-      const double dt = s.history[e].t - s.history[m].t;
-      const double q_out = (s.history[e].mass_out - s.history[m].mass_out) / dt;
-      const double grow = s.history[e].mass_in_domain - s.history[m].mass_in_domain;
-      holds = q_out < blocked_outflow_fraction * r.inflow_rate &&
-              grow > blocked_growth_fraction * r.inflow_rate * dt;
-    }
-    if (holds) {
-      r.blocked = true;
-      r.blockage_time = h.t;
-      r.blockage_cause = "outflow";
-      break;
-    }
+  // Blockage (docs/verification.md "Blockage"): the outflow criterion (blockage.h).
+  if (const auto onset = outflow_blockage_onset(s.history, r.inflow_rate)) {
+    r.blocked = true;
+    r.blockage_time = *onset;
+    r.blockage_cause = "outflow";
   }
   // Or the chute fills: ore at rest up to the set fraction of its volume, whatever still flows.
   for (const auto& h : s.history) {
