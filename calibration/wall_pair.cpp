@@ -115,9 +115,11 @@ dem::rigs::SlidingLayerSetup stage_sliding_layer(const WallPairStage& stage) {
   dem::rigs::SlidingLayerSetup rig;
   rig.materials = stage.materials;
   rig.particle_radius = stage.particle_radius;
-  rig.particle_count = 600;
-  rig.box_length = 20.0 * stage.particle_radius;
-  rig.box_width = 10.0 * stage.particle_radius;
+  const double periods = stage.flow_layer_length / 20.0;
+  CHUTE_REQUIRE(periods >= 0.5 && periods <= 10.0, "the sliding layer's period is 10 R to 200 R");
+  rig.particle_count = static_cast<std::uint64_t>(std::lround(600.0 * periods * periods));
+  rig.box_length = stage.flow_layer_length * stage.particle_radius;
+  rig.box_width = 0.5 * stage.flow_layer_length * stage.particle_radius;
   return rig;
 }
 

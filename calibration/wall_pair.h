@@ -50,7 +50,11 @@ struct WallPairStage {
   /// σ_w of the wall shear test, in the order applied [Pa]: the low end of a Jenike wall test's
   /// range, where adhesion weighs most, and four times it.
   std::vector<double> normal_stresses = {1000.0, 4000.0};
-  WallRig rig = WallRig::wall_shear;    ///< where the locus is matched
+  WallRig rig = WallRig::wall_shear; ///< where the locus is matched
+  /// The sliding layer's period along the slope, in sphere radii (across it: half). A pair with
+  /// strong adhesion reads ±25 % between packings of a 20 R period and ±8 % of a 40 R one
+  /// (docs/calibration.md §2c): the default is 40 R, 2400 spheres.
+  double flow_layer_length = 40.0;
   double retained_mass_tolerance = 0.3; ///< relative, on each residual-mass target [-]
   DesignPlan design;
   std::size_t confirmations = 1;
@@ -112,8 +116,9 @@ dem::rigs::ResidualMassSetup stage_plate(const WallPairStage& stage);
 WallPairOutcome calibrate_wall_pair(const WallPairStage& stage, const std::string& key,
                                     const std::function<void()>& after_run = {});
 
-/// The sliding layer a stage reads its calibrated pair in flow with: spheres of the stage's
-/// radius, 600 in a period of 20 R x 10 R, the rig's default procedure.
+/// The sliding layer a stage reads its pair in flow with: spheres of the stage's radius, 600 per
+/// 20 R x 10 R of a period of flow_layer_length x flow_layer_length / 2 [in R], the rig's
+/// default procedure.
 dem::rigs::SlidingLayerSetup stage_sliding_layer(const WallPairStage& stage);
 
 /// The slope the sliding layer reads the stage's pair on at normal stress σ: tan θ twice the

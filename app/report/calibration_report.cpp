@@ -19,8 +19,10 @@ namespace {
 using units::Dimension;
 constexpr double degree = std::numbers::pi / 180.0;
 
+/// A wall pair's secant wall friction angle, from the wall shear test or the sliding layer.
 bool is_slip_angle(const std::string& response) {
-  return response.rfind("wall_shear.secant_angle", 0) == 0;
+  return response.rfind("wall_shear.secant_angle", 0) == 0 ||
+         response.rfind("sliding_layer.secant_angle", 0) == 0;
 }
 
 bool is_shear_cell_angle(const std::string& response) {

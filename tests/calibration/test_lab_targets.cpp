@@ -216,6 +216,9 @@ TEST_CASE("lab targets: the calibrated pair in flow, a Coulomb wall read at its 
   stage.lab.liner = "ceramic";
   stage.lab.phi_w = std::atan(0.3);
   stage.lab.tau_wa = 0.0;
+  CHECK(stage_sliding_layer(stage).particle_count == 2400);
+  CHECK(stage_sliding_layer(stage).box_length == doctest::Approx(0.2));
+  stage.flow_layer_length = 20.0; // the small layer: a Coulomb wall reads alike in both
   const SlidingLayerSetup rig = stage_sliding_layer(stage);
   CHECK(rig.particle_count == 600);
   CHECK(rig.box_length == doctest::Approx(0.1));
@@ -252,6 +255,7 @@ TEST_CASE("lab targets: a Coulomb wall calibrated in flow recovers mu_pw = tan p
   stage.lab.phi_w = std::atan(0.3);
   stage.lab.tau_wa = 0.0;
   stage.rig = WallRig::sliding_layer;
+  stage.flow_layer_length = 20.0;
   stage.fields = {"friction"};
   stage.parameters = {{"friction (ceramic)", "dem.interactions[LCID,ceramic].friction", 0.1, 0.6}};
   stage.design.levels = 3;
