@@ -302,6 +302,10 @@ int run(int argc, char** argv) {
       return chute::app::run_export_liggghts(options, source);
     return 2;
   } catch (const chute::InputError& e) {
+    // Collective: under MPI every rank throws the same error (Communicator::collective); one
+    // prints it.
+    if (mpi && chute::dem::parallel::Communicator::world().rank() != 0)
+      return 2;
     std::string message = source.locate(e.key(), e.what());
     if (!e.related_key().empty()) {
       const auto at = source.location_of(e.related_key());
@@ -316,6 +320,8 @@ int run(int argc, char** argv) {
     std::cerr << "error: invalid mesh: " << e.what() << "\n";
     return 2;
   } catch (const chute::NoSolution& e) {
+    if (mpi && chute::dem::parallel::Communicator::world().rank() != 0)
+      return 3; // collective, as an InputError
     std::cerr << "no solution: " << e.what() << "\n";
     return 3;
   } catch (const std::exception& e) {

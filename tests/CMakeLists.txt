@@ -553,13 +553,14 @@ foreach(slice_case zero too_narrow wider_than_chute)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_input_error.cmake)
   set_tests_properties(cli:verify_slice_${slice_case} PROPERTIES LABELS "unit;cli" TIMEOUT 120)
 endforeach()
-# Under mpirun every rank reports the collective error: the text is checked, not one line.
+# Under mpirun every rank throws the collective error and rank 0 alone prints it: once.
 add_test(NAME cli:verify_slice_np2
          COMMAND $<TARGET_FILE:chute> verify ${CMAKE_CURRENT_SOURCE_DIR}/cases/verify_slice/np2.yaml
                  --np 2)
 set_tests_properties(cli:verify_slice_np2 PROPERTIES LABELS "unit;cli" TIMEOUT 120 PROCESSORS 2
                      ENVIRONMENT "OMPI_MCA_mpi_yield_when_idle=1"
-                     PASS_REGULAR_EXPRESSION "verify.slice_width = 0.4 m asks for a periodic slice, which runs on one rank only")
+                     PASS_REGULAR_EXPRESSION "error: [^\n]*verify.slice_width = 0.4 m asks for a periodic slice, which runs on one rank only"
+                     FAIL_REGULAR_EXPRESSION "asks for a periodic slice[^@]*asks for a periodic slice")
 add_subdirectory(verification)
 
 # The command line itself: --version, help [COMMAND], a mistyped command, no command, bash
