@@ -4,17 +4,18 @@
 # sphere density in the shear cell against a Jenike level and the sample's bulk density (with the
 # flow function at every level), then the ore-ore rolling friction in the slot-discharge rig
 # against a draw-down test, then on the ceramic liner and on the receiving belt's rubber cover:
-# for each pair the particle-wall friction and cohesion energy density are varied over a box, the
-# DEM wall shear test (a Jenike wall test) runs at 1 and 4 kPa at every point of a 4 x 4 design,
-# quadratic surfaces are fitted and inverted for the secant wall friction angles the wall yield
-# locus predicts there, a second design refines the box, and two
-# confirmation runs check the answer (docs/calibration.md §2a, §7-8; README.md beside this file).
+# for each pair the particle-wall friction and DMT surface energy are varied over a box, the
+# DEM sliding layer (the ore sliding over the liner, as a chute's stream does) runs at 1, 4 and
+# 12 kPa at every point of a 4 x 4 design, quadratic surfaces are fitted and inverted for the
+# secant wall friction angles the wall yield locus predicts there, a second design refines the
+# box, and two confirmation runs check the answer (docs/calibration.md §2c, §7-8; README.md
+# beside this file).
 #
 # Run:  chute calibrate examples/09_dem_calibration/case.yaml -o out/09
-# (8 min 55 s measured, 2 threads on a shared 2-core machine, 2026-12-24; an interrupted run
+# (15 min 38 s measured, 2 threads on a 2-core machine, 2026-12-25; an interrupted run
 # continues where it stopped). Its out/09/calibrated_dem.yaml is
 # examples/library/dem/lcid_calibrated.yaml, the materials file example 05's verification
-# includes (README.md beside this file: 3 of 12 targets met).
+# includes (README.md beside this file: 3 of 14 targets met).
 
 case: {name: LCID calibrated on ceramic and belt rubber, description: DEM ore-ore values of LCID
     at 12 % from its Jenike and draw-down tests and particle-wall values from its wall yield loci
@@ -29,15 +30,18 @@ liners: {include: ../library/liners.yaml}
 # kaolinite clay about 2.6 and pores in its grains). The bulk stage then varies it against the
 # sample's 2.19 t/m^3 (below, and docs/calibration.md §8).
 dem:
-  contact: {normal: hertz, cohesion: sjkr, rolling: epsd2}
+  # SJKR between the ore's spheres, DMT (a constant pull per contact, docs/dem/contact-laws.md
+  # §3.8) on the liners: SJKR's wall pull grows with the contact area and bends the DEM's wall
+  # yield locus, DMT's keeps it straight as the laboratory's (docs/calibration.md §2a).
+  contact: {normal: hertz, cohesion: sjkr+dmt, rolling: epsd2}
   species:
   - {name: LCID, youngs_modulus: 100 MPa, poisson_ratio: 0.3 -, density: 4000 kg/m^3}
   - {name: ceramic, wall: true, youngs_modulus: 1000 MPa, poisson_ratio: 0.25 -}
   - {name: belt_rubber, wall: true, youngs_modulus: 100 MPa, poisson_ratio: 0.45 -}
   interactions:
   - {between: [LCID, LCID], restitution: 0.3 -, friction: 0.6 -, rolling_friction: 0.3 -, cohesion_energy_density: 20 kJ/m^3}
-  - {between: [LCID, ceramic], restitution: 0.3 -, friction: 0.45 -, rolling_friction: 0.3 -, cohesion_energy_density: 20 kJ/m^3}
-  - {between: [LCID, belt_rubber], restitution: 0.3 -, friction: 0.8 -, rolling_friction: 0.3 -, cohesion_energy_density: 20 kJ/m^3}
+  - {between: [LCID, ceramic], restitution: 0.3 -, friction: 0.45 -, rolling_friction: 0.3 -, surface_energy: 20 J/m^2}
+  - {between: [LCID, belt_rubber], restitution: 0.3 -, friction: 0.8 -, rolling_friction: 0.3 -, surface_energy: 20 J/m^2}
 calibration:
   ore: LCID
   moisture_content: 12 %
@@ -45,6 +49,12 @@ calibration:
   design: {levels: 4}
   confirmations: 2
   tolerances: {slip_angle: 1 deg}
+  # The wall pairs in flow (docs/calibration.md §2c): the design applies the wall yield locus to a
+  # stream sliding at metres per second, and the slow wall shear test reads a DMT pair
+  # differently (it saturates near 30 deg, the bed failing off the wall). 1 to 12 kPa: the hood's
+  # stream presses at 0.5-5 kPa, the spoon's impact zone at 5-20 kPa (docs/verification.md).
+  wall_rig: sliding_layer
+  normal_stresses: [1 kPa, 4 kPa, 12 kPa]
   # The ore-ore stage first (docs/calibration.md §7): the shear cell against LCID 12 %'s lowest
   # Jenike level (pre-shear 2.01 kPa, four IYL points 0.40-1.63 kPa) and its bulk density
   # (2.19 t/m^3). The CED and the sphere density vary. The CED: at the case's mu_pp 0.6 and
@@ -82,6 +92,6 @@ calibration:
     replicates: 2
   pairs:
   - liner: ceramic
-    vary: {friction: [0.05 -, 0.7 -], cohesion_energy_density: [0 kJ/m^3, 3000 kJ/m^3]}
+    vary: {friction: [0.2 -, 0.6 -], surface_energy: [10 J/m^2, 60 J/m^2]}
   - liner: belt_rubber
-    vary: {friction: [0.05 -, 0.9 -], cohesion_energy_density: [0 kJ/m^3, 3000 kJ/m^3]}
+    vary: {friction: [0.35 -, 0.9 -], surface_energy: [10 J/m^2, 70 J/m^2]}

@@ -3,7 +3,8 @@
 # calibrated pair in flow): exit 0 or 3 with the report, the plots,
 # the run cache and the materials file; a second run answers every point from the cache; the
 # materials file, included as example 05's dem.materials, is read by chute verify; spheres not
-# at the ore's particle_density are warned of.
+# at the ore's particle_density are warned of. The friction box [0.1, 0.5] keeps the solution inside
+# it for example 09's DMT wall pair (at a bound the confirmation repeats a cached design point).
 include(${CMAKE_CURRENT_LIST_DIR}/example09_base.cmake)
 example09_base()
 file(MAKE_DIRECTORY ${OUT})
@@ -18,7 +19,7 @@ calibration:
   refinements: 0
   pairs:
   - liner: ceramic
-    vary: {friction: [0.3 -, 0.7 -]}
+    vary: {friction: [0.1 -, 0.5 -]}
 ")
 file(WRITE ${case} "${small_case}")
 file(REMOVE_RECURSE ${OUT}/run)
