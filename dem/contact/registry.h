@@ -71,9 +71,9 @@ std::string describe(const ContactModelSpec& spec);
 std::vector<std::string> supported_contact_laws();
 
 /// Reads the three case-file words (the models' `word` traits): normal "hertz" | "eepa"; cohesion
-/// "none" | "sjkr" | "sjkr2" | "easo" | "sjkr+easo" | "dmt" | "sjkr+dmt"; rolling "none" | "cdt" | "epsd2". An unknown
-/// word is an InputError keyed key_prefix + ".normal" (".cohesion", ".rolling") listing the
-/// choices; EEPA with a cohesion term is an InputError keyed key_prefix + ".cohesion".
+/// "none" | "sjkr" | "sjkr2" | "easo" | "sjkr+easo" | "dmt" | "sjkr+dmt"; rolling "none" | "cdt" |
+/// "epsd2". An unknown word is an InputError keyed key_prefix + ".normal" (".cohesion", ".rolling")
+/// listing the choices; EEPA with a cohesion term is an InputError keyed key_prefix + ".cohesion".
 ContactModelSpec parse_contact_model(const std::string& normal, const std::string& cohesion,
                                      const std::string& rolling, const std::string& key_prefix);
 
