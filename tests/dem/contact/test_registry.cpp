@@ -95,9 +95,9 @@ TEST_SUITE("dem.contact.registry") {
     CHECK(names.size() == 24);
     int made = 0;
     for (const NormalModel n : {NormalModel::hertz, NormalModel::eepa})
-      for (const CohesionModel c : {CohesionModel::none, CohesionModel::sjkr, CohesionModel::sjkr2,
-                                    CohesionModel::easo, CohesionModel::sjkr_easo, CohesionModel::dmt,
-                                    CohesionModel::sjkr_dmt})
+      for (const CohesionModel c :
+           {CohesionModel::none, CohesionModel::sjkr, CohesionModel::sjkr2, CohesionModel::easo,
+            CohesionModel::sjkr_easo, CohesionModel::dmt, CohesionModel::sjkr_dmt})
         for (const RollingModel r : {RollingModel::none, RollingModel::cdt, RollingModel::epsd2}) {
           const ContactModelSpec spec{n, c, r};
           CAPTURE(describe(spec));
