@@ -277,7 +277,10 @@ RigSet sliding_layer_rig_set(const dem::rigs::SlidingLayerSetup& base,
   RigSet set;
   std::string loads;
   for (std::size_t k = 0; k < stresses.size(); ++k) {
-    setup(std::vector<double>(fields.size(), 0.0), 0, k).validate();
+    dem::rigs::SlidingLayerSetup loaded = base;
+    loaded.normal_stress = stresses[k];
+    loaded.slope = slopes[k];
+    loaded.validate();
     set.responses.push_back(sliding_layer_response(stresses[k]));
     loads += fmt::format(" {}@{}", stresses[k], slopes[k]);
   }

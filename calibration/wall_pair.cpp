@@ -18,10 +18,6 @@ namespace {
 constexpr double degree = std::numbers::pi / 180.0;
 } // namespace
 
-const char* name_of(WallRig rig) {
-  return rig == WallRig::sliding_layer ? "sliding_layer" : "wall_shear";
-}
-
 double in_flow_slope(const WallPairStage& stage, double sigma) {
   const double locus = std::tan(stage.lab.phi_w) + stage.lab.tau_wa / sigma;
   return std::min(std::atan(2.0 * locus), 75.0 * degree);

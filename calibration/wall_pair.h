@@ -33,9 +33,6 @@ struct WallLab {
 /// (§2c, the bed sliding over the liner at metres per second, as a chute's stream does).
 enum class WallRig { wall_shear, sliding_layer };
 
-/// "wall_shear" or "sliding_layer".
-const char* name_of(WallRig rig);
-
 struct WallPairStage {
   /// Species 0 the ore's DEM species, species 1 the liner's, at the values before calibration.
   dem::rigs::RigMaterials materials;
