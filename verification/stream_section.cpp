@@ -18,6 +18,10 @@ StreamSample measure_stream(const StreamStation& st, const dem::ParticleStore& p
   s.bin_momentum_x.assign(bins, 0.0);
   s.bin_momentum_y.assign(bins, 0.0);
   s.bin_flux.assign(bins, 0.0);
+  s.bin_s.assign(bins, 0.0);
+  s.bin_s2.assign(bins, 0.0);
+  s.bin_s_momentum_x.assign(bins, 0.0);
+  s.bin_s_momentum_y.assign(bins, 0.0);
   double z_lo = std::numeric_limits<double>::infinity(),
          z_hi = -std::numeric_limits<double>::infinity(), radius_sum = 0.0;
   for (std::size_t i = 0; i < p.n_local; ++i) {
@@ -48,10 +52,15 @@ StreamSample measure_stream(const StreamStation& st, const dem::ParticleStore& p
     const double v_along = vx * st.tx + vy * st.ty;
     if (!(v_along > 0.0) || dem::norm(v) < st.rest_speed)
       continue;
-    if (st.arriving_only &&
-        !(normal > 1.1 * R + st.clear_height && vx * st.nx() + vy * st.ny() < 0.0))
+    const double v_normal = vx * st.nx() + vy * st.ny();
+    if (st.arriving_only && !(normal > 2.0 * R + st.clear_height && v_normal < 0.0))
       continue;
     const double m = p.mass[i];
+    if (st.arriving_only) {
+      s.arrival_flux += m * -v_normal;
+      s.arrival_momentum_x += m * -v_normal * vx;
+      s.arrival_momentum_y += m * -v_normal * vy;
+    }
     ++s.count;
     s.mass += m;
     s.momentum_x += m * vx;
@@ -63,6 +72,10 @@ StreamSample measure_stream(const StreamStation& st, const dem::ParticleStore& p
     s.bin_momentum_x[k] += m * vx;
     s.bin_momentum_y[k] += m * vy;
     s.bin_flux[k] += m * v_along;
+    s.bin_s[k] += m * along;
+    s.bin_s2[k] += m * along * along;
+    s.bin_s_momentum_x[k] += m * along * vx;
+    s.bin_s_momentum_y[k] += m * along * vy;
     z_lo = std::min(z_lo, x.z);
     z_hi = std::max(z_hi, x.z);
     radius_sum += R;
@@ -80,25 +93,30 @@ std::optional<StreamAverage> average_stream(const StreamStation& st,
                                             double bulk_density, std::optional<double> width) {
   CHUTE_REQUIRE(bulk_density > 0.0, "a stream bulk density");
   StreamAverage a;
-  std::vector<double> mass, px, py, flux;
-  double w = 0.0, slab_mass = 0.0;
+  std::vector<double> mass, px, py, flux, ms, ms2, msx, msy;
+  double w = 0.0, slab_mass = 0.0, arrival = 0.0, arrival_x = 0.0, arrival_y = 0.0;
   for (const StreamSample& s : samples) {
     if (s.count == 0)
       continue;
     ++a.samples;
     w += s.width;
     slab_mass += s.mass;
-    if (mass.size() < s.bin_mass.size()) {
-      mass.resize(s.bin_mass.size(), 0.0);
-      px.resize(s.bin_mass.size(), 0.0);
-      py.resize(s.bin_mass.size(), 0.0);
-      flux.resize(s.bin_mass.size(), 0.0);
-    }
-    for (std::size_t k = 0; k < s.bin_mass.size(); ++k) {
+    arrival += s.arrival_flux;
+    arrival_x += s.arrival_momentum_x;
+    arrival_y += s.arrival_momentum_y;
+    const std::size_t bins = s.bin_mass.size();
+    for (auto* sum : {&mass, &px, &py, &flux, &ms, &ms2, &msx, &msy})
+      if (sum->size() < bins)
+        sum->resize(bins, 0.0);
+    for (std::size_t k = 0; k < bins; ++k) {
       mass[k] += s.bin_mass[k];
       px[k] += s.bin_momentum_x[k];
       py[k] += s.bin_momentum_y[k];
       flux[k] += s.bin_flux[k];
+      ms[k] += s.bin_s[k];
+      ms2[k] += s.bin_s2[k];
+      msx[k] += s.bin_s_momentum_x[k];
+      msy[k] += s.bin_s_momentum_y[k];
     }
   }
   if (a.samples == 0 || !(slab_mass > 0.0))
@@ -111,18 +129,38 @@ std::optional<StreamAverage> average_stream(const StreamStation& st,
     ++edge;
   if (st.arriving_only)
     edge = mass.size();
-  double m = 0.0, mx = 0.0, my = 0.0, f = 0.0;
+  double m = 0.0, mx = 0.0, my = 0.0, f = 0.0, m_s = 0.0, m_s2 = 0.0, m_sx = 0.0, m_sy = 0.0;
   for (std::size_t k = 0; k < edge; ++k) {
     m += mass[k];
     mx += px[k];
     my += py[k];
     f += flux[k];
+    m_s += ms[k];
+    m_s2 += ms2[k];
+    m_sx += msx[k];
+    m_sy += msy[k];
   }
   const auto n = static_cast<double>(a.samples);
   const double vx = mx / m, vy = my / m;
   a.speed = std::hypot(vx, vy);
   a.direction = std::atan2(-vy, vx);
   a.along = vx * st.tx + vy * st.ty;
+  // The end state: the slope of V against s from the layer's mass-weighted moments; a layer
+  // bunched at one s (no spread to fit on) keeps its mean.
+  const double s_mean = m_s / m, var_s = m_s2 / m - s_mean * s_mean;
+  double end_x = vx, end_y = vy;
+  if (var_s > 1e-6 * st.half_length * st.half_length) {
+    end_x += (m_sx / m - s_mean * vx) / var_s * (st.half_length - s_mean);
+    end_y += (m_sy / m - s_mean * vy) / var_s * (st.half_length - s_mean);
+  }
+  a.end_speed = std::hypot(end_x, end_y);
+  a.end_direction = std::atan2(-end_y, end_x);
+  if (arrival > 0.0) {
+    const double ax = arrival_x / arrival, ay = arrival_y / arrival;
+    a.arrival_speed = std::hypot(ax, ay);
+    a.arrival_direction = std::atan2(-ay, ax);
+    a.arrival_along = ax * st.tx + ay * st.ty;
+  }
   a.mass_flow = f / (2.0 * st.half_length) / static_cast<double>(samples.size());
   a.width = width ? *width : w / n;
   a.envelope = static_cast<double>(edge) * st.bin_width;

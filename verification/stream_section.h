@@ -32,13 +32,15 @@ struct StreamStation {
   /// surface reads the end's direction (docs/verification.md "Stream probes") [1/m].
   double curvature = 0.0;
   double curved_length = 0.0; ///< [m]
-  /// Only the stream as it lands: particles clear of the surface (their surface more than 0.1 R
-  /// from it, the probes' touch distance) and moving towards it, all of them averaged (no layer
-  /// edge: a falling sheet has no ore on top of it). For the receiving belt, where ore that has
+  /// Only the stream as it lands: particles clear of the surface by a radius of daylight (centre
+  /// more than 2 R above it: a coarse pack's top spheres stand up to a radius proud of its mean
+  /// depth, and ore turned by the pile it lands on sits within one) and moving towards it, all of
+  /// them averaged (no layer edge: a falling sheet has no ore on top of it) and weighted by their
+  /// flux towards the surface, m (-v . n): a slab's mass weighting would count each particle by
+  /// its time in the slab, favouring the slow fallers. For the receiving belt, where ore that has
   /// landed is soon dragged to the belt's speed, which says nothing of the stream's.
   bool arriving_only = false;
-  /// With arriving_only: also more than this above the surface, so that ore sinking into a
-  /// burden already on the belt (its top this high) is not read as arriving [m].
+  /// With arriving_only: also clear of a burden already on the belt, its top this high [m].
   double clear_height = 0.0;
   /// Normal (towards the stream) = the tangent turned +90 deg: (-ty, tx).
   double nx() const { return -ty; }
@@ -53,9 +55,14 @@ struct StreamSample {
   double momentum_y = 0.0; ///< sum m v_y [kg m/s]
   double mass_flow = 0.0;  ///< sum m (v . t) / (2 half_length) [kg/s]
   double width = 0.0;      ///< z extent of the particles (max z - min z + 2 R_mean) [m]
+  /// With arriving_only: sum m (-v . n) and sum m (-v . n) v_x, v_y [kg m/s, kg m^2/s^2].
+  double arrival_flux = 0.0, arrival_momentum_x = 0.0, arrival_momentum_y = 0.0;
   /// The depth profile: per bin k of centres with n in [k w_b, (k + 1) w_b) (n < 0 in bin 0),
   /// sum m, sum m v_x, sum m v_y and sum m (v . t).
   std::vector<double> bin_mass, bin_momentum_x, bin_momentum_y, bin_flux;
+  /// The same bins' moments in the position s along the slab (from its centre, in [-L, L]):
+  /// sum m s, sum m s^2, sum m s v_x, sum m s v_y, for the velocity at the slab's end.
+  std::vector<double> bin_s, bin_s2, bin_s_momentum_x, bin_s_momentum_y;
 };
 
 /// Sums the particles of `p` (owned ones, 0..n_local) that lie in the station's slab and move
@@ -68,8 +75,16 @@ struct StreamAverage {
   double speed = 0.0;      ///< |sum m v| / sum m over the layer of all samples [m/s]
   double direction = 0.0;  ///< atan2(-V_y, V_x): below horizontal [rad]
   double along = 0.0;      ///< V . t [m/s]
-  double mass_flow = 0.0;  ///< in the stream layer, mean over the samples (empty ones: 0) [kg/s]
-  double width = 0.0;      ///< mean over the samples with particles [m]
+  /// The layer's velocity at the slab's downstream end (s = +L): the mass-weighted least-squares
+  /// line V(s) = V_mean + b (s - s_mean), b = cov_m(s, V) / var_m(s), evaluated there. A stream
+  /// that speeds up or slows along the slab reads its state at the end (the spoon's lip), not
+  /// the slab's middle; a uniform one reads the same as the mean.
+  double end_speed = 0.0, end_direction = 0.0; ///< [m/s], [rad]
+  /// With arriving_only: sum m (-v . n) v / sum m (-v . n): the landing stream's velocity as
+  /// its flux carries it onto the surface.
+  double arrival_speed = 0.0, arrival_direction = 0.0, arrival_along = 0.0; ///< [m/s], [rad], [m/s]
+  double mass_flow = 0.0; ///< in the stream layer, mean over the samples (empty ones: 0) [kg/s]
+  double width = 0.0;     ///< mean over the samples with particles [m]
   /// The stream layer's edge: the first bin above the profile's peak holding less than half the
   /// peak's mass (of the window's summed profile) [m].
   double envelope = 0.0;

@@ -443,9 +443,10 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   lip.curvature = d.spoon.radius > 0.0 ? 1.0 / d.spoon.radius : 0.0;
   const double arc_turn = std::abs(d.spoon.psi_start - d.spoon.psi_end);
   lip.curved_length = d.spoon.radius * (arc_turn < 0.5 * pi ? std::sin(arc_turn) : 1.0);
-  // The landing footprint on the receiving belt: from a diameter before the lip to a diameter
-  // past where the design's stream lands on the burden's top h_rb (the lip's exit state falling
-  // the lip's height c above it): t = (sqrt(v_y^2 + 2 g c) - v_y) / g, x_land = x_lip + v_x t.
+  // The landing footprint on the receiving belt: from the lip (upstream of it the ore is still on
+  // the spoon) to a diameter past where the design's stream lands on the burden's top h_rb (the
+  // lip's exit state falling the lip's height c above it): t = (sqrt(v_y^2 + 2 g c) - v_y) / g,
+  // x_land = x_lip + v_x t.
   StreamStation& belt = s.belt_station;
   const double v_x = d.exit_speed * std::cos(d.exit_angle),
                v_y = d.exit_speed * std::sin(d.exit_angle);
@@ -453,8 +454,8 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   const double x_land =
       d.spoon.x_end + v_x * (std::sqrt(v_y * v_y + 2.0 * in.g * clearance) - v_y) / in.g;
   const double d_max = 2.0 * R_max;
-  belt.half_length = 0.5 * (x_land - d.spoon.x_end) + d_max;
-  belt.x = 0.5 * (d.spoon.x_end + x_land);
+  belt.half_length = 0.5 * (x_land + d_max - d.spoon.x_end);
+  belt.x = d.spoon.x_end + belt.half_length;
   belt.y = in.receiving.surface_y;
   belt.max_depth = std::max(0.5, d.spoon.y_end - in.receiving.surface_y + 0.2);
   belt.half_width = 0.5 * in.chute_width;
@@ -854,12 +855,15 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
     return lip ? std::optional<double>(f(*lip)) : std::nullopt;
   };
   add("exit speed at the spoon lip", "m/s", d.exit_speed,
-      lip_value([](const StreamAverage& a) { return a.speed; }),
-      "mass-weighted mean velocity of every moving particle in the stream layer of the slab across "
-      "the stream ending at the lip");
+      lip_value([](const StreamAverage& a) { return a.end_speed; }),
+      fmt::format("mass-weighted velocity of every moving particle in the stream layer of the slab "
+                  "across the stream ending at the lip, at the lip: a line fitted along the slab "
+                  "(the slab's mean {:.3g} m/s)",
+                  lip ? lip->speed : 0.0));
   add("exit direction below horizontal", "deg", d.exit_angle * deg,
-      lip_value([&](const StreamAverage& a) { return a.direction * deg; }),
-      "direction of that mean velocity");
+      lip_value([&](const StreamAverage& a) { return a.end_direction * deg; }),
+      fmt::format("direction of that velocity at the lip (the slab's mean {:.3g} deg)",
+                  lip ? lip->direction * deg : 0.0));
   add("stream thickness at the spoon lip (from the flux)", "mm", 1e3 * d.exit_thickness,
       lip_value([](const StreamAverage& a) { return 1e3 * a.flux_thickness; }),
       s.slice_width ? "mass flux / (design stream density x mean speed x slice width)"
@@ -871,9 +875,10 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
       lip_value([&](const StreamAverage& a) { return scale * a.mass_flow; }),
       "sum m (v . t) / slab length over the stream layer at the lip" + per_slice);
   add("speed along the receiving belt at landing", "m/s", d.exit_speed_along_belt,
-      belt ? std::optional<double>(belt->along) : std::nullopt,
-      "mass-weighted mean v_x of the particles falling onto the belt (clear of it, moving down) "
-      "from a diameter before the lip to a diameter past the design's landing point");
+      belt && belt->arrival_speed > 0.0 ? std::optional<double>(belt->arrival_along) : std::nullopt,
+      "v_x of the ore falling onto the belt, weighted by its downward flux m (-v_y), from the lip "
+      "to a diameter past the design's landing point, of the particles a radius clear of the "
+      "design's burden top and moving down");
   add("build-up height on the spoon", "mm",
       d.spoon_build_up ? std::optional<double>(1e3 * d.spoon_build_up->H_b) : std::nullopt,
       1e3 * (spoon_deposit.empty() ? 0.0

@@ -171,6 +171,11 @@ TEST_CASE("stream section: on a curved spoon the slab reads the lip's direction 
   REQUIRE(in_frame);
   CHECK(in_frame->direction == doctest::Approx(beta).epsilon(1e-9));
   CHECK(in_frame->speed == doctest::Approx(V).epsilon(1e-9));
+  // In the arc's frame the stream is uniform, so its end state is the lip's too; on the plain
+  // tangent the fit follows the turning stream towards the lip's end.
+  CHECK(in_frame->end_direction == doctest::Approx(beta).epsilon(1e-9));
+  CHECK(in_frame->end_speed == doctest::Approx(V).epsilon(1e-9));
+  CHECK(plain_mean->end_direction < plain_mean->direction - 0.5 * L / R_2);
   CHECK(in_frame->mass_flow == doctest::Approx(n * m * V / (2.0 * L)).epsilon(1e-9));
   CHECK(framed.bin_mass[0] == doctest::Approx(n * m).epsilon(1e-12));
   // A surface curved over only the last 0.04 m: particles further up are turned by 0.04 / R_2.
@@ -217,11 +222,78 @@ TEST_CASE("stream section: on the receiving belt only the ore landing is the str
   const verification::StreamSample all = verification::measure_stream(st, p);
   CHECK(all.count == 130);
   CHECK(all.mass_flow == doctest::Approx(m * (500.0 + 90.0 + 48.0) / 1.3).epsilon(1e-12));
-  // On a burden 0.1 m deep the falling ore counts only clear of its top: centres at 0.05 +
-  // 0.002 i m above the belt, more than 1.1 R + 0.1 = 0.111 m for i >= 31, so 69 of the 100.
+  // On a burden 0.101 m deep the falling ore counts only a radius clear of its top: centres at
+  // 0.05 + 0.002 i m above the belt, more than 2 R + 0.101 = 0.121 m for i >= 36, so 64 of 100.
   st.arriving_only = true;
-  st.clear_height = 0.1;
+  st.clear_height = 0.101;
   const verification::StreamSample above = verification::measure_stream(st, p);
-  CHECK(above.count == 69);
-  CHECK(above.momentum_x == doctest::Approx(69 * m * 5.0).epsilon(1e-12));
+  CHECK(above.count == 64);
+  CHECK(above.momentum_x == doctest::Approx(64 * m * 5.0).epsilon(1e-12));
+  CHECK(above.arrival_flux == doctest::Approx(64 * m * 4.0).epsilon(1e-12));
+}
+
+TEST_CASE("stream section: the landing speed is weighted by the flux onto the belt") {
+  // Two sheets land in the same footprint: 50 particles at (5, -4) m/s and 50 at (3, -1) m/s.
+  // In a slab the slow fallers stay 4 times longer, so a snapshot holds them in equal numbers
+  // while the belt receives 4 of the fast ones for each slow one: the landing v_x is
+  // (50 x 4 x 5 + 50 x 1 x 3) / (50 x 4 + 50 x 1) = 4.6 m/s, not the snapshot's mean 4.0 m/s.
+  const double R = 0.01, m = 1e-3;
+  verification::StreamStation st;
+  st.x = 3.0;
+  st.y = -5.0;
+  st.half_length = 0.65;
+  st.max_depth = 0.5;
+  st.half_width = 0.5;
+  st.bin_width = 2.0 * R;
+  st.arriving_only = true;
+  dem::ParticleStore p;
+  dem::ParticleId id = 0;
+  for (int i = 0; i < 50; ++i) {
+    p.add_local(id++, 0, R, m, {2.5 + 0.02 * i, -4.8, 0.0}, {5.0, -4.0, 0.0});
+    p.add_local(id++, 0, R, m, {2.5 + 0.02 * i, -4.7, 0.0}, {3.0, -1.0, 0.0});
+  }
+  const auto a = verification::average_stream(st, {verification::measure_stream(st, p)}, 2000.0);
+  REQUIRE(a);
+  CHECK(a->along == doctest::Approx(4.0).epsilon(1e-12));
+  CHECK(a->arrival_along == doctest::Approx(4.6).epsilon(1e-12));
+  CHECK(a->arrival_speed == doctest::Approx(std::hypot(4.6, 3.4)).epsilon(1e-12));
+  CHECK(a->arrival_direction == doctest::Approx(std::atan2(3.4, 4.6)).epsilon(1e-12));
+}
+
+TEST_CASE("stream section: a stream slowing along the slab reads its state at the slab's end") {
+  // Particles on a lattice along a flat slab 2 L = 0.2 m long, 3 layers deep, moving at
+  // 30 deg below horizontal with speed V(s) = 5 - 2 s (s from the slab's centre, metres): the
+  // slab's mean is V(0) = 5 m/s (the lattice is symmetric in s), the end s = L reads
+  // 5 - 2 x 0.1 = 4.8 m/s exactly (the fitted line is the profile), in the same direction.
+  const double R = 0.01, a = 2.0 * R, m = 1e-3, beta = 30.0 * pi / 180.0;
+  verification::StreamStation st;
+  st.x = 1.0;
+  st.y = 2.0;
+  st.tx = std::cos(beta);
+  st.ty = -std::sin(beta);
+  st.half_length = 0.1;
+  st.max_depth = 0.3;
+  st.half_width = 0.5;
+  st.bin_width = a;
+  dem::ParticleStore p;
+  dem::ParticleId id = 0;
+  for (int i = 0; i < 10; ++i)
+    for (int layer = 0; layer < 3; ++layer) {
+      const double s = -st.half_length + a * (i + 0.5), n = R + a * layer, V = 5.0 - 2.0 * s;
+      p.add_local(id++, 0, R, m,
+                  {st.x + s * st.tx + n * st.nx(), st.y + s * st.ty + n * st.ny(), 0.0},
+                  {V * st.tx, V * st.ty, 0.0});
+    }
+  const auto avg = verification::average_stream(st, {verification::measure_stream(st, p)}, 2000.0);
+  REQUIRE(avg);
+  CHECK(avg->speed == doctest::Approx(5.0).epsilon(1e-12));
+  CHECK(avg->end_speed == doctest::Approx(4.8).epsilon(1e-12));
+  CHECK(avg->end_direction == doctest::Approx(beta).epsilon(1e-12));
+  // A uniform stream reads its speed at the end too.
+  for (std::size_t k = 0; k < p.n_local; ++k)
+    p.velocity[k] = {5.0 * st.tx, 5.0 * st.ty, 0.0};
+  const auto uniform =
+      verification::average_stream(st, {verification::measure_stream(st, p)}, 2000.0);
+  REQUIRE(uniform);
+  CHECK(uniform->end_speed == doctest::Approx(5.0).epsilon(1e-12));
 }
