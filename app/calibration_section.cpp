@@ -228,7 +228,7 @@ CalibrationDrawDown draw_down(const YamlNode& node, const std::string& species) 
 
 CalibrationSection read_calibration_section(const YamlNode& node, const std::string& only_ore) {
   node.allow_only({"ore", "species", "moisture_content", "particle_diameter", "coarse_graining",
-                   "normal_stresses", "wall_rig", "design", "confirmations", "refinements",
+                   "normal_stresses", "wall_rig", "wall_replicates", "design", "confirmations", "refinements",
                    "threads", "tolerances", "bulk", "draw_down", "pairs", "output"});
   CalibrationSection s;
   if (const auto o = node.optional("ore"))
@@ -266,6 +266,9 @@ CalibrationSection read_calibration_section(const YamlNode& node, const std::str
     s.wall_rig = w->choice({"wall_shear", "sliding_layer"}) == "sliding_layer"
                      ? calibration::WallRig::sliding_layer
                      : calibration::WallRig::wall_shear;
+  s.wall_replicates = s.wall_rig == calibration::WallRig::sliding_layer ? 2 : 1;
+  if (const auto r = node.optional("wall_replicates"))
+    s.wall_replicates = whole_number(*r, 1, 10);
   if (const auto r = node.optional("coarse_graining"))
     s.rule = dem::parse_coarse_grain_rule(r->choice({"cohesive_stress", "bond_number"}), r->path());
   if (const auto des = node.optional("design")) {

@@ -76,6 +76,9 @@ struct CalibrationSection {
   double slip_angle_tolerance = 0.0174533; ///< [rad]
   std::vector<double> normal_stresses = {1000.0, 4000.0};           ///< of the wall pairs' rig [Pa]
   calibration::WallRig wall_rig = calibration::WallRig::wall_shear; ///< the wall pairs' rig
+  /// Packings per design point of the wall pairs' rig (`wall_replicates`, 1 to 10); default 1
+  /// in the wall shear test (it scatters little), 2 in the sliding layer.
+  std::size_t wall_replicates = 1;
   double retained_mass_tolerance = 0.3;                             ///< relative [-]
   std::optional<CalibrationBulk> bulk;          ///< runs first: the pairs use its values
   std::optional<CalibrationDrawDown> draw_down; ///< after the bulk, before the pairs

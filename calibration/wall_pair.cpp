@@ -97,7 +97,8 @@ WallPairCalibration wall_pair_calibration(const WallPairStage& stage, const std:
       plan.targets.push_back(std::move(t));
   }
   plan.design = stage.design;
-  plan.confirmations = stage.confirmations;
+  plan.design_replicates = stage.replicates;
+  plan.confirmations = std::max(stage.confirmations, stage.replicates);
   plan.threads = stage.threads;
   plan.cache_file = stage.cache_file;
   built.rigs = combined_rig_set(sets);

@@ -54,7 +54,11 @@ struct WallPairStage {
   double flow_layer_length = 40.0;
   double retained_mass_tolerance = 0.3; ///< relative, on each residual-mass target [-]
   DesignPlan design;
-  std::size_t confirmations = 1;
+  /// Packings per design point (1 to 10): each enters the response surfaces as a repeated point,
+  /// so the fit averages them and the report gives their scatter. The sliding layer's reading at
+  /// 1 kPa scatters by 4-9 deg between packings (docs/calibration.md §2c).
+  std::size_t replicates = 1;
+  std::size_t confirmations = 1; ///< runs at the solution (at least `replicates`)
   /// Designs in narrowed boxes after the first while a target is missed (0 to 3): each a quarter
   /// of the previous width per side around the previous solution, inside the first box.
   std::size_t refinements = 1;

@@ -424,8 +424,10 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     stage.normal_stresses = cal.normal_stresses;
     stage.rig = cal.wall_rig;
     stage.retained_mass_tolerance = cal.retained_mass_tolerance;
-    // One packing per point: the wall shear test scatters a hundredth of the coupon's (§7).
-    stage_run_options(stage, cal, 1, options.output_dir,
+    // The wall shear test scatters a hundredth of the coupon's, the sliding layer at 1 kPa by
+    // degrees (§2c, §7): calibration.wall_replicates packings per point.
+    stage.replicates = cal.wall_replicates;
+    stage_run_options(stage, cal, stage.replicates, options.output_dir,
                       fmt::format("calibration_runs_{}.csv", pair.liner));
     try {
       calibration::check_wall_pair(stage, pair.key);
@@ -503,7 +505,8 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
   std::vector<CalibratedPair> results;
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const calibration::WallPairStage& stage = stages[i];
-    Progress progress(fmt::format("{} on {}", cal.species, stage.lab.liner), stage_runs(stage, 1));
+    Progress progress(fmt::format("{} on {}", cal.species, stage.lab.liner),
+                      stage_runs(stage, stage.replicates));
     CalibratedPair done{
         stage.lab.liner,
         calibration::calibrate_wall_pair(stage, cal.pairs[i].key, [&progress] { progress.step(); }),

@@ -260,7 +260,17 @@ TEST_CASE("lab targets: a Coulomb wall calibrated in flow recovers mu_pw = tan p
   stage.parameters = {{"friction (ceramic)", "dem.interactions[LCID,ceramic].friction", 0.1, 0.6}};
   stage.design.levels = 3;
   stage.refinements = 0;
+  // Two packings per point (calibration.wall_replicates, the sliding layer's default): each
+  // point's two readings enter the fit, and their scatter is reported.
+  stage.replicates = 2;
   const WallPairOutcome out = calibrate_wall_pair(stage, "calibration.pairs[0]");
+  CHECK(out.result.experiments.size() == 2 * 3);
+  CHECK(out.result.confirmations.size() == 2);
+  REQUIRE(out.result.replicate_scatter.size() == 2);
+  MESSAGE("packing scatter " << out.result.replicate_scatter[0] << ", "
+                             << out.result.replicate_scatter[1] << " deg");
+  CHECK(out.result.replicate_scatter[0] > 0.0);
+  CHECK(out.result.replicate_scatter[0] < 2.0);
   REQUIRE(out.loads.size() == 2);
   CHECK(out.loads[0].response == "sliding_layer.secant_angle[1kPa]");
   CHECK(out.loads[1].response == "sliding_layer.secant_angle[4kPa]");
