@@ -209,6 +209,55 @@ std::vector<WallFlowPoint> wall_pair_in_flow(const WallPairStage& stage,
   return out;
 }
 
+std::vector<WallShearCheck> wall_pair_in_shear_test(const WallPairStage& stage,
+                                                    const dem::Interaction& calibrated,
+                                                    const std::filesystem::path& cache_file) {
+  dem::rigs::WallShearSetup rig = stage_wall_shear(stage);
+  rig.materials.particle_wall = calibrated;
+  std::string identity = fmt::format(
+      "# chute wall pair in the shear test v1: R {} n {} frame {} speed {} settle {} transient {} "
+      "measure {} dt {} seed {}; {}; stresses",
+      rig.particle_radius, rig.particle_count, rig.frame_half_length, rig.shear_speed,
+      rig.settle_time, rig.transient_time, rig.measure_time, rig.rayleigh_fraction, rig.seed,
+      describe(rig.materials));
+  for (const double sigma : rig.normal_stresses)
+    identity += fmt::format(" {}", sigma);
+  identity += "\n";
+  const auto locus = [&](double sigma) {
+    return wall_locus_slip_angle(stage.lab.phi_w, stage.lab.tau_wa, sigma);
+  };
+  if (!cache_file.empty()) {
+    std::ifstream in(cache_file, std::ios::binary);
+    std::string header, line;
+    std::vector<WallShearCheck> cached;
+    if (in && std::getline(in, header) && header + "\n" == identity)
+      while (std::getline(in, line)) {
+        WallShearCheck c;
+        char comma = 0;
+        std::istringstream row(line);
+        if (!(row >> c.normal_stress >> comma >> c.dem_angle))
+          break;
+        c.locus_angle = locus(c.normal_stress);
+        cached.push_back(c);
+      }
+    if (cached.size() == rig.normal_stresses.size())
+      return cached;
+  }
+  const dem::rigs::WallShearResult r = dem::rigs::run_wall_shear(rig);
+  std::vector<WallShearCheck> out;
+  for (const dem::rigs::WallShearPoint& p : r.points)
+    out.push_back({p.target_stress, p.secant_angle, locus(p.target_stress)});
+  if (!cache_file.empty()) {
+    std::ofstream file(cache_file, std::ios::binary | std::ios::trunc);
+    file << identity;
+    for (const WallShearCheck& c : out)
+      file << fmt::format("{},{}\n", c.normal_stress, c.dem_angle);
+    if (!file)
+      throw Error("calibration: cannot write " + cache_file.string());
+  }
+  return out;
+}
+
 void check_wall_pair(const WallPairStage& stage, const std::string& key) {
   const WallPairCalibration built = wall_pair_calibration(stage, key);
   check_plan(built.plan, built.rigs);

@@ -138,6 +138,21 @@ std::vector<WallFlowPoint> wall_pair_in_flow(const WallPairStage& stage,
                                              const std::function<void()>& after_run = {},
                                              const std::filesystem::path& cache_file = {});
 
+/// The calibrated pair in the slow wall shear test (§2a) at one of the stage's normal stresses:
+/// after a calibration in flow, the laboratory's own procedure at the calibrated values.
+struct WallShearCheck {
+  double normal_stress = 0.0; ///< σ_w [Pa]
+  double dem_angle = 0.0;     ///< the rig's secant angle atan(τ_w / σ_w) [rad]
+  double locus_angle = 0.0;   ///< the wall yield locus's, atan(tan φ_w + τ_wa / σ_w) [rad]
+};
+
+/// The stage's wall shear test (stage_wall_shear) with `calibrated` as the particle-wall
+/// interaction, one run through all the stage's stresses. With a `cache_file` as
+/// wall_pair_in_flow.
+std::vector<WallShearCheck> wall_pair_in_shear_test(const WallPairStage& stage,
+                                                    const dem::Interaction& calibrated,
+                                                    const std::filesystem::path& cache_file = {});
+
 /// Everything calibrate_wall_pair checks before its first rig run, without running one (the
 /// stage, the matched rigs, the plan, the rigs' checks over the box): a caller with several
 /// stages checks them all before the first runs.

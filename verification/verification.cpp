@@ -40,6 +40,10 @@ std::size_t part_index(const geometry::MeshAssembly& a, const std::string& name)
   throw InternalError("verify: the chute mesh has no part '" + name + "'");
 }
 
+// The lip slab's length, in particle diameters, from which its end is read by a fitted line
+// (docs/verification.md "Stream probes"): at 4 the fit has four particle places along it.
+constexpr double min_lip_fit_diameters = 4.0;
+
 /// Mass-weighted mean diameter of the size classes [m].
 double mean_diameter(const std::vector<dem::SizeClass>& sizes) {
   double mass = 0.0, weighted = 0.0;
@@ -854,16 +858,27 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
   const auto lip_value = [&](auto f) {
     return lip ? std::optional<double>(f(*lip)) : std::nullopt;
   };
+  // The line along the slab needs particles at several places along it: read the lip's end
+  // from it when the slab is at least min_lip_fit_diameters long, else the slab's mean.
+  const bool lip_fit = s.mean_diameter > 0.0 &&
+                       2.0 * s.lip_station.half_length >= min_lip_fit_diameters * s.mean_diameter;
+  const std::string lip_read =
+      lip_fit
+          ? "at the lip: a line fitted along the slab"
+          : fmt::format("the slab's mean (it is {:.1f} diameters long; the line fitted to the "
+                        "lip's end needs {:g})",
+                        2.0 * s.lip_station.half_length / s.mean_diameter, min_lip_fit_diameters);
   add("exit speed at the spoon lip", "m/s", d.exit_speed,
-      lip_value([](const StreamAverage& a) { return a.end_speed; }),
+      lip_value([&](const StreamAverage& a) { return lip_fit ? a.end_speed : a.speed; }),
       fmt::format("mass-weighted velocity of every moving particle in the stream layer of the slab "
-                  "across the stream ending at the lip, at the lip: a line fitted along the slab "
-                  "(the slab's mean {:.3g} m/s)",
-                  lip ? lip->speed : 0.0));
+                  "across the stream ending at the lip, {} (slab mean {:.3g} m/s, at its end "
+                  "{:.3g} m/s)",
+                  lip_read, lip ? lip->speed : 0.0, lip ? lip->end_speed : 0.0));
   add("exit direction below horizontal", "deg", d.exit_angle * deg,
-      lip_value([&](const StreamAverage& a) { return a.end_direction * deg; }),
-      fmt::format("direction of that velocity at the lip (the slab's mean {:.3g} deg)",
-                  lip ? lip->direction * deg : 0.0));
+      lip_value(
+          [&](const StreamAverage& a) { return (lip_fit ? a.end_direction : a.direction) * deg; }),
+      fmt::format("direction of that velocity (slab mean {:.3g} deg, at its end {:.3g} deg)",
+                  lip ? lip->direction * deg : 0.0, lip ? lip->end_direction * deg : 0.0));
   add("stream thickness at the spoon lip (from the flux)", "mm", 1e3 * d.exit_thickness,
       lip_value([](const StreamAverage& a) { return 1e3 * a.flux_thickness; }),
       s.slice_width ? "mass flux / (design stream density x mean speed x slice width)"

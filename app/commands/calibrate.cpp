@@ -511,16 +511,27 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
         stage.lab.liner,
         calibration::calibrate_wall_pair(stage, cal.pairs[i].key, [&progress] { progress.step(); }),
         stage,
+        {},
         {}};
-    // The calibrated pair in flow (docs/calibration.md §2c): the wall shear test is a slow one.
-    Progress in_flow(fmt::format("{} on {} (in flow)", cal.species, stage.lab.liner),
-                     stage.normal_stresses.size());
-    done.in_flow = calibration::wall_pair_in_flow(
-        stage, done.outcome.calibrated, [&in_flow] { in_flow.step(); },
-        options.output_dir.empty()
-            ? std::filesystem::path()
-            : std::filesystem::path(options.output_dir) /
-                  fmt::format("calibration_runs_{}_in_flow.csv", stage.lab.liner));
+    // The calibrated pair in the other rig (docs/calibration.md §2c): a pair met in the slow
+    // wall shear test is run in flow, one met in flow in the laboratory's slow test.
+    const auto cache = [&](const char* suffix) {
+      return options.output_dir.empty()
+                 ? std::filesystem::path()
+                 : std::filesystem::path(options.output_dir) /
+                       fmt::format("calibration_runs_{}_{}.csv", stage.lab.liner, suffix);
+    };
+    if (stage.rig == calibration::WallRig::sliding_layer) {
+      Progress slow(fmt::format("{} on {} (wall shear test)", cal.species, stage.lab.liner), 1);
+      done.in_shear_test =
+          calibration::wall_pair_in_shear_test(stage, done.outcome.calibrated, cache("shear_test"));
+      slow.step();
+    } else {
+      Progress in_flow(fmt::format("{} on {} (in flow)", cal.species, stage.lab.liner),
+                       stage.normal_stresses.size());
+      done.in_flow = calibration::wall_pair_in_flow(
+          stage, done.outcome.calibrated, [&in_flow] { in_flow.step(); }, cache("in_flow"));
+    }
     const std::size_t wall = species_index(*c.dem, stage.lab.liner, true, cal.pairs[i].key);
     calibrated.properties.interaction(particle, wall) = done.outcome.calibrated;
     calibrated.properties.interaction(wall, particle) = done.outcome.calibrated;

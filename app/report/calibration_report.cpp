@@ -212,6 +212,24 @@ Table in_flow_table(const std::vector<CalibratedPair>& pairs) {
   return t;
 }
 
+/// The pairs calibrated in flow, in the laboratory's slow wall shear test (docs/calibration.md
+/// §2a) against the locus.
+Table in_shear_test_table(const std::vector<CalibratedPair>& pairs) {
+  Table t("wall_pairs_in_shear_test",
+          "The pairs calibrated in flow, in the slow wall shear test: its secant angle against the "
+          "wall yield locus's at the same stress",
+          {columns::text("liner", "liner"),
+           Column("normal_stress", "sigma_w", Dimension::stress, "kPa", Provenance::measured),
+           columns::angle("dem_angle", "DEM secant angle"),
+           columns::angle("locus_angle", "locus secant angle"),
+           columns::angle("difference", "DEM - locus")});
+  for (const CalibratedPair& p : pairs)
+    for (const calibration::WallShearCheck& c : p.in_shear_test)
+      t.add_row(
+          {p.liner, c.normal_stress, c.dem_angle, c.locus_angle, c.dem_angle - c.locus_angle});
+  return t;
+}
+
 Table shear_cell_table(const CalibratedBulk& b) {
   Table t("shear_cell", "Shear cell and the Jenike level its targets come from",
           {Column("pre_shear_stress", "sigma_P", Dimension::stress, "kPa", Provenance::measured),
@@ -491,7 +509,20 @@ Report calibration_report(const std::optional<CalibratedBulk>& bulk,
   if (!pairs.empty()) {
     rep.tables.push_back(rigs_table(pairs));
     rep.tables.push_back(in_flow_table(pairs));
+    rep.tables.push_back(in_shear_test_table(pairs));
   }
+  for (const CalibratedPair& p : pairs)
+    for (const calibration::WallShearCheck& c : p.in_shear_test)
+      if (std::abs(c.dem_angle - c.locus_angle) > p.stage.slip_angle_tolerance)
+        rep.warnings.push_back(fmt::format(
+            "{} on {} calibrated in flow reads {:.1f} deg in the slow wall shear test at {:g} kPa "
+            "against the locus's {:.1f} deg ({:+.1f} deg): the two rigs read the pair differently "
+            "(docs/calibration.md §2a, §2c); the verification uses the pair in flow",
+            p.stage.materials.particle.name.empty() ? std::string("the ore")
+                                                    : p.stage.materials.particle.name,
+            p.liner, c.dem_angle * 180.0 / std::numbers::pi, c.normal_stress / 1e3,
+            c.locus_angle * 180.0 / std::numbers::pi,
+            (c.dem_angle - c.locus_angle) * 180.0 / std::numbers::pi));
   for (const CalibratedPair& p : pairs)
     for (const calibration::WallFlowPoint& f : p.in_flow)
       if (std::abs(f.dem_ratio / f.locus_ratio - 1.0) > calibration::wall_flow_band)

@@ -23,6 +23,8 @@ struct CalibratedPair {
   calibration::WallPairStage stage;
   /// The calibrated pair in the sliding layer at the stage's normal stresses (§2c).
   std::vector<calibration::WallFlowPoint> in_flow;
+  /// Calibrated in flow: the pair in the slow wall shear test at the same stresses (§2a).
+  std::vector<calibration::WallShearCheck> in_shear_test;
 };
 
 /// The ore's particle-particle stage (the shear cell against a Jenike level).

@@ -16,6 +16,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 using namespace chute::calibration;
@@ -238,6 +239,43 @@ TEST_CASE("lab targets: the calibrated pair in flow, a Coulomb wall read at its 
   }
   CHECK(flow[0].normal_stress == 1000.0);
   CHECK(flow[1].normal_stress == 4000.0);
+}
+
+TEST_CASE("lab targets: a pair calibrated in flow, read in the slow wall shear test and cached" *
+          chute::testing::release_only()) {
+  // The cohesionless ore on a Coulomb wall (μ_pw 0.3, no adhesion) against the locus φ_w =
+  // atan 0.3, τ_wa = 0 (16.70 deg at every stress): the wall shear test slides at tan θ = μ_pw
+  // (docs/calibration.md §2a), so the check reads 16.7 deg at 1 and 4 kPa; run again on its cache
+  // file it answers the same without a run, and another pair is run afresh.
+  WallPairStage stage;
+  stage.materials = lcid_on_ceramic();
+  stage.materials.particle_particle = {0.3, 0.8, 0.6, 0.0};
+  stage.particle_radius = 0.005;
+  stage.lab.liner = "ceramic";
+  stage.lab.phi_w = std::atan(0.3);
+  stage.lab.tau_wa = 0.0;
+  const Interaction wall{0.3, 0.3, 0.6, 0.0};
+  const std::filesystem::path cache =
+      std::filesystem::temp_directory_path() / "chute_test_wall_pair_shear_test.csv";
+  std::filesystem::remove(cache);
+  const std::vector<WallShearCheck> slow = wall_pair_in_shear_test(stage, wall, cache);
+  REQUIRE(slow.size() == 2);
+  CHECK(slow[0].normal_stress == 1000.0);
+  CHECK(slow[1].normal_stress == 4000.0);
+  for (const WallShearCheck& c : slow) {
+    CAPTURE(c.normal_stress);
+    CHECK(c.locus_angle == doctest::Approx(std::atan(0.3)));
+    CHECK(c.dem_angle == doctest::Approx(std::atan(0.3)).epsilon(0.03));
+  }
+  const std::vector<WallShearCheck> again = wall_pair_in_shear_test(stage, wall, cache);
+  REQUIRE(again.size() == 2);
+  CHECK(again[0].dem_angle == doctest::Approx(slow[0].dem_angle).epsilon(1e-12));
+  CHECK(again[1].dem_angle == doctest::Approx(slow[1].dem_angle).epsilon(1e-12));
+  const std::vector<WallShearCheck> other =
+      wall_pair_in_shear_test(stage, Interaction{0.3, 0.45, 0.6, 0.0}, cache);
+  REQUIRE(other.size() == 2);
+  CHECK(other[0].dem_angle == doctest::Approx(std::atan(0.45)).epsilon(0.03));
+  std::filesystem::remove(cache);
 }
 
 TEST_CASE("lab targets: a Coulomb wall calibrated in flow recovers mu_pw = tan phi_w" *

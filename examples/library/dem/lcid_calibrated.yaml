@@ -17,12 +17,12 @@ calibration:
   - {name: 'LCID 12 % bulk density', measured: 2190 kg/m^3, achieved: 2190.08 kg/m^3, tolerance: 109.5 kg/m^3, status: met}
   - {name: 'LCID 12 %: draw-down flow coefficient C (B = 200 mm)', measured: 0.703102 -, achieved: 0 -, tolerance: 0.0703102 -, status: out of reach}
   - {name: 'LCID 12 %: drained angle (B = 200 mm)', measured: 65 deg, achieved: 90 deg, tolerance: 3 deg, status: out of reach}
-  - {name: 'wall friction on ceramic at 1 kPa in flow', measured: 38.9388 deg, achieved: 42.9893 deg, tolerance: 1 deg, status: not met}
-  - {name: 'wall friction on ceramic at 4 kPa in flow', measured: 28.9653 deg, achieved: 32.294 deg, tolerance: 1 deg, status: not met}
-  - {name: 'wall friction on ceramic at 12 kPa in flow', measured: 26.4256 deg, achieved: 24.9717 deg, tolerance: 1 deg, status: not met}
-  - {name: 'wall friction on belt_rubber at 1 kPa in flow', measured: 50.6747 deg, achieved: 51.3694 deg, tolerance: 1 deg, status: met}
-  - {name: 'wall friction on belt_rubber at 4 kPa in flow', measured: 39.9685 deg, achieved: 44.7127 deg, tolerance: 1 deg, status: not met}
-  - {name: 'wall friction on belt_rubber at 12 kPa in flow', measured: 36.9857 deg, achieved: 37.9128 deg, tolerance: 1 deg, status: met}
+  - {name: 'wall friction on ceramic at 1 kPa in flow', measured: 38.9388 deg, achieved: 40.9344 deg, tolerance: 1 deg, status: not met}
+  - {name: 'wall friction on ceramic at 4 kPa in flow', measured: 28.9653 deg, achieved: 30.0592 deg, tolerance: 1 deg, status: not met}
+  - {name: 'wall friction on ceramic at 12 kPa in flow', measured: 26.4256 deg, achieved: 25.0487 deg, tolerance: 1 deg, status: not met}
+  - {name: 'wall friction on belt_rubber at 1 kPa in flow', measured: 50.6747 deg, achieved: 45.4541 deg, tolerance: 1 deg, status: not met}
+  - {name: 'wall friction on belt_rubber at 4 kPa in flow', measured: 39.9685 deg, achieved: 39.6397 deg, tolerance: 1 deg, status: met}
+  - {name: 'wall friction on belt_rubber at 12 kPa in flow', measured: 36.9857 deg, achieved: 35.9821 deg, tolerance: 1 deg, status: not met}
 contact: {normal: hertz, cohesion: sjkr+dmt, rolling: epsd2, limit_force: false, tangential_damping: true, tangential_reduce: false}
 species:
 # LCID's density is bulk-calibrated against the sample's bulk density, not its solid density
@@ -32,5 +32,5 @@ species:
 - {name: belt_rubber, wall: true, youngs_modulus: 100 MPa, poisson_ratio: 0.45 -}
 interactions:
 - {between: [LCID, LCID], restitution: 0.3 -, friction: 0.6 -, rolling_friction: 0.1 -, cohesion_energy_density: 3768.01 kJ/m^3}
-- {between: [LCID, ceramic], restitution: 0.3 -, friction: 0.341883 -, rolling_friction: 0.3 -, surface_energy: 38.0837 J/m^2}
-- {between: [LCID, belt_rubber], restitution: 0.3 -, friction: 0.583505 -, rolling_friction: 0.3 -, surface_energy: 50.1 J/m^2}
+- {between: [LCID, ceramic], restitution: 0.3 -, friction: 0.364367 -, rolling_friction: 0.3 -, surface_energy: 31.459 J/m^2}
+- {between: [LCID, belt_rubber], restitution: 0.3 -, friction: 0.541699 -, rolling_friction: 0.3 -, surface_energy: 47.1577 J/m^2}
