@@ -657,19 +657,23 @@ struct CriticalAngleByDem {
   nlohmann::json json;
 };
 
+/// The DEM bracket in words: "between A and B deg" or why there is none.
+std::string dem_bracket(const verification::DemCriticalAngle& ca) {
+  const double deg = 180.0 / std::numbers::pi;
+  return ca.first_clean && ca.last_retaining
+             ? fmt::format("between {:.1f} and {:.1f} deg", *ca.last_retaining * deg,
+                           *ca.first_clean * deg)
+             : std::string("no bracket in the range tested");
+}
+
+/// A wall restitution for the plate rig's sensitivity run: wet ore barely rebounds, and the rig
+/// accepts e > 0.05.
+constexpr double low_wall_restitution = 0.1;
+
 std::optional<CriticalAngleByDem> critical_angle_by_dem(const CaseFile& c, const DesignContext& ctx,
                                                         const std::string& species) {
   if (!(c.dem_calibration && c.liner_angle && ctx.input.liner.critical_angle > 0.0))
     return std::nullopt;
-  CriticalAngleByDem out{Table("dem_critical_angle",
-                               "The critical liner angle by DEM: the plate rig around the "
-                               "design's angle",
-                               {columns::angle("plate_angle", "beta", Provenance::derived),
-                                Column("retained", "m_1/A_ws", units::Dimension::areal_density,
-                                       "kg/m^2", Provenance::derived),
-                                columns::text("state", "plate")}),
-                         {},
-                         {}};
   verification::DemCriticalAngleInput ci;
   const dem::ContactProperties& props = c.dem->properties;
   std::size_t ore_species = 0, liner_species = 0;
@@ -687,20 +691,66 @@ std::optional<CriticalAngleByDem> critical_angle_by_dem(const CaseFile& c, const
   ci.particle_radius = 0.5 * c.dem_calibration->particle_diameter;
   ci.impact_velocity = c.liner_angle->impact_velocity;
   ci.analytic_angle = ctx.input.liner.critical_angle;
-  std::cerr << "verify: the critical angle by DEM (plate rig, 7 angles)\n";
+  // A striking sphere sticks or rebounds by the pair's restitution (docs/calibration.md §8): when
+  // no residual-mass target on this liner fixed the pair, the rig runs again at a low one, so the
+  // report shows how much of the DEM's angle rests on that uncalibrated value.
+  const std::string plate_target = "retained on " + ctx.liner + " at ";
+  const bool restitution_calibrated =
+      std::any_of(c.dem_calibration->targets.begin(), c.dem_calibration->targets.end(),
+                  [&](const auto& t) { return t.name.rfind(plate_target, 0) == 0; });
+  const double e_pw = ci.materials.particle_wall.restitution;
+  const bool sensitivity = !restitution_calibrated && e_pw > low_wall_restitution + 1e-9;
+  std::cerr << fmt::format(
+      "verify: the critical angle by DEM (plate rig, 7 angles{})\n",
+      sensitivity ? fmt::format(", and again at e_pw = {:g}", low_wall_restitution) : "");
   const verification::DemCriticalAngle ca = verification::dem_critical_angle(ci);
-  for (const auto& pt : ca.points)
-    out.table.add_row({pt.plate_angle, pt.retained_mass_per_area,
-                       pt.retained_mass_per_area <= ca.clean_limit ? "clean" : "keeps ore"});
+  std::optional<verification::DemCriticalAngle> low;
+  if (sensitivity) {
+    verification::DemCriticalAngleInput lo = ci;
+    lo.materials.particle_wall.restitution = low_wall_restitution;
+    low = verification::dem_critical_angle(lo);
+  }
+  std::vector<Column> cols{columns::angle("plate_angle", "beta", Provenance::derived),
+                           Column("retained", "m_1/A_ws", units::Dimension::areal_density, "kg/m^2",
+                                  Provenance::derived),
+                           columns::text("state", "plate")};
+  if (low) {
+    cols.emplace_back("retained_low_restitution", fmt::format("at e_pw {:g}", low_wall_restitution),
+                      units::Dimension::areal_density, "kg/m^2", Provenance::derived);
+    cols.push_back(columns::text("state_low_restitution", "plate"));
+  }
+  CriticalAngleByDem out{Table("dem_critical_angle",
+                               low ? fmt::format("The critical liner angle by DEM: the plate rig "
+                                                 "around the design's angle, at the pair's "
+                                                 "restitution {:g} and at {:g}",
+                                                 e_pw, low_wall_restitution)
+                                   : std::string("The critical liner angle by DEM: the plate rig "
+                                                 "around the design's angle"),
+                               cols),
+                         {},
+                         {}};
+  const auto state = [](const verification::DemCriticalAngle& a, std::size_t k) {
+    return a.points[k].retained_mass_per_area <= a.clean_limit ? "clean" : "keeps ore";
+  };
+  for (std::size_t k = 0; k < ca.points.size(); ++k) {
+    std::vector<Cell> row{ca.points[k].plate_angle, ca.points[k].retained_mass_per_area,
+                          std::string(state(ca, k))};
+    if (low) {
+      row.emplace_back(low->points[k].retained_mass_per_area);
+      row.emplace_back(std::string(state(*low, k)));
+    }
+    out.table.add_row(row);
+  }
   const double deg = 180.0 / std::numbers::pi;
   out.line = fmt::format(
       "critical angle on {}: design {:.1f} deg; DEM {}; {}{}", ctx.liner, ci.analytic_angle * deg,
-      ca.first_clean && ca.last_retaining
-          ? fmt::format("between {:.1f} and {:.1f} deg", *ca.last_retaining * deg,
-                        *ca.first_clean * deg)
-          : std::string("no bracket in the range tested"),
-      ca.verdict,
+      dem_bracket(ca), ca.verdict,
       ca.disagreement > 0.0 ? fmt::format(" (by {:.1f} deg)", ca.disagreement * deg) : "");
+  if (low)
+    out.line += fmt::format(
+        "; no residual-mass test fixed the pair's wall restitution ({:g}), which decides whether "
+        "a striking sphere sticks: at {:g} the DEM is {}, {}",
+        e_pw, low_wall_restitution, dem_bracket(*low), low->verdict);
   const auto angle = [](const std::optional<double>& a) {
     return a ? nlohmann::json(*a) : nlohmann::json();
   };
@@ -710,7 +760,15 @@ std::optional<CriticalAngleByDem> critical_angle_by_dem(const CaseFile& c, const
               {"dem_first_clean_rad", angle(ca.first_clean)},
               {"verdict", ca.verdict},
               {"disagreement_rad", ca.disagreement},
+              {"wall_restitution", e_pw},
+              {"wall_restitution_calibrated", restitution_calibrated},
               {"summary", out.line}};
+  if (low)
+    out.json["at_low_wall_restitution"] = {{"wall_restitution", low_wall_restitution},
+                                           {"dem_last_retaining_rad", angle(low->last_retaining)},
+                                           {"dem_first_clean_rad", angle(low->first_clean)},
+                                           {"verdict", low->verdict},
+                                           {"disagreement_rad", low->disagreement}};
   return out;
 }
 
