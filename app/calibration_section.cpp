@@ -228,8 +228,8 @@ CalibrationDrawDown draw_down(const YamlNode& node, const std::string& species) 
 
 CalibrationSection read_calibration_section(const YamlNode& node, const std::string& only_ore) {
   node.allow_only({"ore", "species", "moisture_content", "particle_diameter", "coarse_graining",
-                   "normal_stresses", "wall_rig", "wall_replicates", "design", "confirmations", "refinements",
-                   "threads", "tolerances", "bulk", "draw_down", "pairs", "output"});
+                   "normal_stresses", "wall_rig", "wall_replicates", "design", "confirmations",
+                   "refinements", "threads", "tolerances", "bulk", "draw_down", "pairs", "output"});
   CalibrationSection s;
   if (const auto o = node.optional("ore"))
     s.ore = o->text();

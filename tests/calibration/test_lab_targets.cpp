@@ -37,6 +37,19 @@ RigMaterials lcid_on_ceramic() {
   return m;
 }
 
+/// A cohesionless ore (μ_pp 0.8, μ_r 0.6: the layer cannot shear) of 5 mm spheres on ceramic,
+/// against a wall yield locus of φ_w = atan 0.3 with no τ_wa.
+WallPairStage coulomb_wall_stage() {
+  WallPairStage stage;
+  stage.materials = lcid_on_ceramic();
+  stage.materials.particle_particle = {0.3, 0.8, 0.6, 0.0};
+  stage.particle_radius = 0.005;
+  stage.lab.liner = "ceramic";
+  stage.lab.phi_w = std::atan(0.3);
+  stage.lab.tau_wa = 0.0;
+  return stage;
+}
+
 ResidualMassLab ceramic_tests() {
   // examples/library/ores/lcid.yaml, 8 % on ceramic: 100 cm², 3.0 m/s.
   ResidualMassLab lab;
@@ -210,13 +223,7 @@ TEST_CASE("lab targets: the calibrated pair in flow, a Coulomb wall read at its 
   // A cohesionless ore (μ_pp 0.8, μ_r 0.6: the layer cannot shear) on a wall of μ_pw 0.3 with no
   // adhesion, against a locus of φ_w = atan 0.3 and no τ_wa: the sliding layer runs at tan θ =
   // 0.6 (30.96°) and reads τ/p = μ_pw at every stress (docs/calibration.md §2c).
-  WallPairStage stage;
-  stage.materials = lcid_on_ceramic();
-  stage.materials.particle_particle = {0.3, 0.8, 0.6, 0.0};
-  stage.particle_radius = 0.005;
-  stage.lab.liner = "ceramic";
-  stage.lab.phi_w = std::atan(0.3);
-  stage.lab.tau_wa = 0.0;
+  WallPairStage stage = coulomb_wall_stage();
   CHECK(stage_sliding_layer(stage).particle_count == 2400);
   CHECK(stage_sliding_layer(stage).box_length == doctest::Approx(0.2));
   stage.flow_layer_length = 20.0; // the small layer: a Coulomb wall reads alike in both
@@ -247,13 +254,7 @@ TEST_CASE("lab targets: a pair calibrated in flow, read in the slow wall shear t
   // atan 0.3, τ_wa = 0 (16.70 deg at every stress): the wall shear test slides at tan θ = μ_pw
   // (docs/calibration.md §2a), so the check reads 16.7 deg at 1 and 4 kPa; run again on its cache
   // file it answers the same without a run, and another pair is run afresh.
-  WallPairStage stage;
-  stage.materials = lcid_on_ceramic();
-  stage.materials.particle_particle = {0.3, 0.8, 0.6, 0.0};
-  stage.particle_radius = 0.005;
-  stage.lab.liner = "ceramic";
-  stage.lab.phi_w = std::atan(0.3);
-  stage.lab.tau_wa = 0.0;
+  WallPairStage stage = coulomb_wall_stage();
   const Interaction wall{0.3, 0.3, 0.6, 0.0};
   const std::filesystem::path cache =
       std::filesystem::temp_directory_path() / "chute_test_wall_pair_shear_test.csv";
@@ -284,14 +285,8 @@ TEST_CASE("lab targets: a Coulomb wall calibrated in flow recovers mu_pw = tan p
   // (wall_rig: sliding_layer) against the locus φ_w = atan 0.3: with no τ_wa, the targets are
   // atan 0.3 = 16.70° at 1 and 4 kPa, and the one parameter, μ_pw over [0.1, 0.6], must come out
   // at 0.3 (docs/calibration.md §2c, §7).
-  WallPairStage stage;
-  stage.materials = lcid_on_ceramic();
-  stage.materials.particle_particle = {0.3, 0.8, 0.6, 0.0};
+  WallPairStage stage = coulomb_wall_stage();
   stage.materials.particle_wall = {0.3, 0.45, 0.6, 0.0};
-  stage.particle_radius = 0.005;
-  stage.lab.liner = "ceramic";
-  stage.lab.phi_w = std::atan(0.3);
-  stage.lab.tau_wa = 0.0;
   stage.rig = WallRig::sliding_layer;
   stage.flow_layer_length = 20.0;
   stage.fields = {"friction"};

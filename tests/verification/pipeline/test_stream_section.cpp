@@ -14,6 +14,19 @@ using namespace chute;
 
 constexpr double pi = std::numbers::pi;
 
+/// The landing footprint of a flat belt (t = +x) at y = -5 m, 1.3 m long, for spheres of R.
+verification::StreamStation landing_station(double R) {
+  verification::StreamStation st;
+  st.x = 3.0;
+  st.y = -5.0;
+  st.half_length = 0.65;
+  st.max_depth = 0.5;
+  st.half_width = 0.5;
+  st.bin_width = 2.0 * R;
+  st.arriving_only = true;
+  return st;
+}
+
 } // namespace
 
 TEST_CASE("stream section: speed, direction, mass flow and both thicknesses of a known stream") {
@@ -193,14 +206,7 @@ TEST_CASE("stream section: on the receiving belt only the ore landing is the str
   // (4.8, +1) m/s. The stream as it lands is the falling ones: along-belt speed 5 m/s, direction
   // atan(4 / 5) = 38.66 deg, not the mix (which the belt's speed pulls down).
   const double R = 0.01, m = 1e-3;
-  verification::StreamStation st;
-  st.x = 3.0;
-  st.y = -5.0;
-  st.half_length = 0.65;
-  st.max_depth = 0.5;
-  st.half_width = 0.5;
-  st.bin_width = 2.0 * R;
-  st.arriving_only = true;
+  verification::StreamStation st = landing_station(R);
   dem::ParticleStore p;
   dem::ParticleId id = 0;
   for (int i = 0; i < 100; ++i)
@@ -238,14 +244,7 @@ TEST_CASE("stream section: the landing speed is weighted by the flux onto the be
   // while the belt receives 4 of the fast ones for each slow one: the landing v_x is
   // (50 x 4 x 5 + 50 x 1 x 3) / (50 x 4 + 50 x 1) = 4.6 m/s, not the snapshot's mean 4.0 m/s.
   const double R = 0.01, m = 1e-3;
-  verification::StreamStation st;
-  st.x = 3.0;
-  st.y = -5.0;
-  st.half_length = 0.65;
-  st.max_depth = 0.5;
-  st.half_width = 0.5;
-  st.bin_width = 2.0 * R;
-  st.arriving_only = true;
+  verification::StreamStation st = landing_station(R);
   dem::ParticleStore p;
   dem::ParticleId id = 0;
   for (int i = 0; i < 50; ++i) {
