@@ -14,6 +14,20 @@ using namespace chute;
 
 constexpr double pi = std::numbers::pi;
 
+/// A slab 0.2 m long at (1, 2) m along a surface sloping beta below horizontal, bins of a.
+verification::StreamStation sloping_station(double beta, double a) {
+  verification::StreamStation st;
+  st.x = 1.0;
+  st.y = 2.0;
+  st.tx = std::cos(beta);
+  st.ty = -std::sin(beta);
+  st.half_length = 0.1;
+  st.max_depth = 0.3;
+  st.half_width = 0.5;
+  st.bin_width = a;
+  return st;
+}
+
 /// The landing footprint of a flat belt (t = +x) at y = -5 m, 1.3 m long, for spheres of R.
 verification::StreamStation landing_station(double R) {
   verification::StreamStation st;
@@ -40,15 +54,7 @@ TEST_CASE("stream section: speed, direction, mass flow and both thicknesses of a
   // layer ends at 3 x 2R = 60 mm. A particle falling onto the stream 0.25 m out is not in it.
   const double R = 0.01, a = 2.0 * R, rho_p = 2500.0, V = 5.0, beta = 30.0 * pi / 180.0;
   const double m = rho_p * 4.0 / 3.0 * pi * R * R * R;
-  verification::StreamStation st;
-  st.x = 1.0;
-  st.y = 2.0;
-  st.tx = std::cos(beta);
-  st.ty = -std::sin(beta);
-  st.half_length = 0.1;
-  st.max_depth = 0.3;
-  st.half_width = 0.5;
-  st.bin_width = a;
+  verification::StreamStation st = sloping_station(beta, a);
   dem::ParticleStore p;
   dem::ParticleId id = 0;
   const auto put = [&](double s, double n, double z, double speed) {
@@ -265,15 +271,7 @@ TEST_CASE("stream section: a stream slowing along the slab reads its state at th
   // slab's mean is V(0) = 5 m/s (the lattice is symmetric in s), the end s = L reads
   // 5 - 2 x 0.1 = 4.8 m/s exactly (the fitted line is the profile), in the same direction.
   const double R = 0.01, a = 2.0 * R, m = 1e-3, beta = 30.0 * pi / 180.0;
-  verification::StreamStation st;
-  st.x = 1.0;
-  st.y = 2.0;
-  st.tx = std::cos(beta);
-  st.ty = -std::sin(beta);
-  st.half_length = 0.1;
-  st.max_depth = 0.3;
-  st.half_width = 0.5;
-  st.bin_width = a;
+  verification::StreamStation st = sloping_station(beta, a);
   dem::ParticleStore p;
   dem::ParticleId id = 0;
   for (int i = 0; i < 10; ++i)
