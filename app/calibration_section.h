@@ -79,7 +79,7 @@ struct CalibrationSection {
   /// Packings per design point of the wall pairs' rig (`wall_replicates`, 1 to 10); default 1
   /// in the wall shear test (it scatters little), 2 in the sliding layer.
   std::size_t wall_replicates = 1;
-  double retained_mass_tolerance = 0.3;                             ///< relative [-]
+  double retained_mass_tolerance = 0.3;         ///< relative [-]
   std::optional<CalibrationBulk> bulk;          ///< runs first: the pairs use its values
   std::optional<CalibrationDrawDown> draw_down; ///< after the bulk, before the pairs
   std::vector<CalibrationPair> pairs;           ///< may be empty when there is a bulk stage
