@@ -224,22 +224,26 @@ std::string wall_shear_response(double sigma) {
   return fmt::format("wall_shear.secant_angle[{:g}kPa]", sigma / 1e3);
 }
 
+std::string wall_shear_identity(const dem::rigs::WallShearSetup& rig) {
+  std::string stresses;
+  for (const double sigma : rig.normal_stresses)
+    stresses += fmt::format(" {}", sigma);
+  return fmt::format(
+      "wall_shear R {} n {} frame {} stresses{} speed {} settle {} transient {} measure {} dt {} "
+      "seed {}; {}",
+      rig.particle_radius, rig.particle_count, rig.frame_half_length, stresses, rig.shear_speed,
+      rig.settle_time, rig.transient_time, rig.measure_time, rig.rayleigh_fraction, rig.seed,
+      describe(rig.materials));
+}
+
 RigSet wall_shear_rig_set(const dem::rigs::WallShearSetup& base,
                           const std::vector<std::string>& fields) {
   check_fields(fields);
   base.validate();
   RigSet set;
-  std::string stresses;
-  for (const double sigma : base.normal_stresses) {
+  for (const double sigma : base.normal_stresses)
     set.responses.push_back(wall_shear_response(sigma));
-    stresses += fmt::format(" {}", sigma);
-  }
-  set.identity = fmt::format(
-      "wall_shear R {} n {} frame {} stresses{} speed {} settle {} transient {} measure {} dt {} "
-      "seed {}; {}",
-      base.particle_radius, base.particle_count, base.frame_half_length, stresses, base.shear_speed,
-      base.settle_time, base.transient_time, base.measure_time, base.rayleigh_fraction, base.seed,
-      describe(base.materials));
+  set.identity = wall_shear_identity(base);
   set.check = [base, fields](const std::vector<double>& p) {
     at_point(base, fields, p, 0).validate();
   };

@@ -94,6 +94,9 @@ inline const char* const slot_discharge_bulk_density_response = "slot_discharge.
 RigSet wall_shear_rig_set(const dem::rigs::WallShearSetup& base,
                           const std::vector<std::string>& fields);
 
+/// One line that fixes a wall shear test's result: every rig field and both materials.
+std::string wall_shear_identity(const dem::rigs::WallShearSetup& rig);
+
 /// The response name wall_shear_rig_set gives the stress σ [Pa].
 std::string wall_shear_response(double sigma);
 

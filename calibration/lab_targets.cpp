@@ -57,6 +57,10 @@ dem::rigs::ResidualMassSetup matched_residual_mass_rig(dem::rigs::ResidualMassSe
   return base;
 }
 
+std::string residual_mass_target_prefix(const std::string& liner) {
+  return "retained on " + liner + " at ";
+}
+
 std::vector<Target> residual_mass_targets(const ResidualMassLab& lab,
                                           const dem::rigs::ResidualMassSetup& rig,
                                           double relative_tolerance, const std::string& liner) {
@@ -66,7 +70,7 @@ std::vector<Target> residual_mass_targets(const ResidualMassLab& lab,
   for (const ResidualMassLab::Point& p : lab.points) {
     const double measured = p.retained_mass / lab.sample_area;
     const double deg = p.plate_angle * degrees_per_radian;
-    targets.push_back({fmt::format("retained on {} at {:g} deg", liner, deg),
+    targets.push_back({fmt::format("{}{:g} deg", residual_mass_target_prefix(liner), deg),
                        fmt::format("residual_mass.retained_per_area[{:g}deg]", deg), measured,
                        std::max(relative_tolerance * measured, one_sphere), 1.0});
   }

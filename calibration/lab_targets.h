@@ -44,6 +44,10 @@ dem::rigs::ResidualMassSetup matched_residual_mass_rig(dem::rigs::ResidualMassSe
                                                        const ResidualMassLab& lab,
                                                        const std::string& key);
 
+/// The start of every residual-mass target's name on `liner`: "retained on <liner> at ", then the
+/// plate angle (a materials file's targets show whether the plate rig was among them).
+std::string residual_mass_target_prefix(const std::string& liner);
+
 /// One target per test point, on the response residual_mass_rig_set() names for its angle:
 /// measured m_1 / A_ws [kg/m²], tolerance max(relative x measured, one sphere's mass over A_ws,
 /// the rig's resolution).

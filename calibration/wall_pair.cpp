@@ -136,16 +136,36 @@ std::string in_flow_identity(const dem::rigs::SlidingLayerSetup& rig,
   return s + "\n";
 }
 
+/// The rows of a check's cache file whose first line is `identity` (which ends in a newline);
+/// empty for another file or an unreadable one.
+std::vector<std::string> cached_rows(const std::filesystem::path& path,
+                                     const std::string& identity) {
+  std::ifstream in(path, std::ios::binary);
+  std::string header, line;
+  std::vector<std::string> rows;
+  if (!in || !std::getline(in, header) || header + "\n" != identity)
+    return rows;
+  while (std::getline(in, line))
+    rows.push_back(line);
+  return rows;
+}
+
+/// Writes a check's cache file: `identity`, then one row per line.
+void write_cache(const std::filesystem::path& path, const std::string& identity,
+                 const std::vector<std::string>& rows) {
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  file << identity;
+  for (const std::string& row : rows)
+    file << row << '\n';
+  if (!file)
+    throw Error("calibration: cannot write " + path.string());
+}
+
 /// The points of a cache file written for `identity`; empty for another or an unreadable one.
 std::vector<WallFlowPoint> read_in_flow(const std::filesystem::path& path,
                                         const std::string& identity, std::size_t count) {
-  std::ifstream in(path, std::ios::binary);
-  std::string header;
-  if (!in || !std::getline(in, header) || header + "\n" != identity)
-    return {};
   std::vector<WallFlowPoint> points;
-  std::string line;
-  while (std::getline(in, line)) {
+  for (const std::string& line : cached_rows(path, identity)) {
     WallFlowPoint p;
     int slid = 0;
     std::istringstream row(line);
@@ -198,13 +218,11 @@ std::vector<WallFlowPoint> wall_pair_in_flow(const WallPairStage& stage,
       after_run();
   }
   if (!cache_file.empty()) {
-    std::ofstream file(cache_file, std::ios::binary | std::ios::trunc);
-    file << identity;
+    std::vector<std::string> rows;
     for (const WallFlowPoint& p : out)
-      file << fmt::format("{},{},{},{},{},{},{}\n", p.normal_stress, p.slope, p.slid ? 1 : 0,
-                          p.dem_ratio, p.locus_ratio, p.speed_low, p.speed_high);
-    if (!file)
-      throw Error("calibration: cannot write " + cache_file.string());
+      rows.push_back(fmt::format("{},{},{},{},{},{},{}", p.normal_stress, p.slope, p.slid ? 1 : 0,
+                                 p.dem_ratio, p.locus_ratio, p.speed_low, p.speed_high));
+    write_cache(cache_file, identity, rows);
   }
   return out;
 }
@@ -214,47 +232,34 @@ std::vector<WallShearCheck> wall_pair_in_shear_test(const WallPairStage& stage,
                                                     const std::filesystem::path& cache_file) {
   dem::rigs::WallShearSetup rig = stage_wall_shear(stage);
   rig.materials.particle_wall = calibrated;
-  std::string identity = fmt::format(
-      "# chute wall pair in the shear test v1: R {} n {} frame {} speed {} settle {} transient {} "
-      "measure {} dt {} seed {}; {}; stresses",
-      rig.particle_radius, rig.particle_count, rig.frame_half_length, rig.shear_speed,
-      rig.settle_time, rig.transient_time, rig.measure_time, rig.rayleigh_fraction, rig.seed,
-      describe(rig.materials));
-  for (const double sigma : rig.normal_stresses)
-    identity += fmt::format(" {}", sigma);
-  identity += "\n";
+  const std::string identity =
+      "# chute wall pair in the shear test v1: " + wall_shear_identity(rig) + "\n";
   const auto locus = [&](double sigma) {
     return wall_locus_slip_angle(stage.lab.phi_w, stage.lab.tau_wa, sigma);
   };
   if (!cache_file.empty()) {
-    std::ifstream in(cache_file, std::ios::binary);
-    std::string header, line;
     std::vector<WallShearCheck> cached;
-    if (in && std::getline(in, header) && header + "\n" == identity)
-      while (std::getline(in, line)) {
-        WallShearCheck c;
-        char comma = 0;
-        std::istringstream row(line);
-        if (!(row >> c.normal_stress >> comma >> c.dem_angle))
-          break;
-        c.locus_angle = locus(c.normal_stress);
-        cached.push_back(c);
-      }
+    for (const std::string& line : cached_rows(cache_file, identity)) {
+      WallShearCheck c;
+      char comma = 0;
+      std::istringstream row(line);
+      if (!(row >> c.normal_stress >> comma >> c.dem_angle))
+        break;
+      c.locus_angle = locus(c.normal_stress);
+      cached.push_back(c);
+    }
     if (cached.size() == rig.normal_stresses.size())
       return cached;
   }
   const dem::rigs::WallShearResult r = dem::rigs::run_wall_shear(rig);
   std::vector<WallShearCheck> out;
-  for (const dem::rigs::WallShearPoint& p : r.points)
+  std::vector<std::string> rows;
+  for (const dem::rigs::WallShearPoint& p : r.points) {
     out.push_back({p.target_stress, p.secant_angle, locus(p.target_stress)});
-  if (!cache_file.empty()) {
-    std::ofstream file(cache_file, std::ios::binary | std::ios::trunc);
-    file << identity;
-    for (const WallShearCheck& c : out)
-      file << fmt::format("{},{}\n", c.normal_stress, c.dem_angle);
-    if (!file)
-      throw Error("calibration: cannot write " + cache_file.string());
+    rows.push_back(fmt::format("{},{}", p.target_stress, p.secant_angle));
   }
+  if (!cache_file.empty())
+    write_cache(cache_file, identity, rows);
   return out;
 }
 

@@ -1,3 +1,4 @@
+#include "calibration/lab_targets.h"
 #include "verification/dem_critical_angle.h"
 #include "verification/liner_loads.h"
 #include "verification/resolution.h"
@@ -694,7 +695,7 @@ std::optional<CriticalAngleByDem> critical_angle_by_dem(const CaseFile& c, const
   // A striking sphere sticks or rebounds by the pair's restitution (docs/calibration.md §8): when
   // no residual-mass target on this liner fixed the pair, the rig runs again at a low one, so the
   // report shows how much of the DEM's angle rests on that uncalibrated value.
-  const std::string plate_target = "retained on " + ctx.liner + " at ";
+  const std::string plate_target = calibration::residual_mass_target_prefix(ctx.liner);
   const bool restitution_calibrated =
       std::any_of(c.dem_calibration->targets.begin(), c.dem_calibration->targets.end(),
                   [&](const auto& t) { return t.name.rfind(plate_target, 0) == 0; });
