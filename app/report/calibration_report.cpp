@@ -511,6 +511,11 @@ Report calibration_report(const std::optional<CalibratedBulk>& bulk,
     rep.tables.push_back(in_flow_table(pairs));
     rep.tables.push_back(in_shear_test_table(pairs));
   }
+  const auto ore_of = [](const CalibratedPair& p) {
+    return p.stage.materials.particle.name.empty() ? std::string("the ore")
+                                                   : p.stage.materials.particle.name;
+  };
+  const double deg = 180.0 / std::numbers::pi;
   for (const CalibratedPair& p : pairs)
     for (const calibration::WallShearCheck& c : p.in_shear_test)
       if (std::abs(c.dem_angle - c.locus_angle) > p.stage.slip_angle_tolerance)
@@ -518,11 +523,8 @@ Report calibration_report(const std::optional<CalibratedBulk>& bulk,
             "{} on {} calibrated in flow reads {:.1f} deg in the slow wall shear test at {:g} kPa "
             "against the locus's {:.1f} deg ({:+.1f} deg): the two rigs read the pair differently "
             "(docs/calibration.md §2a, §2c); the verification uses the pair in flow",
-            p.stage.materials.particle.name.empty() ? std::string("the ore")
-                                                    : p.stage.materials.particle.name,
-            p.liner, c.dem_angle * 180.0 / std::numbers::pi, c.normal_stress / 1e3,
-            c.locus_angle * 180.0 / std::numbers::pi,
-            (c.dem_angle - c.locus_angle) * 180.0 / std::numbers::pi));
+            ore_of(p), p.liner, c.dem_angle * deg, c.normal_stress / 1e3, c.locus_angle * deg,
+            (c.dem_angle - c.locus_angle) * deg));
   for (const CalibratedPair& p : pairs)
     for (const calibration::WallFlowPoint& f : p.in_flow)
       if (std::abs(f.dem_ratio / f.locus_ratio - 1.0) > calibration::wall_flow_band)
@@ -530,10 +532,8 @@ Report calibration_report(const std::optional<CalibratedBulk>& bulk,
             "{} on {} in flow at {:g} kPa: the sliding layer's tau/p is {}{:.3f} against the "
             "wall yield locus's {:.3f} ({:+.0f} %): a stream on this liner is held {} than the "
             "locus says (docs/calibration.md §2c)",
-            p.stage.materials.particle.name.empty() ? std::string("the ore")
-                                                    : p.stage.materials.particle.name,
-            p.liner, f.normal_stress / 1e3, f.slid ? "" : "at least ", f.dem_ratio, f.locus_ratio,
-            100.0 * (f.dem_ratio / f.locus_ratio - 1.0),
+            ore_of(p), p.liner, f.normal_stress / 1e3, f.slid ? "" : "at least ", f.dem_ratio,
+            f.locus_ratio, 100.0 * (f.dem_ratio / f.locus_ratio - 1.0),
             f.dem_ratio > f.locus_ratio ? "harder" : "less"));
   if (bulk) {
     rep.tables.push_back(shear_cell_table(*bulk));
