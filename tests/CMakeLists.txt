@@ -519,7 +519,7 @@ add_test(NAME cli:verify_head_chute_quick_np2
 add_test(NAME cli:verify_dem_critical_angle
          COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
                  -DCASE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
-                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_dem_critical_angle -DEND_TIME=0.5s
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_dem_critical_angle -DEND_TIME=2.5s
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_verify_critical_angle.cmake)
 set_tests_properties(cli:verify_dem_critical_angle PROPERTIES LABELS "verify" TIMEOUT 600)
 # The same verdicts on one rank and on two (issue 22 item 10).

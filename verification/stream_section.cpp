@@ -22,6 +22,13 @@ StreamSample measure_stream(const StreamStation& st, const dem::ParticleStore& p
   s.bin_s2.assign(bins, 0.0);
   s.bin_s_momentum_x.assign(bins, 0.0);
   s.bin_s_momentum_y.assign(bins, 0.0);
+  const auto along_bins =
+      st.arriving_only
+          ? std::max<std::size_t>(
+                1, static_cast<std::size_t>(std::ceil(2.0 * st.half_length / st.bin_width - 1e-9)))
+          : std::size_t{0};
+  s.arrival_bin_flux.assign(along_bins, 0.0);
+  s.arrival_bin_flux_along.assign(along_bins, 0.0);
   double z_lo = std::numeric_limits<double>::infinity(),
          z_hi = -std::numeric_limits<double>::infinity(), radius_sum = 0.0;
   for (std::size_t i = 0; i < p.n_local; ++i) {
@@ -60,6 +67,10 @@ StreamSample measure_stream(const StreamStation& st, const dem::ParticleStore& p
       s.arrival_flux += m * -v_normal;
       s.arrival_momentum_x += m * -v_normal * vx;
       s.arrival_momentum_y += m * -v_normal * vy;
+      const auto j = std::min(along_bins - 1, static_cast<std::size_t>(std::max(
+                                                  0.0, (along + st.half_length) / st.bin_width)));
+      s.arrival_bin_flux[j] += m * -v_normal;
+      s.arrival_bin_flux_along[j] += m * -v_normal * v_along;
     }
     ++s.count;
     s.mass += m;
@@ -95,6 +106,7 @@ std::optional<StreamAverage> average_stream(const StreamStation& st,
   StreamAverage a;
   std::vector<double> mass, px, py, flux, ms, ms2, msx, msy;
   double w = 0.0, slab_mass = 0.0, arrival = 0.0, arrival_x = 0.0, arrival_y = 0.0;
+  std::vector<double> arrival_bins, arrival_bins_along;
   for (const StreamSample& s : samples) {
     if (s.count == 0)
       continue;
@@ -104,6 +116,14 @@ std::optional<StreamAverage> average_stream(const StreamStation& st,
     arrival += s.arrival_flux;
     arrival_x += s.arrival_momentum_x;
     arrival_y += s.arrival_momentum_y;
+    if (arrival_bins.size() < s.arrival_bin_flux.size()) {
+      arrival_bins.resize(s.arrival_bin_flux.size(), 0.0);
+      arrival_bins_along.resize(s.arrival_bin_flux.size(), 0.0);
+    }
+    for (std::size_t j = 0; j < s.arrival_bin_flux.size(); ++j) {
+      arrival_bins[j] += s.arrival_bin_flux[j];
+      arrival_bins_along[j] += s.arrival_bin_flux_along[j];
+    }
     const std::size_t bins = s.bin_mass.size();
     for (auto* sum : {&mass, &px, &py, &flux, &ms, &ms2, &msx, &msy})
       if (sum->size() < bins)
@@ -160,6 +180,12 @@ std::optional<StreamAverage> average_stream(const StreamStation& st,
     a.arrival_speed = std::hypot(ax, ay);
     a.arrival_direction = std::atan2(-ay, ax);
     a.arrival_along = ax * st.tx + ay * st.ty;
+    for (std::size_t j = 0; j < arrival_bins.size(); ++j)
+      if (arrival_bins[j] > 0.0)
+        a.arrival_profile.push_back(
+            {static_cast<double>(j) * st.bin_width,
+             std::min(static_cast<double>(j + 1) * st.bin_width, 2.0 * st.half_length),
+             arrival_bins[j] / arrival, arrival_bins_along[j] / arrival_bins[j]});
   }
   a.mass_flow = f / (2.0 * st.half_length) / static_cast<double>(samples.size());
   a.width = width ? *width : w / n;

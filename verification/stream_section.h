@@ -57,6 +57,10 @@ struct StreamSample {
   double width = 0.0;      ///< z extent of the particles (max z - min z + 2 R_mean) [m]
   /// With arriving_only: sum m (-v . n) and sum m (-v . n) v_x, v_y [kg m/s, kg m^2/s^2].
   double arrival_flux = 0.0, arrival_momentum_x = 0.0, arrival_momentum_y = 0.0;
+  /// With arriving_only, the same flux along the slab: per bin j of particles at a distance
+  /// in [j w_b, (j + 1) w_b) from the slab's upstream edge (s + L), sum m (-v . n) and
+  /// sum m (-v . n) (v . t).
+  std::vector<double> arrival_bin_flux, arrival_bin_flux_along;
   /// The depth profile: per bin k of centres with n in [k w_b, (k + 1) w_b) (n < 0 in bin 0),
   /// sum m, sum m v_x, sum m v_y and sum m (v . t).
   std::vector<double> bin_mass, bin_momentum_x, bin_momentum_y, bin_flux;
@@ -83,6 +87,15 @@ struct StreamAverage {
   /// With arriving_only: sum m (-v . n) v / sum m (-v . n): the landing stream's velocity as
   /// its flux carries it onto the surface.
   double arrival_speed = 0.0, arrival_direction = 0.0, arrival_along = 0.0; ///< [m/s], [rad], [m/s]
+  /// With arriving_only: the arriving stream by distance from the slab's upstream edge (for the
+  /// receiving belt, from the lip), one entry per bin of the profile's width that any flux
+  /// crossed: where the ore lands and at what speed along the surface it arrives there.
+  struct ArrivalBin {
+    double from = 0.0, to = 0.0; ///< distance from the upstream edge [m]
+    double flux_share = 0.0;     ///< of the window's arriving flux [-]
+    double along = 0.0;          ///< flux-weighted V . t [m/s]
+  };
+  std::vector<ArrivalBin> arrival_profile;
   double mass_flow = 0.0; ///< in the stream layer, mean over the samples (empty ones: 0) [kg/s]
   double width = 0.0;     ///< mean over the samples with particles [m]
   /// The stream layer's edge: the first bin above the profile's peak holding less than half the

@@ -347,6 +347,7 @@ struct VerificationProbes::State {
   double R_s;
   ChuteEnvelope envelope;
   StreamStation lip_station, belt_station;
+  double landing_distance = 0.0; ///< the design's landing point past the lip [m]
   std::vector<double> station_x;
   std::vector<std::pair<double, double>> station_band; ///< y range counted at each station
   std::unordered_set<dem::ParticleId> reached_hood;    ///< no longer in the first free flight
@@ -458,6 +459,7 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   const double x_land =
       d.spoon.x_end + v_x * (std::sqrt(v_y * v_y + 2.0 * in.g * clearance) - v_y) / in.g;
   const double d_max = 2.0 * R_max;
+  s.landing_distance = x_land - d.spoon.x_end;
   belt.half_length = 0.5 * (x_land + d_max - d.spoon.x_end);
   belt.x = d.spoon.x_end + belt.half_length;
   belt.y = in.receiving.surface_y;
@@ -492,6 +494,20 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
 }
 
 VerificationProbes::~VerificationProbes() = default;
+
+std::optional<LandingSlowdown> landing_slowdown(const VerificationResult& r, double threshold) {
+  const auto landing =
+      std::find_if(r.comparisons.begin(), r.comparisons.end(),
+                   [](const Comparison& c) { return c.quantity == landing_speed_quantity; });
+  if (r.landing_profile.size() < 2 || landing == r.comparisons.end() || !landing->predicted ||
+      !landing->simulated || !(*landing->predicted > 0.0))
+    return std::nullopt;
+  const LandingSlowdown s{r.landing_profile.front().to, r.landing_profile.front().along,
+                          *landing->simulated, *landing->predicted, r.design_landing_distance};
+  if (s.near_along - s.footprint_along < threshold * s.design_along)
+    return std::nullopt;
+  return s;
+}
 
 double liner_loads_from(double end_time) {
   return 0.5 * end_time;
@@ -889,7 +905,7 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
   add("mass flow past the spoon lip", "kg/s", s.in.load.mdot,
       lip_value([&](const StreamAverage& a) { return scale * a.mass_flow; }),
       "sum m (v . t) / slab length over the stream layer at the lip" + per_slice);
-  add("speed along the receiving belt at landing", "m/s", d.exit_speed_along_belt,
+  add(landing_speed_quantity, "m/s", d.exit_speed_along_belt,
       belt && belt->arrival_speed > 0.0 ? std::optional<double>(belt->arrival_along) : std::nullopt,
       "v_x of the ore falling onto the belt, weighted by its downward flux m (-v_y), from the lip "
       "to a diameter past the design's landing point, of the particles a radius clear of the "
@@ -914,6 +930,9 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
     st.upper = height_at(d.envelopes.upper, st.x);
     r.stations.push_back(st);
   }
+  if (belt)
+    r.landing_profile = belt->arrival_profile;
+  r.design_landing_distance = s.landing_distance;
   // The agreement (docs/verification.md "Agreement"): the five predictions a designer signs
   // off, each as a percentage of its own scale, judged only over the steady window.
   r.particles_across_lip = s.mean_diameter > 0.0 ? d.exit_thickness / s.mean_diameter : 0.0;
@@ -948,7 +967,7 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
                       std::nullopt, "of the design's thickness (the DEM's from its mass flux)",
                       thickness_unresolved});
     judged.push_back({"landing speed", "m/s", d.exit_speed_along_belt,
-                      simulated(find("speed along the receiving belt")), std::nullopt,
+                      simulated(find(landing_speed_quantity)), std::nullopt,
                       "of the design's speed along the receiving belt", ""});
     // The impact point as a share of the free flight's horizontal reach from the discharge.
     const std::size_t impact = find("first impact");

@@ -5,6 +5,7 @@
 // it runs; evaluate() turns the samples into the comparison and a verdict per chute part.
 
 #include "verification/agreement.h"
+#include "verification/stream_section.h"
 #include "verification/verify_settings.h"
 
 #include "dem/setup.h"
@@ -64,6 +65,9 @@ void check_slice_width(double w, const VerifySettings& settings, double chute_wi
 /// The factor from a slice's mass flows to the full stream's: b_s / w (the design's stream width
 /// on hood and spoon over the slice width); 1 without a slice.
 double slice_flow_scale(const VerifySettings& settings, const design::HeadChuteDesign& d);
+
+/// The comparison of the along-belt landing speed is named this.
+inline constexpr const char* landing_speed_quantity = "speed along the receiving belt at landing";
 
 /// One quantity the design predicts and the simulation measures.
 struct Comparison {
@@ -145,6 +149,10 @@ struct VerificationResult {
     std::optional<double> lower, centroid, upper;
   };
   std::vector<Station> stations;
+  /// The ore arriving on the receiving belt by distance past the lip (stream_section.h), over
+  /// the averaging window: the design keeps one along-belt speed over the whole fall.
+  std::vector<StreamAverage::ArrivalBin> landing_profile;
+  double design_landing_distance = 0.0; ///< past the lip, where the design's stream lands [m]
   /// The particles of the last sample in the x-y plane with their speed, for the side view (all
   /// of them up to snapshot_limit, every k-th beyond).
   struct Particle {
@@ -163,6 +171,23 @@ struct VerificationResult {
   /// nothing when the lip station saw no stream [-].
   std::optional<double> dem_particles_across_lip;
 };
+
+/// The arriving stream slowing over the landing footprint (docs/verification.md "Where the
+/// landing speed is lost"): the ore arriving in the footprint's first bin past the lip against
+/// the whole footprint's flux-weighted along-belt speed, and the design's, which its fall keeps.
+struct LandingSlowdown {
+  double near_to = 0.0;                 ///< the first bin ends this far past the lip [m]
+  double near_along = 0.0;              ///< the ore arriving there [m/s]
+  double footprint_along = 0.0;         ///< the whole footprint's [m/s]
+  double design_along = 0.0;            ///< the design's along-belt landing speed [m/s]
+  double design_landing_distance = 0.0; ///< the design's landing point past the lip [m]
+};
+
+/// The slowdown when the footprint shows one: at least two bins, the landing speed compared, and
+/// the first bin faster than the footprint by at least `threshold` of the design's speed;
+/// otherwise nothing (the fall keeps the along-belt speed, as the design's does).
+std::optional<LandingSlowdown> landing_slowdown(const VerificationResult& r,
+                                                double threshold = 0.02);
 
 /// The liner loads and the slip for the wear indicator are integrated from this time: the second
 /// half of the run (the steady window is found only after it) [s].

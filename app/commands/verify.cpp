@@ -567,6 +567,51 @@ Table agreement_table(const VerificationResult& r) {
   return agreement;
 }
 
+/// The comparison of the along-belt landing speed, with both values; nothing without them.
+const verification::Comparison* landing_comparison(const VerificationResult& r) {
+  for (const verification::Comparison& c : r.comparisons)
+    if (c.quantity == verification::landing_speed_quantity)
+      return c.predicted && c.simulated ? &c : nullptr;
+  return nullptr;
+}
+
+/// The landing footprint: how far past the lip the ore arrives on the receiving belt and at what
+/// along-belt speed, beside the design's, which its fall from the lip keeps.
+Table landing_table(const VerificationResult& r) {
+  Table landing(
+      "landing", "Ore arriving on the receiving belt by distance past the spoon lip (DEM)",
+      {Column("from", "from", units::Dimension::length, "mm", Provenance::derived),
+       Column("to", "to", units::Dimension::length, "mm", Provenance::derived),
+       Column("flux_share", "share of the arriving flux", std::nullopt, "", Provenance::derived),
+       Column("along", "DEM along-belt speed", units::Dimension::velocity, "m/s",
+              Provenance::derived),
+       Column("design", "design along-belt speed", units::Dimension::velocity, "m/s",
+              Provenance::standard)});
+  // The profile exists only where ore arrived, and then the landing speed is compared.
+  const verification::Comparison* c = landing_comparison(r);
+  if (c == nullptr)
+    return landing;
+  for (const auto& b : r.landing_profile)
+    landing.add_row({b.from, b.to, b.flux_share, b.along, *c->predicted});
+  return landing;
+}
+
+/// Why the landing speed differs, when the footprint shows it (verification::landing_slowdown).
+std::optional<std::string> landing_line(const VerificationResult& r) {
+  const auto s = verification::landing_slowdown(r);
+  if (!s)
+    return std::nullopt;
+  const auto pct = [&](double v) { return 100.0 * (v / s->design_along - 1.0); };
+  return fmt::format(
+      "landing: the ore arriving within {:.0f} mm of the lip runs at {:.2f} m/s along the belt "
+      "({:+.1f} % of the design's {:.2f} m/s), the whole footprint's at {:.2f} m/s ({:+.1f} %): "
+      "the stream slows before its centre reaches the burden (design landing {:.0f} mm past the "
+      "lip), where its leading ore lands on the ore laid before it; the design's fall keeps v_x "
+      "(docs/verification.md \"Where the landing speed is lost\")",
+      1e3 * s->near_to, s->near_along, pct(s->near_along), s->design_along, s->footprint_along,
+      pct(s->footprint_along), 1e3 * s->design_landing_distance);
+}
+
 /// Inserted = delivered + retained per part + in the stream + spilled + carried back, at the
 /// end, with the residual.
 Table mass_balance_table(const VerificationResult& r) {
@@ -1257,6 +1302,7 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   const Table compare = comparison_table(r);
   const Table parts = parts_table(r);
   const Table stations = envelope_table(r);
+  const Table landing = landing_table(r);
   const Table liner_loads = liner_loads_table(part_loads, d);
   const WallFrictionReport wall_friction = wall_friction_report(
       sim.setup().meshes, stress, compared, ctx.input, v.agreement_tolerance * 100.0);
@@ -1266,8 +1312,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   const std::optional<CriticalAngleByDem> critical =
       quick ? std::nullopt : critical_angle_by_dem(c, ctx, v.species);
   Report rep;
-  rep.tables = {found.table, agreement, compare,     parts,
-                balance,     stations,  liner_loads, wall_friction.table};
+  rep.tables = {found.table, agreement,          compare, parts, balance, stations, landing,
+                liner_loads, wall_friction.table};
   rep.warnings = sim.warnings();
   if (critical && !critical->table.rows.empty()) {
     rep.tables.push_back(critical->table);
@@ -1278,6 +1324,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
     rep.warnings.push_back(line);
   for (const auto& line : wall_friction.lines)
     rep.warnings.push_back(line);
+  if (const auto line = landing_line(r))
+    rep.warnings.push_back(*line);
   for (const std::string& w : material_warnings)
     rep.warnings.push_back(w);
   rep.warnings.push_back(resolution_note);

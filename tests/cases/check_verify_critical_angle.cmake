@@ -2,7 +2,9 @@
 # angle by DEM with the calibrated ore (docs/verification.md "Critical angle by DEM"): the plate
 # table and its line are in the report, and, since the case's calibration has no residual-mass
 # target on ceramic, the rig's second run at the low wall restitution is there too, in the text
-# and in the JSON.
+# and in the JSON. Run long enough for ore to land on the receiving belt, its landing table is
+# checked too: the flux shares add to one, and their flux-weighted speeds to the landing speed
+# the comparison reports.
 file(READ ${CASE} base)
 get_filename_component(example_dir ${CASE} DIRECTORY)
 string(REPLACE "{include: ../" "{include: ${example_dir}/../" base "${base}")
@@ -31,4 +33,32 @@ if(NOT calibrated STREQUAL "OFF" OR NOT low_e EQUAL 0.1 OR NOT n_rows EQUAL 7)
   message(FATAL_ERROR "dem_critical_angle: calibrated '${calibrated}', low e '${low_e}', "
                       "${n_rows} rows (expected OFF, 0.1, 7)")
 endif()
+string(JSON n_landing LENGTH "${json}" tables landing rows)
+if(n_landing LESS 1)
+  message(FATAL_ERROR "verify.json: no landing rows (did ore reach the receiving belt?)")
+endif()
+string(JSON n_agreement LENGTH "${json}" agreement quantities)
+math(EXPR last_agreement "${n_agreement} - 1")
+set(design_landing "")
+foreach(k RANGE ${last_agreement})
+  string(JSON quantity GET "${json}" agreement quantities ${k} key)
+  if(quantity STREQUAL "landing_speed")
+    string(JSON design_landing GET "${json}" agreement quantities ${k} predicted)
+  endif()
+endforeach()
+math(EXPR last "${n_landing} - 1")
+set(previous_to 0)
+foreach(k RANGE ${last})
+  string(JSON from GET "${json}" tables landing rows ${k} from value)
+  string(JSON to GET "${json}" tables landing rows ${k} to value)
+  string(JSON share GET "${json}" tables landing rows ${k} flux_share value)
+  string(JSON along GET "${json}" tables landing rows ${k} along value)
+  string(JSON design GET "${json}" tables landing rows ${k} design value)
+  if(NOT share GREATER 0 OR share GREATER 1 OR NOT along GREATER 0 OR NOT to GREATER from
+     OR from LESS previous_to OR NOT design EQUAL design_landing)
+    message(FATAL_ERROR "landing row ${k}: from ${from} to ${to} m, share ${share}, along "
+                        "${along} m/s, design ${design} (the agreement's: '${design_landing}')")
+  endif()
+  set(previous_to ${to})
+endforeach()
 message(STATUS "ok: ${OUT}/out/verify.txt")

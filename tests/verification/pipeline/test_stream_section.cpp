@@ -2,6 +2,7 @@
 // synthetic stream of known thickness, speed, direction and width through a station.
 
 #include "verification/stream_section.h"
+#include "verification/verification.h"
 
 #include <doctest/doctest.h>
 
@@ -265,6 +266,53 @@ TEST_CASE("stream section: the landing speed is weighted by the flux onto the be
   CHECK(a->arrival_direction == doctest::Approx(std::atan2(3.4, 4.6)).epsilon(1e-12));
 }
 
+TEST_CASE("stream section: the arriving stream by distance from the footprint's start") {
+  // The footprint runs from x = 2.35 m (the lip) to 3.65 m in bins of 2 R = 0.02 m. Near the lip
+  // 30 particles arrive at (5, -4) m/s between 0.005 and 0.015 m from its start (bin 0); further
+  // on 10 arrive at (4, -2) m/s 0.201 and 0.209 m from it (bin 10). Bin 0 carries
+  // 30 x 4 / (30 x 4 + 10 x 2) = 6/7 of the flux at 5 m/s, bin 10 the other 1/7 at 4 m/s, and
+  // their flux-weighted sum is the footprint's arrival speed.
+  const double R = 0.01, m = 1e-3;
+  const verification::StreamStation st = landing_station(R);
+  dem::ParticleStore p;
+  dem::ParticleId id = 0;
+  for (int i = 0; i < 30; ++i)
+    p.add_local(id++, 0, R, m, {2.355 + 0.01 * (i % 2), -4.8 + 0.001 * i, 0.0}, {5.0, -4.0, 0.0});
+  for (int i = 0; i < 10; ++i)
+    p.add_local(id++, 0, R, m, {2.551 + 0.008 * (i % 2), -4.8 + 0.001 * i, 0.0}, {4.0, -2.0, 0.0});
+  const verification::StreamSample s = verification::measure_stream(st, p);
+  REQUIRE(s.arrival_bin_flux.size() == 65);
+  const auto a = verification::average_stream(st, {s, s}, 2000.0);
+  REQUIRE(a);
+  REQUIRE(a->arrival_profile.size() == 2);
+  const auto& near = a->arrival_profile[0];
+  const auto& far = a->arrival_profile[1];
+  CHECK(near.from == doctest::Approx(0.0));
+  CHECK(near.to == doctest::Approx(0.02));
+  CHECK(near.flux_share == doctest::Approx(6.0 / 7.0).epsilon(1e-12));
+  CHECK(near.along == doctest::Approx(5.0).epsilon(1e-12));
+  CHECK(far.from == doctest::Approx(0.2));
+  CHECK(far.to == doctest::Approx(0.22));
+  CHECK(far.flux_share == doctest::Approx(1.0 / 7.0).epsilon(1e-12));
+  CHECK(far.along == doctest::Approx(4.0).epsilon(1e-12));
+  CHECK(a->arrival_along ==
+        doctest::Approx(near.flux_share * near.along + far.flux_share * far.along).epsilon(1e-12));
+  // The slab's last bin is cut at its end: 1.3 m over 0.03 m bins is 43 bins and a third.
+  verification::StreamStation coarse = st;
+  coarse.bin_width = 0.03;
+  p.add_local(id++, 0, R, m, {3.64, -4.8, 0.0}, {5.0, -4.0, 0.0});
+  const auto c =
+      verification::average_stream(coarse, {verification::measure_stream(coarse, p)}, 2000.0);
+  REQUIRE(c);
+  REQUIRE(c->arrival_profile.size() == 3);
+  CHECK(c->arrival_profile.back().from == doctest::Approx(1.29));
+  CHECK(c->arrival_profile.back().to == doctest::Approx(1.3));
+  // A slab without the landing filter has no profile.
+  verification::StreamStation plain = st;
+  plain.arriving_only = false;
+  CHECK(verification::measure_stream(plain, p).arrival_bin_flux.empty());
+}
+
 TEST_CASE("stream section: a stream slowing along the slab reads its state at the slab's end") {
   // Particles on a lattice along a flat slab 2 L = 0.2 m long, 3 layers deep, moving at
   // 30 deg below horizontal with speed V(s) = 5 - 2 s (s from the slab's centre, metres): the
@@ -293,4 +341,35 @@ TEST_CASE("stream section: a stream slowing along the slab reads its state at th
       verification::average_stream(st, {verification::measure_stream(st, p)}, 2000.0);
   REQUIRE(uniform);
   CHECK(uniform->end_speed == doctest::Approx(5.0).epsilon(1e-12));
+}
+
+TEST_CASE("stream section: the landing's slowdown over the footprint is reported past 2 %") {
+  // The slice's footprint (docs/verification.md "Where the landing speed is lost"): 4.66 m/s in
+  // the first 25 mm past the lip, 4.50 m/s over the whole footprint, against the design's 5.09:
+  // 0.16 m/s, 3.1 % of the design's, above the 2 % threshold.
+  verification::VerificationResult r;
+  r.landing_profile = {{0.0, 0.025, 0.18, 4.66}, {0.025, 0.05, 0.82, 4.465}};
+  r.design_landing_distance = 0.129;
+  r.comparisons.push_back({"exit speed at the spoon lip", "m/s", 6.37, 5.9, ""});
+  r.comparisons.push_back({verification::landing_speed_quantity, "m/s", 5.09, 4.50, ""});
+  const auto s = verification::landing_slowdown(r);
+  REQUIRE(s);
+  CHECK(s->near_to == doctest::Approx(0.025));
+  CHECK(s->near_along == doctest::Approx(4.66));
+  CHECK(s->footprint_along == doctest::Approx(4.50));
+  CHECK(s->design_along == doctest::Approx(5.09));
+  CHECK(s->design_landing_distance == doctest::Approx(0.129));
+  // Under the threshold (0.16 m/s is 3.1 % of 5.09): nothing at 4 %.
+  CHECK_FALSE(verification::landing_slowdown(r, 0.04));
+  // One bin has no slowdown to show; nor has a landing the DEM did not measure.
+  verification::VerificationResult one = r;
+  one.landing_profile.resize(1);
+  CHECK_FALSE(verification::landing_slowdown(one));
+  verification::VerificationResult unmeasured = r;
+  unmeasured.comparisons.back().simulated.reset();
+  CHECK_FALSE(verification::landing_slowdown(unmeasured));
+  // A stream that speeds up over the footprint is no slowdown.
+  verification::VerificationResult faster = r;
+  faster.landing_profile.front().along = 4.3;
+  CHECK_FALSE(verification::landing_slowdown(faster));
 }
