@@ -9,6 +9,7 @@ add_library(chute_verification
   blockage.cpp
   steady_state.cpp
   stream_section.cpp
+  falling_stream.cpp
   chute_envelope.cpp
   liner_loads.cpp
   dem_critical_angle.cpp

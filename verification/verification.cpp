@@ -2,6 +2,7 @@
 
 #include "verification/blockage.h"
 #include "verification/chute_envelope.h"
+#include "verification/falling_stream.h"
 #include "verification/steady_state.h"
 #include "verification/stream_section.h"
 
@@ -309,7 +310,8 @@ constexpr int carried_back_class = -1;
 /// What one sample's stream probes saw.
 struct SampleProbes {
   StreamSample lip, belt;
-  std::vector<double> hood_x;                 ///< x of moving particles touching the deflector
+  FallSums fall;              ///< the falling stream tracked since the previous sample
+  std::vector<double> hood_x; ///< x of moving particles touching the deflector
   std::vector<std::vector<double>> station_y; ///< per envelope station: heights in free flight
   std::vector<double> spoon_deposit;          ///< (distance + R) of particles at rest on the spoon
 };
@@ -348,6 +350,10 @@ struct VerificationProbes::State {
   ChuteEnvelope envelope;
   StreamStation lip_station, belt_station;
   double landing_distance = 0.0; ///< the design's landing point past the lip [m]
+  /// The band the falling stream is tracked in, when the fall leaves one (deflector lip to the
+  /// spoon's lead-in, less a margin at each end).
+  std::optional<FallZone> fall_zone;
+  FallTracker fall_tracker;
   std::vector<double> station_x;
   std::vector<std::pair<double, double>> station_band; ///< y range counted at each station
   std::unordered_set<dem::ParticleId> reached_hood;    ///< no longer in the first free flight
@@ -472,6 +478,14 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
   // scattered off the hood lands all along the zone, so only the footprint's falling ore counts.
   belt.arriving_only = true;
   belt.clear_height = d.receiving_burden_depth;
+  // The falling stream: below the deflector's lip and above the spoon's lead-in, each by a
+  // margin of two diameters (at least 0.1 m), where nothing but the stream's own ore touches it.
+  const double deflector_lip_y = d.impact_plate ? d.impact_plate->lip.y : d.hood.y_end;
+  const double fall_margin = std::max(0.1, 2.0 * d_max);
+  const double fall_top = deflector_lip_y - fall_margin,
+               fall_bottom = d.spoon_lead_in_start.y + fall_margin;
+  if (fall_top - fall_bottom > 2.0 * d_max)
+    s.fall_zone = FallZone{fall_top, fall_bottom, settings.rest_speed};
   // Stations in the free flight between the discharge and the hood.
   const double x0 = std::max(d.discharge.upper.launch.x, d.discharge.lower.launch.x) + 0.05;
   double x1 = d.deflector_entry().x - 0.1;
@@ -566,6 +580,13 @@ void VerificationProbes::sample(const dem::Simulation& sim) {
   probes.station_y.resize(s.station_x.size());
   probes.lip = measure_stream(s.lip_station, p);
   probes.belt = measure_stream(s.belt_station, p);
+  if (s.fall_zone) {
+    // Clear of every surface: no wall within the 1.5 R the nearest-surface query looks.
+    std::vector<bool> clear(p.n_local);
+    for (std::size_t i = 0; i < p.n_local; ++i)
+      clear[i] = !std::isfinite(nearest[i].distance);
+    probes.fall = s.fall_tracker.sample(sim.time(), *s.fall_zone, p, clear);
+  }
   std::vector<double> thickness(s.liners.size(), 0.0);
   const double station_half = 0.05;
   double spilled_in = 0.0, carried_in = 0.0;
@@ -832,12 +853,14 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
 
   // Predictions against the simulation, averaged over the window.
   std::vector<StreamSample> lip_samples, belt_samples;
+  std::vector<FallSums> fall_samples;
   std::vector<double> hood_x, spoon_deposit;
   std::vector<std::vector<double>> station_y(s.station_x.size());
   for (std::size_t k = 0; k < n_samples; ++k)
     if (in_window(k)) {
       const SampleProbes& pr = s.probes[k];
       lip_samples.push_back(pr.lip);
+      fall_samples.push_back(pr.fall);
       belt_samples.push_back(pr.belt);
       hood_x.insert(hood_x.end(), pr.hood_x.begin(), pr.hood_x.end());
       for (std::size_t j = 0; j < station_y.size(); ++j)
@@ -932,6 +955,21 @@ VerificationResult VerificationProbes::evaluate(std::optional<double> predicted_
   }
   if (belt)
     r.landing_profile = belt->arrival_profile;
+  if (s.fall_zone)
+    if (const auto a = fall_acceleration(fall_samples)) {
+      const auto& bu = s.in.build_up;
+      r.falling_stream =
+          judge_fall(*a, *s.fall_zone, s.in.g, bu ? std::optional<double>(bu->C_h) : std::nullopt,
+                     bu ? std::optional<double>(bu->phi_t) : std::nullopt, s.in.rho_s);
+      add("acceleration of the falling stream", "m/s^2", s.in.g, -a->a_y,
+          fmt::format("sum m dv_y / sum m dt of the ore tracked from sample to sample between "
+                      "y = {:.2f} and {:.2f} m (below the {}'s lip, above the spoon's lead-in), "
+                      "clear of every surface, {} pairs; the design's fall is ballistic{}",
+                      s.fall_zone->y_top, s.fall_zone->y_bottom, deflector, a->pairs,
+                      s.in.drag.model == design::DragModel::none
+                          ? ""
+                          : " with air drag, which the DEM has none of"));
+    }
   r.design_landing_distance = s.landing_distance;
   // The agreement (docs/verification.md "Agreement"): the five predictions a designer signs
   // off, each as a percentage of its own scale, judged only over the steady window.

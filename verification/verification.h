@@ -5,6 +5,7 @@
 // it runs; evaluate() turns the samples into the comparison and a verdict per chute part.
 
 #include "verification/agreement.h"
+#include "verification/falling_stream.h"
 #include "verification/stream_section.h"
 #include "verification/verify_settings.h"
 
@@ -153,6 +154,9 @@ struct VerificationResult {
   /// the averaging window: the design keeps one along-belt speed over the whole fall.
   std::vector<StreamAverage::ArrivalBin> landing_profile;
   double design_landing_distance = 0.0; ///< past the lip, where the design's stream lands [m]
+  /// The falling stream between the deflector and the spoon's lead-in (falling_stream.h), over
+  /// the averaging window; nothing when the fall leaves no band or no ore was tracked across it.
+  std::optional<FallingStream> falling_stream;
   /// The particles of the last sample in the x-y plane with their speed, for the side view (all
   /// of them up to snapshot_limit, every k-th beyond).
   struct Particle {

@@ -612,6 +612,29 @@ std::optional<std::string> landing_line(const VerificationResult& r) {
       pct(s->footprint_along), 1e3 * s->design_landing_distance);
 }
 
+/// The falling stream against gravity and against what the ore's tensile strength allows.
+std::optional<std::string> falling_line(const VerificationResult& r) {
+  if (!r.falling_stream)
+    return std::nullopt;
+  const verification::FallingStream& f = *r.falling_stream;
+  std::string line = fmt::format(
+      "falling stream: between y = {:.2f} and {:.2f} m the DEM's stream gains speed at {:.3f} g "
+      "({} tracked pairs), {:.2f} m/s short of a ballistic fall over its {:.3f} s there (the "
+      "design's fall is ballistic)",
+      f.y_top, f.y_bottom, f.share_of_g, f.measured.pairs, f.speed_loss, f.band_time);
+  if (f.loss_at_tensile_bound) {
+    line += fmt::format(
+        "; held back by nothing but the ore's tensile strength (at most C / tan phi_t = {:.2f} "
+        "kPa, design.build_up's locus) a stream entering at {:.2f} m/s loses at most {:.2f} m/s",
+        1e-3 * *f.tensile_strength, f.entry_speed, *f.loss_at_tensile_bound);
+    line += f.held_beyond_strength()
+                ? ": the DEM ore holds its falling stream back harder than the ore can, and the "
+                  "speeds downstream carry that (docs/verification.md \"The falling stream\")"
+                : ": within what the ore's strength allows";
+  }
+  return line;
+}
+
 /// Inserted = delivered + retained per part + in the stream + spilled + carried back, at the
 /// end, with the residual.
 Table mass_balance_table(const VerificationResult& r) {
@@ -1325,6 +1348,8 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
   for (const auto& line : wall_friction.lines)
     rep.warnings.push_back(line);
   if (const auto line = landing_line(r))
+    rep.warnings.push_back(*line);
+  if (const auto line = falling_line(r))
     rep.warnings.push_back(*line);
   for (const std::string& w : material_warnings)
     rep.warnings.push_back(w);

@@ -2,9 +2,9 @@
 # angle by DEM with the calibrated ore (docs/verification.md "Critical angle by DEM"): the plate
 # table and its line are in the report, and, since the case's calibration has no residual-mass
 # target on ceramic, the rig's second run at the low wall restitution is there too, in the text
-# and in the JSON. Run long enough for ore to land on the receiving belt, its landing table is
-# checked too: the flux shares add to one, and their flux-weighted speeds to the landing speed
-# the comparison reports.
+# and in the JSON. Run long enough for ore to fall from the hood and land on the receiving belt,
+# the falling stream's acceleration and its line are there, and the landing table's rows are in
+# order, each a share of the arriving flux at a positive speed beside the agreement's design value.
 file(READ ${CASE} base)
 get_filename_component(example_dir ${CASE} DIRECTORY)
 string(REPLACE "{include: ../" "{include: ${example_dir}/../" base "${base}")
@@ -18,6 +18,8 @@ if(NOT rc EQUAL 0)
 endif()
 file(READ ${OUT}/out/verify.txt text)
 foreach(needed "The critical liner angle by DEM" "critical angle on ceramic: design 38.7 deg"
+        "acceleration of the falling stream" "falling stream: between y = "
+        "short of a ballistic fall" "by nothing but the ore's tensile strength (at most C / tan phi_t = "
         "no residual-mass test fixed the pair's wall restitution (0.3)" "at 0.1 the DEM is"
         "at e_pw 0.1")
   string(FIND "${text}" "${needed}" at)

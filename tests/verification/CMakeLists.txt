@@ -9,4 +9,4 @@ chute_add_test_executable(test_verification pipeline/test_fill_level.cpp
   pipeline/test_mass_balance.cpp pipeline/test_steady_state.cpp pipeline/test_stream_section.cpp pipeline/test_liner_loads.cpp
   pipeline/test_agreement.cpp pipeline/test_agreement_probes.cpp pipeline/test_resolution.cpp
   pipeline/test_dem_critical_angle.cpp pipeline/test_slice.cpp pipeline/test_spillage.cpp
-  pipeline/test_inflow.cpp pipeline/test_blockage.cpp)
+  pipeline/test_inflow.cpp pipeline/test_blockage.cpp pipeline/test_falling_stream.cpp)
