@@ -187,6 +187,62 @@ std::string flow_svg(const VerificationResult& r) {
   return plot.render();
 }
 
+/// The comparison of the along-belt landing speed, with both values; nothing without them.
+const verification::Comparison* landing_comparison(const VerificationResult& r) {
+  for (const verification::Comparison& c : r.comparisons)
+    if (c.quantity == verification::landing_speed_quantity)
+      return c.predicted && c.simulated ? &c : nullptr;
+  return nullptr;
+}
+
+/// The ore arriving on the receiving belt: the DEM's flux-weighted along-belt speed by distance
+/// past the lip (each bin at its middle), the DEM's exit component v cos beta at the lip, and the
+/// design's along-belt speed, which its fall keeps. Empty when no ore arrived.
+std::string landing_svg(const VerificationResult& r) {
+  SvgPlot plot("Ore arriving on the receiving belt: along-belt speed past the spoon lip",
+               "distance past the lip [mm]", "along-belt speed [m/s]");
+  const verification::Comparison* c = landing_comparison(r);
+  if (r.landing_profile.empty() || c == nullptr)
+    return plot.render();
+  // Bins carrying under 2 % of the arriving flux are shown apart: their few particles
+  // (scattered, bouncing) would otherwise draw the eye from where the ore lands.
+  std::vector<double> x, v, x_few, v_few;
+  for (const auto& b : r.landing_profile) {
+    (b.flux_share >= 0.02 ? x : x_few).push_back(500.0 * (b.from + b.to));
+    (b.flux_share >= 0.02 ? v : v_few).push_back(b.along);
+  }
+  const double end = 1e3 * r.landing_profile.back().to;
+  plot.line("design (its fall keeps v_x)", {0.0, end}, {*c->predicted, *c->predicted},
+            plot_colour::stream, true);
+  if (!x.empty()) {
+    plot.line("DEM, flux-weighted per bin", x, v, plot_colour::dem);
+    plot.markers("", x, v, plot_colour::dem);
+  }
+  if (!x_few.empty())
+    plot.markers("DEM, bins under 2 % of the flux", x_few, v_few, plot_colour::dem + 10);
+  const auto find = [&r](const char* prefix) -> std::optional<double> {
+    for (const verification::Comparison& k : r.comparisons)
+      if (k.quantity.rfind(prefix, 0) == 0)
+        return k.simulated;
+    return std::nullopt;
+  };
+  const auto speed = find("exit speed at the spoon lip");
+  const auto direction = find("exit direction below horizontal");
+  if (speed && direction) {
+    const double along = *speed * std::cos(*direction * std::numbers::pi / 180.0);
+    plot.line("DEM exit at the lip, v cos beta", {0.0, end}, {along, along}, plot_colour::dem,
+              true);
+  }
+  double low = *c->predicted;
+  for (const auto& b : r.landing_profile)
+    low = std::min(low, b.along);
+  const double design_landing = 1e3 * r.design_landing_distance;
+  plot.line("design landing point", {design_landing, design_landing}, {low, *c->predicted},
+            plot_colour::conveyor, true);
+  plot.x_from_zero();
+  return plot.render(900, 560);
+}
+
 /// The stream in free flight from the discharge to the deflector: the design's lower, centroid
 /// and upper paths against the DEM's 5 %, mean and 95 % heights at the stations.
 std::string envelope_svg(const design::HeadChuteDesign& d, const VerificationResult& r) {
@@ -565,14 +621,6 @@ Table agreement_table(const VerificationResult& r) {
                        number_or_empty(a.simulated), number_or_empty(a.deviation), a.band,
                        std::string(verification::name_of(a.judgement)), a.basis, a.reason});
   return agreement;
-}
-
-/// The comparison of the along-belt landing speed, with both values; nothing without them.
-const verification::Comparison* landing_comparison(const VerificationResult& r) {
-  for (const verification::Comparison& c : r.comparisons)
-    if (c.quantity == verification::landing_speed_quantity)
-      return c.predicted && c.simulated ? &c : nullptr;
-  return nullptr;
 }
 
 /// The landing footprint: how far past the lip the ore arrives on the receiving belt and at what
@@ -1392,6 +1440,12 @@ int run_verify_on(const CommonOptions& options, bool quick, const std::string& l
       {"verify_envelope.svg", "The stream in free flight: the design's envelope and the DEM's"},
       {"verify_particles.svg", "The particles at the end of the run, by speed"},
       {"verify_mass.svg", "Mass inserted, leaving and held in the chute"}};
+  if (!r.landing_profile.empty() && landing_comparison(r) != nullptr) {
+    rep.files.emplace_back("verify_landing.svg", landing_svg(r));
+    rep.captions.emplace_back("verify_landing.svg",
+                              "The ore arriving on the receiving belt: along-belt speed by "
+                              "distance past the spoon lip, DEM against the design");
+  }
   rep.html_title = fmt::format("Verification by DEM: {} on {} ({})", ctx.ore, ctx.liner, c.name);
   rep.summary.push_back(fmt::format("design {}; DEM of {:.0f} kg/s over {:.3g} s{}, {}, "
                                     "dt = {:.3g} s; {}",

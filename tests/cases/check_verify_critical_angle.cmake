@@ -63,4 +63,13 @@ foreach(k RANGE ${last})
   endif()
   set(previous_to ${to})
 endforeach()
+# The landing's picture, with the design's line and the DEM's bins.
+file(READ ${OUT}/out/verify_landing.svg svg)
+foreach(needed "along-belt speed past the spoon lip" "design (its fall keeps v_x)"
+        "DEM, flux-weighted per bin" "design landing point")
+  string(FIND "${svg}" "${needed}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "verify_landing.svg has no '${needed}'")
+  endif()
+endforeach()
 message(STATUS "ok: ${OUT}/out/verify.txt")
