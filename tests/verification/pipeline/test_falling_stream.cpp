@@ -60,28 +60,24 @@ TEST_CASE("falling stream: a ballistic stream gains g, a held one less, over the
 TEST_CASE("falling stream: only particles in the zone, clear, moving down, at both samples") {
   const verification::FallZone zone{-1.0, -3.0, 0.1};
   verification::FallTracker tracker;
-  dem::ParticleStore p;
   // 0: tracked; 1: touching a surface at the second sample; 2: below the zone at the second;
-  // 3: rising; 4: at rest; 5: new at the second sample.
-  const auto add = [&p](dem::ParticleId id, double y, double vy) {
-    p.add_local(id, 0, 0.01, 1.0, {0.0, y, 0.0}, {0.0, vy, 0.0});
+  // 3: rising; 4: at rest; 5: new at the second sample. Each row: id, then y and v_y at each.
+  struct Row {
+    dem::ParticleId id;
+    double y0, vy0, y1, vy1;
   };
-  add(0, -1.5, -4.0);
-  add(1, -1.5, -4.0);
-  add(2, -2.95, -4.0);
-  add(3, -1.5, 2.0);
-  add(4, -1.5, -0.01);
+  const std::vector<Row> rows{{0, -1.5, -4.0, -1.6, -4.2},
+                              {1, -1.5, -4.0, -1.6, -4.2},
+                              {2, -2.95, -4.0, -3.05, -4.2},
+                              {3, -1.5, 2.0, -1.46, 1.8},
+                              {4, -1.5, -0.01, -1.5, -0.01}};
+  dem::ParticleStore p, q;
+  for (const Row& r : rows) {
+    p.add_local(r.id, 0, 0.01, 1.0, {0.0, r.y0, 0.0}, {0.0, r.vy0, 0.0});
+    q.add_local(r.id, 0, 0.01, 1.0, {0.0, r.y1, 0.0}, {0.0, r.vy1, 0.0});
+  }
+  q.add_local(5, 0, 0.01, 1.0, {0.0, -1.6, 0.0}, {0.0, -4.2, 0.0});
   tracker.sample(0.0, zone, p, std::vector<bool>(5, true));
-  dem::ParticleStore q;
-  const auto again = [&q](dem::ParticleId id, double y, double vy) {
-    q.add_local(id, 0, 0.01, 1.0, {0.0, y, 0.0}, {0.0, vy, 0.0});
-  };
-  again(0, -1.6, -4.2);
-  again(1, -1.6, -4.2);
-  again(2, -3.05, -4.2);
-  again(3, -1.46, 1.8);
-  again(4, -1.5, -0.01);
-  again(5, -1.6, -4.2);
   std::vector<bool> clear(6, true);
   clear[1] = false;
   const auto s = tracker.sample(0.02, zone, q, clear);
