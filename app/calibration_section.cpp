@@ -123,8 +123,8 @@ double bounded(const YamlNode& node, Dimension dim, double lo, double hi, double
 }
 
 CalibrationBulk bulk(const YamlNode& node, const std::string& species) {
-  node.allow_only({"vary", "consolidation", "particles", "replicates", "tolerances", "bulk_density",
-                   "preparation"});
+  node.allow_only({"vary", "consolidation", "more_consolidations", "particles", "replicates",
+                   "tolerances", "bulk_density", "preparation"});
   CalibrationBulk b;
   b.key = node.path();
   read_vary(node.required("vary"), species, species, "bulk", "particle-particle", b.fields,
@@ -132,6 +132,15 @@ CalibrationBulk bulk(const YamlNode& node, const std::string& species) {
   if (const auto c = node.optional("consolidation")) {
     b.consolidation = bounded(*c, Dimension::stress, 100.0, 1.0e6, 1e-3, "kPa");
     b.consolidation_key = c->path();
+  }
+  if (const auto m = node.optional("more_consolidations")) {
+    const auto items = m->items(1);
+    if (items.size() > 4)
+      throw InputError(m->path(), fmt::format("has {} levels (expected 1 to 4)", items.size()));
+    for (const auto& item : items) {
+      b.more_consolidations.push_back(bounded(item, Dimension::stress, 100.0, 1.0e6, 1e-3, "kPa"));
+      b.more_consolidation_keys.push_back(item.path());
+    }
   }
   if (const auto n = node.optional("particles"))
     b.particles = whole_number(*n, 100, 20000);

@@ -36,6 +36,10 @@ struct CalibrationBulk {
   /// sample's lowest (a chute's stresses are a few kPa).
   std::optional<double> consolidation;
   std::string consolidation_key;
+  /// Further levels fitted beside it (`more_consolidations`), each matched the same way: a cell
+  /// of its own per level and design point (docs/calibration.md §7, "More levels") [Pa].
+  std::vector<double> more_consolidations;
+  std::vector<std::string> more_consolidation_keys;
   std::size_t particles = 500;                             ///< free spheres in the cell
   std::size_t replicates = 2;                              ///< packings per design point
   double angle_tolerance = 2.0 * std::numbers::pi / 180.0; ///< [rad]

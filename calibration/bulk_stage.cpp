@@ -79,12 +79,36 @@ BulkCalibration bulk_calibration(const BulkStage& stage, const std::string& key)
     for (Target& t : plan.targets)
       if (t.response == shear_cell_bulk_density_response)
         t.weight = 0.0; // reported against the confirmation runs, not fitted
+  // More levels: a cell each, its responses and targets prefixed; the density is the sample's
+  // and is fitted (or reported) on the first level's cell only.
+  std::vector<RigSet> sets{built.rigs};
+  for (std::size_t k = 0; k < stage.more_levels.size(); ++k) {
+    const design::ShearTest& level = stage.more_levels[k];
+    built.more_rigs.push_back(matched_shear_cell_rig(stage_shear_cell(stage), level,
+                                                     fmt::format("{}.more_levels[{}]", key, k)));
+    RigSet set = shear_cell_rig_set(built.more_rigs.back(), built.rig_fields);
+    const std::string prefix = more_level_prefix(k);
+    for (std::string& r : set.responses)
+      r.insert(0, prefix);
+    sets.push_back(std::move(set));
+    const std::string name = fmt::format("{} level {}", stage.name, k + 2);
+    for (Target t : shear_cell_targets(level, 0.0, name, stage.angle_tolerance)) {
+      t.response.insert(0, prefix);
+      plan.targets.push_back(std::move(t));
+    }
+  }
+  if (sets.size() > 1)
+    built.rigs = combined_rig_set(sets);
   plan.design = stage.design;
   plan.design_replicates = stage.replicates;
   plan.confirmations = stage.confirmations;
   plan.threads = stage.threads;
   plan.cache_file = stage.cache_file;
   return built;
+}
+
+std::string more_level_prefix(std::size_t k) {
+  return fmt::format("level[{}].", k + 2);
 }
 
 void check_bulk_stage(const BulkStage& stage, const std::string& key) {

@@ -39,7 +39,13 @@ struct BulkStage {
   /// case-file key.
   std::vector<std::string> fields;
   std::vector<Parameter> parameters;
-  design::ShearTest level;   ///< the Jenike level the cell is matched to, in SI
+  design::ShearTest level; ///< the Jenike level the cell is matched to, in SI
+  /// Further Jenike levels of the sample fitted beside `level` (docs/calibration.md §7, "More
+  /// levels"): each a cell of its own matched to it and run at every design point, its pre-shear
+  /// and secant angles targets beside the first level's (responses prefixed
+  /// more_level_prefix(k), names "<name> level <k + 2> ..."), so that the fit weighs the flow
+  /// function's rise with consolidation too. Empty: the one level.
+  std::vector<design::ShearTest> more_levels;
   double bulk_density = 0.0; ///< the sample's ρ_b [kg/m³]; 0: no density target
   /// Whether ρ_b is fitted (weight 1) or only reported (weight 0: a sphere packing's density is
   /// fixed mostly by the particle density and the size distribution, which are not varied).
@@ -81,8 +87,13 @@ struct BulkCalibration {
   CalibrationPlan plan;
   RigSet rigs;
   dem::rigs::ShearCellSetup rig;
-  std::vector<std::string> rig_fields; ///< particle_particle.<field>
+  std::vector<dem::rigs::ShearCellSetup> more_rigs; ///< matched to stage.more_levels
+  std::vector<std::string> rig_fields;              ///< particle_particle.<field>
 };
+
+/// The prefix of the responses of the cell matched to more_levels[k]: "level[<k + 2>]." (the
+/// first level is level 1 and keeps its responses' names).
+std::string more_level_prefix(std::size_t k);
 BulkCalibration bulk_calibration(const BulkStage& stage, const std::string& key);
 
 /// Everything calibrate_bulk_stage checks before its first rig run, without running one.

@@ -206,6 +206,13 @@ std::string case_key_of(const std::string& rig_key, const CalibrationBulk& bulk)
   if ((rig_key == "shear_cell.pre_shear_stress" || rig_key.rfind("shear_cell.level", 0) == 0) &&
       bulk.consolidation)
     return bulk.consolidation_key;
+  // shear_cell.more_levels[k]...: the level more_consolidations[k] named.
+  const std::string more = "shear_cell.more_levels[";
+  if (rig_key.rfind(more, 0) == 0) {
+    const std::size_t k = std::stoul(rig_key.substr(more.size()));
+    if (k < bulk.more_consolidation_keys.size())
+      return bulk.more_consolidation_keys[k];
+  }
   return bulk.key;
 }
 
@@ -228,31 +235,59 @@ std::string case_key_of(const std::string& rig_key, const CalibrationDrawDown& d
   return draw_down.key;
 }
 
+/// The Jenike level of the sample whose pre-shear normal stress is nearest `wanted` (within
+/// 20 %, else an InputError naming `key`), or the lowest without one.
+std::size_t nearest_level(const design::OreSample& sample, std::optional<double> wanted,
+                          const std::string& key, const std::string& bulk_key,
+                          const std::string& sample_text) {
+  const std::vector<design::ShearTest>& levels = sample.shear_tests;
+  if (levels.empty())
+    throw InputError(bulk_key, fmt::format("is given, but the {} sample has no shear tests to "
+                                           "match the shear cell to",
+                                           sample_text));
+  std::size_t best = 0;
+  const double w = wanted.value_or(0.0);
+  for (std::size_t i = 1; i < levels.size(); ++i)
+    if (std::abs(levels[i].pre_shear.sigma - w) < std::abs(levels[best].pre_shear.sigma - w))
+      best = i;
+  if (wanted && std::abs(levels[best].pre_shear.sigma - w) > 0.2 * w) {
+    std::string there;
+    for (const design::ShearTest& l : levels)
+      there += fmt::format("{}{:.3g} kPa", there.empty() ? "" : ", ", l.pre_shear.sigma / 1e3);
+    throw InputError(key, fmt::format("= {:.3g} kPa is not a consolidation level of the {} sample "
+                                      "(expected a pre-shear normal stress within 20 % of one of "
+                                      "{})",
+                                      w / 1e3, sample_text, there));
+  }
+  return best;
+}
+
 /// The Jenike level of the sample the shear cell is matched to: the one whose pre-shear normal
 /// stress is nearest `bulk.consolidation` (within 20 %), else the lowest.
 std::size_t consolidation_level(const design::OreSample& sample, const CalibrationBulk& bulk,
                                 const std::string& sample_text) {
-  const std::vector<design::ShearTest>& levels = sample.shear_tests;
-  if (levels.empty())
-    throw InputError(bulk.key, fmt::format("is given, but the {} sample has no shear tests to "
-                                           "match the shear cell to",
-                                           sample_text));
-  std::size_t best = 0;
-  const double wanted = bulk.consolidation.value_or(0.0);
-  for (std::size_t i = 1; i < levels.size(); ++i)
-    if (std::abs(levels[i].pre_shear.sigma - wanted) <
-        std::abs(levels[best].pre_shear.sigma - wanted))
-      best = i;
-  if (bulk.consolidation && std::abs(levels[best].pre_shear.sigma - wanted) > 0.2 * wanted) {
-    std::string there;
-    for (const design::ShearTest& l : levels)
-      there += fmt::format("{}{:.3g} kPa", there.empty() ? "" : ", ", l.pre_shear.sigma / 1e3);
-    throw InputError(bulk.consolidation_key,
-                     fmt::format("= {:.3g} kPa is not a consolidation level of the {} sample "
-                                 "(expected a pre-shear normal stress within 20 % of one of {})",
-                                 wanted / 1e3, sample_text, there));
+  return nearest_level(sample, bulk.consolidation, bulk.consolidation_key, bulk.key, sample_text);
+}
+
+/// The levels `bulk.more_consolidations` name, each matched as the first; a level named twice,
+/// or the first level again, is refused by its key.
+std::vector<std::size_t> more_consolidation_levels(const design::OreSample& sample,
+                                                   const CalibrationBulk& bulk, std::size_t first,
+                                                   const std::string& sample_text) {
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < bulk.more_consolidations.size(); ++k) {
+    const std::string& key = bulk.more_consolidation_keys[k];
+    const std::size_t level =
+        nearest_level(sample, bulk.more_consolidations[k], key, bulk.key, sample_text);
+    if (level == first || std::find(out.begin(), out.end(), level) != out.end())
+      throw InputError(key,
+                       fmt::format("= {:.3g} kPa names the {:.3g} kPa level of the {} "
+                                   "sample, which is fitted already (expected another level)",
+                                   bulk.more_consolidations[k] / 1e3,
+                                   sample.shear_tests[level].pre_shear.sigma / 1e3, sample_text));
+    out.push_back(level);
   }
-  return best;
+  return out;
 }
 
 /// The run options every stage takes from the section: its design, refinements and threads, at
@@ -320,6 +355,8 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     stage.fields = b.fields;
     stage.parameters = b.parameters;
     stage.level = lab.shear_tests[level];
+    for (const std::size_t more : more_consolidation_levels(lab, b, level, sample_text))
+      stage.more_levels.push_back(lab.shear_tests[more]);
     stage.bulk_density = lab.bulk_density;
     stage.fit_bulk_density = b.fit_bulk_density;
     stage.name = sample_text;

@@ -10,6 +10,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <numbers>
@@ -180,6 +181,118 @@ TEST_CASE("bulk stage: synthetic shear cell responses from a known set recover i
   // The values not varied stay as the stage gave them.
   CHECK(out.calibrated.rolling_friction == 0.3);
   CHECK(out.calibrated.restitution == 0.3);
+}
+
+namespace {
+
+/// A Jenike level of the closed form at pre-shear stress sigma_P with shear points at 0.2, 0.4,
+/// 0.6 and 0.8 of it, its cohesion c [Pa] given (the lab's may grow with consolidation).
+chute::design::ShearTest closed_form_level(double sigma_p, double mu, double c) {
+  chute::design::ShearTest level;
+  const double t = ClosedFormCell::tan_phi_t(mu);
+  level.pre_shear = {sigma_p, c + sigma_p * (t + 0.05)};
+  for (const double f : {0.2, 0.4, 0.6, 0.8})
+    level.points.push_back({f * sigma_p, c + f * sigma_p * t});
+  return level;
+}
+
+/// closed_form() for a stage with more levels: every matched cell's responses in turn.
+BulkCalibration closed_form_levels(const BulkStage& stage) {
+  BulkCalibration built = bulk_calibration(stage, "calibration.bulk");
+  std::vector<chute::dem::rigs::ShearCellSetup> cells{built.rig};
+  cells.insert(cells.end(), built.more_rigs.begin(), built.more_rigs.end());
+  built.rigs.evaluate = [cells](const std::vector<double>& p, std::size_t) {
+    const double t = ClosedFormCell::tan_phi_t(p[0]), c = ClosedFormCell::cohesion(p[1]);
+    std::vector<double> y;
+    for (const auto& cell : cells) {
+      y.push_back(std::atan(t + 0.05 + c / cell.pre_shear_stress) * deg);
+      for (const double sigma : cell.shear_stresses)
+        y.push_back(std::atan(t + c / sigma) * deg);
+      y.push_back(ClosedFormCell::density(p[1]));
+    }
+    return y;
+  };
+  return built;
+}
+
+} // namespace
+
+TEST_CASE("bulk stage: more Jenike levels fitted at once, a cell each") {
+  // Three levels of the closed form at mu_pp = 0.45, CED = 150 kJ/m^3 (C = 600 Pa at every
+  // level, as a contact law without memory of consolidation gives): 2, 5 and 10 kPa.
+  const double mu = 0.45, ced = 150e3, c = ClosedFormCell::cohesion(ced);
+  BulkStage stage = stage_for(closed_form_level(2000.0, mu, c), 0.0);
+  stage.more_levels = {closed_form_level(5000.0, mu, c), closed_form_level(10000.0, mu, c)};
+  stage.replicates = 1;
+  stage.confirmations = 1;
+  const BulkCalibration built = bulk_calibration(stage, "calibration.bulk");
+  // One cell per level, matched to its stresses; 6 responses each (pre-shear, four secants,
+  // density), the later levels' prefixed; 5 targets each (no density target).
+  REQUIRE(built.more_rigs.size() == 2);
+  CHECK(built.more_rigs[0].pre_shear_stress == 5000.0);
+  CHECK(built.more_rigs[1].shear_stresses.back() == doctest::Approx(8000.0));
+  REQUIRE(built.rigs.responses.size() == 18);
+  CHECK(built.rigs.responses[0] == shear_cell_pre_shear_response);
+  CHECK(built.rigs.responses[6] == more_level_prefix(0) + shear_cell_pre_shear_response);
+  CHECK(built.rigs.responses[17] ==
+        more_level_prefix(1) + std::string(shear_cell_bulk_density_response));
+  CHECK(more_level_prefix(0) == "level[2].");
+  REQUIRE(built.plan.targets.size() == 15);
+  CHECK(built.plan.targets[5].response == more_level_prefix(0) + shear_cell_pre_shear_response);
+  CHECK(built.plan.targets[5].name == "LCID 12 % level 2 pre-shear at 5 kPa");
+  CHECK(built.plan.targets[14].response == more_level_prefix(1) + shear_cell_response(8000.0));
+  // The known set is recovered from all three levels' targets.
+  const BulkOutcome out = run_bulk_calibration(stage, closed_form_levels(stage));
+  INFO(out.result.summary);
+  CHECK(out.result.all_met);
+  CHECK(out.calibrated.friction == doctest::Approx(mu).epsilon(0.016 / mu));
+  CHECK(out.calibrated.cohesion_energy_density == doctest::Approx(ced).epsilon(6e3 / ced));
+  // A level the cell cannot match is refused by its own key.
+  BulkStage bad = stage;
+  bad.more_levels[1].points.back().sigma = 12000.0; // above its pre-shear
+  CHECK_THROWS_WITH_AS(bulk_calibration(bad, "calibration.bulk"),
+                       doctest::Contains("shear_stresses"), chute::InputError);
+}
+
+TEST_CASE("bulk stage: with the lab's cohesion rising with consolidation, the fit over both "
+          "levels misses less over both than the lowest level's fit") {
+  // The lab's C grows from 400 Pa at 2 kPa to 800 Pa at 10 kPa (its flow function rises); the
+  // closed form's C does not depend on the level (C = 0.004 m CED), as SJKR's does not. Fitted
+  // at 2 kPa alone the set meets that level and misses the 10 kPa one; fitted over both it
+  // trades (here a steeper locus, mu_pp up, and less CED) and its summed squared misfit, in
+  // tolerances, over all ten targets is smaller, judged by the closed form itself.
+  const double mu = 0.45;
+  BulkStage low = stage_for(closed_form_level(2000.0, mu, 400.0), 0.0);
+  low.replicates = 1;
+  low.confirmations = 1;
+  BulkStage both = low;
+  both.more_levels = {closed_form_level(10000.0, mu, 800.0)};
+  const BulkOutcome one = run_bulk_calibration(low, closed_form_levels(low));
+  CHECK(one.result.all_met);
+  const BulkOutcome two = run_bulk_calibration(both, closed_form_levels(both));
+  INFO(two.result.summary);
+  CHECK_FALSE(two.result.all_met);
+  const BulkCalibration judge = closed_form_levels(both);
+  const auto misfit = [&judge](double friction, double ced) {
+    const std::vector<double> y = judge.rigs.evaluate({friction, ced}, 0);
+    double sum = 0.0;
+    for (const Target& t : judge.plan.targets) {
+      const auto at =
+          std::find(judge.rigs.responses.begin(), judge.rigs.responses.end(), t.response);
+      REQUIRE(at != judge.rigs.responses.end());
+      const double r =
+          (y[static_cast<std::size_t>(at - judge.rigs.responses.begin())] - t.measured) /
+          t.tolerance;
+      sum += t.weight * r * r;
+    }
+    return sum;
+  };
+  const double m_one = misfit(one.calibrated.friction, one.calibrated.cohesion_energy_density);
+  const double m_two = misfit(two.calibrated.friction, two.calibrated.cohesion_energy_density);
+  CAPTURE(m_one);
+  CAPTURE(m_two);
+  CHECK(m_two < 0.5 * m_one);
+  CHECK(two.calibrated.friction > one.calibrated.friction);
 }
 
 TEST_CASE("bulk stage: a bulk density out of reach is reported plainly, without refining") {
