@@ -111,6 +111,13 @@ std::string more_level_prefix(std::size_t k) {
   return fmt::format("level[{}].", k + 2);
 }
 
+std::string without_level_prefix(const std::string& response) {
+  if (response.rfind("level[", 0) != 0)
+    return response;
+  const std::size_t end = response.find("].");
+  return end == std::string::npos ? response : response.substr(end + 2);
+}
+
 void check_bulk_stage(const BulkStage& stage, const std::string& key) {
   const BulkCalibration built = bulk_calibration(stage, key);
   check_plan(built.plan, built.rigs);

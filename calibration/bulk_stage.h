@@ -94,6 +94,9 @@ struct BulkCalibration {
 /// The prefix of the responses of the cell matched to more_levels[k]: "level[<k + 2>]." (the
 /// first level is level 1 and keeps its responses' names).
 std::string more_level_prefix(std::size_t k);
+
+/// `response` without a more_level_prefix: the shear cell's own response name.
+std::string without_level_prefix(const std::string& response);
 BulkCalibration bulk_calibration(const BulkStage& stage, const std::string& key);
 
 /// Everything calibrate_bulk_stage checks before its first rig run, without running one.

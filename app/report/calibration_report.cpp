@@ -488,7 +488,9 @@ std::string target_on(const calibration::CalibrationResult& r, const std::string
 
 } // namespace
 
-std::string response_unit(const std::string& response) {
+std::string response_unit(const std::string& named) {
+  // A further Jenike level's cell answers in its first level's units.
+  const std::string response = calibration::without_level_prefix(named);
   if (response == calibration::shear_cell_bulk_density_response ||
       response == calibration::draw_down_bulk_density_response)
     return "kg/m^3";

@@ -1,3 +1,7 @@
+#include "calibration/bulk_stage.h"
+#include "calibration/dem_rigs.h"
+
+#include "app/report/calibration_report.h"
 #include "app/report/material_report.h"
 #include "app/report/quantity_table.h"
 #include "app/report/svg_plot.h"
@@ -45,5 +49,15 @@ TEST_SUITE("app.report") {
     CHECK(svg.find("polyline") != std::string::npos);
     CHECK(svg.find("title &lt;x&gt;") != std::string::npos);
     CHECK(svg.find("</svg>") != std::string::npos);
+  }
+
+  TEST_CASE("calibration responses carry their units, a further Jenike level's as its first's") {
+    namespace cal = chute::calibration;
+    CHECK(response_unit(cal::shear_cell_pre_shear_response) == "deg");
+    CHECK(response_unit(cal::more_level_prefix(0) + cal::shear_cell_pre_shear_response) == "deg");
+    CHECK(response_unit(cal::more_level_prefix(1) + cal::shear_cell_response(8000.0)) == "deg");
+    CHECK(response_unit(cal::more_level_prefix(0) + cal::shear_cell_bulk_density_response) ==
+          "kg/m^3");
+    CHECK(response_unit("residual_mass.retained_per_area[45deg]") == "kg/m^2");
   }
 }

@@ -237,6 +237,8 @@ TEST_CASE("bulk stage: more Jenike levels fitted at once, a cell each") {
   CHECK(built.rigs.responses[17] ==
         more_level_prefix(1) + std::string(shear_cell_bulk_density_response));
   CHECK(more_level_prefix(0) == "level[2].");
+  CHECK(without_level_prefix(built.rigs.responses[6]) == shear_cell_pre_shear_response);
+  CHECK(without_level_prefix(shear_cell_response(403.0)) == shear_cell_response(403.0));
   REQUIRE(built.plan.targets.size() == 15);
   CHECK(built.plan.targets[5].response == more_level_prefix(0) + shear_cell_pre_shear_response);
   CHECK(built.plan.targets[5].name == "LCID 12 % level 2 pre-shear at 5 kPa");
