@@ -211,7 +211,8 @@ std::string landing_svg(const VerificationResult& r) {
     (b.flux_share >= 0.02 ? x : x_few).push_back(500.0 * (b.from + b.to));
     (b.flux_share >= 0.02 ? v : v_few).push_back(b.along);
   }
-  const double end = 1e3 * r.landing_profile.back().to;
+  // The level lines run over the footprint with ore in it and on to the design's landing point.
+  const double end = std::max(1e3 * r.landing_profile.back().to, 1e3 * r.design_landing_distance);
   plot.line("design (its fall keeps v_x)", {0.0, end}, {*c->predicted, *c->predicted},
             plot_colour::stream, true);
   if (!x.empty()) {
