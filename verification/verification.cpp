@@ -509,11 +509,16 @@ VerificationProbes::VerificationProbes(const design::HeadChuteDesign& d,
 
 VerificationProbes::~VerificationProbes() = default;
 
+const Comparison* find_comparison(const VerificationResult& r, std::string_view prefix) {
+  for (const Comparison& c : r.comparisons)
+    if (std::string_view(c.quantity).substr(0, prefix.size()) == prefix)
+      return &c;
+  return nullptr;
+}
+
 std::optional<LandingSlowdown> landing_slowdown(const VerificationResult& r, double threshold) {
-  const auto landing =
-      std::find_if(r.comparisons.begin(), r.comparisons.end(),
-                   [](const Comparison& c) { return c.quantity == landing_speed_quantity; });
-  if (r.landing_profile.size() < 2 || landing == r.comparisons.end() || !landing->predicted ||
+  const Comparison* landing = find_comparison(r, landing_speed_quantity);
+  if (r.landing_profile.size() < 2 || landing == nullptr || !landing->predicted ||
       !landing->simulated || !(*landing->predicted > 0.0))
     return std::nullopt;
   const LandingSlowdown s{r.landing_profile.front().to, r.landing_profile.front().along,

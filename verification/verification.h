@@ -18,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace chute::verification {
@@ -175,6 +176,9 @@ struct VerificationResult {
   /// nothing when the lip station saw no stream [-].
   std::optional<double> dem_particles_across_lip;
 };
+
+/// The comparison whose quantity starts with `prefix` ("exit speed at the spoon lip"), or null.
+const Comparison* find_comparison(const VerificationResult& r, std::string_view prefix);
 
 /// The arriving stream slowing over the landing footprint (docs/verification.md "Where the
 /// landing speed is lost"): the ore arriving in the footprint's first bin past the lip against

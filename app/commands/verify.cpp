@@ -189,10 +189,9 @@ std::string flow_svg(const VerificationResult& r) {
 
 /// The comparison of the along-belt landing speed, with both values; nothing without them.
 const verification::Comparison* landing_comparison(const VerificationResult& r) {
-  for (const verification::Comparison& c : r.comparisons)
-    if (c.quantity == verification::landing_speed_quantity)
-      return c.predicted && c.simulated ? &c : nullptr;
-  return nullptr;
+  const verification::Comparison* c =
+      verification::find_comparison(r, verification::landing_speed_quantity);
+  return c && c->predicted && c->simulated ? c : nullptr;
 }
 
 /// The ore arriving on the receiving belt: the DEM's flux-weighted along-belt speed by distance
@@ -221,16 +220,13 @@ std::string landing_svg(const VerificationResult& r) {
   }
   if (!x_few.empty())
     plot.markers("DEM, bins under 2 % of the flux", x_few, v_few, plot_colour::dem + 10);
-  const auto find = [&r](const char* prefix) -> std::optional<double> {
-    for (const verification::Comparison& k : r.comparisons)
-      if (k.quantity.rfind(prefix, 0) == 0)
-        return k.simulated;
-    return std::nullopt;
-  };
-  const auto speed = find("exit speed at the spoon lip");
-  const auto direction = find("exit direction below horizontal");
-  if (speed && direction) {
-    const double along = *speed * std::cos(*direction * std::numbers::pi / 180.0);
+  const verification::Comparison* speed =
+      verification::find_comparison(r, "exit speed at the spoon lip");
+  const verification::Comparison* direction =
+      verification::find_comparison(r, "exit direction below horizontal");
+  if (speed && speed->simulated && direction && direction->simulated) {
+    const double along =
+        *speed->simulated * std::cos(*direction->simulated * std::numbers::pi / 180.0);
     plot.line("DEM exit at the lip, v cos beta", {0.0, end}, {along, along}, plot_colour::dem,
               true);
   }
