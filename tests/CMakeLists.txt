@@ -162,6 +162,14 @@ if(NOT CHUTE_SANITIZE)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/calibrate_draw_down
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/calibration/check_calibrate_draw_down.cmake)
   set_tests_properties(cli:calibrate_draw_down PROPERTIES LABELS "cli" TIMEOUT 300)
+  # A pair with a residual-mass test: the plate rig, its table and plot beside the design's
+  # critical liner angle (the same as chute liner-angle's) and the test's one-layer angle.
+  add_test(NAME cli:calibrate_residual_mass
+           COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                   -DBASE=${PROJECT_SOURCE_DIR}/examples/09_dem_calibration/case.yaml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/calibrate_residual_mass
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/calibration/check_calibrate_residual_mass.cmake)
+  set_tests_properties(cli:calibrate_residual_mass PROPERTIES LABELS "cli" TIMEOUT 300)
   add_subdirectory(browser) # its reports in headless chromium
 endif()
 # ---- chute simulate / export liggghts (the case file's dem section) ----

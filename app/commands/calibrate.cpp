@@ -15,6 +15,7 @@
 #include "app/report/calibration_report.h"
 #include "core/errors.h"
 #include "dem/contact/registry.h"
+#include "design/adhesion/liner_angle_study.h"
 #include "design/material/characterisation.h"
 
 #include <fmt/format.h>
@@ -312,6 +313,54 @@ template <class Stage> std::size_t stage_runs(const Stage& stage, std::size_t re
   return (points * replicates + stage.confirmations) * (1 + stage.refinements);
 }
 
+/// The case's liner_angle study (as `chute liner-angle` computes it), the design the residual-mass
+/// plot sets beside the test; none without a liner_angle section. Checked before any rig runs.
+std::optional<design::LinerAngleStudy> design_liner_angles(const CaseFile& c) {
+  if (!c.liner_angle)
+    return std::nullopt;
+  design::LinerAngleInput input;
+  input.material = &c.material;
+  input.settings = *c.liner_angle;
+  input.installed_angles = c.installed_angles;
+  input.residual_mass = c.residual_mass;
+  design::validate(input);
+  for (const design::Ore& ore : c.material.ores)
+    input.characterised.push_back(design::characterise(ore, c.material.liners));
+  return design::liner_angle_study(input);
+}
+
+/// The design's critical angle for the sample on `liner` and the one-layer angles of the test
+/// and of the calibrated DEM (the confirmation runs' retained masses, in the test's angle order).
+DesignBesideTest design_beside_test(const design::LinerAngleStudy& study, const design::Ore& ore,
+                                    std::size_t sample, const std::string& liner, double d50,
+                                    const calibration::ResidualMassLab& lab,
+                                    const calibration::CalibrationResult& result) {
+  DesignBesideTest d;
+  for (const design::LinerAngleRow& row : study.rows)
+    if (row.ore == ore.name && row.liner == liner && row.sample == sample) {
+      d.critical_angle = row.critical_angle ? row.critical_angle : row.running_critical_angle;
+      d.running_only = !row.critical_angle && row.running_critical_angle;
+      d.governs = row.governs ? design::name_of(*row.governs) : "";
+      d.no_angle_reason = row.no_angle_reason;
+      d.impact_velocity = row.v;
+    }
+  const double rho_b = ore.samples.at(sample).bulk_density;
+  d.one_layer = rho_b * d50;
+  std::vector<design::ResidualMassTest> test, dem;
+  const std::string prefix = calibration::residual_mass_target_prefix(liner);
+  std::vector<double> achieved;
+  for (const calibration::ConfirmedTarget& t : result.targets)
+    if (t.name.rfind(prefix, 0) == 0)
+      achieved.push_back(t.achieved);
+  CHUTE_REQUIRE(achieved.size() == lab.points.size(), "one residual-mass target per test angle");
+  for (std::size_t k = 0; k < lab.points.size(); ++k) {
+    test.push_back({lab.points[k].plate_angle, lab.points[k].retained_mass, lab.sample_area, {}});
+    dem.push_back({lab.points[k].plate_angle, achieved[k] * lab.sample_area, lab.sample_area, {}});
+  }
+  d.test_angle = design::effective_angle_from_tests(test, rho_b, d50);
+  d.dem_angle = design::effective_angle_from_tests(dem, rho_b, d50);
+  return d;
+}
 } // namespace
 
 int run_calibrate(const CommonOptions& options, SourceMap& source) {
@@ -482,6 +531,9 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     }
     stages.push_back(std::move(stage));
   }
+  // The design beside the residual-mass tests: refused here, before any rig runs, if its
+  // section is bad.
+  const std::optional<design::LinerAngleStudy> liner_angles = design_liner_angles(c);
   if (!options.output_dir.empty())
     make_output_folder(options.output_dir);
 
@@ -549,6 +601,7 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
         calibration::calibrate_wall_pair(stage, cal.pairs[i].key, [&progress] { progress.step(); }),
         stage,
         {},
+        {},
         {}};
     // The calibrated pair in the other rig (docs/calibration.md §2c): a pair met in the slow
     // wall shear test is run in flow, one met in flow in the laboratory's slow test.
@@ -569,6 +622,9 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
       done.in_flow = calibration::wall_pair_in_flow(
           stage, done.outcome.calibrated, [&in_flow] { in_flow.step(); }, cache("in_flow"));
     }
+    if (stage.lab.residual_mass && liner_angles && ore->d50)
+      done.design = design_beside_test(*liner_angles, *ore, sample, stage.lab.liner, *ore->d50,
+                                       *stage.lab.residual_mass, done.outcome.result);
     const std::size_t wall = species_index(*c.dem, stage.lab.liner, true, cal.pairs[i].key);
     calibrated.properties.interaction(particle, wall) = done.outcome.calibrated;
     calibrated.properties.interaction(wall, particle) = done.outcome.calibrated;
@@ -577,6 +633,13 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
 
   Report report = calibration_report(bulk_result, draw_down_result, results, cal,
                                      ore->samples[sample].moisture_content);
+  for (const CalibratedPair& r : results)
+    if (r.stage.lab.residual_mass && !r.design)
+      report.warnings.push_back(fmt::format(
+          "{} on {}: the residual-mass plot has no design beside it: {}", cal.species, r.liner,
+          liner_angles ? "the ore has no d50 for the one-layer threshold rho_b d50"
+                       : "the case has no liner_angle section (give it the chute's impact "
+                         "velocity and stream, docs/case-file.md)"));
   // The DEM pack's bulk density is φ ρ_p: a sphere density other than the ore's solid density
   // moves ρ_b by the same factor and hides the packing's error (docs/calibration.md §8).
   const double sphere_density = calibrated.properties.species[particle].density;

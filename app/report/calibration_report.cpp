@@ -437,9 +437,32 @@ std::string flow_function_plot(const CalibratedBulk& b) {
 
 /// Retained mass per area against plate angle: the test, and the confirmation runs at the
 /// calibrated values.
+/// The DEM's retained masses per area at the test's angles (the confirmation runs' mean), in the
+/// test's order; empty when the result has none.
+std::vector<double> dem_retained(const CalibratedPair& p) {
+  std::vector<double> dy;
+  for (const calibration::ConfirmedTarget& t : p.outcome.result.targets)
+    if (t.name.rfind(calibration::residual_mass_target_prefix(p.liner), 0) == 0)
+      dy.push_back(t.achieved);
+  return dy;
+}
+
+/// "48.0 deg", or the bound the one-layer angle is known by.
+std::string one_layer_angle_text(const design::EffectiveAngleFromTests& a) {
+  switch (a.status) {
+  case design::EffectiveAngleStatus::interpolated:
+    return fmt::format("{:.1f} deg", a.beta / degree);
+  case design::EffectiveAngleStatus::below_at_every_angle:
+    return fmt::format("at or below {:.0f} deg (the flattest plate)", a.beta / degree);
+  case design::EffectiveAngleStatus::above_at_every_angle:
+    break;
+  }
+  return fmt::format("above {:.0f} deg (the steepest plate)", a.beta / degree);
+}
+
 std::string residual_mass_plot(const CalibratedPair& p) {
   const auto& lab = *p.stage.lab.residual_mass;
-  SvgPlot plot(fmt::format("Residual mass on {}: test and calibrated DEM", p.liner),
+  SvgPlot plot(fmt::format("Residual mass on {}: test, calibrated DEM and the design", p.liner),
                "plate angle beta [deg]", "retained m_1 / A_ws [kg/m^2]");
   std::vector<double> x, y;
   for (const auto& pt : lab.points) {
@@ -447,15 +470,127 @@ std::string residual_mass_plot(const CalibratedPair& p) {
     y.push_back(pt.retained_mass / lab.sample_area);
   }
   plot.markers("test", x, y, plot_colour::ore(0));
-  std::vector<double> dy;
-  for (const calibration::ConfirmedTarget& t : p.outcome.result.targets)
-    if (t.name.rfind("retained", 0) == 0)
-      dy.push_back(t.achieved);
+  const std::vector<double> dy = dem_retained(p);
   if (dy.size() == x.size())
     plot.line("DEM at the calibrated values (mean of the confirmation runs)", x, dy,
               plot_colour::liner(0));
+  if (p.design) {
+    const DesignBesideTest& d = *p.design;
+    double top = 0.0;
+    for (std::size_t k = 0; k < y.size(); ++k)
+      top = std::max({top, y[k], k < dy.size() ? dy[k] : 0.0});
+    top = std::max(top, d.one_layer) * 1.05;
+    const double lo = std::min(x.front(), d.critical_angle.value_or(x.front()) / degree) - 5.0;
+    plot.line(fmt::format("one particle layer, rho_b d50 = {:.2f} kg/m^2", d.one_layer), {lo, 90.0},
+              {d.one_layer, d.one_layer}, plot_colour::ore(0), true);
+    if (d.critical_angle) {
+      const double b = *d.critical_angle / degree;
+      plot.line(fmt::format("design's {}critical liner angle {:.1f} deg ({} governs, {:g} m/s)",
+                            d.running_only ? "running " : "", b, d.governs, d.impact_velocity),
+                {b, b}, {0.0, top}, plot_colour::liner(1), true);
+    }
+  }
   plot.y_from_zero();
   return plot.render();
+}
+
+/// The test's and the DEM's retained mass at each plate angle beside the design's critical angle.
+Table residual_mass_table(const CalibratedPair& p) {
+  const auto& lab = *p.stage.lab.residual_mass;
+  Table t(fmt::format("residual_mass_{}", file_part(p.liner)),
+          fmt::format("Residual mass on {}: the test, the calibrated DEM and the design's critical "
+                      "liner angle",
+                      p.liner),
+          {columns::angle("plate_angle", "beta", Provenance::measured),
+           Column("test_retained", "m_1/A_ws test", Dimension::areal_density, "kg/m^2",
+                  Provenance::measured),
+           Column("dem_retained", "m_1/A_ws DEM", Dimension::areal_density, "kg/m^2",
+                  Provenance::derived),
+           Column("test_layers", "layers test", Dimension::fraction, "-", Provenance::derived, 4),
+           Column("dem_layers", "layers DEM", Dimension::fraction, "-", Provenance::derived, 4),
+           columns::text("beside_design", "against the design's critical angle")});
+  const std::vector<double> dy = dem_retained(p);
+  for (std::size_t k = 0; k < lab.points.size(); ++k) {
+    const double beta = lab.points[k].plate_angle;
+    const double test = lab.points[k].retained_mass / lab.sample_area;
+    const std::optional<double> dem = k < dy.size() ? std::optional<double>(dy[k]) : std::nullopt;
+    std::optional<double> test_layers, dem_layers;
+    std::string beside;
+    if (p.design) {
+      test_layers = test / p.design->one_layer;
+      if (dem)
+        dem_layers = *dem / p.design->one_layer;
+      if (p.design->critical_angle)
+        beside = beta >= *p.design->critical_angle ? "steeper: design keeps it clean"
+                                                   : "flatter: design lets it coat";
+    }
+    t.add_row({beta, test, cell(dem), cell(test_layers), cell(dem_layers), beside});
+  }
+  return t;
+}
+
+/// The design's critical angle beside the test's and the DEM's one-layer angles, one row.
+Table design_beside_test_table(const CalibratedPair& p) {
+  const DesignBesideTest& d = *p.design;
+  Table t(
+      fmt::format("design_beside_residual_mass_{}", file_part(p.liner)),
+      fmt::format("The design's critical liner angle on {} beside the angle where the "
+                  "retained mass falls below one particle layer, rho_b d50, in the test and "
+                  "in the calibrated DEM",
+                  p.liner),
+      {columns::angle("critical_angle", "beta_c design"), columns::text("kind", "angle"),
+       columns::text("governs", "governs"),
+       Column("impact_velocity", "v", Dimension::velocity, "m/s", Provenance::measured),
+       Column("one_layer", "rho_b d50", Dimension::areal_density, "kg/m^2", Provenance::derived),
+       columns::angle("test_angle", "one layer, test"), columns::text("test_status", "test"),
+       columns::angle("dem_angle", "one layer, DEM"), columns::text("dem_status", "DEM"),
+       columns::angle("dem_minus_test", "DEM - test"),
+       columns::angle("test_minus_design", "test - design")});
+  const auto interpolated = [](const design::EffectiveAngleFromTests& a) {
+    return a.status == design::EffectiveAngleStatus::interpolated;
+  };
+  Cell dem_minus_test = cell(std::nullopt), test_minus_design = cell(std::nullopt);
+  if (interpolated(d.test_angle) && interpolated(d.dem_angle))
+    dem_minus_test = d.dem_angle.beta - d.test_angle.beta;
+  if (interpolated(d.test_angle) && d.critical_angle)
+    test_minus_design = d.test_angle.beta - *d.critical_angle;
+  t.add_row({cell(d.critical_angle),
+             std::string(!d.critical_angle ? "none"
+                         : d.running_only  ? "running critical"
+                                           : "critical"),
+             d.governs, d.impact_velocity, d.one_layer, d.test_angle.beta,
+             std::string(design::name_of(d.test_angle.status)), d.dem_angle.beta,
+             std::string(design::name_of(d.dem_angle.status)), dem_minus_test, test_minus_design});
+  return t;
+}
+
+/// One line: the design's critical angle beside the test's and the DEM's one-layer angles, and
+/// by how much they differ.
+std::string design_beside_test_line(const CalibratedPair& p, const std::string& species) {
+  const DesignBesideTest& d = *p.design;
+  std::string line = fmt::format("{} on {}: ", species, p.liner);
+  if (d.critical_angle)
+    line += fmt::format("the design's {}critical liner angle is {:.1f} deg ({} governs, at {:g} "
+                        "m/s{})",
+                        d.running_only ? "running " : "", *d.critical_angle / degree, d.governs,
+                        d.impact_velocity,
+                        d.running_only ? fmt::format("; {}", d.no_angle_reason) : "");
+  else
+    line += fmt::format("the design gives no critical liner angle ({})", d.no_angle_reason);
+  line += fmt::format("; the retained mass falls below one particle layer (rho_b d50 = {:.2f} "
+                      "kg/m^2) in the test {}, in the calibrated DEM {}",
+                      d.one_layer, one_layer_angle_text(d.test_angle),
+                      one_layer_angle_text(d.dem_angle));
+  const bool both = d.test_angle.status == design::EffectiveAngleStatus::interpolated &&
+                    d.dem_angle.status == design::EffectiveAngleStatus::interpolated;
+  if (both)
+    line +=
+        fmt::format(" (DEM - test {:+.1f} deg)", (d.dem_angle.beta - d.test_angle.beta) / degree);
+  if (d.critical_angle && d.test_angle.status == design::EffectiveAngleStatus::interpolated)
+    line += fmt::format("; the test's angle is {:.1f} deg {} the design's",
+                        std::abs(d.test_angle.beta - *d.critical_angle) / degree,
+                        d.test_angle.beta >= *d.critical_angle ? "steeper than" : "flatter than");
+  return line;
 }
 
 /// A stage's summary line and warnings. `who` names the stage ("LCID on ceramic"), `note` follows
@@ -680,9 +815,15 @@ Report calibration_report(const std::optional<CalibratedBulk>& bulk,
     if (p.stage.lab.residual_mass) {
       const std::string name = fmt::format("calibration_{}_residual_mass.svg", file_part(p.liner));
       rep.files.emplace_back(name, residual_mass_plot(p));
-      rep.captions.emplace_back(name, fmt::format("Residual mass on {} against plate angle: the "
-                                                  "test and the calibrated DEM",
-                                                  p.liner));
+      rep.captions.emplace_back(
+          name, fmt::format("Residual mass on {} against plate angle: the test, the calibrated "
+                            "DEM, one particle layer and the design's critical liner angle",
+                            p.liner));
+      rep.tables.push_back(residual_mass_table(p));
+      if (p.design) {
+        rep.tables.push_back(design_beside_test_table(p));
+        rep.summary.push_back(design_beside_test_line(p, cal.species));
+      }
     }
   }
   rep.summary.insert(rep.summary.begin(),

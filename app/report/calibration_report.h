@@ -10,12 +10,29 @@
 
 #include "app/calibration_section.h"
 #include "app/report/material_report.h"
+#include "design/adhesion/calibration.h"
 
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace chute::app {
+
+/// The design beside a pair's residual-mass test (docs/calibration.md §3, "Beside the design"):
+/// the critical liner angle the case's liner_angle study gives the calibrated sample on the
+/// liner, and where the retained mass per area falls below one particle layer, ρ_b d50, in the
+/// test and in the calibrated DEM (design::effective_angle_from_tests on both).
+struct DesignBesideTest {
+  /// β_c [rad]: the row's critical angle, else its running critical angle (the flattest liner the
+  /// running stream keeps clean, when no angle sheds the shut-down layer); none: see the reason.
+  std::optional<double> critical_angle;
+  bool running_only = false; ///< β_c is the running critical angle
+  std::string governs;       ///< its criterion (sliding, impact, no_flow)
+  std::string no_angle_reason;
+  double impact_velocity = 0.0; ///< the study's [m/s]
+  double one_layer = 0.0;       ///< ρ_b d50 [kg/m²]
+  design::EffectiveAngleFromTests test_angle, dem_angle;
+};
 
 struct CalibratedPair {
   std::string liner;
@@ -25,6 +42,8 @@ struct CalibratedPair {
   std::vector<calibration::WallFlowPoint> in_flow;
   /// Calibrated in flow: the pair in the slow wall shear test at the same stresses (§2a).
   std::vector<calibration::WallShearCheck> in_shear_test;
+  /// With a residual-mass test, the case's liner_angle section and the ore's d50.
+  std::optional<DesignBesideTest> design;
 };
 
 /// The ore's particle-particle stage (the shear cell against a Jenike level).
