@@ -85,7 +85,9 @@ void PairList::collect_carried(const ParticleStore& p, bool images) {
       ids_built_.size() == n && std::equal(ids_built_.begin(), ids_built_.end(), p.id.begin());
   by_id_ = !same_store || imported > 0 || images;
   if (by_id_) {
-    const std::size_t T = std::bit_ceil(2 * n); // load factor <= 1/2
+    // Load factor <= 1/2, and at least 2 slots: an empty store (every particle gone) would
+    // otherwise give one slot and a shift by 64 bits, undefined.
+    const std::size_t T = std::bit_ceil(std::max<std::size_t>(2 * n, 2));
     slot_shift_ = 64U - static_cast<unsigned>(std::countr_zero(T));
     slot_used_.assign(T, 0);
     slot_id_.resize(T);

@@ -336,6 +336,20 @@ TEST_CASE("history is carried across rebuilds by global id") {
     CHECK(listed(list, p) == brute_force(p, fc, skin));
   }
 
+  SUBCASE("after every particle was removed, with contacts active (a plate rig drained clean)") {
+    REQUIRE(list.active_count() > 0);
+    while (p.n_local > 0)
+      p.remove_local(p.n_local - 1);
+    list.build(p, fc, skin);
+    CHECK(list.size() == 0);
+    CHECK(list.active_count() == 0);
+    p.add_local(1, 0, 0.01, 1.0, {0.1, 0.1, 0.1});
+    p.add_local(2, 0, 0.01, 1.0, {0.1, 0.1, 0.115});
+    list.build(p, fc, skin);
+    CHECK(list.size() == 1);
+    CHECK_FALSE(list.is_active(0));
+  }
+
   SUBCASE("after particles were removed") {
     std::mt19937_64 rng(5);
     std::vector<ParticleId> removed;
