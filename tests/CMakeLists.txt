@@ -471,11 +471,17 @@ add_test(NAME cli:output_whole_under_file_size_limit
                  ${CMAKE_CURRENT_BINARY_DIR}/output_whole)
 set_tests_properties(cli:output_whole_under_file_size_limit PROPERTIES LABELS "unit;cli" TIMEOUT 120)
 
-# Every shipped example runs and writes finite JSON.
-file(GLOB example_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/case.yaml)
+# Every shipped example runs and writes finite JSON: each case file of an example's folder (a
+# second case in one folder is named example:<folder>:<file>).
+file(GLOB example_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/*.yaml)
+list(FILTER example_cases EXCLUDE REGEX "/examples/library/")
 foreach(case ${example_cases})
   get_filename_component(dir ${case} DIRECTORY)
   get_filename_component(example ${dir} NAME)
+  get_filename_component(stem ${case} NAME_WE)
+  if(NOT stem STREQUAL "case")
+    set(example "${example}:${stem}")
+  endif()
   add_test(NAME example:${example}
            COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute> -DCASE=${case}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/examples/${example}
