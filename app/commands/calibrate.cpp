@@ -318,15 +318,7 @@ template <class Stage> std::size_t stage_runs(const Stage& stage, std::size_t re
 std::optional<design::LinerAngleStudy> design_liner_angles(const CaseFile& c) {
   if (!c.liner_angle)
     return std::nullopt;
-  design::LinerAngleInput input;
-  input.material = &c.material;
-  input.settings = *c.liner_angle;
-  input.installed_angles = c.installed_angles;
-  input.residual_mass = c.residual_mass;
-  design::validate(input);
-  for (const design::Ore& ore : c.material.ores)
-    input.characterised.push_back(design::characterise(ore, c.material.liners));
-  return design::liner_angle_study(input);
+  return design::liner_angle_study(liner_angle_input(c));
 }
 
 /// The design's critical angle for the sample on `liner` and the one-layer angles of the test

@@ -242,4 +242,17 @@ void require_built_chute(const design::HeadChuteDesign& d, const char* verb) {
                                d.deflector_built ? "spoon" : d.deflector_name(), verb, failed));
 }
 
+design::LinerAngleInput liner_angle_input(const CaseFile& c) {
+  CHUTE_REQUIRE(c.liner_angle, "liner_angle_input needs the liner_angle section");
+  design::LinerAngleInput input;
+  input.material = &c.material;
+  input.settings = *c.liner_angle;
+  input.installed_angles = c.installed_angles;
+  input.residual_mass = c.residual_mass;
+  design::validate(input);
+  for (const auto& ore : c.material.ores)
+    input.characterised.push_back(design::characterise(ore, c.material.liners));
+  return input;
+}
+
 } // namespace chute::app

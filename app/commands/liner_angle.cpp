@@ -17,18 +17,11 @@ int run_liner_angle(const CommonOptions& options, SourceMap& source) {
   if (!c.liner_angle)
     throw InputError("liner_angle", "is missing; chute liner-angle needs the liner_angle section "
                                     "(at least impact_velocity)");
-  design::LinerAngleInput input;
-  input.material = &c.material;
-  input.settings = *c.liner_angle;
-  input.installed_angles = c.installed_angles;
-  input.residual_mass = c.residual_mass;
-  design::validate(input);
+  const design::LinerAngleInput input = liner_angle_input(c);
   // A case is refused for a bad value anywhere in it, also in the sections this command does not
   // use: the design and receiving belt are checked as chute design checks them.
   if (c.design || c.receiving)
     design::validate(design_context(c).input);
-  for (const auto& ore : c.material.ores)
-    input.characterised.push_back(design::characterise(ore, c.material.liners));
   const design::LinerAngleStudy study = design::liner_angle_study(input);
   Report report = liner_angle_report(input, study);
   if (c.uncertainty)
