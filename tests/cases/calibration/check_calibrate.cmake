@@ -22,12 +22,7 @@ calibration:
     vary: {friction: [0.1 -, 0.5 -]}
 ")
 file(WRITE ${case} "${small_case}")
-file(REMOVE_RECURSE ${OUT}/run)
-execute_process(COMMAND ${CHUTE} calibrate ${case} -o ${OUT}/run RESULT_VARIABLE rc
-                OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT (rc EQUAL 0 OR rc EQUAL 3))
-  message(FATAL_ERROR "chute calibrate: exit code ${rc}\n${out}\n${err}")
-endif()
+calibrate_afresh(${case} ${OUT}/run)
 foreach(f calibrate.json calibrate.txt calibrate.html calibrated_dem.yaml
           calibration_runs_ceramic.csv calibration_ceramic_wall_friction_1kPa_friction.svg
           calibration_runs_ceramic_in_flow.csv)

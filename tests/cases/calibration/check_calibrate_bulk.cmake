@@ -29,12 +29,7 @@ calibration:
   - liner: ceramic
     vary: {friction: [0.3 -, 0.7 -]}
 ")
-file(REMOVE_RECURSE ${OUT}/run)
-execute_process(COMMAND ${CHUTE} calibrate ${case} -o ${OUT}/run RESULT_VARIABLE rc
-                OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT (rc EQUAL 0 OR rc EQUAL 3))
-  message(FATAL_ERROR "chute calibrate: exit code ${rc}\n${out}\n${err}")
-endif()
+calibrate_afresh(${case} ${OUT}/run)
 foreach(f calibrate.json calibrate.txt calibrate.html calibrated_dem.yaml
           calibration_runs_LCID_LCID.csv calibration_runs_ceramic.csv
           calibration_bulk_yield_locus.svg calibration_bulk_flow_function.svg

@@ -26,12 +26,7 @@ calibration:
   - liner: ceramic
     vary: {friction: [0.3 -, 0.7 -]}
 ")
-file(REMOVE_RECURSE ${OUT}/run)
-execute_process(COMMAND ${CHUTE} calibrate ${case} -o ${OUT}/run RESULT_VARIABLE rc
-                OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT (rc EQUAL 0 OR rc EQUAL 3))
-  message(FATAL_ERROR "chute calibrate: exit code ${rc}\n${out}\n${err}")
-endif()
+calibrate_afresh(${case} ${OUT}/run)
 file(READ ${OUT}/run/calibrate.json json)
 string(JSON key GET "${json}" tables parameters rows 0 key)
 string(JSON rho GET "${json}" tables parameters rows 0 calibrated value)

@@ -26,12 +26,7 @@ calibration:
     drained_angle: 38 deg
     replicates: 1
 ")
-file(REMOVE_RECURSE ${OUT}/run)
-execute_process(COMMAND ${CHUTE} calibrate ${case} -o ${OUT}/run RESULT_VARIABLE rc
-                OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT (rc EQUAL 0 OR rc EQUAL 3))
-  message(FATAL_ERROR "chute calibrate: exit code ${rc}\n${out}\n${err}")
-endif()
+calibrate_afresh(${case} ${OUT}/run)
 foreach(f calibrate.json calibrate.txt calibrate.html calibrated_dem.yaml
           calibration_runs_LCID_draw_down.csv
           calibration_draw_down_flow_coefficient_rolling_friction.svg

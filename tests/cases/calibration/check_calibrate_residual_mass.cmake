@@ -25,12 +25,7 @@ set(case ${OUT}/residual_mass.yaml)
 file(WRITE ${case} "${base}
 liner_angle: {impact_velocity: 3.0 m/s, agglomerate_size: 6 mm, stream_thickness: 50 mm}
 ${calibration}")
-file(REMOVE_RECURSE ${OUT}/run)
-execute_process(COMMAND ${CHUTE} calibrate ${case} -o ${OUT}/run RESULT_VARIABLE rc
-                OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT (rc EQUAL 0 OR rc EQUAL 3))
-  message(FATAL_ERROR "chute calibrate: exit code ${rc}\n${out}\n${err}")
-endif()
+calibrate_afresh(${case} ${OUT}/run)
 if(NOT EXISTS ${OUT}/run/calibration_ceramic_residual_mass.svg)
   message(FATAL_ERROR "no residual-mass plot")
 endif()
