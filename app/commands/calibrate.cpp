@@ -594,6 +594,7 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
         stage,
         {},
         {},
+        {},
         {}};
     // The calibrated pair in the other rig (docs/calibration.md §2c): a pair met in the slow
     // wall shear test is run in flow, one met in flow in the laboratory's slow test.
@@ -614,6 +615,10 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
       done.in_flow = calibration::wall_pair_in_flow(
           stage, done.outcome.calibrated, [&in_flow] { in_flow.step(); }, cache("in_flow"));
     }
+    for (const design::WallData& w : ore->samples[sample].walls)
+      if (w.liner == stage.lab.liner)
+        for (const design::WallTest& t : w.tests)
+          done.lab_wall_points.insert(done.lab_wall_points.end(), t.points.begin(), t.points.end());
     if (stage.lab.residual_mass && liner_angles && ore->d50)
       done.design = design_beside_test(*liner_angles, *ore, sample, stage.lab.liner, *ore->d50,
                                        *stage.lab.residual_mass, done.outcome.result);

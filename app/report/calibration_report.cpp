@@ -404,6 +404,62 @@ std::string yield_locus_plot(const CalibratedBulk& b) {
   return plot.render();
 }
 
+/// τ_w against σ_w on the pair's liner: the laboratory's wall shear points and their pooled
+/// locus, the DEM's at the calibrated values in the calibration's rig (every confirmation run)
+/// and in the other rig (the pair in flow, or in the slow wall shear test).
+std::string wall_yield_locus_plot(const CalibratedPair& p) {
+  const calibration::WallLab& lab = p.stage.lab;
+  SvgPlot plot(fmt::format("Wall yield locus on {}: test and calibrated DEM", p.liner),
+               "wall normal stress sigma_w [kPa]", "wall shear stress tau_w [kPa]");
+  std::vector<double> lx, ly;
+  double top = 0.0;
+  for (const design::StressPoint& q : p.lab_wall_points) {
+    lx.push_back(q.sigma / 1e3);
+    ly.push_back(q.tau / 1e3);
+    top = std::max(top, q.sigma);
+  }
+  if (!lx.empty())
+    plot.markers("wall shear tests (lab)", lx, ly, plot_colour::ore(0));
+  for (const calibration::WallShearLoad& load : p.outcome.loads)
+    top = std::max(top, load.normal_stress);
+  top *= 1.1;
+  plot.line(fmt::format("wall yield locus, pooled: phi_w {:.1f} deg, tau_wa {:.3g} kPa",
+                        lab.phi_w / degree, lab.tau_wa / 1e3),
+            {0.0, top / 1e3}, {lab.tau_wa / 1e3, (lab.tau_wa + top * std::tan(lab.phi_w)) / 1e3},
+            plot_colour::ore(0));
+  // The calibration rig's responses: one secant angle [deg] per load, first in every run.
+  std::vector<double> dx, dy;
+  for (const calibration::Evaluation& e : p.outcome.result.confirmations)
+    for (std::size_t k = 0; k < p.outcome.loads.size() && k < e.responses.size(); ++k) {
+      const double sigma = p.outcome.loads[k].normal_stress;
+      dx.push_back(sigma / 1e3);
+      dy.push_back(sigma * std::tan(e.responses[k] * degree) / 1e3);
+    }
+  const bool in_flow = p.stage.rig == calibration::WallRig::sliding_layer;
+  plot.markers(fmt::format("DEM {} at the calibrated values (confirmation runs)",
+                           in_flow ? "sliding layer" : "wall shear test"),
+               dx, dy, plot_colour::dem);
+  std::vector<double> ox, oy;
+  bool held = false;
+  for (const calibration::WallFlowPoint& f : p.in_flow) {
+    ox.push_back(f.normal_stress / 1e3);
+    oy.push_back(f.dem_ratio * f.normal_stress / 1e3);
+    held = held || !f.slid;
+  }
+  for (const calibration::WallShearCheck& c : p.in_shear_test) {
+    ox.push_back(c.normal_stress / 1e3);
+    oy.push_back(c.normal_stress * std::tan(c.dem_angle) / 1e3);
+  }
+  if (!ox.empty())
+    plot.markers(in_flow ? std::string("DEM slow wall shear test, the same pair")
+                         : std::string("DEM sliding layer (in flow), the same pair") +
+                               (held ? "; a layer that held: at least this" : ""),
+                 ox, oy, plot_colour::liner(1));
+  plot.x_from_zero();
+  plot.y_from_zero();
+  return plot.render();
+}
+
 /// σ_c against σ_1: the lab's levels joined, the cell's packings and their means joined.
 std::string flow_function_plot(const CalibratedBulk& b) {
   SvgPlot plot(fmt::format("Flow function of {}: test and calibrated DEM", b.stage.name),
@@ -811,6 +867,16 @@ Report calibration_report(const std::optional<CalibratedBulk>& bulk,
                               "tolerance, and the confirmation runs",
                               target_name, p.liner));
       }
+    }
+    {
+      const std::string name =
+          fmt::format("calibration_{}_wall_yield_locus.svg", file_part(p.liner));
+      rep.files.emplace_back(name, wall_yield_locus_plot(p));
+      rep.captions.emplace_back(
+          name, fmt::format("Wall yield locus on {}: the laboratory's wall shear points and pooled "
+                            "locus beside the DEM's at the calibrated values, in the calibration's "
+                            "rig and in the other",
+                            p.liner));
     }
     if (p.stage.lab.residual_mass) {
       const std::string name = fmt::format("calibration_{}_residual_mass.svg", file_part(p.liner));

@@ -11,6 +11,7 @@
 #include "app/calibration_section.h"
 #include "app/report/material_report.h"
 #include "design/adhesion/calibration.h"
+#include "design/material/yield_locus.h"
 
 #include <optional>
 #include <string>
@@ -44,6 +45,9 @@ struct CalibratedPair {
   std::vector<calibration::WallShearCheck> in_shear_test;
   /// With a residual-mass test, the case's liner_angle section and the ore's d50.
   std::optional<DesignBesideTest> design;
+  /// The sample's wall shear points on the liner, every test's (σ_w, τ_w) [Pa], for the plot of
+  /// the DEM's wall yield locus against the laboratory's.
+  std::vector<design::StressPoint> lab_wall_points;
 };
 
 /// The ore's particle-particle stage (the shear cell against a Jenike level).

@@ -5,7 +5,8 @@
 # the design's critical liner angle, which must be the one chute liner-angle gives for the same
 # case, and the test's one-layer angle, which must be the hand value: rho_b d50 = 2130 kg/m^3 x
 # 2.5 mm = 5.325 kg/m^2 is crossed between 45 deg (6.2 kg/m^2) and 55 deg (3.1 kg/m^2), at
-# 45 + 10 (6.2 - 5.325) / (6.2 - 3.1) = 47.8 deg. Without a liner_angle section the report warns
+# 45 + 10 (6.2 - 5.325) / (6.2 - 3.1) = 47.8 deg. The wall yield locus plot holds the lab's wall
+# shear points and the DEM's. Without a liner_angle section the report warns
 # that the plot has no design beside it.
 include(${CMAKE_CURRENT_LIST_DIR}/example09_base.cmake)
 example09_base(SOFT)
@@ -32,6 +33,11 @@ endif()
 file(READ ${OUT}/run/calibration_ceramic_residual_mass.svg svg)
 if(NOT svg MATCHES "critical liner" OR NOT svg MATCHES "one particle layer")
   message(FATAL_ERROR "the residual-mass plot lacks the design's angle or the one-layer line")
+endif()
+# The wall yield locus: the lab's 8 shear points (two tests on ceramic) and the DEM's.
+file(READ ${OUT}/run/calibration_ceramic_wall_yield_locus.svg wyl)
+if(NOT wyl MATCHES "wall shear tests \\(lab\\)" OR NOT wyl MATCHES "DEM wall shear test")
+  message(FATAL_ERROR "the wall yield locus plot lacks the lab's or the DEM's points")
 endif()
 file(READ ${OUT}/run/calibrate.json json)
 string(JSON rows ERROR_VARIABLE e LENGTH "${json}" tables residual_mass_ceramic rows)
