@@ -506,6 +506,13 @@ add_test(NAME cli:design_rock_box_no_room
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/design_rock_box_no_room
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/design/check_rock_box_no_room.cmake)
 set_tests_properties(cli:design_rock_box_no_room PROPERTIES LABELS "unit;cli")
+# Example 05 at LCID 8 %: the design's tau_wa from the sample's residual-mass tests, as liner-angle's.
+add_test(NAME cli:design_calibrated_tau_wa
+         COMMAND ${CMAKE_COMMAND} -DCHUTE=$<TARGET_FILE:chute>
+                 -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/05_head_chute_design/case.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/design_calibrated_tau_wa
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/design/check_calibrated_tau_wa.cmake)
+set_tests_properties(cli:design_calibrated_tau_wa PROPERTIES LABELS "unit;cli")
 
 set(CHUTE_TEST_LIBS chute_geometry)
 chute_add_test_executable(test_geometry geometry/test_geometry.cpp)

@@ -89,6 +89,8 @@ DesignContext design_context(const CaseFile& c) {
   if (!belt.belt_liner.empty())
     la.settings.belt = belt;
   la.installed_angles = c.installed_angles;
+  // The residual-mass tests calibrate tau_wa as in chute liner-angle (docs/models.md §2.10).
+  la.residual_mass = c.residual_mass;
   design::validate(la);
   for (const auto& each : ores)
     la.characterised.push_back(design::characterise(each, c.material.liners));
