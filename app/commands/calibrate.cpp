@@ -318,7 +318,7 @@ template <class Stage> std::size_t stage_runs(const Stage& stage, std::size_t re
 std::optional<design::LinerAngleStudy> design_liner_angles(const CaseFile& c) {
   if (!c.liner_angle)
     return std::nullopt;
-  return design::liner_angle_study(liner_angle_input(c));
+  return design::liner_angle_study(liner_angle_input(c, *c.liner_angle));
 }
 
 /// The design's critical angle for the sample on `liner` and the one-layer angles of the test

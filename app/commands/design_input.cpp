@@ -75,25 +75,21 @@ DesignContext design_context(const CaseFile& c) {
   if (!liner_known)
     throw InputError("design.liner", fmt::format("= '{}' is not in the liners section", ds.liner));
 
-  design::LinerAngleInput la;
-  la.material = &c.material;
+  design::LinerAngleSettings settings;
   if (c.liner_angle) {
-    la.settings = *c.liner_angle;
+    settings = *c.liner_angle;
   } else {
-    la.settings.impact_velocity = belt.belt_speed;
-    la.settings.feed_throughput = belt.throughput;
-    la.settings.feed_belt_width = belt.belt_width;
+    settings.impact_velocity = belt.belt_speed;
+    settings.feed_throughput = belt.throughput;
+    settings.feed_belt_width = belt.belt_width;
     ctx.notes.emplace_back("no liner_angle section: the critical angle is for a stream at the belt "
                            "speed");
   }
   if (!belt.belt_liner.empty())
-    la.settings.belt = belt;
-  la.installed_angles = c.installed_angles;
-  // The residual-mass tests calibrate tau_wa as in chute liner-angle (docs/models.md §2.10).
-  la.residual_mass = c.residual_mass;
-  design::validate(la);
-  for (const auto& each : ores)
-    la.characterised.push_back(design::characterise(each, c.material.liners));
+    settings.belt = belt;
+  // The same study input as chute liner-angle's: the residual-mass tests calibrate tau_wa
+  // (docs/models.md §2.10).
+  design::LinerAngleInput la = liner_angle_input(c, settings);
   ctx.study = design::liner_angle_study(la);
   const design::LinerAngleStudy& study = ctx.study;
   for (const auto& row : study.rows)
@@ -244,11 +240,11 @@ void require_built_chute(const design::HeadChuteDesign& d, const char* verb) {
                                d.deflector_built ? "spoon" : d.deflector_name(), verb, failed));
 }
 
-design::LinerAngleInput liner_angle_input(const CaseFile& c) {
-  CHUTE_REQUIRE(c.liner_angle, "liner_angle_input needs the liner_angle section");
+design::LinerAngleInput liner_angle_input(const CaseFile& c,
+                                          const design::LinerAngleSettings& settings) {
   design::LinerAngleInput input;
   input.material = &c.material;
-  input.settings = *c.liner_angle;
+  input.settings = settings;
   input.installed_angles = c.installed_angles;
   input.residual_mass = c.residual_mass;
   design::validate(input);

@@ -29,11 +29,12 @@ struct DesignContext {
 /// Throws InputError naming the missing or contradictory key.
 DesignContext design_context(const CaseFile& c);
 
-/// The case's liner-angle study input as `chute liner-angle` runs it: the liner_angle section
-/// (required), the liners' installed angles, the residual-mass tests, every ore characterised
-/// (the input points into the case file's material, which must outlive it). InputError naming
-/// the key for a bad value.
-design::LinerAngleInput liner_angle_input(const CaseFile& c);
+/// The case's liner-angle study input at `settings` (`chute liner-angle`: the liner_angle
+/// section): the liners' installed angles, the residual-mass tests, every ore characterised (the
+/// input points into the case file's material, which must outlive it). InputError naming the key
+/// for a bad value.
+design::LinerAngleInput liner_angle_input(const CaseFile& c,
+                                          const design::LinerAngleSettings& settings);
 
 /// The ore's sample at `moisture_content`, else its wettest (the stickiest case); InputError
 /// naming `key` when no sample has that moisture content.

@@ -17,7 +17,7 @@ int run_liner_angle(const CommonOptions& options, SourceMap& source) {
   if (!c.liner_angle)
     throw InputError("liner_angle", "is missing; chute liner-angle needs the liner_angle section "
                                     "(at least impact_velocity)");
-  const design::LinerAngleInput input = liner_angle_input(c);
+  const design::LinerAngleInput input = liner_angle_input(c, *c.liner_angle);
   // A case is refused for a bad value anywhere in it, also in the sections this command does not
   // use: the design and receiving belt are checked as chute design checks them.
   if (c.design || c.receiving)
