@@ -67,8 +67,9 @@ struct CalibratedDrawDown {
 
 /// The unit a response is reported in: deg (wall shear and shear cell angles), kg/m^3 (the
 /// shear cell's and the draw-down fill's bulk density), - (the draw-down flow coefficient), kg/m^2
-/// (retained mass per plate area).
-std::string response_unit(const std::string& response);
+/// (retained mass per plate area). A further Jenike level's response (`level[k].` prefix) is in
+/// its first level's unit.
+std::string response_unit(const std::string& named);
 
 Report calibration_report(const std::optional<CalibratedBulk>& bulk,
                           const std::optional<CalibratedDrawDown>& draw_down,
