@@ -231,19 +231,28 @@ add_pair_forces_batched(ParticleStore& p, PairList& list, const PairTable<Law>& 
   std::size_t touching = 0;
   const std::size_t n_pairs = list.size();
   PairBatch<Law> b;
+  // The arrays' addresses in registers: through the vectors, every pair would reload them (the
+  // batch's stores might alias them, as far as the compiler can tell). Nothing here resizes them.
+  const std::uint32_t* const first = list.firsts().data();
+  const std::uint32_t* const second = list.seconds().data();
+  const Vec3* const x = p.position.data();
+  const double* const radius = p.radius.data();
+  const std::uint32_t* const species = p.species.data();
+  const typename Law::Params* const params_00 = &table(0, 0);
+  const std::size_t n_species = table.species_count();
   for (std::size_t k = 0; k < n_pairs; ++k) {
-    const std::size_t i = list.first(k);
-    const std::size_t j = list.second(k);
-    const Vec3 d = p.position[i] - p.position[j];
+    const std::size_t i = first[k];
+    const std::size_t j = second[k];
+    const Vec3 d = x[i] - x[j];
     const double r2 = norm2(d);
-    const double reach = contact_distance_factor * (p.radius[i] + p.radius[j]);
+    const double reach = contact_distance_factor * (radius[i] + radius[j]);
     // About 40 % of the listed pairs are in reach, at random: a branch on it would mispredict
     // often, so every pair is written to the next lane and only a pair in reach keeps it. The
     // branches left are rare (a contact that just ended, a new species pair, a full batch).
     const bool in_reach = r2 < reach * reach;
     if (!in_reach & list.is_active(k))
       end_contact<Law::history_size>(list, k); // beyond any interaction
-    const typename Law::Params* params = &table(p.species[i], p.species[j]);
+    const typename Law::Params* params = params_00 + species[i] * n_species + species[j];
     if (in_reach & (params != b.params)) {
       touching += flush_batch(b, p, list, dt);
       b.params = params;
