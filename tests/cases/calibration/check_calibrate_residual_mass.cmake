@@ -9,6 +9,7 @@
 # shear points and the DEM's. Without a liner_angle section the report warns
 # that the plot has no design beside it.
 include(${CMAKE_CURRENT_LIST_DIR}/example09_base.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../liner_angle_row.cmake)
 example09_base(SOFT)
 file(MAKE_DIRECTORY ${OUT})
 set(calibration "calibration:
@@ -65,34 +66,17 @@ execute_process(COMMAND ${CHUTE} liner-angle ${case} --json RESULT_VARIABLE rc_l
 if(NOT rc_la EQUAL 0)
   message(FATAL_ERROR "chute liner-angle on the same case: exit ${rc_la}\n${err_la}")
 endif()
-string(JSON n LENGTH "${la}" tables critical_angles rows)
-math(EXPR last "${n} - 1")
-set(found FALSE)
-foreach(i RANGE ${last})
-  set(row tables critical_angles rows ${i})
-  string(JSON ore GET "${la}" ${row} ore)
-  string(JSON liner GET "${la}" ${row} liner)
-  string(JSON mc GET "${la}" ${row} moisture_content value)
-  if(ore STREQUAL "LCID" AND liner STREQUAL "ceramic" AND mc LESS 0.0801 AND mc GREATER 0.0799)
-    set(found TRUE)
-    string(JSON expected GET "${la}" ${row} critical_angle value)
-    set(kind "critical")
-    if(expected STREQUAL "null" OR expected STREQUAL "")
-      string(JSON expected GET "${la}" ${row} running_critical_angle value)
-      set(kind "running critical")
-    endif()
-    string(JSON governs GET "${la}" ${row} governs)
-  endif()
-endforeach()
+liner_angle_row("${la}" LCID ceramic 0.0799 0.0801)
 string(JSON design_angle GET "${json}" ${beside} critical_angle value)
 string(JSON design_kind GET "${json}" ${beside} kind)
 string(JSON design_governs GET "${json}" ${beside} governs)
-if(NOT found OR NOT design_angle STREQUAL expected OR NOT design_kind STREQUAL kind
-   OR NOT design_governs STREQUAL governs)
+if(NOT design_angle STREQUAL row_angle OR NOT design_kind STREQUAL row_kind
+   OR NOT design_governs STREQUAL row_governs)
   message(FATAL_ERROR "calibrate's design angle ${design_angle} rad (${design_kind}, "
-                      "${design_governs}) is not chute liner-angle's ${expected} (${kind}, ${governs})")
+                      "${design_governs}) is not chute liner-angle's ${row_angle} (${row_kind}, "
+                      "${row_governs})")
 endif()
-message(STATUS "the design's ${kind} angle ${expected} rad (${governs}) in both commands")
+message(STATUS "the design's ${row_kind} angle ${row_angle} rad (${row_governs}) in both commands")
 # Without a liner_angle section: a warning, and still the table and plot.
 file(WRITE ${OUT}/no_liner_angle.yaml "${base}
 ${calibration}")

@@ -1,0 +1,28 @@
+# liner_angle_row(JSON ORE LINER LOW HIGH): from `chute liner-angle --json` output JSON, the
+# critical_angles row of ORE on LINER at a moisture content between LOW and HIGH (fractions): sets
+# row_angle [rad] (its critical angle, else its running critical angle), row_kind ("critical"
+# or "running critical") and row_governs; fails when there is no such row.
+function(liner_angle_row json ore liner low high)
+  string(JSON n LENGTH "${json}" tables critical_angles rows)
+  math(EXPR last "${n} - 1")
+  foreach(i RANGE ${last})
+    set(row tables critical_angles rows ${i})
+    string(JSON o GET "${json}" ${row} ore)
+    string(JSON l GET "${json}" ${row} liner)
+    string(JSON m GET "${json}" ${row} moisture_content value)
+    if(o STREQUAL "${ore}" AND l STREQUAL "${liner}" AND m GREATER "${low}" AND m LESS "${high}")
+      string(JSON angle GET "${json}" ${row} critical_angle value)
+      set(kind "critical")
+      if(angle STREQUAL "null" OR angle STREQUAL "")
+        string(JSON angle GET "${json}" ${row} running_critical_angle value)
+        set(kind "running critical")
+      endif()
+      string(JSON governs GET "${json}" ${row} governs)
+      set(row_angle "${angle}" PARENT_SCOPE)
+      set(row_kind "${kind}" PARENT_SCOPE)
+      set(row_governs "${governs}" PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  message(FATAL_ERROR "chute liner-angle gives no row for ${ore} on ${liner} in (${low}, ${high})")
+endfunction()
