@@ -189,7 +189,7 @@ std::string cell_identity(const dem::rigs::ShearCellSetup& rig) {
       rig.pre_shear_stress);
   for (const double sigma : rig.shear_stresses)
     s += fmt::format(" {}", sigma);
-  return s;
+  return s + describe_settings(m);
 }
 
 /// A run's measured points as a cache row: σ_P, τ_P, then σ, τ of each shear point, then ρ_b.

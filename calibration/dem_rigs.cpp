@@ -1,6 +1,7 @@
 #include "calibration/dem_rigs.h"
 
 #include "core/errors.h"
+#include "dem/contact/registry.h"
 
 #include <fmt/core.h>
 
@@ -99,14 +100,34 @@ std::string describe(const dem::Interaction& in) {
 
 } // namespace
 
+std::string describe_settings(const RigMaterials& m) {
+  std::string s;
+  if (dem::moves_liquid(m.model))
+    s += fmt::format("; liquid s {} theta {} wall theta {} gamma {} mu_f {} lambda {} {}",
+                     m.particle.liquid_content, m.particle.contact_angle, m.wall.contact_angle,
+                     m.liquid.surface_tension, m.liquid.viscosity, m.liquid.min_separation_ratio,
+                     m.liquid.max_separation_ratio);
+  if (m.model.normal == dem::NormalModel::eepa)
+    s += fmt::format("; eepa n {} x {}", m.eepa.overlap, m.eepa.adhesion);
+  const dem::ContactOptions defaults;
+  if (m.options.limit_force != defaults.limit_force ||
+      m.options.tangential_damping != defaults.tangential_damping ||
+      m.options.tangential_reduce != defaults.tangential_reduce)
+    s += fmt::format("; options {}{}{}", m.options.limit_force ? 1 : 0,
+                     m.options.tangential_damping ? 1 : 0, m.options.tangential_reduce ? 1 : 0);
+  return s;
+}
+
 /// Every material value and the contact law (the calibrated fields included: the base values
-/// they replace do not matter, but listing them all keeps the text one simple rule).
+/// they replace do not matter, but listing them all keeps the text one simple rule), then the
+/// law's global settings where they act (describe_settings).
 std::string describe(const RigMaterials& m) {
   return fmt::format("particle E {} nu {} rho {}; wall E {} nu {}; pp {}; pw {}; law {}/{}/{}",
                      m.particle.youngs_modulus, m.particle.poisson_ratio, m.particle.density,
                      m.wall.youngs_modulus, m.wall.poisson_ratio, describe(m.particle_particle),
                      describe(m.particle_wall), m.model.normal.word, m.model.cohesion.word,
-                     m.model.rolling.word);
+                     m.model.rolling.word) +
+         describe_settings(m);
 }
 
 const std::vector<std::string>& rig_material_fields() {

@@ -41,6 +41,11 @@ double rig_material(const dem::rigs::RigMaterials& materials, const std::string&
 /// Every material value and the contact law as one line of text: the part of a rig's identity
 /// (its run cache's header) the materials fix.
 std::string describe(const dem::rigs::RigMaterials& m);
+/// The law's global settings where they act, as "; liquid ...", "; eepa ...", "; options ..."
+/// (empty for a dry law at LIGGGHTS' default switches, so a cache written before they were listed
+/// still matches such a case): the liquid bridge and the species' liquid for a law that moves
+/// liquid, EEPA's exponents, the model switches when not the defaults.
+std::string describe_settings(const dem::rigs::RigMaterials& m);
 
 /// `rigs` whose every evaluation then calls `after_run` (a progress line); unchanged when it is
 /// empty.

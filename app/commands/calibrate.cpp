@@ -32,22 +32,6 @@
 namespace chute::app {
 namespace {
 
-/// The rigs' materials for the case's ore (species `particle`) on species `wall`: the pair's
-/// interactions from the case's dem section. A rig with no liner (the shear cell, the draw-down
-/// box) passes the ore itself as `wall`, its unused wall species then made of the ore's material.
-dem::rigs::RigMaterials rig_materials(const dem::SimulationSetup& dem, std::size_t particle,
-                                      std::size_t wall) {
-  const dem::ContactProperties& p = dem.properties;
-  dem::rigs::RigMaterials m;
-  m.particle = p.species[particle];
-  m.wall = p.species[wall];
-  m.wall.is_wall = true;
-  m.particle_particle = p.interaction(particle, particle);
-  m.particle_wall = p.interaction(particle, wall);
-  m.model = dem.model;
-  return m;
-}
-
 constexpr double degree = std::numbers::pi / 180.0;
 
 std::size_t species_index(const dem::SimulationSetup& s, const std::string& name, bool wall,
@@ -392,7 +376,7 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     const std::size_t level = consolidation_level(lab, b, sample_text);
     calibration::BulkStage stage;
     // The cell has no liner: its unused wall species is the ore's own material.
-    stage.materials = rig_materials(*c.dem, particle, particle);
+    stage.materials = dem::rigs::materials_of(*c.dem, particle, particle);
     stage.fields = b.fields;
     stage.parameters = b.parameters;
     stage.level = lab.shear_tests[level];
@@ -434,7 +418,7 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
     calibration::DrawDownStage stage;
     // The box is the ore's own material (its base under a dead layer of ore): the stage's
     // responses are the bulk's, not a liner's. Its values follow the bulk stage's at run time.
-    stage.materials = rig_materials(*c.dem, particle, particle);
+    stage.materials = dem::rigs::materials_of(*c.dem, particle, particle);
     stage.fields = d.fields;
     stage.parameters = d.parameters;
     stage.lab.slot_width = d.slot_width;
@@ -477,7 +461,7 @@ int run_calibrate(const CommonOptions& options, SourceMap& source) {
                                    pair.liner, ore->name, ore->name,
                                    100 * ore->samples[sample].moisture_content));
     calibration::WallPairStage stage;
-    stage.materials = rig_materials(*c.dem, particle, wall);
+    stage.materials = dem::rigs::materials_of(*c.dem, particle, wall);
     stage.fields = pair.fields;
     stage.parameters = pair.parameters;
     stage.lab.liner = pair.liner;

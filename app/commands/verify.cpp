@@ -797,11 +797,7 @@ std::optional<CriticalAngleByDem> critical_angle_by_dem(const CaseFile& c, const
     if (props.species[i].name == ctx.liner)
       liner_species = i;
   }
-  ci.materials.particle = props.species[ore_species];
-  ci.materials.wall = props.species[liner_species];
-  ci.materials.particle_particle = props.interaction(ore_species, ore_species);
-  ci.materials.particle_wall = props.interaction(ore_species, liner_species);
-  ci.materials.model = c.dem->model;
+  ci.materials = dem::rigs::materials_of(*c.dem, ore_species, liner_species);
   ci.particle_radius = 0.5 * c.dem_calibration->particle_diameter;
   ci.impact_velocity = c.liner_angle->impact_velocity;
   ci.analytic_angle = ctx.input.liner.critical_angle;

@@ -1,11 +1,13 @@
 #include "dem/rigs/rig_common.h"
 
 #include "core/errors.h"
+#include "dem/contact/registry.h"
 
 #include <fmt/format.h>
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <span>
 
 namespace chute::dem::rigs {
@@ -55,6 +57,30 @@ void RigMaterials::validate(const std::string& key) const {
   validate_material(wall, key + ".wall", true);
   validate_interaction(particle_particle, key + ".particle_particle");
   validate_interaction(particle_wall, key + ".particle_wall");
+  if (moves_liquid(model)) {
+    require_in_range(particle.liquid_content, 0.0, 1.0, key + ".particle.liquid_content", "");
+    require_in_range(particle.contact_angle, 0.0, std::numbers::pi, key + ".particle.contact_angle",
+                     "rad");
+    require_non_negative(liquid.surface_tension, key + ".liquid.surface_tension", "N/m");
+    require_non_negative(liquid.viscosity, key + ".liquid.viscosity", "Pa s");
+  }
+}
+
+RigMaterials materials_of(const SimulationSetup& s, std::size_t particle, std::size_t wall) {
+  const ContactProperties& p = s.properties;
+  CHUTE_REQUIRE(particle < p.species.size() && wall < p.species.size(),
+                "materials_of: species index out of range");
+  RigMaterials m;
+  m.particle = p.species[particle];
+  m.wall = p.species[wall];
+  m.wall.is_wall = true;
+  m.particle_particle = p.interaction(particle, particle);
+  m.particle_wall = p.interaction(particle, wall);
+  m.model = s.model;
+  m.liquid = p.liquid;
+  m.eepa = p.eepa;
+  m.options = p.options;
+  return m;
 }
 
 ContactProperties RigMaterials::properties() const {
@@ -71,6 +97,9 @@ ContactProperties RigMaterials::properties() const {
   p.species = {part, liner};
   // Row-major 2 x 2; the wall-wall entry is never used.
   p.interactions = {particle_particle, particle_wall, particle_wall, particle_wall};
+  p.liquid = liquid;
+  p.eepa = eepa;
+  p.options = options;
   return p;
 }
 

@@ -22,12 +22,25 @@ struct RigMaterials {
   Interaction particle_particle; ///< μ_pp, μ_r,pp, e_pp, CED_pp
   Interaction particle_wall;     ///< μ_pw, μ_r,pw, e_pw, AED (CED of the wall pair)
   ContactModelSpec model;        ///< normal, cohesion and rolling models (both pairs)
+  /// The law's global settings, as the case's dem section gives them: the liquid bridge's (a law
+  /// that moves liquid), EEPA's exponents and LIGGGHTS' model switches.
+  LiquidBridge liquid;
+  EepaExponents eepa;
+  ContactOptions options;
 
-  /// InputError naming `key` + ".particle.density" etc. for a value out of its range.
+  /// InputError naming `key` + ".particle.density" etc. for a value out of its range (the
+  /// liquid bridge's and the species' liquid values as the Easo law checks them, under
+  /// `key` + ".liquid" and ".particle", when the law moves liquid).
   void validate(const std::string& key) const;
   /// The two-species property table the Simulation mixes (species 0 particle, 1 wall).
   ContactProperties properties() const;
 };
+
+/// The rigs' materials for species `particle` of a DEM set-up on species `wall`: both species,
+/// their interactions, the contact law and its global settings (liquid bridge, EEPA exponents,
+/// model switches). A rig with no liner passes the particle as `wall`: its unused wall species
+/// is then made of the particle's material.
+RigMaterials materials_of(const SimulationSetup& s, std::size_t particle, std::size_t wall);
 
 /// Species indices in a rig's set-up.
 inline constexpr std::uint32_t particle_species = 0;

@@ -157,3 +157,57 @@ TEST_CASE("calibration: rig material fields and combined rig sets") {
   CHECK(combined_rig_set({a, b}).identity == "rig a | rig b");
   CHECK_THROWS_AS(combined_rig_set({a, a}), chute::InputError);
 }
+
+TEST_CASE("calibration: the rigs take the law's global settings from the case, and their caches "
+          "tell them apart") {
+  // A case's dem section: an Easo ore on a liner, with its own liquid bridge, EEPA exponents and
+  // switches that are not the defaults.
+  chute::dem::SimulationSetup s;
+  s.model.cohesion = chute::dem::CohesionModel::easo;
+  s.properties.species = {{"ore", 5e6, 0.3, 2500.0, 0.35, 0.02, false},
+                          {"liner", 5e8, 0.25, 0.0, 0.1, 0.0, true}};
+  s.properties.interactions.assign(4, chute::dem::Interaction{});
+  s.properties.liquid.surface_tension = 0.05;
+  s.properties.liquid.viscosity = 0.02;
+  s.properties.eepa.overlap = 1.4;
+  s.properties.options.tangential_reduce = true;
+  const RigMaterials m = chute::dem::rigs::materials_of(s, 0, 1);
+  CHECK(m.particle.liquid_content == 0.02);
+  CHECK(m.particle.contact_angle == 0.35);
+  CHECK(m.wall.is_wall);
+  const chute::dem::ContactProperties p = m.properties();
+  CHECK(p.liquid.surface_tension == 0.05);
+  CHECK(p.liquid.viscosity == 0.02);
+  CHECK(p.eepa.overlap == 1.4);
+  CHECK(p.options.tangential_reduce);
+  CHECK(p.species[0].liquid_content == 0.02);
+
+  // The cache identity lists the bridge for a liquid law, so a changed surface tension never
+  // reuses another's runs; a dry law at the default switches adds nothing.
+  RigMaterials other = m;
+  other.liquid.surface_tension = 0.072;
+  CHECK(describe(other) != describe(m));
+  CHECK(describe_settings(m).find("gamma 0.05") != std::string::npos);
+  RigMaterials dry;
+  CHECK(describe_settings(dry).empty());
+  dry.options.limit_force = true;
+  CHECK(describe_settings(dry) == "; options 110");
+
+  // The liquid values are checked with the rig's key before any run.
+  RigMaterials wet = m;
+  wet.particle.liquid_content = 1.5;
+  try {
+    wet.validate("shear_cell.materials");
+    FAIL("a liquid content of 1.5 was accepted");
+  } catch (const chute::InputError& e) {
+    CHECK(e.key() == "shear_cell.materials.particle.liquid_content");
+  }
+  wet = m;
+  wet.liquid.viscosity = -1.0;
+  CHECK_THROWS_AS(wet.validate("shear_cell.materials"), chute::InputError);
+  // A dry law does not read them.
+  RigMaterials dry_with_liquid = m;
+  dry_with_liquid.model.cohesion = chute::dem::CohesionModel::sjkr;
+  dry_with_liquid.particle.liquid_content = 1.5;
+  CHECK_NOTHROW(dry_with_liquid.validate("shear_cell.materials"));
+}
