@@ -268,6 +268,15 @@ void check_wall_pair(const WallPairStage& stage, const std::string& key) {
   check_plan(built.plan, built.rigs);
 }
 
+std::vector<double> retained_achieved(const CalibrationResult& result, const std::string& liner) {
+  std::vector<double> achieved;
+  const std::string prefix = residual_mass_target_prefix(liner);
+  for (const ConfirmedTarget& t : result.targets)
+    if (t.name.rfind(prefix, 0) == 0)
+      achieved.push_back(t.achieved);
+  return achieved;
+}
+
 WallPairOutcome calibrate_wall_pair(const WallPairStage& stage, const std::string& key,
                                     const std::function<void()>& after_run) {
   WallPairCalibration built = wall_pair_calibration(stage, key);

@@ -110,6 +110,10 @@ dem::rigs::WallShearSetup stage_wall_shear(const WallPairStage& stage);
 /// 0.3 s, drained for up to 2 s.
 dem::rigs::ResidualMassSetup stage_plate(const WallPairStage& stage);
 
+/// The confirmation runs' mean retained mass per area [kg/m²] at each residual-mass target on
+/// `liner` (residual_mass_target_prefix), in the order of the test's angles; empty without them.
+std::vector<double> retained_achieved(const CalibrationResult& result, const std::string& liner);
+
 /// Builds the rigs and targets, runs the calibration and returns it with the calibrated
 /// interaction. InputError naming `key`.<field> for a bad stage (before any rig runs).
 /// `after_run`, when given, is called after every rig run (not for cached points), from the

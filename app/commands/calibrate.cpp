@@ -323,11 +323,7 @@ DesignBesideTest design_beside_test(const design::LinerAngleStudy& study, const 
   const double rho_b = ore.samples.at(sample).bulk_density;
   d.one_layer = rho_b * d50;
   std::vector<design::ResidualMassTest> test, dem;
-  const std::string prefix = calibration::residual_mass_target_prefix(liner);
-  std::vector<double> achieved;
-  for (const calibration::ConfirmedTarget& t : result.targets)
-    if (t.name.rfind(prefix, 0) == 0)
-      achieved.push_back(t.achieved);
+  const std::vector<double> achieved = calibration::retained_achieved(result, liner);
   CHUTE_REQUIRE(achieved.size() == lab.points.size(), "one residual-mass target per test angle");
   for (std::size_t k = 0; k < lab.points.size(); ++k) {
     test.push_back({lab.points[k].plate_angle, lab.points[k].retained_mass, lab.sample_area, {}});

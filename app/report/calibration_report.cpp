@@ -491,18 +491,6 @@ std::string flow_function_plot(const CalibratedBulk& b) {
   return plot.render();
 }
 
-/// Retained mass per area against plate angle: the test, and the confirmation runs at the
-/// calibrated values.
-/// The DEM's retained masses per area at the test's angles (the confirmation runs' mean), in the
-/// test's order; empty when the result has none.
-std::vector<double> dem_retained(const CalibratedPair& p) {
-  std::vector<double> dy;
-  for (const calibration::ConfirmedTarget& t : p.outcome.result.targets)
-    if (t.name.rfind(calibration::residual_mass_target_prefix(p.liner), 0) == 0)
-      dy.push_back(t.achieved);
-  return dy;
-}
-
 /// "48.0 deg", or the bound the one-layer angle is known by.
 std::string one_layer_angle_text(const design::EffectiveAngleFromTests& a) {
   switch (a.status) {
@@ -516,6 +504,8 @@ std::string one_layer_angle_text(const design::EffectiveAngleFromTests& a) {
   return fmt::format("above {:.0f} deg (the steepest plate)", a.beta / degree);
 }
 
+/// Retained mass per area against plate angle: the test, the confirmation runs at the calibrated
+/// values, and with the design beside the test, one particle layer and its critical angle.
 std::string residual_mass_plot(const CalibratedPair& p) {
   const auto& lab = *p.stage.lab.residual_mass;
   SvgPlot plot(fmt::format("Residual mass on {}: test, calibrated DEM and the design", p.liner),
@@ -526,7 +516,7 @@ std::string residual_mass_plot(const CalibratedPair& p) {
     y.push_back(pt.retained_mass / lab.sample_area);
   }
   plot.markers("test", x, y, plot_colour::ore(0));
-  const std::vector<double> dy = dem_retained(p);
+  const std::vector<double> dy = calibration::retained_achieved(p.outcome.result, p.liner);
   if (dy.size() == x.size())
     plot.line("DEM at the calibrated values (mean of the confirmation runs)", x, dy,
               plot_colour::liner(0));
@@ -565,7 +555,7 @@ Table residual_mass_table(const CalibratedPair& p) {
            Column("test_layers", "layers test", Dimension::fraction, "-", Provenance::derived, 4),
            Column("dem_layers", "layers DEM", Dimension::fraction, "-", Provenance::derived, 4),
            columns::text("beside_design", "against the design's critical angle")});
-  const std::vector<double> dy = dem_retained(p);
+  const std::vector<double> dy = calibration::retained_achieved(p.outcome.result, p.liner);
   for (std::size_t k = 0; k < lab.points.size(); ++k) {
     const double beta = lab.points[k].plate_angle;
     const double test = lab.points[k].retained_mass / lab.sample_area;

@@ -1,13 +1,13 @@
 #include "dem/rigs/rig_common.h"
 
 #include "core/errors.h"
+#include "dem/contact/checks.h"
 #include "dem/contact/registry.h"
 
 #include <fmt/format.h>
 
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <span>
 
 namespace chute::dem::rigs {
@@ -59,8 +59,7 @@ void RigMaterials::validate(const std::string& key) const {
   validate_interaction(particle_wall, key + ".particle_wall");
   if (moves_liquid(model)) {
     require_in_range(particle.liquid_content, 0.0, 1.0, key + ".particle.liquid_content", "");
-    require_in_range(particle.contact_angle, 0.0, std::numbers::pi, key + ".particle.contact_angle",
-                     "rad");
+    contact_checks::contact_angle(particle.contact_angle, key + ".particle.contact_angle");
     require_non_negative(liquid.surface_tension, key + ".liquid.surface_tension", "N/m");
     require_non_negative(liquid.viscosity, key + ".liquid.viscosity", "Pa s");
   }
